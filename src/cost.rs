@@ -1,0 +1,264 @@
+//! The path cost (paper Eqs. 16–20): `total = Vc + Tc + Dc + w_E·E`.
+//!
+//! The only place where geometry meets optimization: [`PathProblem`] implements
+//! [`crate::optim::Objective`] by decoding a candidate into control points, sampling its B-spline at
+//! precomputed parameters, and summing the terms in one pass with no allocation.
+//!
+//! - `Vc` (Eq. 18–19): length of the sampled polyline.
+//! - `Tc` (Eq. 17): terrain term over the samples (except the two end points, which the mission
+//!   validated). A sample violates when it is below terrain + clearance, or above terrain + `max_agl_m`.
+//!   Graded (default): `Σ (VIOLATION + DEPTH_WEIGHT · depth)`. Indicator (the paper's form): `INDICATOR`
+//!   once if any sample violates. READING P-2: the paper's "∞" is a large finite constant so that
+//!   population updates never see `inf − inf`.
+//! - `Dc` (Eq. 20): the same for samples outside the box (zero for any candidate within the bounds,
+//!   by the convex-hull property of B-splines; kept for completeness).
+//! - `E`: the energy estimate of [`crate::energy`] (weight 0 by default, so a feasible cost is the
+//!   length, as the paper reports).
+//!
+//! Samples are taken on the terrain's fast field ([`crate::terrain::Terrain::fast_field`]); the
+//! returned path is judged separately on the exact terrain by [`crate::verify`].
+
+use crate::energy::Vehicle;
+use crate::mission::Mission;
+use crate::optim::{Bounds, Objective};
+use crate::path::bspline::{dist, SplineBasis};
+use crate::path::{PathCodec, Polygon, MAX_CONTROL_POINTS};
+use crate::terrain::{Extent, Grid, Terrain, TerrainModel};
+
+/// Cost of one violating sample in graded mode.
+pub const VIOLATION: f64 = 1.0e4;
+/// Cost per metre of violation depth in graded mode.
+pub const DEPTH_WEIGHT: f64 = 100.0;
+/// Cost of any violation in indicator mode.
+pub const INDICATOR: f64 = 1.0e8;
+/// Fewest and most curve samples per evaluation.
+pub const SAMPLES_RANGE: (usize, usize) = (64, 512);
+
+/// How constraint violations are priced.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize, utoipa::ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum PenaltyMode {
+    /// Per violating sample a large constant plus the depth (default).
+    Graded,
+    /// The paper's indicator: one large constant if anything violates.
+    Indicator,
+}
+
+/// Weights of the cost terms.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CostWeights {
+    /// Weight of the energy estimate per joule (0 = pure length, as in the paper).
+    pub energy_per_j: f64,
+    /// Penalty form.
+    pub penalty: PenaltyMode,
+}
+
+impl Default for CostWeights {
+    fn default() -> Self {
+        Self { energy_per_j: 0.0, penalty: PenaltyMode::Graded }
+    }
+}
+
+/// Every term of one evaluation.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, utoipa::ToSchema)]
+pub struct CostTerms {
+    /// Vc: length of the sampled curve (m).
+    pub length: f64,
+    /// Tc: terrain (clearance and ceiling) penalty.
+    pub terrain: f64,
+    /// Dc: boundary penalty.
+    pub boundary: f64,
+    /// Energy term `w_E · E` as added to the total.
+    pub energy: f64,
+    /// Energy estimate E of the sampled curve (J), whatever its weight.
+    pub energy_j: f64,
+    /// Violating samples.
+    pub violations: u32,
+    /// Total cost.
+    pub total: f64,
+}
+
+/// The path-planning objective for one terrain, mission, vehicle and weighting.
+pub struct PathProblem {
+    codec: PathCodec,
+    basis: SplineBasis,
+    field: Grid,
+    extent: Extent,
+    mission: Mission,
+    vehicle: Vehicle,
+    weights: CostWeights,
+    bounds: Bounds,
+    margin: f64,
+    vertical_j: f64,
+}
+
+/// The default number of curve samples: about four per narrowest terrain feature along the straight line.
+pub fn auto_samples(terrain: &dyn Terrain, mission: &Mission) -> usize {
+    let per = terrain.feature_scale() / 4.0;
+    ((mission.straight_distance() / per).ceil() as usize).clamp(SAMPLES_RANGE.0, SAMPLES_RANGE.1)
+}
+
+impl PathProblem {
+    /// A problem with `n` intermediate control points and `samples` curve samples.
+    pub fn new(terrain: &TerrainModel, field: Grid, mission: Mission, vehicle: Vehicle, weights: CostWeights, n: usize, samples: usize) -> Self {
+        assert!(n <= MAX_CONTROL_POINTS);
+        let codec = PathCodec::new(n, mission.start(), mission.goal());
+        let extent = terrain.extent();
+        let (lo, hi) = codec.bounds(&extent);
+        let s = mission.start();
+        let g = mission.goal();
+        let start_agl = s[2] - terrain.height(s[0], s[1]);
+        let goal_agl = g[2] - terrain.height(g[0], g[1]);
+        let vertical_j = vehicle.estimate(0.0, 0.0, start_agl, goal_agl).vertical_j;
+        Self { codec, basis: SplineBasis::new(n + 2, samples), field, extent, mission, vehicle, weights, bounds: Bounds::new(lo, hi), margin: 0.0, vertical_j }
+    }
+
+    /// The same problem requiring `margin` extra metres of clearance (used by the polish stage).
+    pub fn with_margin(mut self, margin: f64) -> Self {
+        self.margin = margin;
+        self
+    }
+
+    /// The same problem with a different number of samples.
+    pub fn with_samples(mut self, samples: usize) -> Self {
+        self.basis = SplineBasis::new(self.codec.m(), samples);
+        self
+    }
+
+    /// The decision-vector codec.
+    pub fn codec(&self) -> &PathCodec {
+        &self.codec
+    }
+    /// The mission.
+    pub fn mission(&self) -> &Mission {
+        &self.mission
+    }
+    /// The vehicle.
+    pub fn vehicle(&self) -> &Vehicle {
+        &self.vehicle
+    }
+    /// The fast height field.
+    pub fn field(&self) -> &Grid {
+        &self.field
+    }
+    /// Curve samples per evaluation.
+    pub fn samples(&self) -> usize {
+        self.basis.samples()
+    }
+
+    /// All terms for candidate `x`, in one pass over the samples.
+    pub fn terms(&self, x: &[f64]) -> CostTerms {
+        let mut buf: Polygon = [[0.0; 3]; MAX_CONTROL_POINTS + 2];
+        let cps = self.codec.decode(x, &mut buf);
+        let clearance = self.mission.min_clearance_m() + self.margin;
+        let ceiling = self.mission.max_agl_m();
+        let e = self.extent;
+        let last = self.basis.samples() - 1;
+        let (mut length, mut climb) = (0.0, 0.0);
+        let (mut t_count, mut t_depth, mut b_count, mut b_depth) = (0u32, 0.0, 0u32, 0.0);
+        let mut prev = cps[0];
+        for s in 1..=last {
+            let q = self.basis.point(cps, s);
+            length += dist(&prev, &q);
+            climb += (q[2] - prev[2]).max(0.0);
+            prev = q;
+            if s == last {
+                break;
+            }
+            let h = self.field.height(q[0], q[1]);
+            let below = h + clearance - q[2];
+            if below > 0.0 {
+                t_count += 1;
+                t_depth += below;
+            }
+            if let Some(a) = ceiling {
+                let above = q[2] - h - a;
+                if above > 0.0 {
+                    t_count += 1;
+                    t_depth += above;
+                }
+            }
+            let out = (-q[0]).max(q[0] - e.x).max(0.0) + (-q[1]).max(q[1] - e.y).max(0.0) + (-q[2]).max(q[2] - e.z).max(0.0);
+            if out > 0.0 {
+                b_count += 1;
+                b_depth += out;
+            }
+        }
+        let price = |count: u32, depth: f64| match self.weights.penalty {
+            PenaltyMode::Graded => count as f64 * VIOLATION + DEPTH_WEIGHT * depth,
+            PenaltyMode::Indicator if count > 0 => INDICATOR,
+            PenaltyMode::Indicator => 0.0,
+        };
+        let terrain = price(t_count, t_depth);
+        let boundary = price(b_count, b_depth);
+        let energy_j = self.vehicle.cruise_power_w() * length / self.vehicle.speed_mps + self.vertical_j + self.vehicle.weight_n() * climb;
+        let energy = self.weights.energy_per_j * energy_j;
+        CostTerms { length, terrain, boundary, energy, energy_j, violations: t_count + b_count, total: length + terrain + boundary + energy }
+    }
+}
+
+impl Objective for PathProblem {
+    fn dim(&self) -> usize {
+        self.codec.dim()
+    }
+    fn bounds(&self) -> &Bounds {
+        &self.bounds
+    }
+    #[inline]
+    fn cost(&self, x: &[f64]) -> f64 {
+        self.terms(x).total
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::terrain::{Peak, Peaks};
+
+    fn problem(peaks: Vec<Peak>, start: [f64; 3], goal: [f64; 3], n: usize) -> PathProblem {
+        let t = TerrainModel::Peaks(Peaks::new(Extent { x: 100.0, y: 100.0, z: 400.0 }, peaks));
+        let m = Mission::new(&t, start, goal, 0.0, None).unwrap();
+        PathProblem::new(&t, t.fast_field(), m, Vehicle::default(), CostWeights::default(), n, 101)
+    }
+
+    #[test]
+    fn control_points_on_the_straight_line_cost_exactly_its_length_over_flat_ground() {
+        let p = problem(vec![], [0.0, 0.0, 10.0], [30.0, 40.0, 10.0], 3);
+        let x = p.codec().encode(&[[7.5, 10.0, 10.0], [15.0, 20.0, 10.0], [22.5, 30.0, 10.0]]);
+        let t = p.terms(&x);
+        assert!((t.length - 50.0).abs() < 1e-9, "{}", t.length);
+        assert_eq!((t.terrain, t.boundary, t.energy, t.violations), (0.0, 0.0, 0.0, 0));
+        assert_eq!(t.total, t.length);
+    }
+
+    #[test]
+    fn samples_under_a_peak_are_priced_by_count_and_depth() {
+        // A flat path at z = 10 across a 100 m peak: many samples are far below the terrain.
+        let p = problem(vec![Peak { center: [50.0, 50.0], height: 100.0, spread: [10.0, 10.0] }], [0.0, 50.0, 10.0], [100.0, 50.0, 10.0], 3);
+        let x = p.codec().encode(&[[25.0, 50.0, 10.0], [50.0, 50.0, 10.0], [75.0, 50.0, 10.0]]);
+        let t = p.terms(&x);
+        assert!(t.violations > 10);
+        assert!(t.terrain > t.violations as f64 * VIOLATION);
+        assert!((t.total - (t.length + t.terrain)).abs() < 1e-6);
+    }
+
+    #[test]
+    fn the_indicator_penalty_is_one_constant_whatever_the_depth() {
+        let mut p = problem(vec![Peak { center: [50.0, 50.0], height: 100.0, spread: [10.0, 10.0] }], [0.0, 50.0, 10.0], [100.0, 50.0, 10.0], 3);
+        p.weights.penalty = PenaltyMode::Indicator;
+        let x = p.codec().encode(&[[25.0, 50.0, 10.0], [50.0, 50.0, 10.0], [75.0, 50.0, 10.0]]);
+        assert_eq!(p.terms(&x).terrain, INDICATOR);
+    }
+
+    #[test]
+    fn the_energy_weight_adds_the_estimate_of_the_sampled_curve() {
+        let mut p = problem(vec![], [0.0, 0.0, 10.0], [30.0, 40.0, 10.0], 3);
+        p.weights.energy_per_j = 1e-3;
+        let x = p.codec().encode(&[[7.5, 10.0, 10.0], [15.0, 20.0, 10.0], [22.5, 30.0, 10.0]]);
+        let t = p.terms(&x);
+        let v = Vehicle::default();
+        let want = v.cruise_power_w() * 50.0 / 17.0 + v.vertical_power_w() * 20.0 / 3.0;
+        assert!((t.energy_j - want).abs() < 1e-6, "{} vs {want}", t.energy_j);
+        assert!((t.energy - 1e-3 * want).abs() < 1e-9);
+    }
+}

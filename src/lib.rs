@@ -1,0 +1,28 @@
+//! uavplan: 3D path planning for agricultural UAVs over terrain.
+//!
+//! Layers (imports only point down):
+//! - numeric core: [`geom`], [`terrain`], [`path`], [`cost`], [`energy`], [`verify`], [`optim`],
+//!   [`functions`]: no HTTP, no tokio;
+//! - [`scenario`]: the request/scenario JSON and its parsing into validated core types;
+//! - [`plan`]: the planning pipeline (route seeding → optimizer → polish → verified output), the only
+//!   code that runs an optimizer on a path problem;
+//! - [`api`]: the HTTP service (axum), whose job worker is the only caller of [`plan`] in the service.
+//!
+//! Glossary: *iteration*, *evaluation* (one cost call), *cost* (lower is better), *candidate*
+//! (decision vector), *control point* (spline vertex), *waypoint* (vertex of the returned polyline).
+#![warn(missing_docs)]
+
+// pub mod api;
+pub mod cli;
+pub mod cost;
+pub mod energy;
+pub mod functions;
+pub mod invalid;
+pub mod mission;
+pub mod geom;
+pub mod optim;
+pub mod path;
+pub mod plan;
+pub mod scenario;
+pub mod terrain;
+pub mod verify;

@@ -1,0 +1,238 @@
+//! Clamped (open uniform) B-spline of degree `min(3, m − 1)` through `m` control points (paper Eqs. 2–11).
+//!
+//! The knot vector repeats 0 and 1 `p + 1` times and spaces the interior knots evenly, so the curve starts
+//! exactly at the first control point and ends exactly at the last (the paper's uniform spline does not pass
+//! through its end points; see READING P-1 in `../../docs/algorithms.md`). Basis functions by Cox–de Boor
+//! (Eq. 3), evaluated with the triangular scheme of Piegl & Tiller, *The NURBS Book*, algorithm A2.2.
+//! The basis at fixed sample parameters does not depend on the control points, so [`SplineBasis`]
+//! precomputes it once per problem and the hot path is a weighted sum of four control points per sample.
+
+/// Highest supported degree (cubic).
+pub const DEGREE: usize = 3;
+
+/// Degree used for `m` control points.
+pub fn degree_for(m: usize) -> usize {
+    DEGREE.min(m.saturating_sub(1))
+}
+
+/// The clamped uniform knot vector for `m` control points and degree `p`.
+fn knots(m: usize, p: usize) -> Vec<f64> {
+    let spans = m - p;
+    let mut t = vec![0.0; p + 1];
+    t.extend((1..spans).map(|j| j as f64 / spans as f64));
+    t.extend(std::iter::repeat_n(1.0, p + 1));
+    t
+}
+
+/// Span index `k` with `t[k] ≤ u < t[k+1]` (the last span for `u = 1`).
+fn span(t: &[f64], m: usize, p: usize, u: f64) -> usize {
+    if u >= 1.0 {
+        return m - 1;
+    }
+    let mut k = p;
+    while k < m - 1 && u >= t[k + 1] {
+        k += 1;
+    }
+    k
+}
+
+/// Non-zero basis functions `N[k−p..=k]` at `u` (A2.2), in `out[0..=p]`.
+fn basis(t: &[f64], k: usize, p: usize, u: f64, out: &mut [f64; DEGREE + 1]) {
+    let mut left = [0.0; DEGREE + 1];
+    let mut right = [0.0; DEGREE + 1];
+    out[0] = 1.0;
+    for j in 1..=p {
+        left[j] = u - t[k + 1 - j];
+        right[j] = t[k + j] - u;
+        let mut saved = 0.0;
+        for r in 0..j {
+            let denom = right[r + 1] + left[j - r];
+            let tmp = if denom == 0.0 { 0.0 } else { out[r] / denom };
+            out[r] = saved + right[r + 1] * tmp;
+            saved = left[j - r] * tmp;
+        }
+        out[j] = saved;
+    }
+}
+
+/// Evaluates the spline of `cps` at parameter `u ∈ [0, 1]`.
+pub fn eval(cps: &[[f64; 3]], u: f64) -> [f64; 3] {
+    let m = cps.len();
+    let p = degree_for(m);
+    let t = knots(m, p);
+    let k = span(&t, m, p, u.clamp(0.0, 1.0));
+    let mut w = [0.0; DEGREE + 1];
+    basis(&t, k, p, u.clamp(0.0, 1.0), &mut w);
+    combine(cps, k - p, &w[..=p])
+}
+
+#[inline]
+fn combine(cps: &[[f64; 3]], first: usize, w: &[f64]) -> [f64; 3] {
+    let mut q = [0.0; 3];
+    for (r, &wr) in w.iter().enumerate() {
+        let c = &cps[first + r];
+        q[0] += wr * c[0];
+        q[1] += wr * c[1];
+        q[2] += wr * c[2];
+    }
+    q
+}
+
+/// Basis weights precomputed for `samples` evenly spaced parameters `u_s = s / (samples − 1)`.
+#[derive(Clone, Debug)]
+pub struct SplineBasis {
+    m: usize,
+    p: usize,
+    first: Vec<usize>,
+    weights: Vec<[f64; DEGREE + 1]>,
+}
+
+impl SplineBasis {
+    /// Precomputes the basis for `m ≥ 2` control points at `samples ≥ 2` parameters.
+    pub fn new(m: usize, samples: usize) -> Self {
+        assert!(m >= 2 && samples >= 2, "spline needs ≥ 2 control points and ≥ 2 samples");
+        let p = degree_for(m);
+        let t = knots(m, p);
+        let mut first = Vec::with_capacity(samples);
+        let mut weights = Vec::with_capacity(samples);
+        for s in 0..samples {
+            let u = s as f64 / (samples - 1) as f64;
+            let k = span(&t, m, p, u);
+            let mut w = [0.0; DEGREE + 1];
+            basis(&t, k, p, u, &mut w);
+            first.push(k - p);
+            weights.push(w);
+        }
+        Self { m, p, first, weights }
+    }
+
+    /// Number of sample points.
+    pub fn samples(&self) -> usize {
+        self.first.len()
+    }
+
+    /// Number of control points this basis was built for.
+    pub fn control_points(&self) -> usize {
+        self.m
+    }
+
+    /// The curve point of sample `s` for control points `cps` (`cps.len() == control_points()`).
+    #[inline]
+    pub fn point(&self, cps: &[[f64; 3]], s: usize) -> [f64; 3] {
+        combine(cps, self.first[s], &self.weights[s][..=self.p])
+    }
+}
+
+/// Samples the curve as a polyline whose vertices lie on the curve about `spacing` metres apart
+/// (by arc length, from a dense table), always including both end points.
+pub fn sample_by_spacing(cps: &[[f64; 3]], spacing: f64, max_points: usize) -> Vec<[f64; 3]> {
+    let dense = SplineBasis::new(cps.len(), (64 * cps.len()).max(256));
+    let n = dense.samples();
+    let mut cum = Vec::with_capacity(n);
+    let mut prev = dense.point(cps, 0);
+    let mut acc = 0.0;
+    for s in 0..n {
+        let q = dense.point(cps, s);
+        acc += dist(&prev, &q);
+        cum.push(acc);
+        prev = q;
+    }
+    let total = acc;
+    let count = ((total / spacing).ceil() as usize + 1).clamp(2, max_points.max(2));
+    let mut out = Vec::with_capacity(count);
+    let mut j = 0;
+    for i in 0..count {
+        let target = total * i as f64 / (count - 1) as f64;
+        while j + 1 < n - 1 && cum[j + 1] < target {
+            j += 1;
+        }
+        let seg = cum[j + 1] - cum[j];
+        let f = if seg > 0.0 { ((target - cum[j]) / seg).clamp(0.0, 1.0) } else { 0.0 };
+        let u = (j as f64 + f) / (n - 1) as f64;
+        out.push(if i == 0 {
+            cps[0]
+        } else if i == count - 1 {
+            cps[cps.len() - 1]
+        } else {
+            eval(cps, u)
+        });
+    }
+    out
+}
+
+#[inline]
+pub(crate) fn dist(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+    let (dx, dy, dz) = (b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+    (dx * dx + dy * dy + dz * dz).sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const CPS: [[f64; 3]; 5] = [[0.0, 0.0, 0.0], [10.0, 20.0, 5.0], [30.0, 25.0, 40.0], [50.0, 0.0, 10.0], [60.0, 10.0, 0.0]];
+
+    #[test]
+    fn the_curve_starts_and_ends_exactly_at_the_end_control_points() {
+        assert_eq!(eval(&CPS, 0.0), CPS[0]);
+        assert_eq!(eval(&CPS, 1.0), CPS[4]);
+        let b = SplineBasis::new(5, 17);
+        assert_eq!(b.point(&CPS, 0), CPS[0]);
+        assert_eq!(b.point(&CPS, 16), CPS[4]);
+    }
+
+    #[test]
+    fn basis_weights_sum_to_one_everywhere() {
+        let b = SplineBasis::new(7, 101);
+        for w in &b.weights {
+            assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+            assert!(w.iter().all(|&x| x >= -1e-15));
+        }
+    }
+
+    #[test]
+    fn four_control_points_give_the_cubic_bezier_curve() {
+        // With m = 4 the clamped cubic B-spline is the Bézier curve: at u = 1/2 it is (P0 + 3P1 + 3P2 + P3)/8.
+        let c = [[0.0, 0.0, 0.0], [8.0, 16.0, 0.0], [24.0, 8.0, 8.0], [32.0, 0.0, 16.0]];
+        let q = eval(&c, 0.5);
+        assert_eq!(q, [16.0, 9.0, 5.0]);
+    }
+
+    #[test]
+    fn the_cubic_curve_is_twice_continuously_differentiable_at_interior_knots() {
+        // m = 5, p = 3: one interior knot at u = 1/2.
+        let h = 1e-4;
+        let d1 = |u: f64| {
+            let (a, b) = (eval(&CPS, u - h), eval(&CPS, u + h));
+            [(b[0] - a[0]) / (2.0 * h), (b[1] - a[1]) / (2.0 * h), (b[2] - a[2]) / (2.0 * h)]
+        };
+        let left = d1(0.5 - 3.0 * h);
+        let right = d1(0.5 + 3.0 * h);
+        for k in 0..3 {
+            assert!((left[k] - right[k]).abs() < 0.05, "first derivative jumps at the knot: {left:?} vs {right:?}");
+        }
+        let d2 = |u: f64| {
+            let (a, m, b) = (eval(&CPS, u - h), eval(&CPS, u), eval(&CPS, u + h));
+            (0..3).map(|k| (b[k] - 2.0 * m[k] + a[k]) / (h * h)).collect::<Vec<_>>()
+        };
+        let (l2, r2) = (d2(0.5 - 4.0 * h), d2(0.5 + 4.0 * h));
+        for k in 0..3 {
+            assert!((l2[k] - r2[k]).abs() < 1.0, "second derivative jumps: {l2:?} vs {r2:?}");
+        }
+    }
+
+    #[test]
+    fn two_control_points_give_the_straight_segment() {
+        let c = [[0.0, 0.0, 0.0], [10.0, 0.0, 0.0]];
+        assert_eq!(eval(&c, 0.25), [2.5, 0.0, 0.0]);
+    }
+
+    #[test]
+    fn spacing_sampling_keeps_end_points_and_spacing() {
+        let pts = sample_by_spacing(&CPS, 2.0, 10_000);
+        assert_eq!(pts[0], CPS[0]);
+        assert_eq!(*pts.last().unwrap(), CPS[4]);
+        let lens: Vec<f64> = pts.windows(2).map(|w| dist(&w[0], &w[1])).collect();
+        assert!(lens.iter().all(|&l| l <= 2.0 + 1e-6), "max {}", lens.iter().cloned().fold(0.0, f64::max));
+    }
+}

@@ -1,0 +1,264 @@
+//! The planning pipeline, where we go beyond the paper (all stages switchable; `pipeline: "paper"`
+//! runs stage (b) alone):
+//!
+//! (a) **route seeding** ([`route`]): a lattice A* finds a free corridor; fitted to control points it
+//!     seeds a fifth of the initial population (one exact copy, the rest jittered);
+//! (b) **the chosen algorithm** with its budget, through the one driver loop ([`crate::optim::run`]);
+//! (c) **polish** ([`polish`]): Nelder–Mead on the cost with a clearance margin that covers the fast
+//!     field's error, from the optimizer's best.
+//!
+//! Output: each candidate (polished, optimizer best, seed) is sampled into a waypoint polyline and
+//! verified on the exact terrain ([`crate::verify`]); the shortest verified-feasible one is returned.
+//! With the `paper` pipeline only the optimizer's best is a candidate, so its verdict is reported as it is.
+
+pub mod polish;
+pub mod route;
+
+use crate::cost::{auto_samples, CostTerms, PathProblem};
+use crate::energy::Energy;
+use crate::optim::{self, Budget, Observer, RunConfig, StopReason};
+use crate::path::bspline::{dist, sample_by_spacing};
+use crate::path::PathCodec;
+use crate::scenario::PlanSpec;
+use crate::terrain::Terrain;
+use crate::verify::{verify_polyline, Verification};
+use rand::SeedableRng;
+use serde::Serialize;
+use std::sync::atomic::AtomicBool;
+use std::time::Instant;
+use utoipa::ToSchema;
+
+/// What one stage did.
+#[derive(Clone, Debug, Serialize, ToSchema)]
+pub struct StageReport {
+    /// `route_seed`, `optimize` or `polish`.
+    pub stage: &'static str,
+    /// Length of the stage's path (m), sampled as waypoints.
+    pub length_m: Option<f64>,
+    /// Whether that path verified feasible on the exact terrain.
+    pub feasible: Option<bool>,
+    /// Cost evaluations the stage spent.
+    pub evaluations: u64,
+    /// Wall time (ms).
+    pub elapsed_ms: f64,
+}
+
+/// The planned path and everything measured about it.
+#[derive(Clone, Debug, Serialize, ToSchema)]
+pub struct PlanResult {
+    /// The polyline to fly, `[[x, y, z], …]`, verified against the exact terrain.
+    #[schema(value_type = Vec<Vec<f64>>)]
+    pub waypoints: Vec<[f64; 3]>,
+    /// The B-spline control polygon (start, intermediates, goal).
+    #[schema(value_type = Vec<Vec<f64>>)]
+    pub control_points: Vec<[f64; 3]>,
+    /// Length of the waypoint polyline (m).
+    pub length_m: f64,
+    /// Straight-line start–goal distance, a lower bound (m).
+    pub straight_line_m: f64,
+    /// Smallest height above the exact terrain along the polyline (m).
+    pub min_clearance_m: f64,
+    /// True only when the verifier proved the polyline clear everywhere.
+    pub feasible: bool,
+    /// The verifier's verdict.
+    pub verification: Verification,
+    /// Cost terms of the chosen candidate (as the optimizer saw it).
+    pub cost: CostTerms,
+    /// Energy estimate of the waypoint polyline.
+    pub energy: Energy,
+    /// Best cost after initialisation and after each iteration.
+    pub convergence: Vec<f64>,
+    /// Algorithm name.
+    pub algorithm: &'static str,
+    /// Algorithm parameters used.
+    #[schema(value_type = Object)]
+    pub params: serde_json::Map<String, serde_json::Value>,
+    /// Seed used.
+    pub seed: u64,
+    /// Population size.
+    pub population: usize,
+    /// Intermediate control points.
+    pub control_point_count: usize,
+    /// Curve samples per evaluation.
+    pub samples: usize,
+    /// Iterations completed.
+    pub iterations: u64,
+    /// Cost evaluations of all stages.
+    pub evaluations: u64,
+    /// Why the optimizer stopped: `max_iters`, `max_evals`, `timeout` or `cancelled`.
+    #[schema(value_type = String)]
+    pub stop_reason: StopReason,
+    /// Which candidate was returned: `polish`, `optimize` or `route_seed`.
+    pub chosen: &'static str,
+    /// Per-stage report.
+    pub stages: Vec<StageReport>,
+    /// Wall time of the whole pipeline (ms).
+    pub elapsed_ms: f64,
+}
+
+struct Candidate {
+    stage: &'static str,
+    x: Vec<f64>,
+    waypoints: Vec<[f64; 3]>,
+    verification: Verification,
+    length: f64,
+}
+
+fn ms(t: Instant) -> f64 {
+    t.elapsed().as_secs_f64() * 1e3
+}
+
+fn candidate(spec: &PlanSpec, codec: &PathCodec, stage: &'static str, x: Vec<f64>) -> Candidate {
+    let max = crate::scenario::Limits::default().max_waypoints as usize;
+    let waypoints = sample_by_spacing(&codec.polygon(&x), spec.planner.waypoint_spacing_m, max);
+    let verification = verify_polyline(&spec.terrain, &spec.mission, &waypoints);
+    let length = crate::geom::polyline_length(&waypoints.iter().map(|p| crate::geom::point(*p)).collect::<Vec<_>>());
+    Candidate { stage, x, waypoints, verification, length }
+}
+
+/// Largest difference between the fast field and the exact terrain on a fixed probe lattice.
+fn field_error(spec: &PlanSpec, field: &crate::terrain::Grid) -> f64 {
+    let e = spec.terrain.extent();
+    let k = 48;
+    let mut worst: f64 = 0.0;
+    for i in 0..k {
+        for j in 0..k {
+            // irrational offsets so that probes fall between field nodes
+            let (x, y) = (e.x * (i as f64 + 0.382) / k as f64, e.y * (j as f64 + 0.618) / k as f64);
+            worst = worst.max((field.height(x, y) - spec.terrain.height(x, y)).abs());
+        }
+    }
+    worst
+}
+
+/// Runs the pipeline. `obs` sees the optimizer's iterations; `cancel` stops the optimizer within one
+/// iteration (the best path so far is still polished, verified and returned).
+pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> PlanResult {
+    let t0 = Instant::now();
+    let cfg = &spec.planner;
+    let field = spec.terrain.fast_field();
+    let err = field_error(spec, &field);
+    let samples = cfg.samples.unwrap_or_else(|| auto_samples(&spec.terrain, &spec.mission));
+    let problem = PathProblem::new(&spec.terrain, field, spec.mission, spec.vehicle, spec.weights, cfg.control_points, samples);
+    let codec = *problem.codec();
+    let mut stages = Vec::new();
+    let mut candidates = Vec::new();
+    let mut initial = Vec::new();
+    let mut evaluations = 0;
+
+    // (a) route seeding
+    if cfg.stages.route_seed {
+        let t = Instant::now();
+        let e = spec.terrain.extent();
+        if let Some(poly) = route::route(problem.field(), e, spec.mission.min_clearance_m() + err, spec.mission.start(), spec.mission.goal()) {
+            let mut x = codec.encode(&route::resample(&poly, cfg.control_points));
+            optim::ops::clamp(&mut x, &problem_bounds(&problem).lo, &problem_bounds(&problem).hi);
+            let seeds = (cfg.population / 5).max(1);
+            let mut rng = optim::Rng::seed_from_u64(cfg.seed ^ 0x9E37_79B9_7F4A_7C15);
+            let b = problem_bounds(&problem);
+            initial.push(x.clone());
+            for _ in 1..seeds {
+                let mut y = x.clone();
+                for (j, v) in y.iter_mut().enumerate() {
+                    *v += 0.01 * (b.hi[j] - b.lo[j]) * optim::ops::normal(&mut rng);
+                }
+                optim::ops::clamp(&mut y, &b.lo, &b.hi);
+                initial.push(y);
+            }
+            let c = candidate(spec, &codec, "route_seed", x);
+            stages.push(StageReport { stage: "route_seed", length_m: Some(c.length), feasible: Some(c.verification.feasible), evaluations: 0, elapsed_ms: ms(t) });
+            candidates.push(c);
+        } else {
+            stages.push(StageReport { stage: "route_seed", length_m: None, feasible: None, evaluations: 0, elapsed_ms: ms(t) });
+        }
+    }
+
+    // (b) the algorithm
+    let t = Instant::now();
+    let mut opt = cfg.algorithm.build();
+    let run_cfg = RunConfig {
+        population: cfg.population,
+        budget: Budget { max_iters: cfg.iterations, max_evals: cfg.max_evaluations, max_time: cfg.max_duration },
+        seed: cfg.seed,
+        initial,
+    };
+    let run = optim::run(opt.as_mut(), &problem, &run_cfg, obs, cancel);
+    evaluations += run.evaluations;
+    let best = candidate(spec, &codec, "optimize", run.best.clone());
+    stages.push(StageReport { stage: "optimize", length_m: Some(best.length), feasible: Some(best.verification.feasible), evaluations: run.evaluations, elapsed_ms: ms(t) });
+
+    // (c) polish
+    if cfg.stages.polish {
+        let t = Instant::now();
+        let start = if best.verification.feasible || candidates.is_empty() { &best } else { &candidates[0] };
+        let x0 = start.x.clone();
+        let mut margin = 1.5 * err + 1e-3;
+        let mut spent = 0u64;
+        let mut polished = None;
+        for _ in 0..3 {
+            let p = PathProblem::new(&spec.terrain, problem.field().clone(), spec.mission, spec.vehicle, spec.weights, cfg.control_points, samples * 2).with_margin(margin);
+            let b = problem_bounds(&p);
+            let step: Vec<f64> = (0..x0.len()).map(|j| 0.002 * (b.hi[j] - b.lo[j])).collect();
+            let budget = 150 * x0.len();
+            let (x1, _, e1) = polish::nelder_mead(&p, &x0, &step, budget);
+            let step2: Vec<f64> = step.iter().map(|s| s * 0.2).collect();
+            let (x2, _, e2) = polish::nelder_mead(&p, &x1, &step2, budget / 2);
+            spent += (e1 + e2) as u64;
+            let c = candidate(spec, &codec, "polish", x2);
+            if c.verification.feasible {
+                polished = Some(c);
+                break;
+            }
+            margin = margin * 4.0 + 0.05;
+            polished = Some(c);
+        }
+        evaluations += spent;
+        let c = polished.expect("at least one polish attempt");
+        stages.push(StageReport { stage: "polish", length_m: Some(c.length), feasible: Some(c.verification.feasible), evaluations: spent, elapsed_ms: ms(t) });
+        candidates.push(c);
+    }
+    candidates.push(best);
+
+    // choose: with any extra stage on, the shortest verified candidate; otherwise the optimizer's best.
+    let pick = if cfg.stages.route_seed || cfg.stages.polish {
+        let mut feasible: Vec<&Candidate> = candidates.iter().filter(|c| c.verification.feasible).collect();
+        feasible.sort_by(|a, b| a.length.total_cmp(&b.length));
+        feasible.first().map(|c| c.stage)
+    } else {
+        None
+    };
+    let chosen = candidates.iter().position(|c| Some(c.stage) == pick).unwrap_or(candidates.len() - 1);
+    let c = candidates.swap_remove(chosen);
+    let climb: f64 = c.waypoints.windows(2).map(|w| (w[1][2] - w[0][2]).max(0.0)).sum();
+    let (s, g) = (spec.mission.start(), spec.mission.goal());
+    let energy = spec.vehicle.estimate(c.length, climb, s[2] - spec.terrain.height(s[0], s[1]), g[2] - spec.terrain.height(g[0], g[1]));
+    PlanResult {
+        cost: problem.terms(&c.x),
+        control_points: codec.polygon(&c.x),
+        straight_line_m: dist(&s, &g),
+        min_clearance_m: c.verification.min_clearance_m,
+        feasible: c.verification.feasible,
+        verification: c.verification,
+        length_m: c.length,
+        waypoints: c.waypoints,
+        energy,
+        convergence: run.convergence,
+        algorithm: cfg.algorithm.algorithm.name(),
+        params: cfg.algorithm.params.to_json(),
+        seed: cfg.seed,
+        population: cfg.population,
+        control_point_count: cfg.control_points,
+        samples,
+        iterations: run.iterations,
+        evaluations,
+        stop_reason: run.stop,
+        chosen: c.stage,
+        stages,
+        elapsed_ms: ms(t0),
+    }
+}
+
+fn problem_bounds(p: &PathProblem) -> &optim::Bounds {
+    use optim::Objective;
+    p.bounds()
+}

@@ -1,0 +1,198 @@
+//! Route seeding: a coarse A* search over a 3D lattice of the free space above terrain + clearance,
+//! shortened by string pulling and fitted to control points. It gives the optimizer a feasible
+//! corridor, so that runs do not differ in *which way round the peaks* they go.
+//!
+//! Lattice: 32 cells along the longer horizontal side, 16 altitude levels from 0 to a little above
+//! the highest of the terrain and the end points. A node is free when it is `margin` above terrain +
+//! clearance on the fast field; edges are checked lazily when a node is expanded, by sampling the
+//! segment every quarter cell. Start and goal connect to the lattice through checked segments.
+
+use crate::terrain::{Extent, Grid, Terrain};
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+/// Free-space test of a segment on the fast field.
+pub struct FreeSpace<'a> {
+    field: &'a Grid,
+    extent: Extent,
+    clearance: f64,
+    step: f64,
+}
+
+impl<'a> FreeSpace<'a> {
+    /// Free space `clearance` above `field` in `extent`, segment samples `step` metres apart.
+    pub fn new(field: &'a Grid, extent: Extent, clearance: f64, step: f64) -> Self {
+        Self { field, extent, clearance, step }
+    }
+    /// True when the point is inside the box and `clearance` above the field.
+    pub fn point(&self, p: [f64; 3]) -> bool {
+        self.extent.contains(p) && p[2] >= self.field.height(p[0], p[1]) + self.clearance
+    }
+    /// True when every sample of the segment is free.
+    pub fn segment(&self, a: [f64; 3], b: [f64; 3]) -> bool {
+        let len = crate::path::bspline::dist(&a, &b);
+        let k = (len / self.step).ceil().max(1.0) as usize;
+        (0..=k).all(|i| {
+            let s = i as f64 / k as f64;
+            self.point([a[0] + (b[0] - a[0]) * s, a[1] + (b[1] - a[1]) * s, a[2] + (b[2] - a[2]) * s])
+        })
+    }
+}
+
+#[derive(PartialEq)]
+struct Open(f64, usize);
+impl Eq for Open {}
+impl PartialOrd for Open {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Open {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.0.total_cmp(&self.0).then(o.1.cmp(&self.1))
+    }
+}
+
+/// A short free polyline from `start` to `goal`, or `None` when the lattice finds none.
+pub fn route(field: &Grid, extent: Extent, clearance: f64, start: [f64; 3], goal: [f64; 3]) -> Option<Vec<[f64; 3]>> {
+    let cells = 32usize;
+    let h = extent.x.max(extent.y) / cells as f64;
+    let nx = (extent.x / h).round() as usize + 1;
+    let ny = (extent.y / h).round() as usize + 1;
+    let (dx, dy) = (extent.x / (nx - 1) as f64, extent.y / (ny - 1) as f64);
+    let nz = 16usize;
+    let top = (field.max_height() + clearance).max(start[2]).max(goal[2]);
+    let ztop = (top + 0.15 * top.max(1.0)).min(extent.z);
+    let dz = ztop / (nz - 1) as f64;
+    let margin = 0.25 * dz.min(h);
+    let free = FreeSpace::new(field, extent, clearance + margin, 0.25 * dx.min(dy).min(dz));
+    let pos = |i: usize| -> [f64; 3] {
+        let (x, rest) = (i % nx, i / nx);
+        let (y, z) = (rest % ny, rest / ny);
+        [x as f64 * dx, y as f64 * dy, z as f64 * dz]
+    };
+    let n = nx * ny * nz;
+    let (start_id, goal_id) = (n, n + 1);
+    let at = |id: usize| if id == start_id { start } else if id == goal_id { goal } else { pos(id) };
+    let d = crate::path::bspline::dist;
+    let mut g = vec![f64::INFINITY; n + 2];
+    let mut parent = vec![usize::MAX; n + 2];
+    let mut closed = vec![false; n + 2];
+    let mut open = BinaryHeap::new();
+    g[start_id] = 0.0;
+    open.push(Open(d(&start, &goal), start_id));
+    let cell_of = |p: [f64; 3]| ((p[0] / dx) as isize, (p[1] / dy) as isize, (p[2] / dz) as isize);
+    let (gi, gj, gk) = cell_of(goal);
+    let mut expansions = 0usize;
+    while let Some(Open(_, u)) = open.pop() {
+        if closed[u] {
+            continue;
+        }
+        closed[u] = true;
+        if u == goal_id {
+            break;
+        }
+        expansions += 1;
+        if expansions > 200_000 {
+            return None;
+        }
+        let pu = at(u);
+        let (ci, cj, ck) = if u == start_id { cell_of(start) } else { ((u % nx) as isize, ((u / nx) % ny) as isize, (u / (nx * ny)) as isize) };
+        let mut relax = |v: usize, pv: [f64; 3], open: &mut BinaryHeap<Open>, g: &mut Vec<f64>| {
+            let c = g[u] + d(&pu, &pv);
+            if c < g[v] && free.segment(pu, pv) {
+                g[v] = c;
+                parent[v] = u;
+                open.push(Open(c + d(&pv, &goal), v));
+            }
+        };
+        if (ci - gi).abs() <= 2 && (cj - gj).abs() <= 2 && (ck - gk).abs() <= 2 {
+            relax(goal_id, goal, &mut open, &mut g);
+        }
+        let r: isize = if u == start_id { 2 } else { 1 };
+        for kk in -r..=r {
+            for jj in -r..=r {
+                for ii in -r..=r {
+                    let (x, y, z) = (ci + ii, cj + jj, ck + kk);
+                    if (ii, jj, kk) == (0, 0, 0) && u != start_id || x < 0 || y < 0 || z < 0 || x >= nx as isize || y >= ny as isize || z >= nz as isize {
+                        continue;
+                    }
+                    let v = x as usize + nx * (y as usize + ny * z as usize);
+                    if closed[v] {
+                        continue;
+                    }
+                    let pv = pos(v);
+                    if !free.point(pv) {
+                        continue;
+                    }
+                    relax(v, pv, &mut open, &mut g);
+                }
+            }
+        }
+    }
+    if parent[goal_id] == usize::MAX {
+        return None;
+    }
+    let mut ids = vec![goal_id];
+    while *ids.last()? != start_id {
+        ids.push(parent[*ids.last()?]);
+    }
+    ids.reverse();
+    let pts: Vec<[f64; 3]> = ids.into_iter().map(at).collect();
+    // string pulling: from each kept vertex jump to the farthest visible one
+    let mut out = vec![pts[0]];
+    let mut i = 0;
+    while i + 1 < pts.len() {
+        let mut j = pts.len() - 1;
+        while j > i + 1 && !free.segment(pts[i], pts[j]) {
+            j -= 1;
+        }
+        out.push(pts[j]);
+        i = j;
+    }
+    Some(out)
+}
+
+/// `n` points at equal arc-length fractions `k/(n+1)` along a polyline (its interior).
+pub fn resample(poly: &[[f64; 3]], n: usize) -> Vec<[f64; 3]> {
+    let d = crate::path::bspline::dist;
+    let total: f64 = poly.windows(2).map(|w| d(&w[0], &w[1])).sum();
+    let mut out = Vec::with_capacity(n);
+    let (mut seg, mut acc) = (0usize, 0.0);
+    for k in 1..=n {
+        let target = total * k as f64 / (n + 1) as f64;
+        while seg + 1 < poly.len() - 1 && acc + d(&poly[seg], &poly[seg + 1]) < target {
+            acc += d(&poly[seg], &poly[seg + 1]);
+            seg += 1;
+        }
+        let l = d(&poly[seg], &poly[seg + 1]);
+        let s = if l > 0.0 { ((target - acc) / l).clamp(0.0, 1.0) } else { 0.0 };
+        let (a, b) = (poly[seg], poly[seg + 1]);
+        out.push([a[0] + (b[0] - a[0]) * s, a[1] + (b[1] - a[1]) * s, a[2] + (b[2] - a[2]) * s]);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::terrain::{Peak, Peaks};
+
+    #[test]
+    fn the_route_around_a_wall_of_peaks_is_free_and_connects_start_to_goal() {
+        let e = Extent { x: 100.0, y: 100.0, z: 400.0 };
+        let t = Peaks::new(e, vec![Peak { center: [50.0, 50.0], height: 300.0, spread: [8.0, 30.0] }]);
+        let f = t.fast_field();
+        let (s, g) = ([10.0, 50.0, 20.0], [90.0, 50.0, 20.0]);
+        let r = route(&f, e, 0.0, s, g).expect("a route exists");
+        assert_eq!((r[0], *r.last().unwrap()), (s, g));
+        let free = FreeSpace::new(&f, e, 0.0, 0.1);
+        assert!(r.windows(2).all(|w| free.segment(w[0], w[1])));
+    }
+
+    #[test]
+    fn resampling_a_straight_line_gives_evenly_spaced_points() {
+        let r = resample(&[[0.0, 0.0, 0.0], [10.0, 0.0, 0.0], [40.0, 0.0, 0.0]], 3);
+        assert_eq!(r, vec![[10.0, 0.0, 0.0], [20.0, 0.0, 0.0], [30.0, 0.0, 0.0]]);
+    }
+}

@@ -1,0 +1,185 @@
+//! Verification of a returned polyline against the **exact** terrain, segment by segment.
+//!
+//! The optimizer's cost looks at a finite set of curve samples on an approximate height field, and
+//! optimizers learn to slip between samples. What the service returns is therefore judged here, on the
+//! polyline that will actually be flown:
+//!
+//! 1. every vertex lies inside the box (the box is convex, so then every segment does);
+//! 2. on every segment `A→B`, `g(s) = z(s) − h(x(s), y(s)) − clearance ≥ 0` for all `s ∈ [0, 1]`
+//!    (and `h + max_agl − z ≥ 0` when a ceiling is set). `g` is Lipschitz in `s` with constant
+//!    `L = |B_z − A_z| + |B_xy − A_xy| · slope_bound(bounding rectangle)`, where
+//!    [`Terrain::slope_bound`] is a rigorous local bound of `|∇h|`. On an interval of width `w` with end
+//!    values `g0, g1`, `min g ≥ (g0 + g1 − L·w)/2`. An interval whose bound is `≥ −TOLERANCE_M` is
+//!    certified; otherwise it is halved (the bound tightens quadratically near the terrain). A negative
+//!    evaluated value is a violation. An interval that cannot be certified within the check budget
+//!    counts as a violation (conservative).
+//!
+//! So `feasible = true` is a proof (up to `TOLERANCE_M`, 1 µm) that the flown polyline clears the exact
+//! terrain everywhere, not only at its vertices.
+
+use crate::mission::Mission;
+use crate::terrain::Terrain;
+
+/// Slack of the certificate (metres).
+pub const TOLERANCE_M: f64 = 1e-6;
+/// Most terrain evaluations one verification may spend.
+pub const CHECK_BUDGET: u64 = 4_000_000;
+
+/// The verdict on a polyline.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, utoipa::ToSchema)]
+pub struct Verification {
+    /// Proven inside the box and clear of terrain + clearance (and under the ceiling) everywhere.
+    pub feasible: bool,
+    /// Every vertex inside the box.
+    pub inside_box: bool,
+    /// Smallest height above the exact terrain found at the vertices and the verifier's check points (m).
+    pub min_clearance_m: f64,
+    /// Largest height above the exact terrain found at those points (m).
+    pub max_agl_m: f64,
+    /// Exact terrain evaluations spent.
+    pub checks: u64,
+    /// The first point found in violation, if any.
+    #[schema(value_type = Option<Vec<f64>>)]
+    pub first_violation: Option<[f64; 3]>,
+}
+
+struct Probe<'a> {
+    terrain: &'a dyn Terrain,
+    clearance: f64,
+    ceiling: Option<f64>,
+    checks: u64,
+    min_agl: f64,
+    max_agl: f64,
+}
+
+impl Probe<'_> {
+    /// `(g_clear, g_ceiling)` at a point; both must be ≥ 0.
+    fn g(&mut self, p: [f64; 3]) -> (f64, f64) {
+        self.checks += 1;
+        let agl = p[2] - self.terrain.height(p[0], p[1]);
+        self.min_agl = self.min_agl.min(agl);
+        self.max_agl = self.max_agl.max(agl);
+        (agl - self.clearance, self.ceiling.map_or(f64::INFINITY, |c| c - agl))
+    }
+}
+
+fn lerp(a: &[f64; 3], b: &[f64; 3], s: f64) -> [f64; 3] {
+    [a[0] + (b[0] - a[0]) * s, a[1] + (b[1] - a[1]) * s, a[2] + (b[2] - a[2]) * s]
+}
+
+/// Verifies the polyline `pts` for `mission` over `terrain`.
+pub fn verify_polyline(terrain: &dyn Terrain, mission: &Mission, pts: &[[f64; 3]]) -> Verification {
+    let e = terrain.extent();
+    let inside_box = pts.iter().all(|p| e.contains(*p));
+    let mut probe = Probe { terrain, clearance: mission.min_clearance_m(), ceiling: mission.max_agl_m(), checks: 0, min_agl: f64::INFINITY, max_agl: f64::NEG_INFINITY };
+    let mut first_violation = if inside_box { None } else { pts.iter().find(|p| !e.contains(**p)).copied() };
+    let mut feasible = inside_box;
+    let bad = |g: (f64, f64)| g.0 < -TOLERANCE_M || g.1 < -TOLERANCE_M;
+    let mut stack: Vec<(f64, f64, (f64, f64), (f64, f64), u8)> = Vec::with_capacity(64);
+    let mut ga = probe.g(pts[0]);
+    if bad(ga) {
+        feasible = false;
+        first_violation.get_or_insert(pts[0]);
+    }
+    for w in pts.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let gb = probe.g(b);
+        if bad(gb) {
+            feasible = false;
+            first_violation.get_or_insert(b);
+        }
+        let lz = (b[2] - a[2]).abs();
+        let lxy = (b[0] - a[0]).hypot(b[1] - a[1]);
+        stack.clear();
+        stack.push((0.0, 1.0, ga, gb, 0));
+        while let Some((s0, s1, g0, g1, depth)) = stack.pop() {
+            let width = s1 - s0;
+            let (p0, p1) = (lerp(&a, &b, s0), lerp(&a, &b, s1));
+            let slope = terrain.slope_bound(p0[0].min(p1[0]), p0[1].min(p1[1]), p0[0].max(p1[0]), p0[1].max(p1[1]));
+            let l = lz + lxy * slope;
+            let lb_clear = (g0.0 + g1.0 - l * width) / 2.0;
+            let lb_ceil = (g0.1 + g1.1 - l * width) / 2.0;
+            // Always look at the quarter points (for the reported clearance); then certify or split.
+            if depth >= 2 && lb_clear >= -TOLERANCE_M && lb_ceil >= -TOLERANCE_M {
+                continue;
+            }
+            if probe.checks >= CHECK_BUDGET || width < 1e-12 {
+                feasible = false;
+                first_violation.get_or_insert(lerp(&a, &b, (s0 + s1) / 2.0));
+                continue;
+            }
+            let sm = (s0 + s1) / 2.0;
+            let pm = lerp(&a, &b, sm);
+            let gm = probe.g(pm);
+            if bad(gm) {
+                feasible = false;
+                first_violation.get_or_insert(pm);
+                continue;
+            }
+            stack.push((s0, sm, g0, gm, depth.saturating_add(1)));
+            stack.push((sm, s1, gm, g1, depth.saturating_add(1)));
+        }
+        ga = gb;
+    }
+    Verification { feasible, inside_box, min_clearance_m: probe.min_agl, max_agl_m: probe.max_agl, checks: probe.checks, first_violation }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::terrain::{Extent, Grid, Peak, Peaks};
+
+    fn hill() -> Peaks {
+        Peaks::new(Extent { x: 100.0, y: 100.0, z: 400.0 }, vec![Peak { center: [50.0, 50.0], height: 100.0, spread: [5.0, 5.0] }])
+    }
+
+    #[test]
+    fn a_segment_whose_end_points_are_clear_but_which_cuts_through_a_peak_is_infeasible() {
+        let t = hill();
+        let m = Mission::new(&t, [10.0, 50.0, 60.0], [90.0, 50.0, 60.0], 0.0, None).unwrap();
+        let v = verify_polyline(&t, &m, &[m.start(), m.goal()]);
+        assert!(!v.feasible);
+        assert!(v.min_clearance_m < 0.0);
+        let p = v.first_violation.unwrap();
+        assert!((p[0] - 50.0).abs() < 10.0, "{p:?}");
+    }
+
+    #[test]
+    fn a_segment_above_the_peak_is_certified_and_its_clearance_reported() {
+        let t = hill();
+        let m = Mission::new(&t, [10.0, 50.0, 120.0], [90.0, 50.0, 120.0], 5.0, None).unwrap();
+        let v = verify_polyline(&t, &m, &[m.start(), m.goal()]);
+        assert!(v.feasible, "{v:?}");
+        assert!((v.min_clearance_m - 20.0).abs() < 1e-6, "{}", v.min_clearance_m); // the midpoint is over the summit
+    }
+
+    #[test]
+    fn grazing_the_summit_by_a_millimetre_is_feasible_and_by_a_millimetre_under_is_not() {
+        let t = hill();
+        for (dz, ok) in [(1e-3, true), (-1e-3, false)] {
+            let z = 100.0 + dz;
+            let m = Mission::new(&t, [10.0, 50.0, z], [90.0, 50.0, z], 0.0, None).unwrap();
+            // put a vertex off the summit so the minimum is inside a segment
+            let v = verify_polyline(&t, &m, &[m.start(), [37.3, 50.0, z], m.goal()]);
+            assert_eq!(v.feasible, ok, "dz = {dz}: {v:?}");
+        }
+    }
+
+    #[test]
+    fn the_ceiling_above_ground_is_checked_between_vertices() {
+        // Flat ground at 0, a valley-less plain: a segment rising to 150 m breaks a 120 m ceiling.
+        let g = Grid::new(2, 2, 100.0, 400.0, vec![0.0; 4]);
+        let m = Mission::new(&g, [0.0, 0.0, 100.0], [100.0, 100.0, 100.0], 0.0, Some(120.0)).unwrap();
+        assert!(verify_polyline(&g, &m, &[m.start(), m.goal()]).feasible);
+        let v = verify_polyline(&g, &m, &[m.start(), [50.0, 50.0, 150.0], m.goal()]);
+        assert!(!v.feasible);
+    }
+
+    #[test]
+    fn a_vertex_outside_the_box_is_infeasible() {
+        let t = hill();
+        let m = Mission::new(&t, [10.0, 10.0, 120.0], [90.0, 90.0, 120.0], 0.0, None).unwrap();
+        let v = verify_polyline(&t, &m, &[m.start(), [50.0, 50.0, 401.0], m.goal()]);
+        assert!(!v.inside_box && !v.feasible);
+    }
+}
