@@ -41,7 +41,8 @@ pub struct PlanArgs {
 
 /// Runs `uavplan plan`; returns the process exit code.
 pub fn plan_command(a: &PlanArgs) -> Result<i32, String> {
-    let text = std::fs::read_to_string(&a.scenario).map_err(|e| format!("{}: {e}", a.scenario.display()))?;
+    let text = std::fs::read_to_string(&a.scenario)
+        .map_err(|e| format!("{}: {e}", a.scenario.display()))?;
     let mut req = parse_request(&text).map_err(|e| format!("{}: {e}", a.scenario.display()))?;
     let mut p = req.planner.clone().unwrap_or_default();
     let over = PlannerDto {
@@ -57,12 +58,24 @@ pub fn plan_command(a: &PlanArgs) -> Result<i32, String> {
         },
         ..p
     };
-    let base_seed = a.seed.or(over.seed).unwrap_or(crate::scenario::DEFAULT_SEED);
+    let base_seed = a
+        .seed
+        .or(over.seed)
+        .unwrap_or(crate::scenario::DEFAULT_SEED);
     let mut lengths = Vec::new();
     let mut feasible = 0;
     for k in 0..a.runs.max(1) {
-        req.planner = Some(PlannerDto { seed: Some(base_seed + k), ..over.clone() });
-        let spec = req.into_spec(&Limits::default()).map_err(|r| r.errors.iter().map(|e| format!("{}: {}", e.pointer, e.detail)).collect::<Vec<_>>().join("\n"))?;
+        req.planner = Some(PlannerDto {
+            seed: Some(base_seed + k),
+            ..over.clone()
+        });
+        let spec = req.into_spec(&Limits::default()).map_err(|r| {
+            r.errors
+                .iter()
+                .map(|e| format!("{}: {}", e.pointer, e.detail))
+                .collect::<Vec<_>>()
+                .join("\n")
+        })?;
         let r = plan(&spec, &mut NoObserver, &AtomicBool::new(false));
         if r.feasible {
             feasible += 1;
@@ -76,8 +89,19 @@ pub fn plan_command(a: &PlanArgs) -> Result<i32, String> {
     }
     if a.runs > 1 && !a.json {
         lengths.sort_by(f64::total_cmp);
-        let q = |f: f64| lengths.get(((lengths.len() as f64 - 1.0) * f).round() as usize).copied().unwrap_or(f64::NAN);
-        println!("summary: {feasible}/{} feasible; length best {:.3} median {:.3} worst {:.3}", a.runs, q(0.0), q(0.5), q(1.0));
+        let q = |f: f64| {
+            lengths
+                .get(((lengths.len() as f64 - 1.0) * f).round() as usize)
+                .copied()
+                .unwrap_or(f64::NAN)
+        };
+        println!(
+            "summary: {feasible}/{} feasible; length best {:.3} median {:.3} worst {:.3}",
+            a.runs,
+            q(0.0),
+            q(0.5),
+            q(1.0)
+        );
     }
     Ok(0)
 }
@@ -96,12 +120,22 @@ pub fn algorithms_command() {
         println!("{:<7} {}", a.name(), a.summary());
         for p in a.params() {
             let range = match p.kind {
-                crate::optim::params::Kind::Number { min, max } => format!("number in [{min}, {max}]"),
-                crate::optim::params::Kind::Integer { min, max } => format!("integer in [{min}, {max}]"),
+                crate::optim::params::Kind::Number { min, max } => {
+                    format!("number in [{min}, {max}]")
+                }
+                crate::optim::params::Kind::Integer { min, max } => {
+                    format!("integer in [{min}, {max}]")
+                }
                 crate::optim::params::Kind::Bool => "bool".into(),
                 crate::optim::params::Kind::Choice { values } => format!("one of {values:?}"),
             };
-            println!("    {:<20} default {:<10} {:<26} {}", p.name, serde_json::to_string(&p.default).unwrap_or_default(), range, p.description);
+            println!(
+                "    {:<20} default {:<10} {:<26} {}",
+                p.name,
+                serde_json::to_string(&p.default).unwrap_or_default(),
+                range,
+                p.description
+            );
         }
     }
 }

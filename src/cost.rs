@@ -35,7 +35,9 @@ pub const INDICATOR: f64 = 1.0e8;
 pub const SAMPLES_RANGE: (usize, usize) = (64, 512);
 
 /// How constraint violations are priced.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize, utoipa::ToSchema)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize, utoipa::ToSchema,
+)]
 #[serde(rename_all = "snake_case")]
 pub enum PenaltyMode {
     /// Per violating sample a large constant plus the depth (default).
@@ -55,7 +57,10 @@ pub struct CostWeights {
 
 impl Default for CostWeights {
     fn default() -> Self {
-        Self { energy_per_j: 0.0, penalty: PenaltyMode::Graded }
+        Self {
+            energy_per_j: 0.0,
+            penalty: PenaltyMode::Graded,
+        }
     }
 }
 
@@ -100,7 +105,15 @@ pub fn auto_samples(terrain: &dyn Terrain, mission: &Mission) -> usize {
 
 impl PathProblem {
     /// A problem with `n` intermediate control points and `samples` curve samples.
-    pub fn new(terrain: &TerrainModel, field: Grid, mission: Mission, vehicle: Vehicle, weights: CostWeights, n: usize, samples: usize) -> Self {
+    pub fn new(
+        terrain: &TerrainModel,
+        field: Grid,
+        mission: Mission,
+        vehicle: Vehicle,
+        weights: CostWeights,
+        n: usize,
+        samples: usize,
+    ) -> Self {
         assert!(n <= MAX_CONTROL_POINTS);
         let codec = PathCodec::new(n, mission.start(), mission.goal());
         let extent = terrain.extent();
@@ -110,7 +123,18 @@ impl PathProblem {
         let start_agl = s[2] - terrain.height(s[0], s[1]);
         let goal_agl = g[2] - terrain.height(g[0], g[1]);
         let vertical_j = vehicle.estimate(0.0, 0.0, start_agl, goal_agl).vertical_j;
-        Self { codec, basis: SplineBasis::new(n + 2, samples), field, extent, mission, vehicle, weights, bounds: Bounds::new(lo, hi), margin: 0.0, vertical_j }
+        Self {
+            codec,
+            basis: SplineBasis::new(n + 2, samples),
+            field,
+            extent,
+            mission,
+            vehicle,
+            weights,
+            bounds: Bounds::new(lo, hi),
+            margin: 0.0,
+            vertical_j,
+        }
     }
 
     /// The same problem requiring `margin` extra metres of clearance (used by the polish stage).
@@ -178,7 +202,9 @@ impl PathProblem {
                     t_depth += above;
                 }
             }
-            let out = (-q[0]).max(q[0] - e.x).max(0.0) + (-q[1]).max(q[1] - e.y).max(0.0) + (-q[2]).max(q[2] - e.z).max(0.0);
+            let out = (-q[0]).max(q[0] - e.x).max(0.0)
+                + (-q[1]).max(q[1] - e.y).max(0.0)
+                + (-q[2]).max(q[2] - e.z).max(0.0);
             if out > 0.0 {
                 b_count += 1;
                 b_depth += out;
@@ -191,9 +217,19 @@ impl PathProblem {
         };
         let terrain = price(t_count, t_depth);
         let boundary = price(b_count, b_depth);
-        let energy_j = self.vehicle.cruise_power_w() * length / self.vehicle.speed_mps + self.vertical_j + self.vehicle.weight_n() * climb;
+        let energy_j = self.vehicle.cruise_power_w() * length / self.vehicle.speed_mps
+            + self.vertical_j
+            + self.vehicle.weight_n() * climb;
         let energy = self.weights.energy_per_j * energy_j;
-        CostTerms { length, terrain, boundary, energy, energy_j, violations: t_count + b_count, total: length + terrain + boundary + energy }
+        CostTerms {
+            length,
+            terrain,
+            boundary,
+            energy,
+            energy_j,
+            violations: t_count + b_count,
+            total: length + terrain + boundary + energy,
+        }
     }
 }
 
@@ -216,26 +252,57 @@ mod tests {
     use crate::terrain::{Peak, Peaks};
 
     fn problem(peaks: Vec<Peak>, start: [f64; 3], goal: [f64; 3], n: usize) -> PathProblem {
-        let t = TerrainModel::Peaks(Peaks::new(Extent { x: 100.0, y: 100.0, z: 400.0 }, peaks));
+        let t = TerrainModel::Peaks(Peaks::new(
+            Extent {
+                x: 100.0,
+                y: 100.0,
+                z: 400.0,
+            },
+            peaks,
+        ));
         let m = Mission::new(&t, start, goal, 0.0, None).unwrap();
-        PathProblem::new(&t, t.fast_field(), m, Vehicle::default(), CostWeights::default(), n, 101)
+        PathProblem::new(
+            &t,
+            t.fast_field(),
+            m,
+            Vehicle::default(),
+            CostWeights::default(),
+            n,
+            101,
+        )
     }
 
     #[test]
     fn control_points_on_the_straight_line_cost_exactly_its_length_over_flat_ground() {
         let p = problem(vec![], [0.0, 0.0, 10.0], [30.0, 40.0, 10.0], 3);
-        let x = p.codec().encode(&[[7.5, 10.0, 10.0], [15.0, 20.0, 10.0], [22.5, 30.0, 10.0]]);
+        let x = p
+            .codec()
+            .encode(&[[7.5, 10.0, 10.0], [15.0, 20.0, 10.0], [22.5, 30.0, 10.0]]);
         let t = p.terms(&x);
         assert!((t.length - 50.0).abs() < 1e-9, "{}", t.length);
-        assert_eq!((t.terrain, t.boundary, t.energy, t.violations), (0.0, 0.0, 0.0, 0));
+        assert_eq!(
+            (t.terrain, t.boundary, t.energy, t.violations),
+            (0.0, 0.0, 0.0, 0)
+        );
         assert_eq!(t.total, t.length);
     }
 
     #[test]
     fn samples_under_a_peak_are_priced_by_count_and_depth() {
         // A flat path at z = 10 across a 100 m peak: many samples are far below the terrain.
-        let p = problem(vec![Peak { center: [50.0, 50.0], height: 100.0, spread: [10.0, 10.0] }], [0.0, 50.0, 10.0], [100.0, 50.0, 10.0], 3);
-        let x = p.codec().encode(&[[25.0, 50.0, 10.0], [50.0, 50.0, 10.0], [75.0, 50.0, 10.0]]);
+        let p = problem(
+            vec![Peak {
+                center: [50.0, 50.0],
+                height: 100.0,
+                spread: [10.0, 10.0],
+            }],
+            [0.0, 50.0, 10.0],
+            [100.0, 50.0, 10.0],
+            3,
+        );
+        let x = p
+            .codec()
+            .encode(&[[25.0, 50.0, 10.0], [50.0, 50.0, 10.0], [75.0, 50.0, 10.0]]);
         let t = p.terms(&x);
         assert!(t.violations > 10);
         assert!(t.terrain > t.violations as f64 * VIOLATION);
@@ -244,9 +311,20 @@ mod tests {
 
     #[test]
     fn the_indicator_penalty_is_one_constant_whatever_the_depth() {
-        let mut p = problem(vec![Peak { center: [50.0, 50.0], height: 100.0, spread: [10.0, 10.0] }], [0.0, 50.0, 10.0], [100.0, 50.0, 10.0], 3);
+        let mut p = problem(
+            vec![Peak {
+                center: [50.0, 50.0],
+                height: 100.0,
+                spread: [10.0, 10.0],
+            }],
+            [0.0, 50.0, 10.0],
+            [100.0, 50.0, 10.0],
+            3,
+        );
         p.weights.penalty = PenaltyMode::Indicator;
-        let x = p.codec().encode(&[[25.0, 50.0, 10.0], [50.0, 50.0, 10.0], [75.0, 50.0, 10.0]]);
+        let x = p
+            .codec()
+            .encode(&[[25.0, 50.0, 10.0], [50.0, 50.0, 10.0], [75.0, 50.0, 10.0]]);
         assert_eq!(p.terms(&x).terrain, INDICATOR);
     }
 
@@ -254,7 +332,9 @@ mod tests {
     fn the_energy_weight_adds_the_estimate_of_the_sampled_curve() {
         let mut p = problem(vec![], [0.0, 0.0, 10.0], [30.0, 40.0, 10.0], 3);
         p.weights.energy_per_j = 1e-3;
-        let x = p.codec().encode(&[[7.5, 10.0, 10.0], [15.0, 20.0, 10.0], [22.5, 30.0, 10.0]]);
+        let x = p
+            .codec()
+            .encode(&[[7.5, 10.0, 10.0], [15.0, 20.0, 10.0], [22.5, 30.0, 10.0]]);
         let t = p.terms(&x);
         let v = Vehicle::default();
         let want = v.cruise_power_w() * 50.0 / 17.0 + v.vertical_power_w() * 20.0 / 3.0;

@@ -85,7 +85,8 @@ impl Vehicle {
     /// Eq. 14 with W = m·g.
     pub fn cruise_power_w(&self) -> f64 {
         let (rho, v) = (self.air_density_kg_m3, self.speed_mps);
-        0.5 * self.drag_coefficient * self.frontal_area_m2 * rho * v.powi(3) + self.weight_n().powi(2) / (rho * self.span_m.powi(2) * v)
+        0.5 * self.drag_coefficient * self.frontal_area_m2 * rho * v.powi(3)
+            + self.weight_n().powi(2) / (rho * self.span_m.powi(2) * v)
     }
     /// Eq. 15.
     pub fn vertical_power_w(&self) -> f64 {
@@ -93,10 +94,17 @@ impl Vehicle {
     }
     /// Energy of a flight of `length_m` with `climb_m` of accumulated ascent, taking off `start_agl_m`
     /// and landing `goal_agl_m` vertically.
-    pub fn estimate(&self, length_m: f64, climb_m: f64, start_agl_m: f64, goal_agl_m: f64) -> Energy {
+    pub fn estimate(
+        &self,
+        length_m: f64,
+        climb_m: f64,
+        start_agl_m: f64,
+        goal_agl_m: f64,
+    ) -> Energy {
         let (pc, pv) = (self.cruise_power_w(), self.vertical_power_w());
         let cruise_time_s = length_m / self.speed_mps;
-        let vertical_time_s = (start_agl_m.max(0.0) + goal_agl_m.max(0.0)) / self.vertical_speed_mps;
+        let vertical_time_s =
+            (start_agl_m.max(0.0) + goal_agl_m.max(0.0)) / self.vertical_speed_mps;
         let cruise_j = pc * cruise_time_s;
         let vertical_j = pv * vertical_time_s;
         let climb_j = self.weight_n() * climb_m;
@@ -124,14 +132,22 @@ mod tests {
     fn the_paper_vehicle_needs_about_three_kilowatts_in_cruise() {
         // ½·0.546·1.2·1.39·17³ = 2237.19 W parasitic; (120·9.8)²/(1.39·8.7²·17) = 773.21 W induced.
         let v = Vehicle::default();
-        assert!((v.cruise_power_w() - 3010.40).abs() < 0.05, "{}", v.cruise_power_w());
+        assert!(
+            (v.cruise_power_w() - 3010.40).abs() < 0.05,
+            "{}",
+            v.cruise_power_w()
+        );
     }
 
     #[test]
     fn the_paper_vehicle_needs_about_twenty_two_kilowatts_to_hover() {
         // (1176 N)^1.5 / sqrt(2·1.39·1.2) = 40328.9 / 1.82647 = 22080.4 W
         let v = Vehicle::default();
-        assert!((v.vertical_power_w() - 22080.4).abs() < 0.5, "{}", v.vertical_power_w());
+        assert!(
+            (v.vertical_power_w() - 22080.4).abs() < 0.5,
+            "{}",
+            v.vertical_power_w()
+        );
     }
 
     #[test]

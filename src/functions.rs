@@ -37,16 +37,38 @@ pub struct Function {
     bounds: Bounds,
 }
 
-const KOWALIK_A: [f64; 11] = [0.1957, 0.1947, 0.1735, 0.1600, 0.0844, 0.0627, 0.0456, 0.0342, 0.0323, 0.0235, 0.0246];
+const KOWALIK_A: [f64; 11] = [
+    0.1957, 0.1947, 0.1735, 0.1600, 0.0844, 0.0627, 0.0456, 0.0342, 0.0323, 0.0235, 0.0246,
+];
 const KOWALIK_INV_B: [f64; 11] = [0.25, 0.5, 1.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0];
 const HARTMAN_C: [f64; 4] = [1.0, 1.2, 3.0, 3.2];
-const HARTMAN_A: [[f64; 3]; 4] = [[3.0, 10.0, 30.0], [0.1, 10.0, 35.0], [3.0, 10.0, 30.0], [0.1, 10.0, 35.0]];
-const HARTMAN_P: [[f64; 3]; 4] = [[0.3689, 0.1170, 0.2673], [0.4699, 0.4387, 0.7470], [0.1091, 0.8732, 0.5547], [0.038150, 0.5743, 0.8828]];
+const HARTMAN_A: [[f64; 3]; 4] = [
+    [3.0, 10.0, 30.0],
+    [0.1, 10.0, 35.0],
+    [3.0, 10.0, 30.0],
+    [0.1, 10.0, 35.0],
+];
+const HARTMAN_P: [[f64; 3]; 4] = [
+    [0.3689, 0.1170, 0.2673],
+    [0.4699, 0.4387, 0.7470],
+    [0.1091, 0.8732, 0.5547],
+    [0.038150, 0.5743, 0.8828],
+];
 const FOXHOLE: [f64; 5] = [-32.0, -16.0, 0.0, 16.0, 32.0];
 
 impl FunctionId {
     /// All nine, in order.
-    pub const ALL: [FunctionId; 9] = [Self::F1, Self::F2, Self::F3, Self::F4, Self::F5, Self::F6, Self::F7, Self::F8, Self::F9];
+    pub const ALL: [FunctionId; 9] = [
+        Self::F1,
+        Self::F2,
+        Self::F3,
+        Self::F4,
+        Self::F5,
+        Self::F6,
+        Self::F7,
+        Self::F8,
+        Self::F9,
+    ];
 
     /// Table 5 dimension and bounds.
     pub fn spec(self) -> (usize, f64, f64) {
@@ -82,7 +104,10 @@ impl FunctionId {
     /// The function on its Table 5 domain.
     pub fn function(self) -> Function {
         let (n, lo, hi) = self.spec();
-        Function { id: self, bounds: Bounds::uniform(n, lo, hi) }
+        Function {
+            id: self,
+            bounds: Bounds::uniform(n, lo, hi),
+        }
     }
 }
 
@@ -104,13 +129,19 @@ impl Objective for Function {
         let n = x.len() as f64;
         match self.id {
             FunctionId::F1 => x.iter().map(|v| (v + 0.5).powi(2)).sum(),
-            FunctionId::F2 => x.iter().map(|v| v * v - 10.0 * (2.0 * PI * v).cos() + 10.0).sum(),
+            FunctionId::F2 => x
+                .iter()
+                .map(|v| v * v - 10.0 * (2.0 * PI * v).cos() + 10.0)
+                .sum(),
             FunctionId::F3 => {
                 let s2 = x.iter().map(|v| v * v).sum::<f64>() / n;
                 let sc = x.iter().map(|v| (2.0 * PI * v).cos()).sum::<f64>() / n;
                 -20.0 * (-0.2 * s2.sqrt()).exp() - sc.exp() + 20.0 + E
             }
-            FunctionId::F4 => x.windows(2).map(|w| 100.0 * (w[1] - w[0] * w[0]).powi(2) + (w[0] - 1.0).powi(2)).sum(),
+            FunctionId::F4 => x
+                .windows(2)
+                .map(|w| 100.0 * (w[1] - w[0] * w[0]).powi(2) + (w[0] - 1.0).powi(2))
+                .sum(),
             FunctionId::F5 => {
                 let mut s = 1.0 / 500.0;
                 for j in 0..25 {
@@ -128,11 +159,21 @@ impl Objective for Function {
                 .sum(),
             FunctionId::F7 => {
                 let s = x.iter().map(|v| v * v).sum::<f64>() / 4000.0;
-                let p: f64 = x.iter().enumerate().map(|(i, v)| (v / ((i + 1) as f64).sqrt()).cos()).product();
+                let p: f64 = x
+                    .iter()
+                    .enumerate()
+                    .map(|(i, v)| (v / ((i + 1) as f64).sqrt()).cos())
+                    .product();
                 s - p + 1.0
             }
             FunctionId::F8 => -(0..4)
-                .map(|i| HARTMAN_C[i] * (-(0..3).map(|j| HARTMAN_A[i][j] * (x[j] - HARTMAN_P[i][j]).powi(2)).sum::<f64>()).exp())
+                .map(|i| {
+                    HARTMAN_C[i]
+                        * (-(0..3)
+                            .map(|j| HARTMAN_A[i][j] * (x[j] - HARTMAN_P[i][j]).powi(2))
+                            .sum::<f64>())
+                        .exp()
+                })
                 .sum::<f64>(),
             FunctionId::F9 => x.iter().map(|v| -v * v.abs().sqrt().sin()).sum(),
         }
@@ -154,7 +195,10 @@ mod tests {
         assert!(at(FunctionId::F3, &[0.0; 10]).abs() < 1e-14);
         assert_eq!(at(FunctionId::F4, &[1.0; 10]), 0.0);
         assert!((at(FunctionId::F5, &[-31.97833, -31.97833]) - 0.998004).abs() < 1e-6);
-        assert!((at(FunctionId::F6, &[0.192833, 0.190836, 0.123117, 0.135766]) - 3.0749e-4).abs() < 1e-8);
+        assert!(
+            (at(FunctionId::F6, &[0.192833, 0.190836, 0.123117, 0.135766]) - 3.0749e-4).abs()
+                < 1e-8
+        );
         assert_eq!(at(FunctionId::F7, &[0.0; 10]), 0.0);
         assert!((at(FunctionId::F8, &[0.114614, 0.555649, 0.852547]) + 3.86278).abs() < 1e-5);
         assert!((at(FunctionId::F9, &[420.968746; 30]) + 418.9829 * 30.0).abs() < 1e-3);
@@ -162,7 +206,10 @@ mod tests {
 
     #[test]
     fn optima_listed_match_the_function_values() {
-        assert!((FunctionId::F9.optimum() - at(FunctionId::F9, &[420.968_746_359_982; 30])).abs() < 1e-6);
+        assert!(
+            (FunctionId::F9.optimum() - at(FunctionId::F9, &[420.968_746_359_982; 30])).abs()
+                < 1e-6
+        );
         for id in FunctionId::ALL {
             let (n, lo, hi) = id.spec();
             let f = id.function();

@@ -12,14 +12,14 @@
 //! (decision vector), *control point* (spline vertex), *waypoint* (vertex of the returned polyline).
 #![warn(missing_docs)]
 
-// pub mod api;
+pub mod api;
 pub mod cli;
 pub mod cost;
 pub mod energy;
 pub mod functions;
+pub mod geom;
 pub mod invalid;
 pub mod mission;
-pub mod geom;
 pub mod optim;
 pub mod path;
 pub mod plan;

@@ -3,11 +3,16 @@
 //! - `uavplan serve [--bind ADDR] [--config FILE]` — the HTTP service (default 127.0.0.1:8080)
 //! - `uavplan plan SCENARIO.json [...]` — plan and print (or `--json`)
 //! - `uavplan algorithms` — the algorithms and their parameters
+//! - `uavplan openapi` — the OpenAPI document; `uavplan healthcheck [ADDR]` — probe /livez
 
 use clap::{Parser, Subcommand};
 
 #[derive(Parser)]
-#[command(name = "uavplan", version, about = "3D UAV path planning over terrain (HMSDBO and baselines)")]
+#[command(
+    name = "uavplan",
+    version,
+    about = "3D UAV path planning over terrain (HMSDBO and baselines)"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -19,6 +24,71 @@ enum Command {
     Plan(uavplan::cli::PlanArgs),
     /// List the algorithms and their parameters.
     Algorithms,
+    /// Run the HTTP service.
+    Serve {
+        /// Listen address (overrides config and UAVPLAN_BIND).
+        #[arg(long)]
+        bind: Option<String>,
+        /// TOML settings file (see config/default.toml); also UAVPLAN_CONFIG.
+        #[arg(long, env = "UAVPLAN_CONFIG")]
+        config: Option<std::path::PathBuf>,
+        /// Jobs running at once (overrides config).
+        #[arg(long)]
+        workers: Option<usize>,
+    },
+    /// Print the OpenAPI document (what openapi/openapi.json holds).
+    Openapi,
+    /// Exit 0 when the service at ADDR answers /livez (for container health checks).
+    Healthcheck {
+        /// Address of the service.
+        #[arg(default_value = "127.0.0.1:8080")]
+        addr: String,
+    },
+}
+
+fn serve(
+    bind: Option<String>,
+    config: Option<std::path::PathBuf>,
+    workers: Option<usize>,
+) -> Result<(), String> {
+    let mut s = uavplan::api::config::Settings::load(config.as_deref())?;
+    if let Some(b) = bind {
+        s.bind = b;
+    }
+    if let Some(w) = workers {
+        s.workers = w;
+    }
+    s.validate()?;
+    uavplan::api::init_tracing(&s);
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .map_err(|e| e.to_string())?;
+    rt.block_on(async move {
+        let listener = tokio::net::TcpListener::bind(&s.bind).await.map_err(|e| format!("cannot listen on {}: {e}", s.bind))?;
+        tracing::info!(addr = %listener.local_addr().map_err(|e| e.to_string())?, workers = s.worker_count(), "uavplan listening");
+        let state = uavplan::api::AppState::new(s);
+        uavplan::api::serve(state, listener, uavplan::api::shutdown_signal()).await.map_err(|e| e.to_string())
+    })
+}
+
+fn healthcheck(addr: &str) -> Result<(), String> {
+    use std::io::{Read, Write};
+    let mut c = std::net::TcpStream::connect(addr).map_err(|e| e.to_string())?;
+    c.set_read_timeout(Some(std::time::Duration::from_secs(3)))
+        .map_err(|e| e.to_string())?;
+    c.write_all(b"GET /livez HTTP/1.0\r\nHost: localhost\r\n\r\n")
+        .map_err(|e| e.to_string())?;
+    let mut buf = String::new();
+    let _ = c.read_to_string(&mut buf);
+    if buf.starts_with("HTTP/1.0 200") || buf.starts_with("HTTP/1.1 200") {
+        Ok(())
+    } else {
+        Err(format!(
+            "unhealthy: {}",
+            buf.lines().next().unwrap_or("no answer")
+        ))
+    }
 }
 
 fn main() {
@@ -35,6 +105,28 @@ fn main() {
             uavplan::cli::algorithms_command();
             0
         }
+        Command::Openapi => {
+            print!("{}", uavplan::api::openapi::document());
+            0
+        }
+        Command::Serve {
+            bind,
+            config,
+            workers,
+        } => match serve(bind, config, workers) {
+            Ok(()) => 0,
+            Err(e) => {
+                eprintln!("error: {e}");
+                1
+            }
+        },
+        Command::Healthcheck { addr } => match healthcheck(&addr) {
+            Ok(()) => 0,
+            Err(e) => {
+                eprintln!("{e}");
+                1
+            }
+        },
     };
     std::process::exit(code);
 }

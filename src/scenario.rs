@@ -114,7 +114,7 @@ pub struct PlannerDto {
     pub iterations: Option<u64>,
     /// RNG seed (default 1): the same request and seed give the same path, bit for bit.
     pub seed: Option<u64>,
-    /// Intermediate control points n (default 4 with the default pipeline, 3 with `paper`).
+    /// Intermediate control points n (default 5 with the default pipeline, 3 with `paper`).
     pub control_points: Option<u64>,
     /// Algorithm parameters by name (see `GET /v1/algorithms`).
     #[schema(value_type = Option<Object>)]
@@ -249,7 +249,7 @@ pub const DEFAULT_ITERATIONS: u64 = 200;
 /// Default seed.
 pub const DEFAULT_SEED: u64 = 1;
 /// Default control points for the default pipeline (see docs/benchmarks.md).
-pub const DEFAULT_CONTROL_POINTS: u64 = 4;
+pub const DEFAULT_CONTROL_POINTS: u64 = 5;
 /// Default control points for `pipeline: "paper"` (algorithms.md P-1).
 pub const PAPER_CONTROL_POINTS: u64 = 3;
 /// Default waypoint spacing (m).
@@ -259,63 +259,146 @@ fn finite_in(errs: &mut Vec<FieldError>, ptr: &str, v: f64, lo: f64, hi: f64, wh
     if v.is_finite() && v >= lo && v <= hi {
         true
     } else {
-        errs.push(FieldError::new(ptr, format!("{what} = {v} must be between {lo} and {hi}")));
+        errs.push(FieldError::new(
+            ptr,
+            format!("{what} = {v} must be between {lo} and {hi}"),
+        ));
         false
     }
 }
 
 impl TerrainDto {
-    fn parse(&self, limits: &Limits, errs: &mut Vec<FieldError>, lim: &mut bool) -> Option<TerrainModel> {
+    fn parse(
+        &self,
+        limits: &Limits,
+        errs: &mut Vec<FieldError>,
+        lim: &mut bool,
+    ) -> Option<TerrainModel> {
         let before = errs.len();
         match self {
             TerrainDto::Peaks { size, peaks } => {
                 for (k, s) in size.iter().enumerate() {
-                    finite_in(errs, &format!("#/terrain/size/{k}"), *s, 1e-3, 1e7, &format!("size[{k}]"));
+                    finite_in(
+                        errs,
+                        &format!("#/terrain/size/{k}"),
+                        *s,
+                        1e-3,
+                        1e7,
+                        &format!("size[{k}]"),
+                    );
                 }
                 if peaks.is_empty() {
                     errs.push(FieldError::new("#/terrain/peaks", "peaks must not be empty (give at least one peak; height 0 for flat ground)"));
                 }
                 if peaks.len() as u64 > limits.max_peaks {
                     *lim = true;
-                    errs.push(FieldError::new("#/terrain/peaks", format!("{} peaks exceed the limit max_peaks = {}", peaks.len(), limits.max_peaks)));
+                    errs.push(FieldError::new(
+                        "#/terrain/peaks",
+                        format!(
+                            "{} peaks exceed the limit max_peaks = {}",
+                            peaks.len(),
+                            limits.max_peaks
+                        ),
+                    ));
                 }
                 for (i, p) in peaks.iter().enumerate().take(limits.max_peaks as usize) {
                     let b = format!("#/terrain/peaks/{i}");
                     for k in 0..2 {
-                        finite_in(errs, &format!("{b}/center/{k}"), p.center[k], -1e7, 1e7, &format!("center[{k}]"));
-                        finite_in(errs, &format!("{b}/spread/{k}"), p.spread[k], 1e-3, 1e7, &format!("spread[{k}]"));
+                        finite_in(
+                            errs,
+                            &format!("{b}/center/{k}"),
+                            p.center[k],
+                            -1e7,
+                            1e7,
+                            &format!("center[{k}]"),
+                        );
+                        finite_in(
+                            errs,
+                            &format!("{b}/spread/{k}"),
+                            p.spread[k],
+                            1e-3,
+                            1e7,
+                            &format!("spread[{k}]"),
+                        );
                     }
                     finite_in(errs, &format!("{b}/height"), p.height, 0.0, 1e7, "height");
                 }
                 if errs.len() > before {
                     return None;
                 }
-                let extent = Extent { x: size[0], y: size[1], z: size[2] };
-                let peaks = peaks.iter().map(|p| Peak { center: p.center, height: p.height, spread: p.spread }).collect();
+                let extent = Extent {
+                    x: size[0],
+                    y: size[1],
+                    z: size[2],
+                };
+                let peaks = peaks
+                    .iter()
+                    .map(|p| Peak {
+                        center: p.center,
+                        height: p.height,
+                        spread: p.spread,
+                    })
+                    .collect();
                 Some(TerrainModel::Peaks(Peaks::new(extent, peaks)))
             }
-            TerrainDto::Grid { cell_size_m, max_altitude_m, heights } => {
-                finite_in(errs, "#/terrain/cell_size_m", *cell_size_m, 1e-3, 1e5, "cell_size_m");
-                finite_in(errs, "#/terrain/max_altitude_m", *max_altitude_m, 1e-3, 1e7, "max_altitude_m");
+            TerrainDto::Grid {
+                cell_size_m,
+                max_altitude_m,
+                heights,
+            } => {
+                finite_in(
+                    errs,
+                    "#/terrain/cell_size_m",
+                    *cell_size_m,
+                    1e-3,
+                    1e5,
+                    "cell_size_m",
+                );
+                finite_in(
+                    errs,
+                    "#/terrain/max_altitude_m",
+                    *max_altitude_m,
+                    1e-3,
+                    1e7,
+                    "max_altitude_m",
+                );
                 let rows = heights.len();
                 let cols = heights.first().map_or(0, |r| r.len());
                 if rows < 2 || cols < 2 {
-                    errs.push(FieldError::new("#/terrain/heights", format!("heights must be at least 2 × 2, got {rows} × {cols}")));
+                    errs.push(FieldError::new(
+                        "#/terrain/heights",
+                        format!("heights must be at least 2 × 2, got {rows} × {cols}"),
+                    ));
                     return None;
                 }
                 if (rows as u64).saturating_mul(cols as u64) > limits.max_grid_cells {
                     *lim = true;
-                    errs.push(FieldError::new("#/terrain/heights", format!("{rows} × {cols} = {} grid nodes exceed the limit max_grid_cells = {}", rows * cols, limits.max_grid_cells)));
+                    errs.push(FieldError::new(
+                        "#/terrain/heights",
+                        format!(
+                            "{rows} × {cols} = {} grid nodes exceed the limit max_grid_cells = {}",
+                            rows * cols,
+                            limits.max_grid_cells
+                        ),
+                    ));
                     return None;
                 }
                 let mut flat = Vec::with_capacity(rows * cols);
                 for (r, row) in heights.iter().enumerate() {
                     if row.len() != cols {
-                        errs.push(FieldError::new(format!("#/terrain/heights/{r}"), format!("row {r} has {} values; every row must have {cols} (ragged grid)", row.len())));
+                        errs.push(FieldError::new(
+                            format!("#/terrain/heights/{r}"),
+                            format!(
+                                "row {r} has {} values; every row must have {cols} (ragged grid)",
+                                row.len()
+                            ),
+                        ));
                         continue;
                     }
                     for (c, h) in row.iter().enumerate() {
-                        if !(h.is_finite() && *h >= -1e5 && *h <= *max_altitude_m) && errs.len() < before + 20 {
+                        if !(h.is_finite() && *h >= -1e5 && *h <= *max_altitude_m)
+                            && errs.len() < before + 20
+                        {
                             errs.push(FieldError::new(format!("#/terrain/heights/{r}/{c}"), format!("height {h} must be finite and between -100000 and max_altitude_m = {max_altitude_m}")));
                         }
                         flat.push(*h);
@@ -324,7 +407,13 @@ impl TerrainDto {
                 if errs.len() > before {
                     return None;
                 }
-                Some(TerrainModel::Grid(Grid::new(rows, cols, *cell_size_m, *max_altitude_m, flat)))
+                Some(TerrainModel::Grid(Grid::new(
+                    rows,
+                    cols,
+                    *cell_size_m,
+                    *max_altitude_m,
+                    flat,
+                )))
             }
         }
     }
@@ -343,42 +432,93 @@ impl PlanRequest {
                 let a = Algorithm::parse(name);
                 if a.is_none() {
                     let known: Vec<&str> = Algorithm::ALL.iter().map(|a| a.name()).collect();
-                    errs.push(FieldError::new("#/planner/algorithm", format!("unknown algorithm \"{name}\"; known: {}", known.join(", "))));
+                    errs.push(FieldError::new(
+                        "#/planner/algorithm",
+                        format!("unknown algorithm \"{name}\"; known: {}", known.join(", ")),
+                    ));
                 }
                 a
             }
         };
-        let spec = algorithm.and_then(|a| match AlgorithmSpec::new(a, p.params.as_ref().unwrap_or(&Map::new())) {
-            Ok(s) => Some(s),
-            Err(es) => {
-                errs.extend(es.into_iter().map(|e| FieldError::new(format!("#/planner/params/{}", e.name), e.detail)));
-                None
+        let spec = algorithm.and_then(|a| {
+            match AlgorithmSpec::new(a, p.params.as_ref().unwrap_or(&Map::new())) {
+                Ok(s) => Some(s),
+                Err(es) => {
+                    errs.extend(es.into_iter().map(|e| {
+                        FieldError::new(format!("#/planner/params/{}", e.name), e.detail)
+                    }));
+                    None
+                }
             }
         });
         let pipeline = p.pipeline.unwrap_or(PipelineDto::Default);
-        let mut count = |ptr: &str, v: Option<u64>, default: u64, lo: u64, hi: u64, limit_name: &str| -> u64 {
-            let v = v.unwrap_or(default);
-            if v < lo {
-                errs.push(FieldError::new(ptr, format!("{v} is below the minimum {lo}")));
-            } else if v > hi {
-                lim = lim || !limit_name.is_empty();
-                let name = if limit_name.is_empty() { String::new() } else { format!(" {limit_name} =") };
-                errs.push(FieldError::new(ptr, format!("{v} exceeds the limit{name} {hi}")));
-            }
-            v
+        let mut count =
+            |ptr: &str, v: Option<u64>, default: u64, lo: u64, hi: u64, limit_name: &str| -> u64 {
+                let v = v.unwrap_or(default);
+                if v < lo {
+                    errs.push(FieldError::new(
+                        ptr,
+                        format!("{v} is below the minimum {lo}"),
+                    ));
+                } else if v > hi {
+                    lim = lim || !limit_name.is_empty();
+                    let name = if limit_name.is_empty() {
+                        String::new()
+                    } else {
+                        format!(" {limit_name} =")
+                    };
+                    errs.push(FieldError::new(
+                        ptr,
+                        format!("{v} exceeds the limit{name} {hi}"),
+                    ));
+                }
+                v
+            };
+        let population = count(
+            "#/planner/population",
+            p.population,
+            DEFAULT_POPULATION,
+            1,
+            limits.max_population,
+            "max_population",
+        );
+        let iterations = count(
+            "#/planner/iterations",
+            p.iterations,
+            DEFAULT_ITERATIONS,
+            1,
+            limits.max_iterations,
+            "max_iterations",
+        );
+        let default_n = if pipeline == PipelineDto::Paper {
+            PAPER_CONTROL_POINTS
+        } else {
+            DEFAULT_CONTROL_POINTS
         };
-        let population = count("#/planner/population", p.population, DEFAULT_POPULATION, 1, limits.max_population, "max_population");
-        let iterations = count("#/planner/iterations", p.iterations, DEFAULT_ITERATIONS, 1, limits.max_iterations, "max_iterations");
-        let default_n = if pipeline == PipelineDto::Paper { PAPER_CONTROL_POINTS } else { DEFAULT_CONTROL_POINTS };
-        let n = count("#/planner/control_points", p.control_points, default_n, 1, limits.max_control_points.min(MAX_CONTROL_POINTS as u64), "max_control_points");
-        let samples = p.samples.map(|s| count("#/planner/samples", Some(s), s, 2, 4096, ""));
+        let n = count(
+            "#/planner/control_points",
+            p.control_points,
+            default_n,
+            1,
+            limits.max_control_points.min(MAX_CONTROL_POINTS as u64),
+            "max_control_points",
+        );
+        let samples = p
+            .samples
+            .map(|s| count("#/planner/samples", Some(s), s, 2, 4096, ""));
         if let Some(e) = p.max_evaluations {
             if e == 0 {
-                errs.push(FieldError::new("#/planner/max_evaluations", "max_evaluations must be at least 1"));
+                errs.push(FieldError::new(
+                    "#/planner/max_evaluations",
+                    "max_evaluations must be at least 1",
+                ));
             }
         }
         let work = population.saturating_mul(iterations).saturating_mul(3 * n);
-        if work > limits.max_work && population <= limits.max_population && iterations <= limits.max_iterations {
+        if work > limits.max_work
+            && population <= limits.max_population
+            && iterations <= limits.max_iterations
+        {
             lim = true;
             errs.push(FieldError::new("#/planner", format!("population × iterations × dimension = {population} × {iterations} × {} = {work} exceeds the limit max_work = {}", 3 * n, limits.max_work)));
         }
@@ -387,12 +527,25 @@ impl PlanRequest {
                 Some(Duration::from_secs_f64(d))
             } else {
                 lim = lim || d > limits.max_duration_s;
-                errs.push(FieldError::new("#/planner/max_duration_s", format!("max_duration_s = {d} must be in (0, {}] (limit max_duration_s)", limits.max_duration_s)));
+                errs.push(FieldError::new(
+                    "#/planner/max_duration_s",
+                    format!(
+                        "max_duration_s = {d} must be in (0, {}] (limit max_duration_s)",
+                        limits.max_duration_s
+                    ),
+                ));
                 None
             }
         });
         let spacing = p.waypoint_spacing_m.unwrap_or(DEFAULT_SPACING_M);
-        finite_in(&mut errs, "#/planner/waypoint_spacing_m", spacing, 0.01, 1e6, "waypoint_spacing_m");
+        finite_in(
+            &mut errs,
+            "#/planner/waypoint_spacing_m",
+            spacing,
+            0.01,
+            1e6,
+            "waypoint_spacing_m",
+        );
         let vehicle = self.vehicle.unwrap_or_default();
         for (name, v, lo) in [
             ("mass_kg", vehicle.mass_kg, 1e-3),
@@ -408,10 +561,23 @@ impl PlanRequest {
         }
         let c = self.cost.clone().unwrap_or_default();
         let energy = c.energy_weight.unwrap_or(0.0);
-        finite_in(&mut errs, "#/cost/energy_weight", energy, 0.0, 1e3, "energy_weight");
+        finite_in(
+            &mut errs,
+            "#/cost/energy_weight",
+            energy,
+            0.0,
+            1e3,
+            "energy_weight",
+        );
         let mission = terrain.as_ref().and_then(|t| {
             let m = &self.mission;
-            match Mission::new(t, m.start, m.goal, m.min_clearance_m.unwrap_or(0.0), m.max_agl_m) {
+            match Mission::new(
+                t,
+                m.start,
+                m.goal,
+                m.min_clearance_m.unwrap_or(0.0),
+                m.max_agl_m,
+            ) {
                 Ok(m) => Some(m),
                 Err(es) => {
                     errs.extend(es);
@@ -421,7 +587,10 @@ impl PlanRequest {
         });
         if let (Some(t), Some(m), Some(a)) = (terrain, mission, spec) {
             if errs.is_empty() {
-                let (def_seed, def_polish) = (pipeline == PipelineDto::Default, pipeline == PipelineDto::Default);
+                let (def_seed, def_polish) = (
+                    pipeline == PipelineDto::Default,
+                    pipeline == PipelineDto::Default,
+                );
                 let planner = PlannerConfig {
                     algorithm: a,
                     population: population as usize,
@@ -431,14 +600,30 @@ impl PlanRequest {
                     samples: samples.map(|s| s as usize),
                     max_duration,
                     max_evaluations: p.max_evaluations,
-                    stages: Stages { route_seed: p.route_seed.unwrap_or(def_seed), polish: p.polish.unwrap_or(def_polish) },
+                    stages: Stages {
+                        route_seed: p.route_seed.unwrap_or(def_seed),
+                        polish: p.polish.unwrap_or(def_polish),
+                    },
                     waypoint_spacing_m: spacing,
                 };
-                let weights = CostWeights { energy_per_j: energy, penalty: c.penalty.unwrap_or(PenaltyMode::Graded) };
-                return Ok(PlanSpec { name: self.name.clone(), terrain: t, mission: m, vehicle, weights, planner });
+                let weights = CostWeights {
+                    energy_per_j: energy,
+                    penalty: c.penalty.unwrap_or(PenaltyMode::Graded),
+                };
+                return Ok(PlanSpec {
+                    name: self.name.clone(),
+                    terrain: t,
+                    mission: m,
+                    vehicle,
+                    weights,
+                    planner,
+                });
             }
         }
-        Err(Rejection { limit_exceeded: lim, errors: errs })
+        Err(Rejection {
+            limit_exceeded: lim,
+            errors: errs,
+        })
     }
 }
 
@@ -459,7 +644,14 @@ mod tests {
     fn the_paper_scenario_files_parse_as_requests_with_defaults() {
         let spec = s1().into_spec(&Limits::default()).unwrap();
         assert_eq!(spec.planner.algorithm.algorithm, Algorithm::Hmsdbo);
-        assert_eq!((spec.planner.population, spec.planner.iterations, spec.planner.seed), (30, 200, 1));
+        assert_eq!(
+            (
+                spec.planner.population,
+                spec.planner.iterations,
+                spec.planner.seed
+            ),
+            (30, 200, 1)
+        );
         assert!(spec.planner.stages.route_seed && spec.planner.stages.polish);
         assert_eq!(spec.mission.min_clearance_m(), 0.0);
     }
@@ -467,7 +659,11 @@ mod tests {
     #[test]
     fn every_bad_field_is_named_in_one_rejection() {
         let mut r = s1();
-        r.planner = Some(PlannerDto { algorithm: Some("pso".into()), population: Some(0), ..Default::default() });
+        r.planner = Some(PlannerDto {
+            algorithm: Some("pso".into()),
+            population: Some(0),
+            ..Default::default()
+        });
         r.mission.start = [10.0, 10.0, -5.0];
         if let TerrainDto::Peaks { peaks, .. } = &mut r.terrain {
             peaks[1].spread[0] = -1.0;
@@ -483,17 +679,29 @@ mod tests {
     #[test]
     fn exceeding_a_configured_limit_names_the_limit_and_the_value() {
         let mut r = s1();
-        r.planner = Some(PlannerDto { iterations: Some(1_000_000), ..Default::default() });
+        r.planner = Some(PlannerDto {
+            iterations: Some(1_000_000),
+            ..Default::default()
+        });
         let e = r.into_spec(&Limits::default()).unwrap_err();
         assert!(e.limit_exceeded);
-        assert!(e.errors[0].detail.contains("1000000 exceeds the limit max_iterations = 20000"), "{:?}", e.errors);
+        assert!(
+            e.errors[0]
+                .detail
+                .contains("1000000 exceeds the limit max_iterations = 20000"),
+            "{:?}",
+            e.errors
+        );
     }
 
     #[test]
     fn a_ragged_grid_names_the_short_row() {
         let text = r#"{"terrain":{"kind":"grid","cell_size_m":10,"max_altitude_m":100,"heights":[[0,0,0],[0,0],[0,0,0]]},
                       "mission":{"start":[0,0,10],"goal":[20,20,10]}}"#;
-        let e = parse_request(text).unwrap().into_spec(&Limits::default()).unwrap_err();
+        let e = parse_request(text)
+            .unwrap()
+            .into_spec(&Limits::default())
+            .unwrap_err();
         assert_eq!(e.errors[0].pointer, "#/terrain/heights/1");
     }
 
@@ -501,7 +709,10 @@ mod tests {
     fn unknown_fields_and_unknown_parameters_are_refused() {
         assert!(parse_request(r#"{"terrain":{"kind":"peaks","size":[1,1,1],"peaks":[]},"mission":{"start":[0,0,0],"goal":[1,1,1]},"extra":1}"#).is_err());
         let mut r = s1();
-        r.planner = Some(PlannerDto { params: Some(serde_json::from_str(r#"{"kk": 1}"#).unwrap()), ..Default::default() });
+        r.planner = Some(PlannerDto {
+            params: Some(serde_json::from_str(r#"{"kk": 1}"#).unwrap()),
+            ..Default::default()
+        });
         let e = r.into_spec(&Limits::default()).unwrap_err();
         assert_eq!(e.errors[0].pointer, "#/planner/params/kk");
     }

@@ -59,20 +59,38 @@ impl Probe<'_> {
         let agl = p[2] - self.terrain.height(p[0], p[1]);
         self.min_agl = self.min_agl.min(agl);
         self.max_agl = self.max_agl.max(agl);
-        (agl - self.clearance, self.ceiling.map_or(f64::INFINITY, |c| c - agl))
+        (
+            agl - self.clearance,
+            self.ceiling.map_or(f64::INFINITY, |c| c - agl),
+        )
     }
 }
 
 fn lerp(a: &[f64; 3], b: &[f64; 3], s: f64) -> [f64; 3] {
-    [a[0] + (b[0] - a[0]) * s, a[1] + (b[1] - a[1]) * s, a[2] + (b[2] - a[2]) * s]
+    [
+        a[0] + (b[0] - a[0]) * s,
+        a[1] + (b[1] - a[1]) * s,
+        a[2] + (b[2] - a[2]) * s,
+    ]
 }
 
 /// Verifies the polyline `pts` for `mission` over `terrain`.
 pub fn verify_polyline(terrain: &dyn Terrain, mission: &Mission, pts: &[[f64; 3]]) -> Verification {
     let e = terrain.extent();
     let inside_box = pts.iter().all(|p| e.contains(*p));
-    let mut probe = Probe { terrain, clearance: mission.min_clearance_m(), ceiling: mission.max_agl_m(), checks: 0, min_agl: f64::INFINITY, max_agl: f64::NEG_INFINITY };
-    let mut first_violation = if inside_box { None } else { pts.iter().find(|p| !e.contains(**p)).copied() };
+    let mut probe = Probe {
+        terrain,
+        clearance: mission.min_clearance_m(),
+        ceiling: mission.max_agl_m(),
+        checks: 0,
+        min_agl: f64::INFINITY,
+        max_agl: f64::NEG_INFINITY,
+    };
+    let mut first_violation = if inside_box {
+        None
+    } else {
+        pts.iter().find(|p| !e.contains(**p)).copied()
+    };
     let mut feasible = inside_box;
     let bad = |g: (f64, f64)| g.0 < -TOLERANCE_M || g.1 < -TOLERANCE_M;
     let mut stack: Vec<(f64, f64, (f64, f64), (f64, f64), u8)> = Vec::with_capacity(64);
@@ -95,7 +113,12 @@ pub fn verify_polyline(terrain: &dyn Terrain, mission: &Mission, pts: &[[f64; 3]
         while let Some((s0, s1, g0, g1, depth)) = stack.pop() {
             let width = s1 - s0;
             let (p0, p1) = (lerp(&a, &b, s0), lerp(&a, &b, s1));
-            let slope = terrain.slope_bound(p0[0].min(p1[0]), p0[1].min(p1[1]), p0[0].max(p1[0]), p0[1].max(p1[1]));
+            let slope = terrain.slope_bound(
+                p0[0].min(p1[0]),
+                p0[1].min(p1[1]),
+                p0[0].max(p1[0]),
+                p0[1].max(p1[1]),
+            );
             let l = lz + lxy * slope;
             let lb_clear = (g0.0 + g1.0 - l * width) / 2.0;
             let lb_ceil = (g0.1 + g1.1 - l * width) / 2.0;
@@ -121,7 +144,14 @@ pub fn verify_polyline(terrain: &dyn Terrain, mission: &Mission, pts: &[[f64; 3]
         }
         ga = gb;
     }
-    Verification { feasible, inside_box, min_clearance_m: probe.min_agl, max_agl_m: probe.max_agl, checks: probe.checks, first_violation }
+    Verification {
+        feasible,
+        inside_box,
+        min_clearance_m: probe.min_agl,
+        max_agl_m: probe.max_agl,
+        checks: probe.checks,
+        first_violation,
+    }
 }
 
 #[cfg(test)]
@@ -130,7 +160,18 @@ mod tests {
     use crate::terrain::{Extent, Grid, Peak, Peaks};
 
     fn hill() -> Peaks {
-        Peaks::new(Extent { x: 100.0, y: 100.0, z: 400.0 }, vec![Peak { center: [50.0, 50.0], height: 100.0, spread: [5.0, 5.0] }])
+        Peaks::new(
+            Extent {
+                x: 100.0,
+                y: 100.0,
+                z: 400.0,
+            },
+            vec![Peak {
+                center: [50.0, 50.0],
+                height: 100.0,
+                spread: [5.0, 5.0],
+            }],
+        )
     }
 
     #[test]
@@ -150,7 +191,11 @@ mod tests {
         let m = Mission::new(&t, [10.0, 50.0, 120.0], [90.0, 50.0, 120.0], 5.0, None).unwrap();
         let v = verify_polyline(&t, &m, &[m.start(), m.goal()]);
         assert!(v.feasible, "{v:?}");
-        assert!((v.min_clearance_m - 20.0).abs() < 1e-6, "{}", v.min_clearance_m); // the midpoint is over the summit
+        assert!(
+            (v.min_clearance_m - 20.0).abs() < 1e-6,
+            "{}",
+            v.min_clearance_m
+        ); // the midpoint is over the summit
     }
 
     #[test]
@@ -169,7 +214,14 @@ mod tests {
     fn the_ceiling_above_ground_is_checked_between_vertices() {
         // Flat ground at 0, a valley-less plain: a segment rising to 150 m breaks a 120 m ceiling.
         let g = Grid::new(2, 2, 100.0, 400.0, vec![0.0; 4]);
-        let m = Mission::new(&g, [0.0, 0.0, 100.0], [100.0, 100.0, 100.0], 0.0, Some(120.0)).unwrap();
+        let m = Mission::new(
+            &g,
+            [0.0, 0.0, 100.0],
+            [100.0, 100.0, 100.0],
+            0.0,
+            Some(120.0),
+        )
+        .unwrap();
         assert!(verify_polyline(&g, &m, &[m.start(), m.goal()]).feasible);
         let v = verify_polyline(&g, &m, &[m.start(), [50.0, 50.0, 150.0], m.goal()]);
         assert!(!v.feasible);

@@ -99,7 +99,10 @@ pub struct RunResult {
 }
 
 fn mean_finite(c: &[f64]) -> f64 {
-    let (s, n) = c.iter().filter(|v| v.is_finite()).fold((0.0, 0usize), |(s, n), v| (s + v, n + 1));
+    let (s, n) = c
+        .iter()
+        .filter(|v| v.is_finite())
+        .fold((0.0, 0usize), |(s, n), v| (s + v, n + 1));
     if n == 0 {
         f64::INFINITY
     } else {
@@ -108,7 +111,13 @@ fn mean_finite(c: &[f64]) -> f64 {
 }
 
 /// Runs `opt` on `f` until the budget is spent or `cancel` is set (checked before every iteration).
-pub fn run(opt: &mut dyn Optimizer, f: &dyn Objective, cfg: &RunConfig, obs: &mut dyn Observer, cancel: &AtomicBool) -> RunResult {
+pub fn run(
+    opt: &mut dyn Optimizer,
+    f: &dyn Objective,
+    cfg: &RunConfig,
+    obs: &mut dyn Observer,
+    cancel: &AtomicBool,
+) -> RunResult {
     let started = Instant::now();
     let bounds: &Bounds = f.bounds();
     let dim = bounds.dim();
@@ -121,7 +130,17 @@ pub fn run(opt: &mut dyn Optimizer, f: &dyn Objective, cfg: &RunConfig, obs: &mu
         ops::clamp(row, &bounds.lo, &bounds.hi);
     }
     let max_iters = cfg.budget.max_iters;
-    let mut ctx = Ctx { f, bounds, rng: &mut rng, iter: 0, frac_start: 0.0, frac_end: 0.0, evals: 0, best_x: x[..dim].to_vec(), best_f: f64::INFINITY };
+    let mut ctx = Ctx {
+        f,
+        bounds,
+        rng: &mut rng,
+        iter: 0,
+        frac_start: 0.0,
+        frac_end: 0.0,
+        evals: 0,
+        best_x: x[..dim].to_vec(),
+        best_f: f64::INFINITY,
+    };
     let mut costs = vec![0.0; n];
     for i in 0..n {
         costs[i] = ctx.eval(&x[i * dim..(i + 1) * dim]);

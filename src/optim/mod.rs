@@ -15,6 +15,9 @@ pub mod ops;
 pub mod params;
 pub mod registry;
 
+#[cfg(test)]
+mod conformance;
+
 pub use driver::{run, Budget, NoObserver, Observer, RunConfig, RunResult, Snapshot, StopReason};
 pub use registry::{Algorithm, AlgorithmSpec};
 
@@ -44,7 +47,12 @@ impl Bounds {
     /// Bounds from two equally long vectors with `lo ≤ hi` (finite).
     pub fn new(lo: Vec<f64>, hi: Vec<f64>) -> Self {
         assert_eq!(lo.len(), hi.len());
-        assert!(lo.iter().zip(&hi).all(|(l, h)| l <= h && l.is_finite() && h.is_finite()), "bounds");
+        assert!(
+            lo.iter()
+                .zip(&hi)
+                .all(|(l, h)| l <= h && l.is_finite() && h.is_finite()),
+            "bounds"
+        );
         Self { lo, hi }
     }
     /// The same interval in every one of `dim` coordinates.
@@ -57,7 +65,9 @@ impl Bounds {
     }
     /// True when every coordinate of `x` is within the bounds.
     pub fn contains(&self, x: &[f64]) -> bool {
-        x.iter().zip(self.lo.iter().zip(&self.hi)).all(|(v, (l, h))| *v >= *l && *v <= *h)
+        x.iter()
+            .zip(self.lo.iter().zip(&self.hi))
+            .all(|(v, (l, h))| *v >= *l && *v <= *h)
     }
 }
 

@@ -127,7 +127,9 @@ mod tests {
         let mut rng = Rng::seed_from_u64(3);
         let x = sample(Init::Lhs { maximin_iters: 5 }, 10, &b, &mut rng);
         for j in 0..4 {
-            let mut s: Vec<usize> = (0..10).map(|i| (x[i * 4 + j] * 10.0).floor() as usize).collect();
+            let mut s: Vec<usize> = (0..10)
+                .map(|i| (x[i * 4 + j] * 10.0).floor() as usize)
+                .collect();
             s.sort();
             assert_eq!(s, (0..10).collect::<Vec<_>>());
         }

@@ -32,14 +32,36 @@ pub enum Algorithm {
 
 impl Algorithm {
     /// All algorithms, the paper's method first.
-    pub const ALL: [Algorithm; 9] =
-        [Self::Hmsdbo, Self::Dbo, Self::Agdbo, Self::Aldbo, Self::Gldbo, Self::Acgwo, Self::Woa, Self::Coa, Self::Hhwoa];
+    pub const ALL: [Algorithm; 9] = [
+        Self::Hmsdbo,
+        Self::Dbo,
+        Self::Agdbo,
+        Self::Aldbo,
+        Self::Gldbo,
+        Self::Acgwo,
+        Self::Woa,
+        Self::Coa,
+        Self::Hhwoa,
+    ];
 
     /// The paper's method and its five baselines.
-    pub const PAPER_COMPARISON: [Algorithm; 6] = [Self::Hmsdbo, Self::Acgwo, Self::Dbo, Self::Woa, Self::Coa, Self::Hhwoa];
+    pub const PAPER_COMPARISON: [Algorithm; 6] = [
+        Self::Hmsdbo,
+        Self::Acgwo,
+        Self::Dbo,
+        Self::Woa,
+        Self::Coa,
+        Self::Hhwoa,
+    ];
 
     /// The ablation study (§5.4).
-    pub const ABLATION: [Algorithm; 5] = [Self::Hmsdbo, Self::Agdbo, Self::Aldbo, Self::Gldbo, Self::Dbo];
+    pub const ABLATION: [Algorithm; 5] = [
+        Self::Hmsdbo,
+        Self::Agdbo,
+        Self::Aldbo,
+        Self::Gldbo,
+        Self::Dbo,
+    ];
 
     /// Registry name (lower case).
     pub fn name(self) -> &'static str {
@@ -93,7 +115,11 @@ impl Algorithm {
     }
 
     fn strategies(self) -> dbo::Strategies {
-        let s = |lhs, golden_sine, adaptive_weights| dbo::Strategies { lhs, golden_sine, adaptive_weights };
+        let s = |lhs, golden_sine, adaptive_weights| dbo::Strategies {
+            lhs,
+            golden_sine,
+            adaptive_weights,
+        };
         match self {
             Self::Hmsdbo => s(true, true, true),
             Self::Agdbo => s(false, true, true),
@@ -116,21 +142,29 @@ pub struct AlgorithmSpec {
 impl AlgorithmSpec {
     /// The algorithm with its default parameters.
     pub fn default_for(algorithm: Algorithm) -> Self {
-        Self { algorithm, params: ParamSet::defaults(algorithm.params()) }
+        Self {
+            algorithm,
+            params: ParamSet::defaults(algorithm.params()),
+        }
     }
 
     /// The algorithm with `given` overriding the defaults.
     pub fn new(algorithm: Algorithm, given: &Map<String, Value>) -> Result<Self, Vec<ParamError>> {
-        Ok(Self { algorithm, params: ParamSet::resolve(algorithm.params(), given)? })
+        Ok(Self {
+            algorithm,
+            params: ParamSet::resolve(algorithm.params(), given)?,
+        })
     }
 
     /// A fresh optimizer.
     pub fn build(&self) -> Box<dyn Optimizer> {
         let p = &self.params;
         match self.algorithm {
-            a @ (Algorithm::Hmsdbo | Algorithm::Dbo | Algorithm::Agdbo | Algorithm::Aldbo | Algorithm::Gldbo) => {
-                Box::new(dbo::Dbo::new(a.name(), a.strategies(), p))
-            }
+            a @ (Algorithm::Hmsdbo
+            | Algorithm::Dbo
+            | Algorithm::Agdbo
+            | Algorithm::Aldbo
+            | Algorithm::Gldbo) => Box::new(dbo::Dbo::new(a.name(), a.strategies(), p)),
             Algorithm::Acgwo => Box::new(acgwo::Acgwo::new(p)),
             Algorithm::Woa => Box::new(woa::Woa::new(p)),
             Algorithm::Coa => Box::new(coa::Coa::new(p)),
@@ -156,8 +190,18 @@ mod tests {
     #[test]
     fn the_dbo_family_differs_only_in_its_three_strategy_flags() {
         let flags: Vec<_> = Algorithm::ABLATION.iter().map(|a| a.strategies()).collect();
-        let distinct: std::collections::HashSet<_> = flags.iter().map(|s| (s.lhs, s.golden_sine, s.adaptive_weights)).collect();
+        let distinct: std::collections::HashSet<_> = flags
+            .iter()
+            .map(|s| (s.lhs, s.golden_sine, s.adaptive_weights))
+            .collect();
         assert_eq!(distinct.len(), 5);
-        assert_eq!(Algorithm::Dbo.strategies(), dbo::Strategies { lhs: false, golden_sine: false, adaptive_weights: false });
+        assert_eq!(
+            Algorithm::Dbo.strategies(),
+            dbo::Strategies {
+                lhs: false,
+                golden_sine: false,
+                adaptive_weights: false
+            }
+        );
     }
 }

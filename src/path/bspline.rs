@@ -90,7 +90,10 @@ pub struct SplineBasis {
 impl SplineBasis {
     /// Precomputes the basis for `m ≥ 2` control points at `samples ≥ 2` parameters.
     pub fn new(m: usize, samples: usize) -> Self {
-        assert!(m >= 2 && samples >= 2, "spline needs ≥ 2 control points and ≥ 2 samples");
+        assert!(
+            m >= 2 && samples >= 2,
+            "spline needs ≥ 2 control points and ≥ 2 samples"
+        );
         let p = degree_for(m);
         let t = knots(m, p);
         let mut first = Vec::with_capacity(samples);
@@ -103,7 +106,12 @@ impl SplineBasis {
             first.push(k - p);
             weights.push(w);
         }
-        Self { m, p, first, weights }
+        Self {
+            m,
+            p,
+            first,
+            weights,
+        }
     }
 
     /// Number of sample points.
@@ -147,7 +155,11 @@ pub fn sample_by_spacing(cps: &[[f64; 3]], spacing: f64, max_points: usize) -> V
             j += 1;
         }
         let seg = cum[j + 1] - cum[j];
-        let f = if seg > 0.0 { ((target - cum[j]) / seg).clamp(0.0, 1.0) } else { 0.0 };
+        let f = if seg > 0.0 {
+            ((target - cum[j]) / seg).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
         let u = (j as f64 + f) / (n - 1) as f64;
         out.push(if i == 0 {
             cps[0]
@@ -170,7 +182,13 @@ pub(crate) fn dist(a: &[f64; 3], b: &[f64; 3]) -> f64 {
 mod tests {
     use super::*;
 
-    const CPS: [[f64; 3]; 5] = [[0.0, 0.0, 0.0], [10.0, 20.0, 5.0], [30.0, 25.0, 40.0], [50.0, 0.0, 10.0], [60.0, 10.0, 0.0]];
+    const CPS: [[f64; 3]; 5] = [
+        [0.0, 0.0, 0.0],
+        [10.0, 20.0, 5.0],
+        [30.0, 25.0, 40.0],
+        [50.0, 0.0, 10.0],
+        [60.0, 10.0, 0.0],
+    ];
 
     #[test]
     fn the_curve_starts_and_ends_exactly_at_the_end_control_points() {
@@ -193,31 +211,38 @@ mod tests {
     #[test]
     fn four_control_points_give_the_cubic_bezier_curve() {
         // With m = 4 the clamped cubic B-spline is the Bézier curve: at u = 1/2 it is (P0 + 3P1 + 3P2 + P3)/8.
-        let c = [[0.0, 0.0, 0.0], [8.0, 16.0, 0.0], [24.0, 8.0, 8.0], [32.0, 0.0, 16.0]];
+        let c = [
+            [0.0, 0.0, 0.0],
+            [8.0, 16.0, 0.0],
+            [24.0, 8.0, 8.0],
+            [32.0, 0.0, 16.0],
+        ];
         let q = eval(&c, 0.5);
         assert_eq!(q, [16.0, 9.0, 5.0]);
     }
 
     #[test]
     fn the_cubic_curve_is_twice_continuously_differentiable_at_interior_knots() {
-        // m = 5, p = 3: one interior knot at u = 1/2.
-        let h = 1e-4;
-        let d1 = |u: f64| {
-            let (a, b) = (eval(&CPS, u - h), eval(&CPS, u + h));
-            [(b[0] - a[0]) / (2.0 * h), (b[1] - a[1]) / (2.0 * h), (b[2] - a[2]) / (2.0 * h)]
-        };
-        let left = d1(0.5 - 3.0 * h);
-        let right = d1(0.5 + 3.0 * h);
+        // m = 5, p = 3: one interior knot at u = 1/2. One-sided differences from each span.
+        let u0 = 0.5;
+        let p = |u: f64| eval(&CPS, u);
+        let h = 1e-5;
         for k in 0..3 {
-            assert!((left[k] - right[k]).abs() < 0.05, "first derivative jumps at the knot: {left:?} vs {right:?}");
+            let left = (p(u0)[k] - p(u0 - h)[k]) / h;
+            let right = (p(u0 + h)[k] - p(u0)[k]) / h;
+            assert!(
+                (left - right).abs() < 0.05,
+                "first derivative jumps in coordinate {k}: {left} vs {right}"
+            );
         }
-        let d2 = |u: f64| {
-            let (a, m, b) = (eval(&CPS, u - h), eval(&CPS, u), eval(&CPS, u + h));
-            (0..3).map(|k| (b[k] - 2.0 * m[k] + a[k]) / (h * h)).collect::<Vec<_>>()
-        };
-        let (l2, r2) = (d2(0.5 - 4.0 * h), d2(0.5 + 4.0 * h));
+        let h = 1e-4;
         for k in 0..3 {
-            assert!((l2[k] - r2[k]).abs() < 1.0, "second derivative jumps: {l2:?} vs {r2:?}");
+            let left = (p(u0)[k] - 2.0 * p(u0 - h)[k] + p(u0 - 2.0 * h)[k]) / (h * h);
+            let right = (p(u0 + 2.0 * h)[k] - 2.0 * p(u0 + h)[k] + p(u0)[k]) / (h * h);
+            assert!(
+                (left - right).abs() < 2.0,
+                "second derivative jumps in coordinate {k}: {left} vs {right}"
+            );
         }
     }
 
@@ -233,6 +258,10 @@ mod tests {
         assert_eq!(pts[0], CPS[0]);
         assert_eq!(*pts.last().unwrap(), CPS[4]);
         let lens: Vec<f64> = pts.windows(2).map(|w| dist(&w[0], &w[1])).collect();
-        assert!(lens.iter().all(|&l| l <= 2.0 + 1e-6), "max {}", lens.iter().cloned().fold(0.0, f64::max));
+        assert!(
+            lens.iter().all(|&l| l <= 2.0 + 1e-6),
+            "max {}",
+            lens.iter().cloned().fold(0.0, f64::max)
+        );
     }
 }

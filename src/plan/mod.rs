@@ -112,8 +112,19 @@ fn candidate(spec: &PlanSpec, codec: &PathCodec, stage: &'static str, x: Vec<f64
     let max = crate::scenario::Limits::default().max_waypoints as usize;
     let waypoints = sample_by_spacing(&codec.polygon(&x), spec.planner.waypoint_spacing_m, max);
     let verification = verify_polyline(&spec.terrain, &spec.mission, &waypoints);
-    let length = crate::geom::polyline_length(&waypoints.iter().map(|p| crate::geom::point(*p)).collect::<Vec<_>>());
-    Candidate { stage, x, waypoints, verification, length }
+    let length = crate::geom::polyline_length(
+        &waypoints
+            .iter()
+            .map(|p| crate::geom::point(*p))
+            .collect::<Vec<_>>(),
+    );
+    Candidate {
+        stage,
+        x,
+        waypoints,
+        verification,
+        length,
+    }
 }
 
 /// Largest difference between the fast field and the exact terrain on a fixed probe lattice.
@@ -124,7 +135,10 @@ fn field_error(spec: &PlanSpec, field: &crate::terrain::Grid) -> f64 {
     for i in 0..k {
         for j in 0..k {
             // irrational offsets so that probes fall between field nodes
-            let (x, y) = (e.x * (i as f64 + 0.382) / k as f64, e.y * (j as f64 + 0.618) / k as f64);
+            let (x, y) = (
+                e.x * (i as f64 + 0.382) / k as f64,
+                e.y * (j as f64 + 0.618) / k as f64,
+            );
             worst = worst.max((field.height(x, y) - spec.terrain.height(x, y)).abs());
         }
     }
@@ -138,8 +152,18 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     let cfg = &spec.planner;
     let field = spec.terrain.fast_field();
     let err = field_error(spec, &field);
-    let samples = cfg.samples.unwrap_or_else(|| auto_samples(&spec.terrain, &spec.mission));
-    let problem = PathProblem::new(&spec.terrain, field, spec.mission, spec.vehicle, spec.weights, cfg.control_points, samples);
+    let samples = cfg
+        .samples
+        .unwrap_or_else(|| auto_samples(&spec.terrain, &spec.mission));
+    let problem = PathProblem::new(
+        &spec.terrain,
+        field,
+        spec.mission,
+        spec.vehicle,
+        spec.weights,
+        cfg.control_points,
+        samples,
+    );
     let codec = *problem.codec();
     let mut stages = Vec::new();
     let mut candidates = Vec::new();
@@ -150,9 +174,19 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     if cfg.stages.route_seed {
         let t = Instant::now();
         let e = spec.terrain.extent();
-        if let Some(poly) = route::route(problem.field(), e, spec.mission.min_clearance_m() + err, spec.mission.start(), spec.mission.goal()) {
+        if let Some(poly) = route::route(
+            problem.field(),
+            e,
+            spec.mission.min_clearance_m() + err,
+            spec.mission.start(),
+            spec.mission.goal(),
+        ) {
             let mut x = codec.encode(&route::resample(&poly, cfg.control_points));
-            optim::ops::clamp(&mut x, &problem_bounds(&problem).lo, &problem_bounds(&problem).hi);
+            optim::ops::clamp(
+                &mut x,
+                &problem_bounds(&problem).lo,
+                &problem_bounds(&problem).hi,
+            );
             let seeds = (cfg.population / 5).max(1);
             let mut rng = optim::Rng::seed_from_u64(cfg.seed ^ 0x9E37_79B9_7F4A_7C15);
             let b = problem_bounds(&problem);
@@ -166,10 +200,22 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
                 initial.push(y);
             }
             let c = candidate(spec, &codec, "route_seed", x);
-            stages.push(StageReport { stage: "route_seed", length_m: Some(c.length), feasible: Some(c.verification.feasible), evaluations: 0, elapsed_ms: ms(t) });
+            stages.push(StageReport {
+                stage: "route_seed",
+                length_m: Some(c.length),
+                feasible: Some(c.verification.feasible),
+                evaluations: 0,
+                elapsed_ms: ms(t),
+            });
             candidates.push(c);
         } else {
-            stages.push(StageReport { stage: "route_seed", length_m: None, feasible: None, evaluations: 0, elapsed_ms: ms(t) });
+            stages.push(StageReport {
+                stage: "route_seed",
+                length_m: None,
+                feasible: None,
+                evaluations: 0,
+                elapsed_ms: ms(t),
+            });
         }
     }
 
@@ -178,25 +224,48 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     let mut opt = cfg.algorithm.build();
     let run_cfg = RunConfig {
         population: cfg.population,
-        budget: Budget { max_iters: cfg.iterations, max_evals: cfg.max_evaluations, max_time: cfg.max_duration },
+        budget: Budget {
+            max_iters: cfg.iterations,
+            max_evals: cfg.max_evaluations,
+            max_time: cfg.max_duration,
+        },
         seed: cfg.seed,
         initial,
     };
     let run = optim::run(opt.as_mut(), &problem, &run_cfg, obs, cancel);
     evaluations += run.evaluations;
     let best = candidate(spec, &codec, "optimize", run.best.clone());
-    stages.push(StageReport { stage: "optimize", length_m: Some(best.length), feasible: Some(best.verification.feasible), evaluations: run.evaluations, elapsed_ms: ms(t) });
+    stages.push(StageReport {
+        stage: "optimize",
+        length_m: Some(best.length),
+        feasible: Some(best.verification.feasible),
+        evaluations: run.evaluations,
+        elapsed_ms: ms(t),
+    });
 
     // (c) polish
     if cfg.stages.polish {
         let t = Instant::now();
-        let start = if best.verification.feasible || candidates.is_empty() { &best } else { &candidates[0] };
+        let start = if best.verification.feasible || candidates.is_empty() {
+            &best
+        } else {
+            &candidates[0]
+        };
         let x0 = start.x.clone();
         let mut margin = 1.5 * err + 1e-3;
         let mut spent = 0u64;
         let mut polished = None;
         for _ in 0..3 {
-            let p = PathProblem::new(&spec.terrain, problem.field().clone(), spec.mission, spec.vehicle, spec.weights, cfg.control_points, samples * 2).with_margin(margin);
+            let p = PathProblem::new(
+                &spec.terrain,
+                problem.field().clone(),
+                spec.mission,
+                spec.vehicle,
+                spec.weights,
+                cfg.control_points,
+                samples * 2,
+            )
+            .with_margin(margin);
             let b = problem_bounds(&p);
             let step: Vec<f64> = (0..x0.len()).map(|j| 0.002 * (b.hi[j] - b.lo[j])).collect();
             let budget = 150 * x0.len();
@@ -214,24 +283,45 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         }
         evaluations += spent;
         let c = polished.expect("at least one polish attempt");
-        stages.push(StageReport { stage: "polish", length_m: Some(c.length), feasible: Some(c.verification.feasible), evaluations: spent, elapsed_ms: ms(t) });
+        stages.push(StageReport {
+            stage: "polish",
+            length_m: Some(c.length),
+            feasible: Some(c.verification.feasible),
+            evaluations: spent,
+            elapsed_ms: ms(t),
+        });
         candidates.push(c);
     }
     candidates.push(best);
 
     // choose: with any extra stage on, the shortest verified candidate; otherwise the optimizer's best.
     let pick = if cfg.stages.route_seed || cfg.stages.polish {
-        let mut feasible: Vec<&Candidate> = candidates.iter().filter(|c| c.verification.feasible).collect();
+        let mut feasible: Vec<&Candidate> = candidates
+            .iter()
+            .filter(|c| c.verification.feasible)
+            .collect();
         feasible.sort_by(|a, b| a.length.total_cmp(&b.length));
         feasible.first().map(|c| c.stage)
     } else {
         None
     };
-    let chosen = candidates.iter().position(|c| Some(c.stage) == pick).unwrap_or(candidates.len() - 1);
+    let chosen = candidates
+        .iter()
+        .position(|c| Some(c.stage) == pick)
+        .unwrap_or(candidates.len() - 1);
     let c = candidates.swap_remove(chosen);
-    let climb: f64 = c.waypoints.windows(2).map(|w| (w[1][2] - w[0][2]).max(0.0)).sum();
+    let climb: f64 = c
+        .waypoints
+        .windows(2)
+        .map(|w| (w[1][2] - w[0][2]).max(0.0))
+        .sum();
     let (s, g) = (spec.mission.start(), spec.mission.goal());
-    let energy = spec.vehicle.estimate(c.length, climb, s[2] - spec.terrain.height(s[0], s[1]), g[2] - spec.terrain.height(g[0], g[1]));
+    let energy = spec.vehicle.estimate(
+        c.length,
+        climb,
+        s[2] - spec.terrain.height(s[0], s[1]),
+        g[2] - spec.terrain.height(g[0], g[1]),
+    );
     PlanResult {
         cost: problem.terms(&c.x),
         control_points: codec.polygon(&c.x),

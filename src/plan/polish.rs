@@ -7,7 +7,12 @@ use crate::optim::{ops, Objective};
 
 /// Minimises `f` from `x0` with initial steps `step` (per coordinate) for at most `max_evals`.
 /// Returns the best point, its cost and the evaluations spent.
-pub fn nelder_mead(f: &dyn Objective, x0: &[f64], step: &[f64], max_evals: usize) -> (Vec<f64>, f64, usize) {
+pub fn nelder_mead(
+    f: &dyn Objective,
+    x0: &[f64],
+    step: &[f64],
+    max_evals: usize,
+) -> (Vec<f64>, f64, usize) {
     let d = x0.len();
     let b = f.bounds();
     let mut evals = 0usize;
@@ -28,7 +33,11 @@ pub fn nelder_mead(f: &dyn Objective, x0: &[f64], step: &[f64], max_evals: usize
     simplex.push(v0);
     for j in 0..d {
         let mut v = x0.to_vec();
-        v[j] += if x0[j] + step[j] <= b.hi[j] { step[j] } else { -step[j] };
+        v[j] += if x0[j] + step[j] <= b.hi[j] {
+            step[j]
+        } else {
+            -step[j]
+        };
         costs.push(eval(&mut v, &mut evals));
         simplex.push(v);
     }
@@ -88,7 +97,9 @@ pub fn nelder_mead(f: &dyn Objective, x0: &[f64], step: &[f64], max_evals: usize
             }
         }
     }
-    let k = (0..=d).min_by(|&a, &c| costs[a].total_cmp(&costs[c])).unwrap_or(0);
+    let k = (0..=d)
+        .min_by(|&a, &c| costs[a].total_cmp(&costs[c]))
+        .unwrap_or(0);
     (simplex[k].clone(), costs[k], evals)
 }
 

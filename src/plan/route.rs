@@ -22,7 +22,12 @@ pub struct FreeSpace<'a> {
 impl<'a> FreeSpace<'a> {
     /// Free space `clearance` above `field` in `extent`, segment samples `step` metres apart.
     pub fn new(field: &'a Grid, extent: Extent, clearance: f64, step: f64) -> Self {
-        Self { field, extent, clearance, step }
+        Self {
+            field,
+            extent,
+            clearance,
+            step,
+        }
     }
     /// True when the point is inside the box and `clearance` above the field.
     pub fn point(&self, p: [f64; 3]) -> bool {
@@ -34,7 +39,11 @@ impl<'a> FreeSpace<'a> {
         let k = (len / self.step).ceil().max(1.0) as usize;
         (0..=k).all(|i| {
             let s = i as f64 / k as f64;
-            self.point([a[0] + (b[0] - a[0]) * s, a[1] + (b[1] - a[1]) * s, a[2] + (b[2] - a[2]) * s])
+            self.point([
+                a[0] + (b[0] - a[0]) * s,
+                a[1] + (b[1] - a[1]) * s,
+                a[2] + (b[2] - a[2]) * s,
+            ])
         })
     }
 }
@@ -54,7 +63,13 @@ impl Ord for Open {
 }
 
 /// A short free polyline from `start` to `goal`, or `None` when the lattice finds none.
-pub fn route(field: &Grid, extent: Extent, clearance: f64, start: [f64; 3], goal: [f64; 3]) -> Option<Vec<[f64; 3]>> {
+pub fn route(
+    field: &Grid,
+    extent: Extent,
+    clearance: f64,
+    start: [f64; 3],
+    goal: [f64; 3],
+) -> Option<Vec<[f64; 3]>> {
     let cells = 32usize;
     let h = extent.x.max(extent.y) / cells as f64;
     let nx = (extent.x / h).round() as usize + 1;
@@ -73,7 +88,15 @@ pub fn route(field: &Grid, extent: Extent, clearance: f64, start: [f64; 3], goal
     };
     let n = nx * ny * nz;
     let (start_id, goal_id) = (n, n + 1);
-    let at = |id: usize| if id == start_id { start } else if id == goal_id { goal } else { pos(id) };
+    let at = |id: usize| {
+        if id == start_id {
+            start
+        } else if id == goal_id {
+            goal
+        } else {
+            pos(id)
+        }
+    };
     let d = crate::path::bspline::dist;
     let mut g = vec![f64::INFINITY; n + 2];
     let mut parent = vec![usize::MAX; n + 2];
@@ -81,7 +104,13 @@ pub fn route(field: &Grid, extent: Extent, clearance: f64, start: [f64; 3], goal
     let mut open = BinaryHeap::new();
     g[start_id] = 0.0;
     open.push(Open(d(&start, &goal), start_id));
-    let cell_of = |p: [f64; 3]| ((p[0] / dx) as isize, (p[1] / dy) as isize, (p[2] / dz) as isize);
+    let cell_of = |p: [f64; 3]| {
+        (
+            (p[0] / dx) as isize,
+            (p[1] / dy) as isize,
+            (p[2] / dz) as isize,
+        )
+    };
     let (gi, gj, gk) = cell_of(goal);
     let mut expansions = 0usize;
     while let Some(Open(_, u)) = open.pop() {
@@ -97,7 +126,15 @@ pub fn route(field: &Grid, extent: Extent, clearance: f64, start: [f64; 3], goal
             return None;
         }
         let pu = at(u);
-        let (ci, cj, ck) = if u == start_id { cell_of(start) } else { ((u % nx) as isize, ((u / nx) % ny) as isize, (u / (nx * ny)) as isize) };
+        let (ci, cj, ck) = if u == start_id {
+            cell_of(start)
+        } else {
+            (
+                (u % nx) as isize,
+                ((u / nx) % ny) as isize,
+                (u / (nx * ny)) as isize,
+            )
+        };
         let mut relax = |v: usize, pv: [f64; 3], open: &mut BinaryHeap<Open>, g: &mut Vec<f64>| {
             let c = g[u] + d(&pu, &pv);
             if c < g[v] && free.segment(pu, pv) {
@@ -114,7 +151,14 @@ pub fn route(field: &Grid, extent: Extent, clearance: f64, start: [f64; 3], goal
             for jj in -r..=r {
                 for ii in -r..=r {
                     let (x, y, z) = (ci + ii, cj + jj, ck + kk);
-                    if (ii, jj, kk) == (0, 0, 0) && u != start_id || x < 0 || y < 0 || z < 0 || x >= nx as isize || y >= ny as isize || z >= nz as isize {
+                    if (ii, jj, kk) == (0, 0, 0) && u != start_id
+                        || x < 0
+                        || y < 0
+                        || z < 0
+                        || x >= nx as isize
+                        || y >= ny as isize
+                        || z >= nz as isize
+                    {
                         continue;
                     }
                     let v = x as usize + nx * (y as usize + ny * z as usize);
@@ -166,9 +210,17 @@ pub fn resample(poly: &[[f64; 3]], n: usize) -> Vec<[f64; 3]> {
             seg += 1;
         }
         let l = d(&poly[seg], &poly[seg + 1]);
-        let s = if l > 0.0 { ((target - acc) / l).clamp(0.0, 1.0) } else { 0.0 };
+        let s = if l > 0.0 {
+            ((target - acc) / l).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
         let (a, b) = (poly[seg], poly[seg + 1]);
-        out.push([a[0] + (b[0] - a[0]) * s, a[1] + (b[1] - a[1]) * s, a[2] + (b[2] - a[2]) * s]);
+        out.push([
+            a[0] + (b[0] - a[0]) * s,
+            a[1] + (b[1] - a[1]) * s,
+            a[2] + (b[2] - a[2]) * s,
+        ]);
     }
     out
 }
@@ -180,8 +232,19 @@ mod tests {
 
     #[test]
     fn the_route_around_a_wall_of_peaks_is_free_and_connects_start_to_goal() {
-        let e = Extent { x: 100.0, y: 100.0, z: 400.0 };
-        let t = Peaks::new(e, vec![Peak { center: [50.0, 50.0], height: 300.0, spread: [8.0, 30.0] }]);
+        let e = Extent {
+            x: 100.0,
+            y: 100.0,
+            z: 400.0,
+        };
+        let t = Peaks::new(
+            e,
+            vec![Peak {
+                center: [50.0, 50.0],
+                height: 300.0,
+                spread: [8.0, 30.0],
+            }],
+        );
         let f = t.fast_field();
         let (s, g) = ([10.0, 50.0, 20.0], [90.0, 50.0, 20.0]);
         let r = route(&f, e, 0.0, s, g).expect("a route exists");
@@ -193,6 +256,9 @@ mod tests {
     #[test]
     fn resampling_a_straight_line_gives_evenly_spaced_points() {
         let r = resample(&[[0.0, 0.0, 0.0], [10.0, 0.0, 0.0], [40.0, 0.0, 0.0]], 3);
-        assert_eq!(r, vec![[10.0, 0.0, 0.0], [20.0, 0.0, 0.0], [30.0, 0.0, 0.0]]);
+        assert_eq!(
+            r,
+            vec![[10.0, 0.0, 0.0], [20.0, 0.0, 0.0], [30.0, 0.0, 0.0]]
+        );
     }
 }

@@ -18,13 +18,31 @@ impl Grid {
     /// Builds a grid. Callers (the request parser) have checked shape, finiteness and ranges;
     /// this asserts the invariants the interpolation relies on.
     pub fn new(rows: usize, cols: usize, cell: f64, ceiling: f64, heights: Vec<f64>) -> Self {
-        assert!(rows >= 2 && cols >= 2 && heights.len() == rows * cols, "grid shape");
-        assert!(cell > 0.0 && cell.is_finite() && ceiling.is_finite(), "grid cell/ceiling");
-        Self { rows, cols, cell, inv_cell: 1.0 / cell, ceiling, heights }
+        assert!(
+            rows >= 2 && cols >= 2 && heights.len() == rows * cols,
+            "grid shape"
+        );
+        assert!(
+            cell > 0.0 && cell.is_finite() && ceiling.is_finite(),
+            "grid cell/ceiling"
+        );
+        Self {
+            rows,
+            cols,
+            cell,
+            inv_cell: 1.0 / cell,
+            ceiling,
+            heights,
+        }
     }
 
     /// Samples `f` on a regular grid covering `extent` with about `cell` spacing (at most `max_nodes` per axis).
-    pub fn sample(extent: Extent, cell: f64, max_nodes: usize, f: impl Fn(f64, f64) -> f64) -> Self {
+    pub fn sample(
+        extent: Extent,
+        cell: f64,
+        max_nodes: usize,
+        f: impl Fn(f64, f64) -> f64,
+    ) -> Self {
         let n_for = |len: f64| ((len / cell).ceil() as usize + 1).clamp(2, max_nodes.max(2));
         let cols = n_for(extent.x);
         let rows = n_for(extent.y);
@@ -57,7 +75,10 @@ impl Grid {
     }
     /// The highest node of the grid.
     pub fn max_height(&self) -> f64 {
-        self.heights.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+        self.heights
+            .iter()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max)
     }
 
     #[inline]
@@ -78,7 +99,11 @@ impl Grid {
 
 impl Terrain for Grid {
     fn extent(&self) -> Extent {
-        Extent { x: (self.cols - 1) as f64 * self.cell, y: (self.rows - 1) as f64 * self.cell, z: self.ceiling }
+        Extent {
+            x: (self.cols - 1) as f64 * self.cell,
+            y: (self.rows - 1) as f64 * self.cell,
+            z: self.ceiling,
+        }
     }
 
     #[inline]
@@ -102,8 +127,12 @@ impl Terrain for Grid {
         let mut best: f64 = 0.0;
         for r in r0..=r1 {
             for c in c0..=c1 {
-                let gx = (self.at(r, c + 1) - self.at(r, c)).abs().max((self.at(r + 1, c + 1) - self.at(r + 1, c)).abs());
-                let gy = (self.at(r + 1, c) - self.at(r, c)).abs().max((self.at(r + 1, c + 1) - self.at(r, c + 1)).abs());
+                let gx = (self.at(r, c + 1) - self.at(r, c))
+                    .abs()
+                    .max((self.at(r + 1, c + 1) - self.at(r + 1, c)).abs());
+                let gy = (self.at(r + 1, c) - self.at(r, c))
+                    .abs()
+                    .max((self.at(r + 1, c + 1) - self.at(r, c + 1)).abs());
                 best = best.max(gx.hypot(gy));
             }
         }
@@ -125,15 +154,26 @@ mod tests {
     fn ramp() -> Grid {
         // h = 2x + 3y on a 3 x 4 grid with 10 m cells.
         let (rows, cols, cell) = (3, 4, 10.0);
-        let h = (0..rows).flat_map(|r| (0..cols).map(move |c| 2.0 * c as f64 * cell + 3.0 * r as f64 * cell)).collect();
+        let h = (0..rows)
+            .flat_map(|r| (0..cols).map(move |c| 2.0 * c as f64 * cell + 3.0 * r as f64 * cell))
+            .collect();
         Grid::new(rows, cols, cell, 500.0, h)
     }
 
     #[test]
     fn bilinear_interpolation_reproduces_a_plane_exactly() {
         let g = ramp();
-        for &(x, y) in &[(0.0, 0.0), (5.0, 5.0), (29.9, 19.9), (12.5, 7.25), (30.0, 20.0)] {
-            assert!((g.height(x, y) - (2.0 * x + 3.0 * y)).abs() < 1e-12, "at ({x},{y})");
+        for &(x, y) in &[
+            (0.0, 0.0),
+            (5.0, 5.0),
+            (29.9, 19.9),
+            (12.5, 7.25),
+            (30.0, 20.0),
+        ] {
+            assert!(
+                (g.height(x, y) - (2.0 * x + 3.0 * y)).abs() < 1e-12,
+                "at ({x},{y})"
+            );
         }
     }
 

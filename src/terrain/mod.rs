@@ -27,7 +27,9 @@ pub struct Extent {
 impl Extent {
     /// True when the point lies in the closed box.
     pub fn contains(&self, p: [f64; 3]) -> bool {
-        (0.0..=self.x).contains(&p[0]) && (0.0..=self.y).contains(&p[1]) && (0.0..=self.z).contains(&p[2])
+        (0.0..=self.x).contains(&p[0])
+            && (0.0..=self.y).contains(&p[1])
+            && (0.0..=self.z).contains(&p[2])
     }
     /// Length of the box diagonal.
     pub fn diagonal(&self) -> f64 {

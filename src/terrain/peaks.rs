@@ -30,7 +30,10 @@ const FIELD_MAX_NODES: usize = 1024;
 impl Peaks {
     /// Builds a peak terrain. The request parser has validated every value.
     pub fn new(extent: Extent, peaks: Vec<Peak>) -> Self {
-        assert!(peaks.iter().all(|p| p.spread[0] > 0.0 && p.spread[1] > 0.0), "peak spreads");
+        assert!(
+            peaks.iter().all(|p| p.spread[0] > 0.0 && p.spread[1] > 0.0),
+            "peak spreads"
+        );
         Self { extent, peaks }
     }
 
@@ -68,7 +71,11 @@ impl Terrain for Peaks {
                 let du = (p.center[0].clamp(x0, x1) - p.center[0]) / p.spread[0];
                 let dv = (p.center[1].clamp(y0, y1) - p.center[1]) / p.spread[1];
                 let r = (du * du + dv * dv).sqrt();
-                let f = if r <= std::f64::consts::FRAC_1_SQRT_2 { GAUSS_SLOPE_MAX } else { 2.0 * r * (-r * r).exp() };
+                let f = if r <= std::f64::consts::FRAC_1_SQRT_2 {
+                    GAUSS_SLOPE_MAX
+                } else {
+                    2.0 * r * (-r * r).exp()
+                };
                 p.height * f / p.spread[0].min(p.spread[1])
             })
             .sum()
@@ -105,7 +112,11 @@ impl Terrain for Peaks {
         Grid::new(rows, cols, d, self.extent.z, heights)
     }
     fn feature_scale(&self) -> f64 {
-        let s = self.peaks.iter().flat_map(|p| p.spread).fold(f64::INFINITY, f64::min);
+        let s = self
+            .peaks
+            .iter()
+            .flat_map(|p| p.spread)
+            .fold(f64::INFINITY, f64::min);
         if s.is_finite() {
             s
         } else {
@@ -119,8 +130,19 @@ mod tests {
     use super::*;
 
     fn one_peak() -> Peaks {
-        let e = Extent { x: 100.0, y: 100.0, z: 400.0 };
-        Peaks::new(e, vec![Peak { center: [40.0, 50.0], height: 100.0, spread: [10.0, 5.0] }])
+        let e = Extent {
+            x: 100.0,
+            y: 100.0,
+            z: 400.0,
+        };
+        Peaks::new(
+            e,
+            vec![Peak {
+                center: [40.0, 50.0],
+                height: 100.0,
+                spread: [10.0, 5.0],
+            }],
+        )
     }
 
     #[test]
@@ -148,7 +170,11 @@ mod tests {
                 let gx = (t.height(x + h, y) - t.height(x - h, y)) / (2.0 * h);
                 let gy = (t.height(x, y + h) - t.height(x, y - h)) / (2.0 * h);
                 let b = t.slope_bound(x, y, x, y);
-                assert!(gx.hypot(gy) <= b * (1.0 + 1e-9) + 1e-9, "({x},{y}) {} > {b}", gx.hypot(gy));
+                assert!(
+                    gx.hypot(gy) <= b * (1.0 + 1e-9) + 1e-9,
+                    "({x},{y}) {} > {b}",
+                    gx.hypot(gy)
+                );
             }
         }
     }

@@ -25,8 +25,17 @@ use crate::optim::{ops, Ctx, Init, Optimizer, Population};
 
 /// ACGWO's parameters.
 pub const PARAMS: &[ParamInfo] = &[
-    flag("chaotic_init", true, "logistic-map initial population (false: uniform, i.e. plain GWO)"),
-    choice("a_schedule", "linear", &["linear", "exp"], "decay of a from 2 to 0: linear (seed Table 4) or exponential (Valdecy ACGWO)"),
+    flag(
+        "chaotic_init",
+        true,
+        "logistic-map initial population (false: uniform, i.e. plain GWO)",
+    ),
+    choice(
+        "a_schedule",
+        "linear",
+        &["linear", "exp"],
+        "decay of a from 2 to 0: linear (seed Table 4) or exponential (Valdecy ACGWO)",
+    ),
 ];
 
 /// ACGWO state.
@@ -97,7 +106,11 @@ impl Optimizer for Acgwo {
     fn step(&mut self, ctx: &mut Ctx<'_>) {
         let (n, d) = (self.f.len(), self.d);
         let t = ctx.frac_start;
-        let a = if self.exp_schedule { 2.0 - 2.0 * (t.exp() - 1.0) / (std::f64::consts::E - 1.0) } else { 2.0 - 2.0 * t };
+        let a = if self.exp_schedule {
+            2.0 - 2.0 * (t.exp() - 1.0) / (std::f64::consts::E - 1.0)
+        } else {
+            2.0 - 2.0 * t
+        };
         for i in 0..n {
             for j in 0..d {
                 let xij = self.x[i * d + j];

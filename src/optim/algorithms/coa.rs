@@ -28,8 +28,20 @@ use std::f64::consts::PI;
 
 /// COA's parameters.
 pub const PARAMS: &[ParamInfo] = &[
-    number("c1", 0.2, 0.0, 2.0, "food-intake scale C1 (Eq. 4; seed Table 4 c1 = 0.2)"),
-    number("c3", 3.0, 0.1, 10.0, "food-size constant C3 (seed Table 4 c2 = 3)"),
+    number(
+        "c1",
+        0.2,
+        0.0,
+        2.0,
+        "food-intake scale C1 (Eq. 4; seed Table 4 c1 = 0.2)",
+    ),
+    number(
+        "c3",
+        3.0,
+        0.1,
+        10.0,
+        "food-size constant C3 (seed Table 4 c2 = 3)",
+    ),
     number("mu", 25.0, 0.0, 50.0, "optimal temperature μ (Eq. 4)"),
     number("sigma", 3.0, 0.1, 20.0, "temperature spread σ (Eq. 4)"),
 ];
@@ -80,7 +92,9 @@ impl Optimizer for Coa {
     }
     fn init(&mut self, _ctx: &mut Ctx<'_>, pop: Population) {
         self.d = pop.dim;
-        let k = (0..pop.len()).min_by(|&a, &b| pop.f[a].total_cmp(&pop.f[b])).unwrap_or(0);
+        let k = (0..pop.len())
+            .min_by(|&a, &b| pop.f[a].total_cmp(&pop.f[b]))
+            .unwrap_or(0);
         self.xg = pop.row(k).to_vec();
         self.fg = pop.f[k];
         self.xl = self.xg.clone();
@@ -100,22 +114,31 @@ impl Optimizer for Coa {
         }
         self.food.copy_from_slice(&self.xg);
         let mut f_food = self.fg;
-        let p = self.c1 * (1.0 / ((2.0 * PI).sqrt() * self.sigma)) * (-(temp - self.mu).powi(2) / (2.0 * self.sigma * self.sigma)).exp(); // Eq. 4
+        let p = self.c1
+            * (1.0 / ((2.0 * PI).sqrt() * self.sigma))
+            * (-(temp - self.mu).powi(2) / (2.0 * self.sigma * self.sigma)).exp(); // Eq. 4
         for i in 0..n {
             let r = i * d..(i + 1) * d;
             if temp > 30.0 {
                 if ops::uniform(ctx.rng) < 0.5 {
                     for j in r {
-                        self.xn[j] = self.x[j] + c2 * ops::uniform(ctx.rng) * (self.shade[j - i * d] - self.x[j]); // Eq. 6
+                        self.xn[j] = self.x[j]
+                            + c2 * ops::uniform(ctx.rng) * (self.shade[j - i * d] - self.x[j]);
+                        // Eq. 6
                     }
                 } else {
                     for j in r {
                         let z = (ops::uniform(ctx.rng) * (n - 1) as f64).round() as usize;
-                        self.xn[j] = self.x[j] - self.x[z * d + j - i * d] + self.shade[j - i * d]; // Eq. 8–9
+                        self.xn[j] = self.x[j] - self.x[z * d + j - i * d] + self.shade[j - i * d];
+                        // Eq. 8–9
                     }
                 }
             } else {
-                let ratio = if f_food != 0.0 { self.f[i] / f_food } else { 1.0 };
+                let ratio = if f_food != 0.0 {
+                    self.f[i] / f_food
+                } else {
+                    1.0
+                };
                 let q = self.c3 * ops::uniform(ctx.rng) * ratio; // Eq. 11
                 if q > (self.c3 + 1.0) / 2.0 {
                     let shrink = (-1.0 / q).exp(); // Eq. 12
@@ -125,12 +148,17 @@ impl Optimizer for Coa {
                     f_food = ctx.eval(&self.food);
                     for j in r {
                         let (u1, u2) = (ops::uniform(ctx.rng), ops::uniform(ctx.rng));
-                        self.xn[j] = self.x[j] + self.food[j - i * d] * p * ((2.0 * PI * u1).cos() - (2.0 * PI * u2).sin()); // Eq. 13
+                        self.xn[j] = self.x[j]
+                            + self.food[j - i * d]
+                                * p
+                                * ((2.0 * PI * u1).cos() - (2.0 * PI * u2).sin());
+                        // Eq. 13
                     }
                 } else {
                     for j in r {
                         let u = ops::uniform(ctx.rng);
-                        self.xn[j] = (self.x[j] - self.food[j - i * d]) * p + p * u * self.x[j]; // Eq. 14
+                        self.xn[j] = (self.x[j] - self.food[j - i * d]) * p + p * u * self.x[j];
+                        // Eq. 14
                     }
                 }
             }
@@ -145,7 +173,8 @@ impl Optimizer for Coa {
                 best_trial = i;
             }
         }
-        self.xl.copy_from_slice(&self.xn[best_trial * d..(best_trial + 1) * d]);
+        self.xl
+            .copy_from_slice(&self.xn[best_trial * d..(best_trial + 1) * d]);
         for i in 0..n {
             if self.fnew[i] < self.f[i] {
                 self.f[i] = self.fnew[i];

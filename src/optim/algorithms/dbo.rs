@@ -65,19 +65,71 @@ use std::f64::consts::PI;
 
 /// Parameters shared by every DBO variant (the variant fixes the three strategy flags).
 pub const PARAMS: &[ParamInfo] = &[
-    number("k", 0.3, 0.0, 1.0, "deflection coefficient k (Eq. 21); seed Table 4: 0.3, DBO.m: 0.1"),
-    number("b", 1.0, 0.0, 2.0, "weight b of Δx = |x − X_w| (Eq. 21); seed Table 4: 1, DBO.m: 0.3"),
+    number(
+        "k",
+        0.3,
+        0.0,
+        1.0,
+        "deflection coefficient k (Eq. 21); seed Table 4: 0.3, DBO.m: 0.1",
+    ),
+    number(
+        "b",
+        1.0,
+        0.0,
+        2.0,
+        "weight b of Δx = |x − X_w| (Eq. 21); seed Table 4: 1, DBO.m: 0.3",
+    ),
     number("s", 0.5, 0.0, 2.0, "thief step S (Eq. 30/39)"),
-    number("lambda", 0.1, 0.0, 1.0, "probability that α = −1 (Eq. 35, φ)"),
-    number("st", 0.9, 0.0, 1.0, "threshold ST: roll when ξ < ST, else dance/golden sine"),
+    number(
+        "lambda",
+        0.1,
+        0.0,
+        1.0,
+        "probability that α = −1 (Eq. 35, φ)",
+    ),
+    number(
+        "st",
+        0.9,
+        0.0,
+        1.0,
+        "threshold ST: roll when ξ < ST, else dance/golden sine",
+    ),
     number("omega_max", 0.96, 0.0, 2.0, "ω_max of Eq. 38"),
     number("omega_min", 0.2, 0.0, 2.0, "ω_min of Eq. 38"),
-    choice("rank_weight", "literal", &["literal", "inverted"], "A-1: w = (rank−1)/(N−1), rank 1 = best (literal) or 1 − that (inverted)"),
-    choice("omega", "literal", &["literal", "textual"], "A-3: Eq. 38 as printed, or (ω_max−ω_min)cos(πt/2T)+ω_min"),
-    flag("xi_per_beetle", false, "G-4: draw ξ per roller instead of once per iteration"),
-    flag("golden_r_correlated", false, "G-3: R1 = 2πr, R2 = πr from one r (GoldSA.m)"),
-    flag("dance_bug_compat", false, "D-3: reproduce DBO.m's ineffective 90°/180° guard"),
-    integer("lhs_maximin_iters", 1, 1, 20, "LHS designs tried, best by maximin distance (1 = Eq. 31 as printed, 5 ≈ MATLAB lhsdesign)"),
+    choice(
+        "rank_weight",
+        "literal",
+        &["literal", "inverted"],
+        "A-1: w = (rank−1)/(N−1), rank 1 = best (literal) or 1 − that (inverted)",
+    ),
+    choice(
+        "omega",
+        "literal",
+        &["literal", "textual"],
+        "A-3: Eq. 38 as printed, or (ω_max−ω_min)cos(πt/2T)+ω_min",
+    ),
+    flag(
+        "xi_per_beetle",
+        false,
+        "G-4: draw ξ per roller instead of once per iteration",
+    ),
+    flag(
+        "golden_r_correlated",
+        false,
+        "G-3: R1 = 2πr, R2 = πr from one r (GoldSA.m)",
+    ),
+    flag(
+        "dance_bug_compat",
+        false,
+        "D-3: reproduce DBO.m's ineffective 90°/180° guard",
+    ),
+    integer(
+        "lhs_maximin_iters",
+        1,
+        1,
+        20,
+        "LHS designs tried, best by maximin distance (1 = Eq. 31 as printed, 5 ≈ MATLAB lhsdesign)",
+    ),
 ];
 
 /// Which of HMSDBO's three strategies are on.
@@ -201,7 +253,8 @@ impl Dbo {
         let pfit = &self.pfit;
         self.order.clear();
         self.order.extend(0..self.n);
-        self.order.sort_unstable_by(|&a, &b| pfit[a].total_cmp(&pfit[b]).then(a.cmp(&b)));
+        self.order
+            .sort_unstable_by(|&a, &b| pfit[a].total_cmp(&pfit[b]).then(a.cmp(&b)));
         let denom = (self.n.max(2) - 1) as f64;
         for (rank0, &i) in self.order.iter().enumerate() {
             let w = rank0 as f64 / denom;
@@ -222,7 +275,9 @@ impl Optimizer for Dbo {
 
     fn init_strategy(&self) -> Init {
         if self.strat.lhs {
-            Init::Lhs { maximin_iters: self.lhs_maximin_iters }
+            Init::Lhs {
+                maximin_iters: self.lhs_maximin_iters,
+            }
         } else {
             Init::Uniform
         }
@@ -242,7 +297,14 @@ impl Optimizer for Dbo {
         self.fmin = self.pfit[best];
         self.order = Vec::with_capacity(self.n);
         self.weight = vec![1.0; self.n];
-        for v in [&mut self.xw, &mut self.xstar, &mut self.lbs, &mut self.ubs, &mut self.lbb, &mut self.ubb] {
+        for v in [
+            &mut self.xw,
+            &mut self.xstar,
+            &mut self.lbs,
+            &mut self.ubs,
+            &mut self.lbb,
+            &mut self.ubb,
+        ] {
             *v = vec![0.0; self.d];
         }
     }
@@ -262,13 +324,23 @@ impl Optimizer for Dbo {
         // 2. rollers
         let (theta1, theta2) = (-PI + 2.0 * PI * (1.0 - TAU), -PI + 2.0 * PI * TAU); // Eq. 36
         for i in 0..n_roll {
-            let xi = if self.xi_per_beetle { ops::uniform(ctx.rng) } else { xi_iter };
+            let xi = if self.xi_per_beetle {
+                ops::uniform(ctx.rng)
+            } else {
+                xi_iter
+            };
             let r = i * d..(i + 1) * d;
             if xi < self.st {
                 // Eq. 21 / 33 (G-1: X_i(t−1) = XX), α by Eq. 35
-                let alpha = if ops::uniform(ctx.rng) > self.lambda { 1.0 } else { -1.0 };
+                let alpha = if ops::uniform(ctx.rng) > self.lambda {
+                    1.0
+                } else {
+                    -1.0
+                };
                 for j in r {
-                    self.x[j] = self.px[j] + alpha * self.k * self.xx[j] + self.b * (self.px[j] - self.xw[j - i * d]).abs();
+                    self.x[j] = self.px[j]
+                        + alpha * self.k * self.xx[j]
+                        + self.b * (self.px[j] - self.xw[j - i * d]).abs();
                 }
             } else if self.strat.golden_sine {
                 // Eq. 34
@@ -281,7 +353,8 @@ impl Optimizer for Dbo {
                 let (s1, a1) = (r1.sin(), r1.sin().abs());
                 for j in r {
                     let xbj = self.xb[j - i * d];
-                    self.x[j] = self.px[j] * a1 - r2 * s1 * (theta1 * xbj - theta2 * self.px[j]).abs();
+                    self.x[j] =
+                        self.px[j] * a1 - r2 * s1 * (theta1 * xbj - theta2 * self.px[j]).abs();
                 }
             } else {
                 // Eq. 23, tangent dance; D-3
@@ -300,7 +373,8 @@ impl Optimizer for Dbo {
         }
         // 3. X*, R and the regions (Eqs. 24, 25, 27, 28 with D-2)
         let best_trial = Self::argbest(&self.fit, |a, b| a < b);
-        self.xstar.copy_from_slice(Self::row(&self.x, best_trial, d));
+        self.xstar
+            .copy_from_slice(Self::row(&self.x, best_trial, d));
         let rr = 1.0 - ctx.frac_end;
         for j in 0..d {
             self.lbs[j] = (self.xstar[j] * (1.0 - rr)).max(lo[j]).min(hi[j]);
@@ -318,11 +392,16 @@ impl Optimizer for Dbo {
         };
         // 4a. brood balls, Eq. 26 / 37, clamped to the spawning region
         for i in n_roll..n_roll + n_brood {
-            let wi = if self.strat.adaptive_weights { self.weight[i] } else { 1.0 };
+            let wi = if self.strat.adaptive_weights {
+                self.weight[i]
+            } else {
+                1.0
+            };
             for j in 0..d {
                 let (b1, b2) = (ops::uniform(ctx.rng), ops::uniform(ctx.rng));
                 let p = self.px[i * d + j];
-                self.x[i * d + j] = wi * self.xstar[j] + b1 * (p - self.lbs[j]) + b2 * (p - self.ubs[j]);
+                self.x[i * d + j] =
+                    wi * self.xstar[j] + b1 * (p - self.lbs[j]) + b2 * (p - self.ubs[j]);
             }
             ops::clamp(&mut self.x[i * d..(i + 1) * d], &self.lbs, &self.ubs);
             self.evaluate(ctx, i);
@@ -340,11 +419,16 @@ impl Optimizer for Dbo {
         }
         // 4c. thieves, Eq. 30 / 39 (A-4 grouping)
         for i in n_roll + n_brood + n_small..self.n {
-            let wi = if self.strat.adaptive_weights { self.weight[i] } else { 1.0 };
+            let wi = if self.strat.adaptive_weights {
+                self.weight[i]
+            } else {
+                1.0
+            };
             for j in 0..d {
                 let g = ops::normal(ctx.rng);
                 let p = self.px[i * d + j];
-                self.x[i * d + j] = wi * self.xb[j] + self.s * g * ((p - omega * self.xstar[j]).abs() + (p - self.xb[j]).abs());
+                self.x[i * d + j] = wi * self.xb[j]
+                    + self.s * g * ((p - omega * self.xstar[j]).abs() + (p - self.xb[j]).abs());
             }
             ops::clamp(&mut self.x[i * d..(i + 1) * d], lo, hi);
             self.evaluate(ctx, i);

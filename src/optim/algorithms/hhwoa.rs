@@ -66,7 +66,8 @@ impl Hhwoa {
     }
 
     fn pick(&self, u: f64) -> usize {
-        let w: [f64; HEURISTICS] = std::array::from_fn(|h| (self.success[h] + 1.0) / (self.tries[h] + 2.0));
+        let w: [f64; HEURISTICS] =
+            std::array::from_fn(|h| (self.success[h] + 1.0) / (self.tries[h] + 2.0));
         let total: f64 = w.iter().sum();
         let mut acc = 0.0;
         for (h, wh) in w.iter().enumerate() {
@@ -95,7 +96,9 @@ impl Optimizer for Hhwoa {
     }
     fn init(&mut self, _ctx: &mut Ctx<'_>, pop: Population) {
         self.d = pop.dim;
-        let k = (0..pop.len()).min_by(|&a, &b| pop.f[a].total_cmp(&pop.f[b])).unwrap_or(0);
+        let k = (0..pop.len())
+            .min_by(|&a, &b| pop.f[a].total_cmp(&pop.f[b]))
+            .unwrap_or(0);
         self.best = pop.row(k).to_vec();
         self.best_f = pop.f[k];
         self.trial = vec![0.0; pop.dim];
@@ -118,7 +121,8 @@ impl Optimizer for Hhwoa {
             match h {
                 0 => {
                     for j in 0..d {
-                        self.trial[j] = self.best[j] - big_a * (c * self.best[j] - self.x[xi + j]).abs();
+                        self.trial[j] =
+                            self.best[j] - big_a * (c * self.best[j] - self.x[xi + j]).abs();
                     }
                 }
                 1 => {
@@ -139,12 +143,24 @@ impl Optimizer for Hhwoa {
                     let r1 = Self::other(ctx, n, &[i]);
                     let r2 = Self::other(ctx, n, &[i, r1]);
                     let jr = ops::int(ctx.rng, 0, d - 1);
-                    let r3 = if h == 3 { Self::other(ctx, n, &[i, r1, r2]) } else { usize::MAX };
+                    let r3 = if h == 3 {
+                        Self::other(ctx, n, &[i, r1, r2])
+                    } else {
+                        usize::MAX
+                    };
                     for j in 0..d {
-                        let base = if h == 3 { self.x[r1 * d + j] } else { self.best[j] };
+                        let base = if h == 3 {
+                            self.x[r1 * d + j]
+                        } else {
+                            self.best[j]
+                        };
                         let (p, q) = if h == 3 { (r2, r3) } else { (r1, r2) };
                         let m = base + self.f_scale * (self.x[p * d + j] - self.x[q * d + j]);
-                        self.trial[j] = if ops::uniform(ctx.rng) < self.cr || j == jr { m } else { self.x[xi + j] };
+                        self.trial[j] = if ops::uniform(ctx.rng) < self.cr || j == jr {
+                            m
+                        } else {
+                            self.x[xi + j]
+                        };
                     }
                 }
             }

@@ -24,7 +24,13 @@ use crate::optim::{ops, Ctx, Optimizer, Population};
 use std::f64::consts::PI;
 
 /// WOA's parameters.
-pub const PARAMS: &[ParamInfo] = &[number("b", 1.0, 0.0, 5.0, "spiral constant b (seed Table 4: 1)")];
+pub const PARAMS: &[ParamInfo] = &[number(
+    "b",
+    1.0,
+    0.0,
+    5.0,
+    "spiral constant b (seed Table 4: 1)",
+)];
 
 /// WOA state.
 pub struct Woa {
@@ -39,7 +45,14 @@ pub struct Woa {
 impl Woa {
     /// WOA with validated parameters.
     pub fn new(p: &ParamSet) -> Self {
-        Self { b: p.num("b"), d: 0, x: vec![], f: vec![], leader: vec![], leader_f: f64::INFINITY }
+        Self {
+            b: p.num("b"),
+            d: 0,
+            x: vec![],
+            f: vec![],
+            leader: vec![],
+            leader_f: f64::INFINITY,
+        }
     }
 }
 
@@ -49,7 +62,9 @@ impl Optimizer for Woa {
     }
     fn init(&mut self, _ctx: &mut Ctx<'_>, pop: Population) {
         self.d = pop.dim;
-        let k = (0..pop.len()).min_by(|&a, &b| pop.f[a].total_cmp(&pop.f[b])).unwrap_or(0);
+        let k = (0..pop.len())
+            .min_by(|&a, &b| pop.f[a].total_cmp(&pop.f[b]))
+            .unwrap_or(0);
         self.leader = pop.row(k).to_vec();
         self.leader_f = pop.f[k];
         self.x = pop.x;

@@ -1,0 +1,135 @@
+//! Service settings: code defaults (mirrored, and tested equal, in `config/default.toml`), then an
+//! optional TOML file (`--config FILE` or `UAVPLAN_CONFIG`), then `UAVPLAN_…` environment variables
+//! (`__` separates nested keys: `UAVPLAN_LIMITS__MAX_POPULATION=100`), then command-line flags.
+
+use crate::scenario::Limits;
+use figment::providers::{Env, Format, Serialized, Toml};
+use figment::Figment;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// Every setting of the service.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Settings {
+    /// Listen address. Default `127.0.0.1:8080` (loopback only); a container sets `0.0.0.0:8080`.
+    pub bind: String,
+    /// Jobs that run at once (0 = the number of cores).
+    pub workers: usize,
+    /// Jobs that may wait for a worker; beyond that submits get 503 with Retry-After.
+    pub queue_capacity: usize,
+    /// Seconds a finished job stays readable; 404 after.
+    pub job_ttl_s: u64,
+    /// Default and largest wall-clock budget of one job's optimizer (s).
+    pub job_timeout_s: f64,
+    /// Largest request body (bytes); larger bodies get 413.
+    pub max_body_bytes: usize,
+    /// Timeout for producing a response head (s); not applied to event streams.
+    pub request_timeout_s: f64,
+    /// Longest `wait` a client may ask for on submit (s).
+    pub max_wait_s: f64,
+    /// On SIGTERM, how long running jobs may take to finish before they are cancelled (s).
+    pub shutdown_grace_s: f64,
+    /// Interval of SSE keep-alive comments (s).
+    pub sse_keepalive_s: f64,
+    /// Minimum interval between SSE progress events (ms).
+    pub sse_progress_interval_ms: u64,
+    /// Log format: `text` or `json`.
+    pub log_format: String,
+    /// Log filter (tracing `EnvFilter` syntax); `RUST_LOG` overrides it.
+    pub log_filter: String,
+    /// Allowed CORS origins (`["*"]` for any; empty = no CORS headers).
+    pub cors_origins: Vec<String>,
+    /// Request limits.
+    pub limits: Limits,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            bind: "127.0.0.1:8080".into(),
+            workers: 0,
+            queue_capacity: 64,
+            job_ttl_s: 3600,
+            job_timeout_s: 60.0,
+            max_body_bytes: 8 * 1024 * 1024,
+            request_timeout_s: 30.0,
+            max_wait_s: 60.0,
+            shutdown_grace_s: 20.0,
+            sse_keepalive_s: 15.0,
+            sse_progress_interval_ms: 100,
+            log_format: "text".into(),
+            log_filter: "info,uavplan=info,tower_http=info".into(),
+            cors_origins: vec![],
+            limits: Limits::default(),
+        }
+    }
+}
+
+impl Settings {
+    /// Defaults ← `file` (if any) ← `UAVPLAN_*` environment.
+    pub fn load(file: Option<&Path>) -> Result<Self, String> {
+        let mut f = Figment::from(Serialized::defaults(Settings::default()));
+        if let Some(p) = file {
+            if !p.exists() {
+                return Err(format!("config file {} does not exist", p.display()));
+            }
+            f = f.merge(Toml::file(p));
+        }
+        f = f.merge(Env::prefixed("UAVPLAN_").ignore(&["CONFIG"]).split("__"));
+        let s: Settings = f.extract().map_err(|e| e.to_string())?;
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Checks values that serde cannot.
+    pub fn validate(&self) -> Result<(), String> {
+        if self.bind.parse::<std::net::SocketAddr>().is_err() {
+            return Err(format!(
+                "bind = {:?} is not an address like 127.0.0.1:8080",
+                self.bind
+            ));
+        }
+        if self.queue_capacity == 0 {
+            return Err("queue_capacity must be at least 1".into());
+        }
+        if !(self.job_timeout_s > 0.0 && self.job_timeout_s <= self.limits.max_duration_s) {
+            return Err(format!(
+                "job_timeout_s = {} must be in (0, limits.max_duration_s = {}]",
+                self.job_timeout_s, self.limits.max_duration_s
+            ));
+        }
+        if !["text", "json"].contains(&self.log_format.as_str()) {
+            return Err(format!(
+                "log_format = {:?} must be \"text\" or \"json\"",
+                self.log_format
+            ));
+        }
+        Ok(())
+    }
+
+    /// Workers after resolving 0 to the number of cores.
+    pub fn worker_count(&self) -> usize {
+        if self.workers == 0 {
+            std::thread::available_parallelism()
+                .map(|n| n.get())
+                .unwrap_or(2)
+        } else {
+            self.workers
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_committed_default_config_file_equals_the_code_defaults() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("config/default.toml");
+        let from_file: Settings = Figment::from(Toml::file(&path))
+            .extract()
+            .expect("config/default.toml parses");
+        assert_eq!(from_file, Settings::default());
+    }
+}

@@ -1,0 +1,176 @@
+//! The one API error type, rendered as RFC 9457 `application/problem+json`. The `request_id` member is
+//! added by the request-id middleware ([`super::add_request_id`]) so that every problem carries it.
+
+use crate::invalid::FieldError;
+use axum::http::{header, HeaderValue, StatusCode};
+use axum::response::{IntoResponse, Response};
+use serde::Serialize;
+use utoipa::ToSchema;
+
+/// An RFC 9457 problem document.
+#[derive(Clone, Debug, Serialize, ToSchema)]
+pub struct Problem {
+    /// Problem type URI.
+    #[serde(rename = "type")]
+    pub kind: String,
+    /// Short summary of the problem type.
+    pub title: String,
+    /// HTTP status.
+    pub status: u16,
+    /// What went wrong in this occurrence.
+    pub detail: String,
+    /// Stable machine-readable code.
+    pub code: &'static str,
+    /// The request id (`x-request-id`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub request_id: Option<String>,
+    /// Invalid fields, for validation problems.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub errors: Vec<FieldError>,
+}
+
+/// Every way a request can fail.
+#[derive(Debug)]
+pub enum ApiError {
+    /// 400: the body is not JSON.
+    MalformedJson(String),
+    /// 415: wrong content type.
+    UnsupportedMediaType(String),
+    /// 413: body over the configured size.
+    TooLarge(usize),
+    /// 422: JSON of the wrong shape (unknown field, wrong type).
+    BadShape(String),
+    /// 422: values that fail validation.
+    Invalid(Vec<FieldError>),
+    /// 422: a configured limit was exceeded.
+    LimitExceeded(Vec<FieldError>),
+    /// 400: a bad query parameter or header.
+    BadParameter(String),
+    /// 404: no such job (never existed, evicted, or another tenant's).
+    NotFound(String),
+    /// 409: the job is in a state that does not allow this.
+    Conflict(String),
+    /// 503: queue full or shutting down.
+    Unavailable {
+        /// What is unavailable.
+        detail: String,
+        /// Seconds for the Retry-After header.
+        retry_after_s: u64,
+    },
+    /// 500: a bug; details are logged, not shown.
+    Internal(String),
+}
+
+impl ApiError {
+    fn parts(&self) -> (StatusCode, &'static str, &'static str) {
+        match self {
+            Self::MalformedJson(_) => (
+                StatusCode::BAD_REQUEST,
+                "malformed_json",
+                "Request body is not valid JSON",
+            ),
+            Self::UnsupportedMediaType(_) => (
+                StatusCode::UNSUPPORTED_MEDIA_TYPE,
+                "unsupported_media_type",
+                "Unsupported media type",
+            ),
+            Self::TooLarge(_) => (
+                StatusCode::PAYLOAD_TOO_LARGE,
+                "body_too_large",
+                "Request body too large",
+            ),
+            Self::BadShape(_) => (
+                StatusCode::UNPROCESSABLE_ENTITY,
+                "invalid_request",
+                "Request does not match the schema",
+            ),
+            Self::Invalid(_) => (
+                StatusCode::UNPROCESSABLE_ENTITY,
+                "invalid_request",
+                "Request is invalid",
+            ),
+            Self::LimitExceeded(_) => (
+                StatusCode::UNPROCESSABLE_ENTITY,
+                "limit_exceeded",
+                "Request exceeds a configured limit",
+            ),
+            Self::BadParameter(_) => (
+                StatusCode::BAD_REQUEST,
+                "bad_parameter",
+                "Bad query parameter or header",
+            ),
+            Self::NotFound(_) => (StatusCode::NOT_FOUND, "not_found", "Not found"),
+            Self::Conflict(_) => (StatusCode::CONFLICT, "conflict", "Conflict"),
+            Self::Unavailable { .. } => (
+                StatusCode::SERVICE_UNAVAILABLE,
+                "unavailable",
+                "Service unavailable",
+            ),
+            Self::Internal(_) => (
+                StatusCode::INTERNAL_SERVER_ERROR,
+                "internal",
+                "Internal error",
+            ),
+        }
+    }
+
+    /// The problem document.
+    pub fn problem(&self) -> Problem {
+        let (status, code, title) = self.parts();
+        let (detail, errors) = match self {
+            Self::Invalid(e) | Self::LimitExceeded(e) => {
+                let d = if e.len() == 1 {
+                    format!("{}: {}", e[0].pointer, e[0].detail)
+                } else {
+                    format!("{} fields failed validation", e.len())
+                };
+                (d, e.clone())
+            }
+            Self::TooLarge(n) => (
+                format!("the request body exceeds the limit max_body_bytes = {n}"),
+                vec![],
+            ),
+            Self::Internal(_) => (
+                "something went wrong; the request id identifies it in the logs".into(),
+                vec![],
+            ),
+            Self::MalformedJson(d)
+            | Self::UnsupportedMediaType(d)
+            | Self::BadShape(d)
+            | Self::BadParameter(d)
+            | Self::NotFound(d)
+            | Self::Conflict(d) => (d.clone(), vec![]),
+            Self::Unavailable { detail, .. } => (detail.clone(), vec![]),
+        };
+        Problem {
+            kind: format!("https://uavplan.dev/problems/{}", code.replace('_', "-")),
+            title: title.into(),
+            status: status.as_u16(),
+            detail,
+            code,
+            request_id: None,
+            errors,
+        }
+    }
+}
+
+impl IntoResponse for ApiError {
+    fn into_response(self) -> Response {
+        if let Self::Internal(e) = &self {
+            tracing::error!(error = %e, "internal error");
+        }
+        let p = self.problem();
+        let status = StatusCode::from_u16(p.status).unwrap_or(StatusCode::INTERNAL_SERVER_ERROR);
+        let body = serde_json::to_vec(&p).unwrap_or_default();
+        let mut r = (status, body).into_response();
+        r.headers_mut().insert(
+            header::CONTENT_TYPE,
+            HeaderValue::from_static("application/problem+json"),
+        );
+        if let Self::Unavailable { retry_after_s, .. } = self {
+            r.headers_mut()
+                .insert(header::RETRY_AFTER, HeaderValue::from(retry_after_s));
+        }
+        r
+    }
+}

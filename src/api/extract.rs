@@ -1,0 +1,40 @@
+//! `ApiJson<T>`: axum's JSON extractor with every rejection turned into an [`ApiError`] problem.
+
+use super::error::ApiError;
+use axum::extract::rejection::JsonRejection;
+use axum::extract::{FromRequest, Request};
+use axum::http::StatusCode;
+
+/// JSON body whose rejections are RFC 9457 problems.
+pub struct ApiJson<T>(pub T);
+
+impl<S, T> FromRequest<S> for ApiJson<T>
+where
+    axum::Json<T>: FromRequest<S, Rejection = JsonRejection>,
+    S: Send + Sync,
+{
+    type Rejection = ApiError;
+
+    async fn from_request(req: Request, state: &S) -> Result<Self, Self::Rejection> {
+        let limit = req.extensions().get::<BodyLimit>().map_or(0, |l| l.0);
+        match axum::Json::<T>::from_request(req, state).await {
+            Ok(axum::Json(v)) => Ok(Self(v)),
+            Err(r) => Err(match &r {
+                JsonRejection::MissingJsonContentType(_) => ApiError::UnsupportedMediaType(
+                    "expected `Content-Type: application/json`".into(),
+                ),
+                JsonRejection::JsonSyntaxError(e) => ApiError::MalformedJson(e.body_text()),
+                JsonRejection::JsonDataError(e) => ApiError::BadShape(e.body_text()),
+                JsonRejection::BytesRejection(_) if r.status() == StatusCode::PAYLOAD_TOO_LARGE => {
+                    ApiError::TooLarge(limit)
+                }
+                _ if r.status() == StatusCode::PAYLOAD_TOO_LARGE => ApiError::TooLarge(limit),
+                _ => ApiError::MalformedJson(r.body_text()),
+            }),
+        }
+    }
+}
+
+/// The configured body limit, put into request extensions so the rejection can name it.
+#[derive(Clone, Copy, Debug)]
+pub struct BodyLimit(pub usize);

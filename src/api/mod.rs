@@ -1,0 +1,234 @@
+//! The HTTP service (axum). `app(state)` builds the router (tests use it on 127.0.0.1:0);
+//! [`serve`] adds the listener, eviction, and SIGTERM/Ctrl-C draining.
+//!
+//! Map: [`config`] settings · [`error`] the one problem+json error · [`extract`] JSON extractor ·
+//! [`jobs`] queue, store and the worker (the only planner caller) · [`routes`] thin handlers ·
+//! [`metrics`] Prometheus text · [`openapi`] the spec.
+
+pub mod config;
+pub mod error;
+pub mod extract;
+pub mod jobs;
+pub mod metrics;
+pub mod openapi;
+pub mod routes;
+
+use axum::extract::{DefaultBodyLimit, MatchedPath, Request, State};
+use axum::http::{header, HeaderValue, StatusCode};
+use axum::middleware::{self, Next};
+use axum::response::{IntoResponse, Response};
+use axum::routing::{get, post};
+use axum::Router;
+use config::Settings;
+use jobs::{Jobs, MemoryStore};
+use metrics::Metrics;
+use std::sync::Arc;
+use std::time::Duration;
+use tower_http::compression::CompressionLayer;
+use tower_http::cors::{AllowOrigin, CorsLayer};
+use tower_http::request_id::{
+    MakeRequestUuid, PropagateRequestIdLayer, RequestId, SetRequestIdLayer,
+};
+use tower_http::timeout::TimeoutLayer;
+use tower_http::trace::TraceLayer;
+
+/// Shared state of the handlers (cheap to clone).
+#[derive(Clone)]
+pub struct AppState {
+    /// The job service.
+    pub jobs: Arc<Jobs>,
+}
+
+impl AppState {
+    /// State with an in-memory store.
+    pub fn new(settings: Settings) -> Self {
+        Self {
+            jobs: Jobs::new(
+                settings,
+                Arc::new(MemoryStore::default()),
+                Arc::new(Metrics::default()),
+            ),
+        }
+    }
+}
+
+/// Adds `request_id` to every problem+json body and counts the response.
+async fn add_request_id(State(st): State<AppState>, req: Request, next: Next) -> Response {
+    let rid = req
+        .extensions()
+        .get::<RequestId>()
+        .and_then(|r| r.header_value().to_str().ok())
+        .map(str::to_string);
+    let route = req
+        .extensions()
+        .get::<MatchedPath>()
+        .map_or("unmatched".to_string(), |m| m.as_str().to_string());
+    let method = req.method().to_string();
+    let limit = st.jobs.settings().max_body_bytes;
+    let mut req = req;
+    req.extensions_mut().insert(extract::BodyLimit(limit));
+    let res = next.run(req).await;
+    st.jobs.metrics.http(&method, &route, res.status().as_u16());
+    let is_problem = res
+        .headers()
+        .get(header::CONTENT_TYPE)
+        .is_some_and(|v| v.as_bytes().starts_with(b"application/problem+json"));
+    if !is_problem {
+        return res;
+    }
+    let (mut parts, body) = res.into_parts();
+    let Ok(bytes) = axum::body::to_bytes(body, 1 << 20).await else {
+        return StatusCode::INTERNAL_SERVER_ERROR.into_response();
+    };
+    let mut v: serde_json::Value = serde_json::from_slice(&bytes).unwrap_or_default();
+    if let (Some(obj), Some(id)) = (v.as_object_mut(), rid) {
+        obj.insert("request_id".into(), serde_json::Value::String(id));
+    }
+    let out = serde_json::to_vec(&v).unwrap_or_default();
+    parts.headers.remove(header::CONTENT_LENGTH);
+    Response::from_parts(parts, axum::body::Body::from(out))
+}
+
+/// axum's own rejections for unmatched routes and methods as problems.
+async fn fallback() -> error::ApiError {
+    error::ApiError::NotFound("no such route; see /openapi.json".into())
+}
+
+/// The router with every route and middleware.
+pub fn app(state: AppState) -> Router {
+    let s = state.jobs.settings().clone();
+    let timeout = TimeoutLayer::with_status_code(
+        StatusCode::REQUEST_TIMEOUT,
+        Duration::from_secs_f64(s.request_timeout_s),
+    );
+    // Event streams get no timeout and no compression (compression buffers SSE).
+    let streaming = Router::new().route("/v1/plans/{id}/events", get(routes::events::events));
+    let api = Router::new()
+        .route("/v1/plans", post(routes::plans::submit))
+        .route(
+            "/v1/plans/{id}",
+            get(routes::plans::get).delete(routes::plans::delete),
+        )
+        .route("/v1/plans/{id}/cancel", post(routes::plans::cancel))
+        .route("/v1/algorithms", get(routes::meta::algorithms))
+        .route("/v1/limits", get(routes::meta::limits))
+        .route("/livez", get(routes::meta::livez))
+        .route("/readyz", get(routes::meta::readyz))
+        .route("/metrics", get(routes::meta::metrics))
+        .route("/openapi.json", get(openapi::spec))
+        .merge(utoipa_swagger_ui::SwaggerUi::new("/docs"))
+        .layer(CompressionLayer::new())
+        .layer(timeout);
+    let cors = if s.cors_origins.is_empty() {
+        None
+    } else if s.cors_origins.iter().any(|o| o == "*") {
+        Some(CorsLayer::permissive())
+    } else {
+        let list: Vec<HeaderValue> = s
+            .cors_origins
+            .iter()
+            .filter_map(|o| HeaderValue::from_str(o).ok())
+            .collect();
+        Some(
+            CorsLayer::new()
+                .allow_origin(AllowOrigin::list(list))
+                .allow_headers(tower_http::cors::Any)
+                .allow_methods(tower_http::cors::Any),
+        )
+    };
+    let router = api
+        .merge(streaming)
+        .fallback(fallback)
+        .layer(DefaultBodyLimit::max(s.max_body_bytes))
+        .layer(middleware::from_fn_with_state(
+            state.clone(),
+            add_request_id,
+        ))
+        .with_state(state);
+    let router = match cors {
+        Some(c) => router.layer(c),
+        None => router,
+    };
+    router
+        .layer(PropagateRequestIdLayer::x_request_id())
+        .layer(TraceLayer::new_for_http().make_span_with(|req: &Request| {
+            let rid = req.headers().get("x-request-id").and_then(|v| v.to_str().ok()).unwrap_or("-");
+            tracing::info_span!("request", method = %req.method(), uri = %req.uri(), request_id = %rid)
+        }))
+        .layer(SetRequestIdLayer::x_request_id(MakeRequestUuid))
+}
+
+/// Installs the tracing subscriber (text or JSON).
+pub fn init_tracing(s: &Settings) {
+    use tracing_subscriber::EnvFilter;
+    let filter =
+        EnvFilter::try_from_default_env().unwrap_or_else(|_| EnvFilter::new(&s.log_filter));
+    let b = tracing_subscriber::fmt()
+        .with_env_filter(filter)
+        .with_writer(std::io::stderr);
+    let _ = if s.log_format == "json" {
+        b.json().try_init()
+    } else {
+        b.try_init()
+    };
+}
+
+/// Resolves on SIGTERM or Ctrl-C.
+pub async fn shutdown_signal() {
+    let ctrl_c = async {
+        let _ = tokio::signal::ctrl_c().await;
+    };
+    #[cfg(unix)]
+    let term = async {
+        match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
+            Ok(mut s) => {
+                s.recv().await;
+            }
+            Err(_) => std::future::pending::<()>().await,
+        }
+    };
+    #[cfg(not(unix))]
+    let term = std::future::pending::<()>();
+    tokio::select! { _ = ctrl_c => {}, _ = term => {} }
+}
+
+/// Serves on `listener` until `stop` resolves, then drains: new submits get 503, event streams end,
+/// running jobs get `shutdown_grace_s` to finish before they are cancelled.
+pub async fn serve(
+    state: AppState,
+    listener: tokio::net::TcpListener,
+    stop: impl std::future::Future<Output = ()> + Send + 'static,
+) -> std::io::Result<()> {
+    let jobs = state.jobs.clone();
+    let evictor = {
+        let jobs = jobs.clone();
+        tokio::spawn(async move {
+            let every = Duration::from_secs(jobs.settings().job_ttl_s.clamp(1, 60));
+            loop {
+                tokio::time::sleep(every).await;
+                let n = jobs.evict();
+                if n > 0 {
+                    tracing::info!(evicted = n, "evicted finished jobs");
+                }
+            }
+        })
+    };
+    let (drained_tx, drained_rx) = tokio::sync::oneshot::channel::<()>();
+    let grace = Duration::from_secs_f64(jobs.settings().shutdown_grace_s);
+    let j2 = jobs.clone();
+    let shutdown = async move {
+        stop.await;
+        tracing::info!("shutdown requested: draining");
+        j2.drain(grace).await;
+        let _ = drained_tx.send(());
+    };
+    let server = axum::serve(listener, app(state)).with_graceful_shutdown(shutdown);
+    // Connections still open 10 s after draining finished are dropped.
+    let res = tokio::select! {
+        r = server => r,
+        _ = async { let _ = drained_rx.await; tokio::time::sleep(Duration::from_secs(10)).await } => Ok(()),
+    };
+    evictor.abort();
+    tracing::info!("stopped");
+    res
+}

@@ -1,0 +1,118 @@
+//! Discovery and operations: algorithms, limits, health, metrics.
+
+use crate::api::jobs::JobStatus;
+use crate::api::AppState;
+use crate::optim::params::ParamInfo;
+use crate::optim::Algorithm;
+use crate::scenario::Limits;
+use axum::extract::State;
+use axum::http::{header, StatusCode};
+use axum::response::IntoResponse;
+use axum::Json;
+use serde::Serialize;
+use std::collections::BTreeMap;
+use utoipa::ToSchema;
+
+/// One algorithm and its parameters.
+#[derive(Serialize, ToSchema)]
+pub struct AlgorithmInfo {
+    /// Registry name, used as `planner.algorithm`.
+    pub name: &'static str,
+    /// What it is.
+    pub summary: &'static str,
+    /// True when the paper's source could not be found and the algorithm was reconstructed.
+    pub reconstructed: bool,
+    /// Parameters for `planner.params`, with type, range and default.
+    #[schema(value_type = Vec<Object>)]
+    pub params: &'static [ParamInfo],
+}
+
+/// List the algorithms with their parameters, defaults and ranges.
+#[utoipa::path(get, path = "/v1/algorithms", tag = "meta", responses((status = 200, body = [AlgorithmInfo])))]
+pub async fn algorithms() -> Json<Vec<AlgorithmInfo>> {
+    Json(
+        Algorithm::ALL
+            .iter()
+            .map(|a| AlgorithmInfo {
+                name: a.name(),
+                summary: a.summary(),
+                reconstructed: a.reconstructed(),
+                params: a.params(),
+            })
+            .collect(),
+    )
+}
+
+/// Service limits in force.
+#[derive(Serialize, ToSchema)]
+pub struct LimitsView {
+    /// Request limits (422 `limit_exceeded` beyond).
+    pub limits: Limits,
+    /// Largest request body (413 beyond).
+    pub max_body_bytes: usize,
+    /// Jobs that may wait for a worker (503 beyond).
+    pub queue_capacity: usize,
+    /// Jobs that run at once.
+    pub workers: usize,
+    /// Default and largest optimizer wall-clock budget per job (s).
+    pub job_timeout_s: f64,
+    /// Longest `wait` on submit (s).
+    pub max_wait_s: f64,
+    /// Seconds a finished job stays readable.
+    pub job_ttl_s: u64,
+}
+
+/// The limits requests are checked against.
+#[utoipa::path(get, path = "/v1/limits", tag = "meta", responses((status = 200, body = LimitsView)))]
+pub async fn limits(State(st): State<AppState>) -> Json<LimitsView> {
+    let s = st.jobs.settings();
+    Json(LimitsView {
+        limits: s.limits,
+        max_body_bytes: s.max_body_bytes,
+        queue_capacity: s.queue_capacity,
+        workers: st.jobs.worker_count(),
+        job_timeout_s: s.job_timeout_s,
+        max_wait_s: s.max_wait_s,
+        job_ttl_s: s.job_ttl_s,
+    })
+}
+
+/// Liveness: the process answers.
+#[utoipa::path(get, path = "/livez", tag = "meta", responses((status = 200, body = String)))]
+pub async fn livez() -> &'static str {
+    "ok"
+}
+
+/// Readiness: accepting jobs (503 while shutting down).
+#[utoipa::path(get, path = "/readyz", tag = "meta", responses((status = 200, body = String), (status = 503, body = String)))]
+pub async fn readyz(State(st): State<AppState>) -> (StatusCode, &'static str) {
+    if st.jobs.is_draining() {
+        (StatusCode::SERVICE_UNAVAILABLE, "draining")
+    } else {
+        (StatusCode::OK, "ready")
+    }
+}
+
+/// Prometheus metrics: jobs by status, queue depth, run-time histogram, HTTP requests.
+#[utoipa::path(get, path = "/metrics", tag = "meta", responses((status = 200, body = String, content_type = "text/plain")))]
+pub async fn metrics(State(st): State<AppState>) -> impl IntoResponse {
+    let mut by: BTreeMap<&'static str, u64> = [
+        JobStatus::Queued,
+        JobStatus::Running,
+        JobStatus::Succeeded,
+        JobStatus::Failed,
+        JobStatus::Cancelled,
+    ]
+    .iter()
+    .map(|s| (s.as_str(), 0))
+    .collect();
+    for j in st.jobs.all() {
+        *by.entry(j.state().status.as_str()).or_default() += 1;
+    }
+    (
+        [(header::CONTENT_TYPE, "text/plain; version=0.0.4")],
+        st.jobs
+            .metrics
+            .render(&by, st.jobs.queue_depth(), st.jobs.running()),
+    )
+}

@@ -1,0 +1,156 @@
+//! `/v1/plans`: submit, read, cancel.
+
+use crate::api::error::{ApiError, Problem};
+use crate::api::extract::ApiJson;
+use crate::api::jobs::{Job, JobView};
+use crate::api::AppState;
+use crate::scenario::PlanRequest;
+use axum::extract::{Path, Query, State};
+use axum::http::{header, HeaderMap, HeaderValue, StatusCode};
+use axum::response::{IntoResponse, Response};
+use axum::Json;
+use serde::Deserialize;
+use std::sync::Arc;
+use std::time::Duration;
+
+/// Query of `POST /v1/plans`.
+#[derive(Debug, Deserialize, utoipa::IntoParams)]
+#[serde(deny_unknown_fields)]
+pub struct SubmitQuery {
+    /// Wait up to this many seconds for the job to finish: 200 with the finished job, else 202.
+    /// Same as the header `Prefer: wait=N`.
+    pub wait: Option<f64>,
+}
+
+fn wait_from(q: &SubmitQuery, headers: &HeaderMap, max: f64) -> Result<Option<Duration>, ApiError> {
+    let from_header = headers
+        .get_all("prefer")
+        .iter()
+        .filter_map(|v| v.to_str().ok())
+        .flat_map(|v| v.split(','))
+        .find_map(|p| p.trim().strip_prefix("wait=").map(|s| s.trim().to_string()));
+    let w = match (q.wait, from_header) {
+        (Some(w), _) => Some(w),
+        (None, Some(s)) => Some(s.parse::<f64>().map_err(|_| {
+            ApiError::BadParameter(format!("Prefer: wait={s} is not a number of seconds"))
+        })?),
+        _ => None,
+    };
+    match w {
+        None => Ok(None),
+        Some(w) if w.is_finite() && w >= 0.0 && w <= max => Ok(Some(Duration::from_secs_f64(w))),
+        Some(w) => Err(ApiError::BadParameter(format!(
+            "wait = {w} must be between 0 and max_wait_s = {max}"
+        ))),
+    }
+}
+
+async fn wait_done(job: &Job, d: Duration) {
+    let mut rx = job.subscribe();
+    let _ = tokio::time::timeout(d, async {
+        loop {
+            if job.state().status.is_terminal() {
+                return;
+            }
+            if rx.changed().await.is_err() {
+                return;
+            }
+        }
+    })
+    .await;
+}
+
+/// Submit a planning job.
+///
+/// The body is a scenario file as it is (`terrain` + `mission`), optionally with `planner`, `vehicle`
+/// and `cost`. Everything is validated before the job is queued. Answers `202 Accepted` with the job
+/// record and `Location`; with `?wait=N` (or `Prefer: wait=N`) it waits up to N s and answers `200`
+/// with the finished job if it finished in time.
+#[utoipa::path(post, path = "/v1/plans", tag = "plans", request_body = PlanRequest, params(SubmitQuery),
+    responses(
+        (status = 202, description = "Queued (or still running after `wait`)", body = JobView),
+        (status = 200, description = "Finished within `wait`", body = JobView),
+        (status = 400, description = "Malformed JSON or bad `wait`", body = Problem, content_type = "application/problem+json"),
+        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
+        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "Invalid values or a limit exceeded", body = Problem, content_type = "application/problem+json"),
+        (status = 503, description = "Queue full or shutting down (see Retry-After)", body = Problem, content_type = "application/problem+json"),
+    ))]
+pub async fn submit(
+    State(st): State<AppState>,
+    Query(q): Query<SubmitQuery>,
+    headers: HeaderMap,
+    ApiJson(req): ApiJson<PlanRequest>,
+) -> Result<Response, ApiError> {
+    let wait = wait_from(&q, &headers, st.jobs.settings().max_wait_s)?;
+    let spec = req.into_spec(&st.jobs.settings().limits).map_err(|r| {
+        st.jobs
+            .metrics
+            .rejected(if r.limit_exceeded { "limit" } else { "invalid" });
+        if r.limit_exceeded {
+            ApiError::LimitExceeded(r.errors)
+        } else {
+            ApiError::Invalid(r.errors)
+        }
+    })?;
+    let job = st.jobs.submit(spec)?;
+    if let Some(d) = wait {
+        wait_done(&job, d).await;
+    }
+    let view = job.view();
+    let status = if view.done && wait.is_some() {
+        StatusCode::OK
+    } else {
+        StatusCode::ACCEPTED
+    };
+    let mut r = (status, Json(view)).into_response();
+    let loc = HeaderValue::from_str(&format!("/v1/plans/{}", job.id))
+        .map_err(|e| ApiError::Internal(e.to_string()))?;
+    r.headers_mut().insert(header::LOCATION, loc);
+    Ok(r)
+}
+
+fn find(st: &AppState, id: &str) -> Result<Arc<Job>, ApiError> {
+    st.jobs.get(id).ok_or_else(|| {
+        ApiError::NotFound(format!(
+            "no job {id} (never submitted, or evicted after job_ttl_s = {} s)",
+            st.jobs.settings().job_ttl_s
+        ))
+    })
+}
+
+/// Read a job: status, progress and, when finished, the result.
+#[utoipa::path(get, path = "/v1/plans/{id}", tag = "plans", params(("id" = String, Path, description = "Job id")),
+    responses((status = 200, body = JobView), (status = 404, body = Problem, content_type = "application/problem+json")))]
+pub async fn get(
+    State(st): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Json<JobView>, ApiError> {
+    Ok(Json(find(&st, &id)?.view()))
+}
+
+/// Cancel a job (best effort, idempotent). A queued job ends `cancelled` at once; a running one within
+/// one iteration, keeping its best path so far (`result.stop_reason = "cancelled"`). `DELETE` does the same.
+#[utoipa::path(post, path = "/v1/plans/{id}/cancel", tag = "plans", params(("id" = String, Path, description = "Job id")),
+    responses((status = 202, description = "Cancellation requested; the record as it is now", body = JobView), (status = 404, body = Problem, content_type = "application/problem+json")))]
+pub async fn cancel(
+    State(st): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<(StatusCode, Json<JobView>), ApiError> {
+    find(&st, &id)?;
+    let job = st
+        .jobs
+        .cancel(&id)
+        .ok_or_else(|| ApiError::NotFound(format!("no job {id}")))?;
+    Ok((StatusCode::ACCEPTED, Json(job.view())))
+}
+
+/// Same as `POST /v1/plans/{id}/cancel`.
+#[utoipa::path(delete, path = "/v1/plans/{id}", tag = "plans", params(("id" = String, Path, description = "Job id")),
+    responses((status = 202, body = JobView), (status = 404, body = Problem, content_type = "application/problem+json")))]
+pub async fn delete(
+    st: State<AppState>,
+    id: Path<String>,
+) -> Result<(StatusCode, Json<JobView>), ApiError> {
+    cancel(st, id).await
+}
