@@ -1,0 +1,205 @@
+//! Every error class with its status and problem body.
+
+use crate::helpers::*;
+use serde_json::Value;
+
+async fn problem(r: reqwest::Response) -> (u16, Value) {
+    let s = r.status().as_u16();
+    assert_eq!(
+        r.headers()
+            .get("content-type")
+            .map(|v| v.to_str().unwrap().to_string())
+            .as_deref(),
+        Some("application/problem+json"),
+        "status {s}"
+    );
+    let v: Value = r.json().await.unwrap();
+    assert_eq!(v["status"].as_u64(), Some(s as u64));
+    assert!(
+        v["title"].is_string()
+            && v["detail"].is_string()
+            && v["code"].is_string()
+            && v["request_id"].is_string(),
+        "{v}"
+    );
+    (s, v)
+}
+
+#[tokio::test]
+async fn malformed_json_is_400() {
+    let app = spawn().await;
+    let r = app
+        .client
+        .post(app.url("/v1/plans"))
+        .header("content-type", "application/json")
+        .body("{not json")
+        .send()
+        .await
+        .unwrap();
+    let (s, v) = problem(r).await;
+    assert_eq!((s, v["code"].as_str()), (400, Some("malformed_json")));
+}
+
+#[tokio::test]
+async fn a_wrong_content_type_is_415() {
+    let app = spawn().await;
+    let r = app
+        .client
+        .post(app.url("/v1/plans"))
+        .header("content-type", "text/plain")
+        .body("{}")
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(problem(r).await.0, 415);
+}
+
+#[tokio::test]
+async fn a_body_over_the_limit_is_413_naming_the_limit() {
+    let app = spawn_with(|s| s.max_body_bytes = 2000).await;
+    let r = app.submit(&scenario("paper-s4")).await;
+    let (s, v) = problem(r).await;
+    assert_eq!(s, 413);
+    assert!(
+        v["detail"]
+            .as_str()
+            .unwrap()
+            .contains("max_body_bytes = 2000"),
+        "{v}"
+    );
+}
+
+#[tokio::test]
+async fn a_start_under_the_terrain_is_422_with_a_pointer_and_the_ground_height() {
+    let app = spawn().await;
+    let mut b = scenario("paper-s1");
+    b["mission"]["start"] = serde_json::json!([40.0, 52.0, 10.0]);
+    let (s, v) = problem(app.submit(&b).await).await;
+    assert_eq!(s, 422);
+    assert_eq!(v["errors"][0]["pointer"], "#/mission/start/2");
+    assert!(
+        v["errors"][0]["detail"]
+            .as_str()
+            .unwrap()
+            .contains("below terrain (ground"),
+        "{v}"
+    );
+}
+
+#[tokio::test]
+async fn hostile_values_are_422_never_500() {
+    let app = spawn().await;
+    let cases: Vec<(&str, Value)> = vec![
+        ("nan as string", serde_json::json!({"terrain": {"kind": "peaks", "size": ["NaN", 1, 1], "peaks": []}, "mission": {"start": [0,0,0], "goal": [1,1,1]}})),
+        ("negative size", serde_json::json!({"terrain": {"kind": "peaks", "size": [-100, 100, 400], "peaks": [{"center":[1,1],"height":1,"spread":[1,1]}]}, "mission": {"start": [0,0,10], "goal": [1,1,10]}})),
+        ("empty peaks", serde_json::json!({"terrain": {"kind": "peaks", "size": [100, 100, 400], "peaks": []}, "mission": {"start": [0,0,10], "goal": [1,1,10]}})),
+        ("start == goal", serde_json::json!({"terrain": {"kind": "peaks", "size": [100, 100, 400], "peaks": [{"center":[50,50],"height":1,"spread":[1,1]}]}, "mission": {"start": [5,5,10], "goal": [5,5,10]}})),
+        ("outside the box", serde_json::json!({"terrain": {"kind": "peaks", "size": [100, 100, 400], "peaks": [{"center":[50,50],"height":1,"spread":[1,1]}]}, "mission": {"start": [500,5,10], "goal": [5,5,1000]}})),
+        ("ragged grid", serde_json::json!({"terrain": {"kind": "grid", "cell_size_m": 1, "max_altitude_m": 10, "heights": [[0,0],[0]]}, "mission": {"start": [0,0,1], "goal": [1,1,1]}})),
+        ("unknown algorithm", { let mut b = scenario("paper-s1"); b["planner"] = serde_json::json!({"algorithm": "pso"}); b }),
+        ("unknown parameter", { let mut b = scenario("paper-s1"); b["planner"] = serde_json::json!({"params": {"kk": 1}}); b }),
+        ("absurd budget", { let mut b = scenario("paper-s1"); b["planner"] = serde_json::json!({"population": 1000, "iterations": 20000}); b }),
+        ("huge number", serde_json::from_str::<Value>(r#"{"terrain": {"kind": "peaks", "size": [1e308, 100, 400], "peaks": [{"center":[50,50],"height":1,"spread":[1,1]}]}, "mission": {"start": [0,0,10], "goal": [1,1,10]}}"#).unwrap()),
+        ("unknown field", { let mut b = scenario("paper-s1"); b["mission"]["speed"] = 3.into(); b }),
+    ];
+    for (what, body) in cases {
+        let r = app.submit(&body).await;
+        let (s, v) = problem(r).await;
+        assert_eq!(s, 422, "{what}: {v}");
+    }
+    // 1e400 does not even parse as a JSON number: malformed.
+    let r = app
+        .client
+        .post(app.url("/v1/plans"))
+        .header("content-type", "application/json")
+        .body(r#"{"terrain": {"kind": "peaks", "size": [1e400, 1, 1], "peaks": []}}"#)
+        .send()
+        .await
+        .unwrap();
+    let (s, _) = problem(r).await;
+    assert!(s == 400 || s == 422, "{s}");
+}
+
+#[tokio::test]
+async fn a_limit_breach_names_the_limit_and_the_value() {
+    let app = spawn().await;
+    let mut b = scenario("paper-s1");
+    b["planner"] = serde_json::json!({"iterations": 50000});
+    let (s, v) = problem(app.submit(&b).await).await;
+    assert_eq!((s, v["code"].as_str()), (422, Some("limit_exceeded")));
+    assert!(
+        v["errors"][0]["detail"]
+            .as_str()
+            .unwrap()
+            .contains("50000 exceeds the limit max_iterations = 20000"),
+        "{v}"
+    );
+}
+
+#[tokio::test]
+async fn an_unknown_job_is_404_in_every_endpoint() {
+    let app = spawn().await;
+    for (m, p) in [
+        ("GET", "/v1/plans/nope"),
+        ("GET", "/v1/plans/nope/events"),
+        ("POST", "/v1/plans/nope/cancel"),
+        ("DELETE", "/v1/plans/nope"),
+    ] {
+        let r = app
+            .client
+            .request(m.parse().unwrap(), app.url(p))
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(problem(r).await.0, 404, "{m} {p}");
+    }
+}
+
+#[tokio::test]
+async fn discovery_and_operations_endpoints_answer() {
+    let app = spawn().await;
+    assert_eq!(
+        app.client
+            .get(app.url("/livez"))
+            .send()
+            .await
+            .unwrap()
+            .status()
+            .as_u16(),
+        200
+    );
+    assert_eq!(
+        app.client
+            .get(app.url("/readyz"))
+            .send()
+            .await
+            .unwrap()
+            .status()
+            .as_u16(),
+        200
+    );
+    let (_, l) = app.get_json("/v1/limits").await;
+    assert_eq!(l["limits"]["max_iterations"], 20000);
+    let (_, o) = app.get_json("/openapi.json").await;
+    assert!(o["paths"]["/v1/plans"].is_object());
+    let docs = app.client.get(app.url("/docs/")).send().await.unwrap();
+    assert_eq!(docs.status().as_u16(), 200);
+    app.submit(&quick_s1(5)).await;
+    let m = app
+        .client
+        .get(app.url("/metrics"))
+        .send()
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    for k in [
+        "uavplan_jobs{status=\"queued\"}",
+        "uavplan_queue_depth",
+        "uavplan_job_run_seconds_bucket",
+        "uavplan_http_requests_total{",
+    ] {
+        assert!(m.contains(k), "metrics lack {k}:\n{m}");
+    }
+}

@@ -1,0 +1,141 @@
+//! `TestApp`: the real router served on 127.0.0.1:0 with test settings.
+
+use serde_json::Value;
+use std::time::Duration;
+use uavplan::api::config::Settings;
+use uavplan::api::AppState;
+
+pub struct TestApp {
+    pub base: String,
+    pub client: reqwest::Client,
+    pub stop: Option<tokio::sync::oneshot::Sender<()>>,
+    pub server: tokio::task::JoinHandle<std::io::Result<()>>,
+}
+
+pub fn scenario(name: &str) -> Value {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("examples/scenarios")
+        .join(format!("{name}.json"));
+    serde_json::from_str(&std::fs::read_to_string(path).expect("scenario file"))
+        .expect("scenario json")
+}
+
+/// paper-s1 with a small budget, for tests that only need a job to run.
+pub fn quick_s1(iterations: u64) -> Value {
+    let mut v = scenario("paper-s1");
+    v["planner"] = serde_json::json!({ "iterations": iterations, "population": 20 });
+    v
+}
+
+pub async fn spawn_with(f: impl FnOnce(&mut Settings)) -> TestApp {
+    let mut s = Settings {
+        bind: "127.0.0.1:0".into(),
+        workers: 2,
+        queue_capacity: 8,
+        shutdown_grace_s: 5.0,
+        ..Settings::default()
+    };
+    f(&mut s);
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
+        .await
+        .expect("bind");
+    let base = format!("http://{}", listener.local_addr().expect("addr"));
+    let (tx, rx) = tokio::sync::oneshot::channel::<()>();
+    let server = tokio::spawn(uavplan::api::serve(
+        AppState::new(s),
+        listener,
+        async move {
+            let _ = rx.await;
+        },
+    ));
+    TestApp {
+        base,
+        client: reqwest::Client::new(),
+        stop: Some(tx),
+        server,
+    }
+}
+
+pub async fn spawn() -> TestApp {
+    spawn_with(|_| {}).await
+}
+
+impl TestApp {
+    pub fn url(&self, p: &str) -> String {
+        format!("{}{}", self.base, p)
+    }
+    pub async fn submit(&self, body: &Value) -> reqwest::Response {
+        self.client
+            .post(self.url("/v1/plans"))
+            .json(body)
+            .send()
+            .await
+            .expect("request")
+    }
+    pub async fn get_json(&self, p: &str) -> (u16, Value) {
+        let r = self.client.get(self.url(p)).send().await.expect("request");
+        let s = r.status().as_u16();
+        (s, r.json().await.unwrap_or(Value::Null))
+    }
+    /// Polls a job until it is done (panics after `limit`).
+    pub async fn wait_done(&self, id: &str, limit: Duration) -> Value {
+        let t = std::time::Instant::now();
+        loop {
+            let (_, v) = self.get_json(&format!("/v1/plans/{id}")).await;
+            if v["done"] == true {
+                return v;
+            }
+            assert!(
+                t.elapsed() < limit,
+                "job {id} not done after {limit:?}: {v}"
+            );
+            tokio::time::sleep(Duration::from_millis(20)).await;
+        }
+    }
+    /// Reads an SSE stream to its end: (event, id, data) triples.
+    pub async fn events(
+        &self,
+        id: &str,
+        last_event_id: Option<&str>,
+    ) -> (u16, Vec<(String, String, Value)>) {
+        let mut req = self.client.get(self.url(&format!("/v1/plans/{id}/events")));
+        if let Some(l) = last_event_id {
+            req = req.header("Last-Event-ID", l);
+        }
+        let r = tokio::time::timeout(Duration::from_secs(60), req.send())
+            .await
+            .expect("events in time")
+            .expect("request");
+        let status = r.status().as_u16();
+        let text = tokio::time::timeout(Duration::from_secs(120), r.text())
+            .await
+            .expect("stream ends")
+            .unwrap_or_default();
+        let mut out = Vec::new();
+        for block in text.split("\n\n") {
+            let (mut ev, mut eid, mut data) = (String::new(), String::new(), String::new());
+            for line in block.lines() {
+                if let Some(v) = line.strip_prefix("event:") {
+                    ev = v.trim().into();
+                } else if let Some(v) = line.strip_prefix("id:") {
+                    eid = v.trim().into();
+                } else if let Some(v) = line.strip_prefix("data:") {
+                    data.push_str(v.trim());
+                }
+            }
+            if !ev.is_empty() {
+                out.push((ev, eid, serde_json::from_str(&data).unwrap_or(Value::Null)));
+            }
+        }
+        (status, out)
+    }
+    pub async fn shutdown(mut self) -> std::io::Result<()> {
+        if let Some(tx) = self.stop.take() {
+            let _ = tx.send(());
+        }
+        tokio::time::timeout(Duration::from_secs(30), self.server)
+            .await
+            .expect("server stops in time")
+            .expect("join")
+    }
+}
