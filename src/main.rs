@@ -38,6 +38,12 @@ enum Command {
     },
     /// Print the OpenAPI document (what openapi/openapi.json holds).
     Openapi,
+    /// Measure speed and quality on the bundled scenarios; prints docs/benchmarks.md.
+    Bench {
+        /// Seeds per scenario and algorithm.
+        #[arg(long, default_value_t = 20)]
+        seeds: u64,
+    },
     /// Exit 0 when the service at ADDR answers /livez (for container health checks).
     Healthcheck {
         /// Address of the service.
@@ -103,6 +109,10 @@ fn main() {
         },
         Command::Algorithms => {
             uavplan::cli::algorithms_command();
+            0
+        }
+        Command::Bench { seeds } => {
+            print!("{}", uavplan::bench::run(seeds));
             0
         }
         Command::Openapi => {

@@ -1,0 +1,23 @@
+# Multi-stage build of the uavplan service. CI cannot run Docker; it runs the same
+# `cargo build --release --locked --bin uavplan` as the builder stage below (see .ci/run).
+FROM rust:1-bookworm AS builder
+WORKDIR /app
+COPY Cargo.toml Cargo.lock ./
+COPY src ./src
+COPY examples ./examples
+COPY openapi ./openapi
+COPY config ./config
+RUN cargo build --release --locked --bin uavplan
+
+FROM debian:bookworm-slim
+RUN useradd --system --uid 10001 --no-create-home uavplan
+COPY --from=builder /app/target/release/uavplan /usr/local/bin/uavplan
+COPY config/default.toml /etc/uavplan/default.toml
+# Containers listen on all interfaces; everything else is the embedded default, overridable by UAVPLAN_* vars.
+ENV UAVPLAN_BIND=0.0.0.0:8080 \
+    UAVPLAN_LOG_FORMAT=json
+EXPOSE 8080
+USER 10001
+HEALTHCHECK --interval=30s --timeout=3s --start-period=5s CMD ["/usr/local/bin/uavplan", "healthcheck", "127.0.0.1:8080"]
+ENTRYPOINT ["/usr/local/bin/uavplan"]
+CMD ["serve"]
