@@ -243,46 +243,27 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         elapsed_ms: ms(t),
     });
 
-    // (c) polish
+    // (c) polish, from the optimizer's best and from the route seed (each verified on its own)
     if cfg.stages.polish {
         let t = Instant::now();
-        let start = if best.verification.feasible || candidates.is_empty() {
-            &best
-        } else {
-            &candidates[0]
-        };
-        let x0 = start.x.clone();
-        let mut margin = 1.5 * err + 1e-3;
+        let mut starts = vec![best.x.clone()];
+        if let Some(seed) = candidates.first() {
+            starts.push(seed.x.clone());
+        }
         let mut spent = 0u64;
-        let mut polished = None;
-        for _ in 0..3 {
-            let p = PathProblem::new(
-                &spec.terrain,
-                problem.field().clone(),
-                spec.mission,
-                spec.vehicle,
-                spec.weights,
-                cfg.control_points,
-                samples * 2,
-            )
-            .with_margin(margin);
-            let b = problem_bounds(&p);
-            let step: Vec<f64> = (0..x0.len()).map(|j| 0.002 * (b.hi[j] - b.lo[j])).collect();
-            let budget = 150 * x0.len();
-            let (x1, _, e1) = polish::nelder_mead(&p, &x0, &step, budget);
-            let step2: Vec<f64> = step.iter().map(|s| s * 0.2).collect();
-            let (x2, _, e2) = polish::nelder_mead(&p, &x1, &step2, budget / 2);
-            spent += (e1 + e2) as u64;
-            let c = candidate(spec, &codec, "polish", x2);
-            if c.verification.feasible {
-                polished = Some(c);
-                break;
-            }
-            margin = margin * 4.0 + 0.05;
-            polished = Some(c);
+        let mut polished: Vec<Candidate> = Vec::new();
+        for x0 in starts {
+            let (c, e) = polish_from(spec, &problem, &codec, samples, err, &x0);
+            spent += e;
+            polished.push(c);
         }
         evaluations += spent;
-        let c = polished.expect("at least one polish attempt");
+        polished.sort_by(|a, b| {
+            (!a.verification.feasible)
+                .cmp(&!b.verification.feasible)
+                .then(a.length.total_cmp(&b.length))
+        });
+        let c = polished.swap_remove(0);
         stages.push(StageReport {
             stage: "polish",
             length_m: Some(c.length),
@@ -346,6 +327,48 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         stages,
         elapsed_ms: ms(t0),
     }
+}
+
+/// Nelder–Mead from `x0` with a clearance margin, enlarged until the result verifies (three tries).
+fn polish_from(
+    spec: &PlanSpec,
+    problem: &PathProblem,
+    codec: &PathCodec,
+    samples: usize,
+    err: f64,
+    x0: &[f64],
+) -> (Candidate, u64) {
+    let cfg = &spec.planner;
+    let mut margin = 1.5 * err + 1e-3;
+    let mut spent = 0u64;
+    let mut last = None;
+    for _ in 0..3 {
+        let p = PathProblem::new(
+            &spec.terrain,
+            problem.field().clone(),
+            spec.mission,
+            spec.vehicle,
+            spec.weights,
+            cfg.control_points,
+            samples * 2,
+        )
+        .with_margin(margin);
+        let b = problem_bounds(&p);
+        let step: Vec<f64> = (0..x0.len()).map(|j| 0.002 * (b.hi[j] - b.lo[j])).collect();
+        let budget = 150 * x0.len();
+        let (x1, _, e1) = polish::nelder_mead(&p, x0, &step, budget);
+        let step2: Vec<f64> = step.iter().map(|s| s * 0.2).collect();
+        let (x2, _, e2) = polish::nelder_mead(&p, &x1, &step2, budget / 2);
+        let (x3, _, e3) = polish::nelder_mead(&p, &x2, &step, budget / 2);
+        spent += (e1 + e2 + e3) as u64;
+        let c = candidate(spec, codec, "polish", x3);
+        if c.verification.feasible {
+            return (c, spent);
+        }
+        margin = margin * 4.0 + 0.05;
+        last = Some(c);
+    }
+    (last.expect("three polish attempts"), spent)
 }
 
 fn problem_bounds(p: &PathProblem) -> &optim::Bounds {
