@@ -53,7 +53,7 @@ impl Default for Settings {
             job_ttl_s: 3600,
             job_timeout_s: 60.0,
             max_body_bytes: 8 * 1024 * 1024,
-            request_timeout_s: 30.0,
+            request_timeout_s: 75.0,
             max_wait_s: 60.0,
             shutdown_grace_s: 20.0,
             sse_keepalive_s: 15.0,
@@ -97,6 +97,12 @@ impl Settings {
             return Err(format!(
                 "job_timeout_s = {} must be in (0, limits.max_duration_s = {}]",
                 self.job_timeout_s, self.limits.max_duration_s
+            ));
+        }
+        if !(self.max_wait_s >= 0.0 && self.max_wait_s < self.request_timeout_s) {
+            return Err(format!(
+                "max_wait_s = {} must be below request_timeout_s = {}",
+                self.max_wait_s, self.request_timeout_s
             ));
         }
         if !["text", "json"].contains(&self.log_format.as_str()) {

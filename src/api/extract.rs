@@ -1,9 +1,10 @@
 //! `ApiJson<T>`: axum's JSON extractor with every rejection turned into an [`ApiError`] problem.
+//! Accepts `application/json` (and `+json` types) and curl's default `application/x-www-form-urlencoded`.
 
 use super::error::ApiError;
 use axum::extract::rejection::JsonRejection;
 use axum::extract::{FromRequest, Request};
-use axum::http::StatusCode;
+use axum::http::{header, HeaderValue, StatusCode};
 
 /// JSON body whose rejections are RFC 9457 problems.
 pub struct ApiJson<T>(pub T);
@@ -15,7 +16,19 @@ where
 {
     type Rejection = ApiError;
 
-    async fn from_request(req: Request, state: &S) -> Result<Self, Self::Rejection> {
+    async fn from_request(mut req: Request, state: &S) -> Result<Self, Self::Rejection> {
+        // `curl -d @file.json` sends `application/x-www-form-urlencoded`; operators use exactly that,
+        // so it is read as JSON. Any other non-JSON type is 415.
+        let form = req.headers().get(header::CONTENT_TYPE).is_some_and(|v| {
+            v.as_bytes()
+                .starts_with(b"application/x-www-form-urlencoded")
+        });
+        if form {
+            req.headers_mut().insert(
+                header::CONTENT_TYPE,
+                HeaderValue::from_static("application/json"),
+            );
+        }
         let limit = req.extensions().get::<BodyLimit>().map_or(0, |l| l.0);
         match axum::Json::<T>::from_request(req, state).await {
             Ok(axum::Json(v)) => Ok(Self(v)),

@@ -55,6 +55,21 @@ async fn a_wrong_content_type_is_415() {
 }
 
 #[tokio::test]
+async fn curl_dash_d_with_its_default_form_content_type_is_accepted_as_json() {
+    let app = spawn().await;
+    let body = serde_json::to_vec(&quick_s1(5)).unwrap();
+    let r = app
+        .client
+        .post(app.url("/v1/plans"))
+        .header("content-type", "application/x-www-form-urlencoded")
+        .body(body)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 202);
+}
+
+#[tokio::test]
 async fn a_body_over_the_limit_is_413_naming_the_limit() {
     let app = spawn_with(|s| s.max_body_bytes = 2000).await;
     let r = app.submit(&scenario("paper-s4")).await;

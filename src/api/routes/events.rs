@@ -55,7 +55,7 @@ impl Stream {
             ));
         }
         let mut held = false;
-        if self.last_iter != Some(s.progress.iteration) && s.status != JobStatus::Queued {
+        if self.last_iter != Some(s.progress.iteration) && s.progress.iteration > 0 {
             if terminal || self.last_progress.elapsed() >= self.interval {
                 self.last_iter = Some(s.progress.iteration);
                 self.last_progress = Instant::now();
