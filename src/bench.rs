@@ -2,7 +2,7 @@
 //! Markdown (docs/benchmarks.md is this command's output). Timings are single-threaded wall clock.
 
 use crate::cost::{auto_samples, PathProblem};
-use crate::optim::{Algorithm, AlgorithmSpec, NoObserver, Objective};
+use crate::optim::{Algorithm, NoObserver, Objective};
 use crate::plan::plan;
 use crate::scenario::{parse_request, Limits, PipelineDto, PlanSpec, PlannerDto};
 use crate::terrain::Terrain;
@@ -182,7 +182,6 @@ pub fn run(seeds: u64) -> String {
                         ..Default::default()
                     },
                 );
-                let _ = AlgorithmSpec::default_for(a);
                 let r = plan(&sp, &mut NoObserver, &AtomicBool::new(false));
                 if r.feasible {
                     lens.push(r.length_m);

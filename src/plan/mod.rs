@@ -151,7 +151,12 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     let t0 = Instant::now();
     let cfg = &spec.planner;
     let field = spec.terrain.fast_field();
-    let err = field_error(spec, &field);
+    // The field's error sets the margins of seeding and polish; the paper pipeline needs neither.
+    let err = if cfg.stages.route_seed || cfg.stages.polish {
+        field_error(spec, &field)
+    } else {
+        0.0
+    };
     let samples = cfg
         .samples
         .unwrap_or_else(|| auto_samples(&spec.terrain, &spec.mission));

@@ -110,11 +110,10 @@ pub async fn events(
         pending: VecDeque::new(),
         done: false,
     };
-    if let Some(n) = last_id.filter(|n| *n >= now.seq) {
+    if last_id.is_some_and(|n| n >= now.seq) {
         if now.status.is_terminal() {
             return Ok(StatusCode::NO_CONTENT.into_response());
         }
-        let _ = n;
         s.last_status = Some(now.status);
         s.last_iter = Some(now.progress.iteration);
     }
