@@ -50,7 +50,7 @@ pub fn run(seeds: u64) -> String {
             ..Default::default()
         },
     );
-    let field = s4.terrain.fast_field();
+    let field = std::sync::Arc::new(s4.terrain.fast_field());
     let samples = auto_samples(&s4.terrain, &s4.mission);
     let p = PathProblem::new(
         &s4.terrain,

@@ -19,11 +19,13 @@
 //! returned path is judged separately on the exact terrain by [`crate::verify`].
 
 use crate::energy::Vehicle;
+use crate::geom::dist;
 use crate::mission::Mission;
 use crate::optim::{Bounds, Objective};
-use crate::path::bspline::{dist, SplineBasis};
+use crate::path::bspline::SplineBasis;
 use crate::path::{PathCodec, Polygon, MAX_CONTROL_POINTS};
 use crate::terrain::{Extent, Grid, Terrain, TerrainModel};
+use std::sync::Arc;
 
 /// Cost of one violating sample in graded mode.
 pub const VIOLATION: f64 = 1.0e4;
@@ -83,11 +85,13 @@ pub struct CostTerms {
     pub total: f64,
 }
 
-/// The path-planning objective for one terrain, mission, vehicle and weighting.
+/// The path-planning objective for one terrain, mission, vehicle and weighting. Cloning is cheap:
+/// the height field is shared.
+#[derive(Clone)]
 pub struct PathProblem {
     codec: PathCodec,
     basis: SplineBasis,
-    field: Grid,
+    field: Arc<Grid>,
     extent: Extent,
     mission: Mission,
     vehicle: Vehicle,
@@ -107,7 +111,7 @@ impl PathProblem {
     /// A problem with `n` intermediate control points and `samples` curve samples.
     pub fn new(
         terrain: &TerrainModel,
-        field: Grid,
+        field: Arc<Grid>,
         mission: Mission,
         vehicle: Vehicle,
         weights: CostWeights,
@@ -137,10 +141,9 @@ impl PathProblem {
         }
     }
 
-    /// The same problem requiring `margin` extra metres of clearance (used by the polish stage).
-    pub fn with_margin(mut self, margin: f64) -> Self {
+    /// Requires `margin` extra metres of clearance (used by the polish stage).
+    pub fn set_margin(&mut self, margin: f64) {
         self.margin = margin;
-        self
     }
 
     /// The same problem with a different number of samples.
@@ -263,7 +266,7 @@ mod tests {
         let m = Mission::new(&t, start, goal, 0.0, None).unwrap();
         PathProblem::new(
             &t,
-            t.fast_field(),
+            Arc::new(t.fast_field()),
             m,
             Vehicle::default(),
             CostWeights::default(),

@@ -122,7 +122,7 @@ impl Mission {
     }
     /// Straight-line distance start → goal: a lower bound of any path length.
     pub fn straight_distance(&self) -> f64 {
-        crate::path::bspline::dist(&self.start, &self.goal)
+        crate::geom::dist(&self.start, &self.goal)
     }
 }
 

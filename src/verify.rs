@@ -17,6 +17,7 @@
 //! So `feasible = true` is a proof (up to `TOLERANCE_M`, 1 µm) that the flown polyline clears the exact
 //! terrain everywhere, not only at its vertices.
 
+use crate::geom::lerp;
 use crate::mission::Mission;
 use crate::terrain::Terrain;
 
@@ -64,14 +65,6 @@ impl Probe<'_> {
             self.ceiling.map_or(f64::INFINITY, |c| c - agl),
         )
     }
-}
-
-fn lerp(a: &[f64; 3], b: &[f64; 3], s: f64) -> [f64; 3] {
-    [
-        a[0] + (b[0] - a[0]) * s,
-        a[1] + (b[1] - a[1]) * s,
-        a[2] + (b[2] - a[2]) * s,
-    ]
 }
 
 /// Verifies the polyline `pts` for `mission` over `terrain`.

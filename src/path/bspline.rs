@@ -7,6 +7,8 @@
 //! The basis at fixed sample parameters does not depend on the control points, so [`SplineBasis`]
 //! precomputes it once per problem and the hot path is a weighted sum of four control points per sample.
 
+use crate::geom::dist;
+
 /// Highest supported degree (cubic).
 pub const DEGREE: usize = 3;
 
@@ -170,12 +172,6 @@ pub fn sample_by_spacing(cps: &[[f64; 3]], spacing: f64, max_points: usize) -> V
         });
     }
     out
-}
-
-#[inline]
-pub(crate) fn dist(a: &[f64; 3], b: &[f64; 3]) -> f64 {
-    let (dx, dy, dz) = (b[0] - a[0], b[1] - a[1], b[2] - a[2]);
-    (dx * dx + dy * dy + dz * dz).sqrt()
 }
 
 #[cfg(test)]

@@ -16,8 +16,10 @@ pub mod route;
 
 use crate::cost::{auto_samples, CostTerms, PathProblem};
 use crate::energy::Energy;
+use crate::geom::{dist, polyline_length};
+use crate::optim::Objective;
 use crate::optim::{self, Budget, Observer, RunConfig, StopReason};
-use crate::path::bspline::{dist, sample_by_spacing};
+use crate::path::bspline::sample_by_spacing;
 use crate::path::PathCodec;
 use crate::scenario::PlanSpec;
 use crate::terrain::Terrain;
@@ -25,6 +27,7 @@ use crate::verify::{verify_polyline, Verification};
 use rand::SeedableRng;
 use serde::Serialize;
 use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
 use std::time::Instant;
 use utoipa::ToSchema;
 
@@ -112,12 +115,7 @@ fn candidate(spec: &PlanSpec, codec: &PathCodec, stage: &'static str, x: Vec<f64
     let max = crate::scenario::Limits::default().max_waypoints as usize;
     let waypoints = sample_by_spacing(&codec.polygon(&x), spec.planner.waypoint_spacing_m, max);
     let verification = verify_polyline(&spec.terrain, &spec.mission, &waypoints);
-    let length = crate::geom::polyline_length(
-        &waypoints
-            .iter()
-            .map(|p| crate::geom::point(*p))
-            .collect::<Vec<_>>(),
-    );
+    let length = polyline_length(&waypoints);
     Candidate {
         stage,
         x,
@@ -162,7 +160,7 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         .unwrap_or_else(|| auto_samples(&spec.terrain, &spec.mission));
     let problem = PathProblem::new(
         &spec.terrain,
-        field,
+        Arc::new(field),
         spec.mission,
         spec.vehicle,
         spec.weights,
@@ -186,15 +184,11 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
             spec.mission.start(),
             spec.mission.goal(),
         ) {
+            let b = problem.bounds();
             let mut x = codec.encode(&route::resample(&poly, cfg.control_points));
-            optim::ops::clamp(
-                &mut x,
-                &problem_bounds(&problem).lo,
-                &problem_bounds(&problem).hi,
-            );
+            optim::ops::clamp(&mut x, &b.lo, &b.hi);
             let seeds = (cfg.population / 5).max(1);
             let mut rng = optim::Rng::seed_from_u64(cfg.seed ^ 0x9E37_79B9_7F4A_7C15);
-            let b = problem_bounds(&problem);
             initial.push(x.clone());
             for _ in 1..seeds {
                 let mut y = x.clone();
@@ -256,19 +250,15 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
             starts.push(seed.x.clone());
         }
         let mut spent = 0u64;
+        let mut polish_problem = problem.clone().with_samples(samples * 2);
         let mut polished: Vec<Candidate> = Vec::new();
         for x0 in starts {
-            let (c, e) = polish_from(spec, &problem, &codec, samples, err, &x0);
+            let (c, e) = polish_from(spec, &mut polish_problem, &codec, err, &x0);
             spent += e;
             polished.push(c);
         }
         evaluations += spent;
-        polished.sort_by(|a, b| {
-            (!a.verification.feasible)
-                .cmp(&!b.verification.feasible)
-                .then(a.length.total_cmp(&b.length))
-        });
-        let c = polished.swap_remove(0);
+        let c = polished.swap_remove(shortest_verified(&polished).unwrap_or(0));
         stages.push(StageReport {
             stage: "polish",
             length_m: Some(c.length),
@@ -281,20 +271,13 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     candidates.push(best);
 
     // choose: with any extra stage on, the shortest verified candidate; otherwise the optimizer's best.
-    let pick = if cfg.stages.route_seed || cfg.stages.polish {
-        let mut feasible: Vec<&Candidate> = candidates
-            .iter()
-            .filter(|c| c.verification.feasible)
-            .collect();
-        feasible.sort_by(|a, b| a.length.total_cmp(&b.length));
-        feasible.first().map(|c| c.stage)
+    // The optimizer's best is last: it is returned when no stage ran or nothing verified.
+    let chosen = if cfg.stages.route_seed || cfg.stages.polish {
+        shortest_verified(&candidates)
     } else {
         None
-    };
-    let chosen = candidates
-        .iter()
-        .position(|c| Some(c.stage) == pick)
-        .unwrap_or(candidates.len() - 1);
+    }
+    .unwrap_or(candidates.len() - 1);
     let c = candidates.swap_remove(chosen);
     let climb: f64 = c
         .waypoints
@@ -334,37 +317,27 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     }
 }
 
-/// Nelder–Mead from `x0` with a clearance margin, enlarged until the result verifies (three tries).
+/// Nelder–Mead from `x0` on `polish` (the cost with twice the samples), with a clearance margin that
+/// grows until the result verifies (three tries).
 fn polish_from(
     spec: &PlanSpec,
-    problem: &PathProblem,
+    polish: &mut PathProblem,
     codec: &PathCodec,
-    samples: usize,
     err: f64,
     x0: &[f64],
 ) -> (Candidate, u64) {
-    let cfg = &spec.planner;
+    let b = polish.bounds().clone();
+    let step: Vec<f64> = (0..x0.len()).map(|j| 0.002 * (b.hi[j] - b.lo[j])).collect();
+    let fine: Vec<f64> = step.iter().map(|s| s * 0.2).collect();
+    let budget = 150 * x0.len();
     let mut margin = 1.5 * err + 1e-3;
     let mut spent = 0u64;
     let mut last = None;
     for _ in 0..3 {
-        let p = PathProblem::new(
-            &spec.terrain,
-            problem.field().clone(),
-            spec.mission,
-            spec.vehicle,
-            spec.weights,
-            cfg.control_points,
-            samples * 2,
-        )
-        .with_margin(margin);
-        let b = problem_bounds(&p);
-        let step: Vec<f64> = (0..x0.len()).map(|j| 0.002 * (b.hi[j] - b.lo[j])).collect();
-        let budget = 150 * x0.len();
-        let (x1, _, e1) = polish::nelder_mead(&p, x0, &step, budget);
-        let step2: Vec<f64> = step.iter().map(|s| s * 0.2).collect();
-        let (x2, _, e2) = polish::nelder_mead(&p, &x1, &step2, budget / 2);
-        let (x3, _, e3) = polish::nelder_mead(&p, &x2, &step, budget / 2);
+        polish.set_margin(margin);
+        let (x1, _, e1) = polish::nelder_mead(polish, x0, &step, budget);
+        let (x2, _, e2) = polish::nelder_mead(polish, &x1, &fine, budget / 2);
+        let (x3, _, e3) = polish::nelder_mead(polish, &x2, &step, budget / 2);
         spent += (e1 + e2 + e3) as u64;
         let c = candidate(spec, codec, "polish", x3);
         if c.verification.feasible {
@@ -376,7 +349,9 @@ fn polish_from(
     (last.expect("three polish attempts"), spent)
 }
 
-fn problem_bounds(p: &PathProblem) -> &optim::Bounds {
-    use optim::Objective;
-    p.bounds()
+/// Index of the shortest verified-feasible candidate.
+fn shortest_verified(c: &[Candidate]) -> Option<usize> {
+    (0..c.len())
+        .filter(|&i| c[i].verification.feasible)
+        .min_by(|&a, &b| c[a].length.total_cmp(&c[b].length))
 }

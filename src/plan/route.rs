@@ -7,6 +7,7 @@
 //! clearance on the fast field; edges are checked lazily when a node is expanded, by sampling the
 //! segment every quarter cell. Start and goal connect to the lattice through checked segments.
 
+use crate::geom::{dist, lerp, polyline_length};
 use crate::terrain::{Extent, Grid, Terrain};
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -35,16 +36,8 @@ impl<'a> FreeSpace<'a> {
     }
     /// True when every sample of the segment is free.
     pub fn segment(&self, a: [f64; 3], b: [f64; 3]) -> bool {
-        let len = crate::path::bspline::dist(&a, &b);
-        let k = (len / self.step).ceil().max(1.0) as usize;
-        (0..=k).all(|i| {
-            let s = i as f64 / k as f64;
-            self.point([
-                a[0] + (b[0] - a[0]) * s,
-                a[1] + (b[1] - a[1]) * s,
-                a[2] + (b[2] - a[2]) * s,
-            ])
-        })
+        let k = (dist(&a, &b) / self.step).ceil().max(1.0) as usize;
+        (0..=k).all(|i| self.point(lerp(&a, &b, i as f64 / k as f64)))
     }
 }
 
@@ -97,7 +90,7 @@ pub fn route(
             pos(id)
         }
     };
-    let d = crate::path::bspline::dist;
+    let d = dist;
     let mut g = vec![f64::INFINITY; n + 2];
     let mut parent = vec![usize::MAX; n + 2];
     let mut closed = vec![false; n + 2];
@@ -199,28 +192,22 @@ pub fn route(
 
 /// `n` points at equal arc-length fractions `k/(n+1)` along a polyline (its interior).
 pub fn resample(poly: &[[f64; 3]], n: usize) -> Vec<[f64; 3]> {
-    let d = crate::path::bspline::dist;
-    let total: f64 = poly.windows(2).map(|w| d(&w[0], &w[1])).sum();
+    let total = polyline_length(poly);
     let mut out = Vec::with_capacity(n);
     let (mut seg, mut acc) = (0usize, 0.0);
     for k in 1..=n {
         let target = total * k as f64 / (n + 1) as f64;
-        while seg + 1 < poly.len() - 1 && acc + d(&poly[seg], &poly[seg + 1]) < target {
-            acc += d(&poly[seg], &poly[seg + 1]);
+        while seg + 1 < poly.len() - 1 && acc + dist(&poly[seg], &poly[seg + 1]) < target {
+            acc += dist(&poly[seg], &poly[seg + 1]);
             seg += 1;
         }
-        let l = d(&poly[seg], &poly[seg + 1]);
+        let l = dist(&poly[seg], &poly[seg + 1]);
         let s = if l > 0.0 {
             ((target - acc) / l).clamp(0.0, 1.0)
         } else {
             0.0
         };
-        let (a, b) = (poly[seg], poly[seg + 1]);
-        out.push([
-            a[0] + (b[0] - a[0]) * s,
-            a[1] + (b[1] - a[1]) * s,
-            a[2] + (b[2] - a[2]) * s,
-        ]);
+        out.push(lerp(&poly[seg], &poly[seg + 1], s));
     }
     out
 }
