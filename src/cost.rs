@@ -180,18 +180,14 @@ impl PathProblem {
         let clearance = self.mission.min_clearance_m() + self.margin;
         let ceiling = self.mission.max_agl_m();
         let e = self.extent;
-        let last = self.basis.samples() - 1;
+        let inside = self.bounds.contains(x);
         let (mut length, mut climb) = (0.0, 0.0);
         let (mut t_count, mut t_depth, mut b_count, mut b_depth) = (0u32, 0.0, 0u32, 0.0);
         let mut prev = cps[0];
-        for s in 1..=last {
-            let q = self.basis.point(cps, s);
+        for q in self.basis.interior_points(cps) {
             length += dist(&prev, &q);
             climb += (q[2] - prev[2]).max(0.0);
             prev = q;
-            if s == last {
-                break;
-            }
             let h = self.field.height(q[0], q[1]);
             let below = h + clearance - q[2];
             if below > 0.0 {
@@ -205,14 +201,21 @@ impl PathProblem {
                     t_depth += above;
                 }
             }
-            let out = (-q[0]).max(q[0] - e.x).max(0.0)
-                + (-q[1]).max(q[1] - e.y).max(0.0)
-                + (-q[2]).max(q[2] - e.z).max(0.0);
-            if out > 0.0 {
-                b_count += 1;
-                b_depth += out;
+            // Convex hull property: a polygon inside the box gives a curve inside the box, so the
+            // boundary term is only computed for candidates that leave the bounds.
+            if !inside {
+                let out = (-q[0]).max(q[0] - e.x).max(0.0)
+                    + (-q[1]).max(q[1] - e.y).max(0.0)
+                    + (-q[2]).max(q[2] - e.z).max(0.0);
+                if out > 0.0 {
+                    b_count += 1;
+                    b_depth += out;
+                }
             }
         }
+        let goal = cps[cps.len() - 1];
+        length += dist(&prev, &goal);
+        climb += (goal[2] - prev[2]).max(0.0);
         let price = |count: u32, depth: f64| match self.weights.penalty {
             PenaltyMode::Graded => count as f64 * VIOLATION + DEPTH_WEIGHT * depth,
             PenaltyMode::Indicator if count > 0 => INDICATOR,

@@ -43,6 +43,9 @@ enum Command {
         /// Seeds per scenario and algorithm.
         #[arg(long, default_value_t = 20)]
         seeds: u64,
+        /// Only the speed table.
+        #[arg(long)]
+        speed_only: bool,
     },
     /// Exit 0 when the service at ADDR answers /livez (for container health checks).
     Healthcheck {
@@ -111,8 +114,8 @@ fn main() {
             uavplan::cli::algorithms_command();
             0
         }
-        Command::Bench { seeds } => {
-            print!("{}", uavplan::bench::run(seeds));
+        Command::Bench { seeds, speed_only } => {
+            print!("{}", uavplan::bench::run(seeds, speed_only));
             0
         }
         Command::Openapi => {

@@ -86,7 +86,7 @@ pub fn verify_polyline(terrain: &dyn Terrain, mission: &Mission, pts: &[[f64; 3]
     };
     let mut feasible = inside_box;
     let bad = |g: (f64, f64)| g.0 < -TOLERANCE_M || g.1 < -TOLERANCE_M;
-    let mut stack: Vec<(f64, f64, (f64, f64), (f64, f64), u8)> = Vec::with_capacity(64);
+    let mut stack: Vec<(f64, f64, (f64, f64), (f64, f64))> = Vec::with_capacity(64);
     let mut ga = probe.g(pts[0]);
     if bad(ga) {
         feasible = false;
@@ -102,8 +102,8 @@ pub fn verify_polyline(terrain: &dyn Terrain, mission: &Mission, pts: &[[f64; 3]
         let lz = (b[2] - a[2]).abs();
         let lxy = (b[0] - a[0]).hypot(b[1] - a[1]);
         stack.clear();
-        stack.push((0.0, 1.0, ga, gb, 0));
-        while let Some((s0, s1, g0, g1, depth)) = stack.pop() {
+        stack.push((0.0, 1.0, ga, gb));
+        while let Some((s0, s1, g0, g1)) = stack.pop() {
             let width = s1 - s0;
             let (p0, p1) = (lerp(&a, &b, s0), lerp(&a, &b, s1));
             let slope = terrain.slope_bound(
@@ -115,8 +115,8 @@ pub fn verify_polyline(terrain: &dyn Terrain, mission: &Mission, pts: &[[f64; 3]
             let l = lz + lxy * slope;
             let lb_clear = (g0.0 + g1.0 - l * width) / 2.0;
             let lb_ceil = (g0.1 + g1.1 - l * width) / 2.0;
-            // Always look at the quarter points (for the reported clearance); then certify or split.
-            if depth >= 2 && lb_clear >= -TOLERANCE_M && lb_ceil >= -TOLERANCE_M {
+            // Certify or split (waypoints are close, so most segments certify at once).
+            if lb_clear >= -TOLERANCE_M && lb_ceil >= -TOLERANCE_M {
                 continue;
             }
             if probe.checks >= CHECK_BUDGET || width < 1e-12 {
@@ -132,8 +132,8 @@ pub fn verify_polyline(terrain: &dyn Terrain, mission: &Mission, pts: &[[f64; 3]
                 first_violation.get_or_insert(pm);
                 continue;
             }
-            stack.push((s0, sm, g0, gm, depth.saturating_add(1)));
-            stack.push((sm, s1, gm, g1, depth.saturating_add(1)));
+            stack.push((s0, sm, g0, gm));
+            stack.push((sm, s1, gm, g1));
         }
         ga = gb;
     }

@@ -129,7 +129,34 @@ impl SplineBasis {
     /// The curve point of sample `s` for control points `cps` (`cps.len() == control_points()`).
     #[inline]
     pub fn point(&self, cps: &[[f64; 3]], s: usize) -> [f64; 3] {
-        combine(cps, self.first[s], &self.weights[s][..=self.p])
+        self.combine(cps, self.first[s], &self.weights[s])
+    }
+
+    /// The curve points of samples `1 .. samples − 1` (the end points are the first and last control
+    /// points), without per-sample index checks on the basis tables.
+    #[inline]
+    pub fn interior_points<'a>(
+        &'a self,
+        cps: &'a [[f64; 3]],
+    ) -> impl Iterator<Item = [f64; 3]> + 'a {
+        let n = self.first.len() - 1;
+        self.first[1..n]
+            .iter()
+            .zip(&self.weights[1..n])
+            .map(move |(&f, w)| self.combine(cps, f, w))
+    }
+
+    #[inline(always)]
+    fn combine(&self, cps: &[[f64; 3]], first: usize, w: &[f64; DEGREE + 1]) -> [f64; 3] {
+        // Cubic case, unrolled: one bounds check for the four control points.
+        if let Some(c) = cps.get(first..first + 4) {
+            let mut q = [0.0; 3];
+            for k in 0..3 {
+                q[k] = w[0] * c[0][k] + w[1] * c[1][k] + w[2] * c[2][k] + w[3] * c[3][k];
+            }
+            return q;
+        }
+        combine(cps, first, &w[..=self.p])
     }
 }
 

@@ -107,6 +107,11 @@ struct Candidate {
     length: f64,
 }
 
+/// Polish evaluations per dimension for the short trial from each start.
+const POLISH_TRIAL_PER_DIM: usize = 30;
+/// Polish evaluations per dimension for the lead start.
+const POLISH_PER_DIM: usize = 100;
+
 fn ms(t: Instant) -> f64 {
     t.elapsed().as_secs_f64() * 1e3
 }
@@ -242,7 +247,8 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         elapsed_ms: ms(t),
     });
 
-    // (c) polish, from the optimizer's best and from the route seed (each verified on its own)
+    // (c) polish: a short run from the optimizer's best and from the route seed, then the rest of the
+    // budget on the shortest verified of them (each result verified on its own)
     if cfg.stages.polish {
         let t = Instant::now();
         let mut starts = vec![best.x.clone()];
@@ -250,13 +256,31 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
             starts.push(seed.x.clone());
         }
         let mut spent = 0u64;
-        let mut polish_problem = problem.clone().with_samples(samples * 2);
+        let mut polish_problem = problem.clone();
         let mut polished: Vec<Candidate> = Vec::new();
         for x0 in starts {
-            let (c, e) = polish_from(spec, &mut polish_problem, &codec, err, &x0);
+            let (c, e) = polish_from(
+                spec,
+                &mut polish_problem,
+                &codec,
+                err,
+                &x0,
+                POLISH_TRIAL_PER_DIM,
+            );
             spent += e;
             polished.push(c);
         }
+        let lead = shortest_verified(&polished).unwrap_or(0);
+        let (c, e) = polish_from(
+            spec,
+            &mut polish_problem,
+            &codec,
+            err,
+            &polished[lead].x.clone(),
+            POLISH_PER_DIM,
+        );
+        spent += e;
+        polished.push(c);
         evaluations += spent;
         let c = polished.swap_remove(shortest_verified(&polished).unwrap_or(0));
         stages.push(StageReport {
@@ -317,19 +341,20 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     }
 }
 
-/// Nelder–Mead from `x0` on `polish` (the cost with twice the samples), with a clearance margin that
-/// grows until the result verifies (three tries).
+/// Nelder–Mead from `x0` on `polish` (`per_dim × D` evaluations, then two restarts of half that),
+/// with a clearance margin that grows until the result verifies (three tries).
 fn polish_from(
     spec: &PlanSpec,
     polish: &mut PathProblem,
     codec: &PathCodec,
     err: f64,
     x0: &[f64],
+    per_dim: usize,
 ) -> (Candidate, u64) {
     let b = polish.bounds().clone();
     let step: Vec<f64> = (0..x0.len()).map(|j| 0.002 * (b.hi[j] - b.lo[j])).collect();
     let fine: Vec<f64> = step.iter().map(|s| s * 0.2).collect();
-    let budget = 150 * x0.len();
+    let budget = per_dim * x0.len();
     let mut margin = 1.5 * err + 1e-3;
     let mut spent = 0u64;
     let mut last = None;

@@ -10,6 +10,9 @@ pub struct Grid {
     cols: usize,
     cell: f64,
     inv_cell: f64,
+    /// `cols − 1`, `rows − 1` as reals (the clamp limits of a query, in cells).
+    gx_max: f64,
+    gy_max: f64,
     ceiling: f64,
     heights: Vec<f64>,
 }
@@ -31,6 +34,8 @@ impl Grid {
             cols,
             cell,
             inv_cell: 1.0 / cell,
+            gx_max: (cols - 1) as f64,
+            gy_max: (rows - 1) as f64,
             ceiling,
             heights,
         }
@@ -87,13 +92,15 @@ impl Grid {
     }
 
     /// Cell indices and fractions of a point, clamped into the grid.
-    #[inline]
+    #[inline(always)]
     fn locate(&self, x: f64, y: f64) -> (usize, usize, f64, f64) {
-        let gx = (x * self.inv_cell).clamp(0.0, (self.cols - 1) as f64);
-        let gy = (y * self.inv_cell).clamp(0.0, (self.rows - 1) as f64);
-        let c = (gx as usize).min(self.cols - 2);
-        let r = (gy as usize).min(self.rows - 2);
-        (r, c, gx - c as f64, gy - r as f64)
+        let gx = (x * self.inv_cell).max(0.0).min(self.gx_max);
+        let gy = (y * self.inv_cell).max(0.0).min(self.gy_max);
+        // Through i32 (one instruction each way; grids have fewer than 2^31 columns and rows), not usize,
+        // whose saturating conversion from f64 costs ~18 instructions (measured with callgrind).
+        let c = (gx as i32).min(self.cols as i32 - 2);
+        let r = (gy as i32).min(self.rows as i32 - 2);
+        (r as usize, c as usize, gx - c as f64, gy - r as f64)
     }
 }
 
@@ -106,14 +113,12 @@ impl Terrain for Grid {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn height(&self, x: f64, y: f64) -> f64 {
         let (r, c, fx, fy) = self.locate(x, y);
         let i = r * self.cols + c;
-        let h00 = self.heights[i];
-        let h01 = self.heights[i + 1];
-        let h10 = self.heights[i + self.cols];
-        let h11 = self.heights[i + self.cols + 1];
+        let h = &self.heights[i..i + self.cols + 2];
+        let (h00, h01, h10, h11) = (h[0], h[1], h[self.cols], h[self.cols + 1]);
         let south = h00 + (h01 - h00) * fx;
         let north = h10 + (h11 - h10) * fx;
         south + (north - south) * fy

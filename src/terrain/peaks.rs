@@ -22,6 +22,10 @@ pub struct Peaks {
 
 /// Max of `2 r e^{−r²}` over r ≥ 0 (reached at r = 1/√2).
 const GAUSS_SLOPE_MAX: f64 = 0.857_763_884_960_706_8;
+/// Distance (in spreads) beyond which a peak's slope bound is the constant [`SLOPE_FAR_VALUE`].
+const SLOPE_FAR: f64 = 6.0;
+/// `2·6·e^{−36}`, rounded up.
+const SLOPE_FAR_VALUE: f64 = 2.8e-15;
 /// Fast-field spacing as a fraction of the narrowest spread (bilinear error ≈ h·(Δ/σ)²/4 ≈ h/1000).
 const FIELD_CELLS_PER_SPREAD: f64 = 16.0;
 /// Upper limit on fast-field nodes per axis (1024² × 8 B = 8 MiB).
@@ -71,8 +75,11 @@ impl Terrain for Peaks {
                 let du = (p.center[0].clamp(x0, x1) - p.center[0]) / p.spread[0];
                 let dv = (p.center[1].clamp(y0, y1) - p.center[1]) / p.spread[1];
                 let r = (du * du + dv * dv).sqrt();
+                // 2r·e^{−r²} falls for r ≥ 1/√2, so beyond SLOPE_FAR its value at SLOPE_FAR bounds it.
                 let f = if r <= std::f64::consts::FRAC_1_SQRT_2 {
                     GAUSS_SLOPE_MAX
+                } else if r >= SLOPE_FAR {
+                    SLOPE_FAR_VALUE
                 } else {
                     2.0 * r * (-r * r).exp()
                 };
