@@ -27,6 +27,7 @@
 //! | lambda | 0.1 | [0, 1] | P(α = −1) (Eq. 35, φ) |
 //! | st | 0.9 | [0, 1] | roll vs dance/golden-sine threshold ST |
 //! | omega_max, omega_min | 0.96, 0.2 | [0, 2] | Eq. 38 |
+//! | rank_weight | inverted | literal, inverted | A-1, see READING below |
 //!
 //! # Phase order of one iteration (§2.4, §4.4)
 //! 1. X_w = worst trial; ξ ~ U(0,1) once per iteration. 2. Rollers: Eq. 21/33 if ξ < ST, else Eq. 23
@@ -50,8 +51,16 @@
 //! - READING G-3: R1 ~ U(0, 2π) and R2 ~ U(0, π) are independent scalars per beetle;
 //!   `golden_r_correlated` takes both from one r as GoldSA.m does. θ1, θ2 are Gold-SA's initial x1, x2,
 //!   kept fixed (no golden-section narrowing), as in the improved-DBO literature.
-//! - READING A-1: rank weight w_i = (rank_i − 1)/(N − 1) with rank 1 = best (`rank_weight = "literal"`, as
-//!   printed); `"inverted"` gives the best individual weight 1. Measured choice: see docs/algorithms.md.
+//! - READING A-1 (measured; DEVIATION from the printed formula): the rank weight is
+//!   w_i = 1 − (rank_i − 1)/(N − 1) with rank 1 = best (`rank_weight = "inverted"`, default), so the best
+//!   beetle keeps its anchor (w = 1) and GLDBO (w ≡ 1) is the limit case; `"literal"` gives the printed
+//!   (rank_i − 1)/(N − 1). Measured with `pipeline: "paper"`, 30 × 200, n = 3, seeds 1–20, median verified
+//!   length of the feasible runs, literal → inverted: HMSDBO s1 161.9 → 161.2, s2 425.5 → 410.6,
+//!   s3 682.4 → 675.2, s4 1421.8 → 1273.2 (feasible 15 → 19 of 20); ALDBO and AGDBO move the same way on
+//!   every scenario. Literal HMSDBO is clearly worse than plain DBO (s2 409.8), the case in which the
+//!   specification (§4.3, A-1) says to switch. Under the inverted weight the Table 4 (k 0.3, b 1) and
+//!   reference (k 0.1, b 0.3) presets differ by less than 1 %, so D-1 keeps Table 4. Table and command
+//!   in docs/algorithms.md.
 //! - READING A-2: ranks use pFit at the start of the iteration, ties broken by index.
 //! - READING A-3: Eq. 38 literal, ω = cos(πt/(2T)) + (ω_max + ω_min)/4 (`omega = "literal"`);
 //!   `"textual"` gives (ω_max − ω_min)·cos(πt/(2T)) + ω_min.
@@ -98,9 +107,9 @@ pub const PARAMS: &[ParamInfo] = &[
     number("omega_min", 0.2, 0.0, 2.0, "ω_min of Eq. 38"),
     choice(
         "rank_weight",
-        "literal",
+        "inverted",
         &["literal", "inverted"],
-        "A-1: w = (rank−1)/(N−1), rank 1 = best (literal) or 1 − that (inverted)",
+        "A-1: w = 1 − (rank−1)/(N−1), rank 1 = best (inverted, default: measured better) or the printed (rank−1)/(N−1) (literal)",
     ),
     choice(
         "omega",
