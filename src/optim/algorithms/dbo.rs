@@ -61,6 +61,9 @@
 //!   specification (§4.3, A-1) says to switch. Under the inverted weight the Table 4 (k 0.3, b 1) and
 //!   reference (k 0.1, b 0.3) presets differ by less than 1 %, so D-1 keeps Table 4. Table and command
 //!   in docs/algorithms.md.
+//! - Measured, no effect beyond run-to-run spread (≤ 1 % of the median on s1–s4, docs/algorithms.md):
+//!   G-2 (`st` 0.5), G-3 (`golden_r_correlated`), G-4 (`xi_per_beetle`), A-3 (`omega = "textual"`),
+//!   LHS maximin; the recommended readings below stay the defaults.
 //! - READING A-2: ranks use pFit at the start of the iteration, ties broken by index.
 //! - READING A-3: Eq. 38 literal, ω = cos(πt/(2T)) + (ω_max + ω_min)/4 (`omega = "literal"`);
 //!   `"textual"` gives (ω_max − ω_min)·cos(πt/(2T)) + ω_min.
