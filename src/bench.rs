@@ -19,10 +19,8 @@ pub const BEST_KNOWN: [(f64, f64); 4] = [
 ];
 
 fn spec(scenario: usize, dto: PlannerDto) -> PlanSpec {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join(format!("examples/scenarios/paper-s{scenario}.json"));
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let mut r = parse_request(&text).expect("bundled scenario parses");
+    let mut r = parse_request(crate::scenario::PAPER_SCENARIOS[scenario - 1].1)
+        .expect("bundled scenario parses");
     r.planner = Some(dto);
     r.into_spec(&Limits::default())
         .expect("bundled scenario is valid")

@@ -17,6 +17,7 @@ pub mod bench;
 pub mod cli;
 pub mod cost;
 pub mod energy;
+pub mod experiment;
 pub mod functions;
 pub mod geom;
 pub mod invalid;

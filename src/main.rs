@@ -38,6 +38,8 @@ enum Command {
     },
     /// Print the OpenAPI document (what openapi/openapi.json holds).
     Openapi,
+    /// Reproduce the paper's experiments (Tables 6–7, §5.3, §5.4): CSVs, figures and a report.
+    Experiment(uavplan::experiment::ExperimentArgs),
     /// Measure speed and quality on the bundled scenarios; prints docs/benchmarks.md.
     Bench {
         /// Seeds per scenario and algorithm.
@@ -118,6 +120,13 @@ fn main() {
             print!("{}", uavplan::bench::run(seeds, speed_only));
             0
         }
+        Command::Experiment(a) => match uavplan::experiment::run(&a) {
+            Ok(()) => 0,
+            Err(e) => {
+                eprintln!("error: {e}");
+                1
+            }
+        },
         Command::Openapi => {
             print!("{}", uavplan::api::openapi::document());
             0

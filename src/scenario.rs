@@ -627,6 +627,27 @@ impl PlanRequest {
     }
 }
 
+/// The paper's four scenarios (Table 3) as bundled in `examples/scenarios/`, compiled into the binary so
+/// that `uavplan bench` and `uavplan experiment` work from any directory.
+pub const PAPER_SCENARIOS: [(&str, &str); 4] = [
+    (
+        "paper-s1",
+        include_str!("../examples/scenarios/paper-s1.json"),
+    ),
+    (
+        "paper-s2",
+        include_str!("../examples/scenarios/paper-s2.json"),
+    ),
+    (
+        "paper-s3",
+        include_str!("../examples/scenarios/paper-s3.json"),
+    ),
+    (
+        "paper-s4",
+        include_str!("../examples/scenarios/paper-s4.json"),
+    ),
+];
+
 /// Reads a scenario file's text into a request (used by the CLI; the service uses axum's JSON extractor).
 pub fn parse_request(text: &str) -> Result<PlanRequest, String> {
     serde_json::from_str(text).map_err(|e| e.to_string())
