@@ -4,6 +4,7 @@
 
 use crate::cost::{CostWeights, PenaltyMode};
 use crate::energy::Vehicle;
+use crate::geo::Origin;
 use crate::invalid::FieldError;
 use crate::mission::Mission;
 use crate::optim::{Algorithm, AlgorithmSpec};
@@ -90,6 +91,10 @@ pub struct MissionDto {
     /// Optional ceiling above ground level (m), e.g. 120.
     #[serde(default)]
     pub max_agl_m: Option<f64>,
+    /// Optional WGS84 anchor of the local frame (x east, y north from it; z = 0 at `alt_m` AMSL),
+    /// needed for the QGroundControl, Mission Planner and KML exports.
+    #[serde(default)]
+    pub origin: Option<Origin>,
 }
 
 /// Pipeline preset.
@@ -188,6 +193,8 @@ pub struct PlanSpec {
     pub terrain: TerrainModel,
     /// Mission.
     pub mission: Mission,
+    /// Geo-reference of the local frame, if given.
+    pub origin: Option<Origin>,
     /// Vehicle.
     pub vehicle: Vehicle,
     /// Cost weights.
@@ -569,6 +576,25 @@ impl PlanRequest {
             1e3,
             "energy_weight",
         );
+        if let Some(o) = &self.mission.origin {
+            finite_in(&mut errs, "#/mission/origin/lat", o.lat, -89.0, 89.0, "lat");
+            finite_in(
+                &mut errs,
+                "#/mission/origin/lon",
+                o.lon,
+                -180.0,
+                180.0,
+                "lon",
+            );
+            finite_in(
+                &mut errs,
+                "#/mission/origin/alt_m",
+                o.alt_m,
+                -1000.0,
+                10_000.0,
+                "alt_m",
+            );
+        }
         let mission = terrain.as_ref().and_then(|t| {
             let m = &self.mission;
             match Mission::new(
@@ -614,6 +640,7 @@ impl PlanRequest {
                     name: self.name.clone(),
                     terrain: t,
                     mission: m,
+                    origin: self.mission.origin,
                     vehicle,
                     weights,
                     planner,
@@ -647,6 +674,12 @@ pub const PAPER_SCENARIOS: [(&str, &str); 4] = [
         include_str!("../examples/scenarios/paper-s4.json"),
     ),
 ];
+
+/// Further bundled examples (served by the viewer): a geo-referenced mission over a farmland grid.
+pub const EXTRA_EXAMPLES: [(&str, &str); 1] = [(
+    "farm-grid",
+    include_str!("../examples/scenarios/farm-grid.json"),
+)];
 
 /// Reads a scenario file's text into a request (used by the CLI; the service uses axum's JSON extractor).
 pub fn parse_request(text: &str) -> Result<PlanRequest, String> {

@@ -110,6 +110,19 @@ pub fn app(state: AppState) -> Router {
             get(routes::plans::get).delete(routes::plans::delete),
         )
         .route("/v1/plans/{id}/cancel", post(routes::plans::cancel))
+        .route(
+            "/v1/plans/{id}/mission.plan",
+            get(routes::exports::qgc_plan),
+        )
+        .route(
+            "/v1/plans/{id}/mission.waypoints",
+            get(routes::exports::waypoints),
+        )
+        .route("/v1/plans/{id}/path.geojson", get(routes::exports::geojson))
+        .route("/v1/plans/{id}/path.kml", get(routes::exports::kml))
+        .route("/v1/plans/{id}/plot.svg", get(routes::exports::plot))
+        .route("/", get(routes::meta::viewer))
+        .route("/v1/examples", get(routes::meta::examples))
         .route("/v1/algorithms", get(routes::meta::algorithms))
         .route("/v1/limits", get(routes::meta::limits))
         .route("/livez", get(routes::meta::livez))

@@ -8,12 +8,12 @@
 //! report the verified length of the returned polyline.
 
 pub mod paper;
-pub mod plot;
 pub mod stats;
 
 use crate::functions::FunctionId;
 use crate::optim::{self, Algorithm, AlgorithmSpec, Budget, NoObserver, RunConfig};
 use crate::plan::plan;
+use crate::plot;
 use crate::scenario::{parse_request, Limits, PlanSpec, Stages, PAPER_CONTROL_POINTS};
 use serde::Serialize;
 use std::collections::{BTreeMap, HashMap};

@@ -116,3 +116,28 @@ pub async fn metrics(State(st): State<AppState>) -> impl IntoResponse {
             .render(&by, st.jobs.queue_depth(), st.jobs.running()),
     )
 }
+
+/// The viewer page: pick or paste a mission, run it, watch it converge, see and download the result.
+/// Self-contained (no CDN).
+#[utoipa::path(get, path = "/", tag = "meta", responses((status = 200, description = "HTML page", content_type = "text/html", body = String)))]
+pub async fn viewer() -> impl IntoResponse {
+    (
+        [(header::CONTENT_TYPE, "text/html; charset=utf-8")],
+        include_str!("../viewer.html"),
+    )
+}
+
+/// The bundled example scenarios, by name, for the viewer.
+#[utoipa::path(get, path = "/v1/examples", tag = "meta", responses((status = 200, description = "Example requests by name", body = Object)))]
+pub async fn examples() -> Json<serde_json::Map<String, serde_json::Value>> {
+    let mut m = serde_json::Map::new();
+    for (name, text) in crate::scenario::PAPER_SCENARIOS
+        .iter()
+        .chain(crate::scenario::EXTRA_EXAMPLES.iter())
+    {
+        if let Ok(v) = serde_json::from_str(text) {
+            m.insert((*name).to_string(), v);
+        }
+    }
+    Json(m)
+}

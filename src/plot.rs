@@ -1,5 +1,5 @@
 //! SVG figures (plotters, SVG backend only): convergence curves, box plots, top views over terrain
-//! contours and vertical profiles. Shared by the experiment harness and, later, the service's plots.
+//! contours and vertical profiles. Shared by `uavplan experiment` and the service's `plot.svg`.
 
 use crate::geom::dist;
 use crate::terrain::Terrain;

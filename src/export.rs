@@ -1,0 +1,369 @@
+//! Operator outputs of a planned path: simplification that keeps the path verified, and the mission
+//! formats ground stations load (QGroundControl `.plan`, `QGC WPL 110` `.waypoints`, GeoJSON, KML).
+//!
+//! Altitudes: every format gets absolute altitudes, `origin.alt_m + z` (AMSL, the origin's datum):
+//! QGC `frame 0` (MAV_FRAME_GLOBAL) with `AltitudeMode 2` (absolute); WPL frame 0; KML
+//! `altitudeMode absolute`; GeoJSON's third coordinate with `properties.altitude_reference` naming the
+//! datum (RFC 7946 prescribes ellipsoidal heights; we state ours instead of converting with a geoid).
+
+use crate::geo::Origin;
+use crate::geom::{dist, lerp, P3};
+use crate::mission::Mission;
+use crate::terrain::Terrain;
+use crate::verify::{verify_polyline, Verification};
+use serde_json::{json, Value};
+use std::fmt::Write as _;
+
+/// Douglas–Peucker in 3D: the vertices whose removal moves the polyline by at most `tol` metres.
+pub fn douglas_peucker(pts: &[P3], tol: f64) -> Vec<P3> {
+    if pts.len() <= 2 {
+        return pts.to_vec();
+    }
+    let mut keep = vec![false; pts.len()];
+    keep[0] = true;
+    keep[pts.len() - 1] = true;
+    let mut stack = vec![(0usize, pts.len() - 1)];
+    while let Some((a, b)) = stack.pop() {
+        let (mut worst, mut at) = (0.0, a);
+        for i in a + 1..b {
+            let d = point_segment(&pts[i], &pts[a], &pts[b]);
+            if d > worst {
+                worst = d;
+                at = i;
+            }
+        }
+        if worst > tol {
+            keep[at] = true;
+            stack.push((a, at));
+            stack.push((at, b));
+        }
+    }
+    pts.iter()
+        .zip(keep)
+        .filter_map(|(p, k)| k.then_some(*p))
+        .collect()
+}
+
+fn point_segment(p: &P3, a: &P3, b: &P3) -> f64 {
+    let ab = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    let ap = [p[0] - a[0], p[1] - a[1], p[2] - a[2]];
+    let l2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
+    let t = if l2 > 0.0 {
+        ((ap[0] * ab[0] + ap[1] * ab[1] + ap[2] * ab[2]) / l2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    dist(p, &lerp(a, b, t))
+}
+
+/// A simplified polyline with its verification.
+#[derive(Clone, Debug)]
+pub struct Simplified {
+    /// The waypoints.
+    pub points: Vec<P3>,
+    /// The tolerance that produced them (0 = unchanged).
+    pub tolerance_m: f64,
+    /// The verifier's verdict on them.
+    pub verification: Verification,
+}
+
+/// Simplifies `pts` for `mission` without losing feasibility:
+/// - with `tolerance_m`, Douglas–Peucker at that tolerance, halved until the result verifies
+///   (down to 1 cm, then the original);
+/// - with `max_waypoints`, the smallest tolerance (doubling from 1 cm) that reaches at most that many
+///   waypoints; where that cuts into the clearance, the interior waypoints are lifted by the deficit
+///   (up to four times) and verified again; refused (`Err`) when it still does not verify.
+///
+/// The original is returned unchanged when neither is given.
+pub fn simplify(
+    terrain: &dyn Terrain,
+    mission: &Mission,
+    pts: &[P3],
+    tolerance_m: Option<f64>,
+    max_waypoints: Option<usize>,
+) -> Result<Simplified, String> {
+    let check = |p: Vec<P3>, t: f64| {
+        let v = verify_polyline(terrain, mission, &p);
+        Simplified {
+            points: p,
+            tolerance_m: t,
+            verification: v,
+        }
+    };
+    let original_ok = verify_polyline(terrain, mission, pts).feasible;
+    if let Some(n) = max_waypoints {
+        if pts.len() <= n {
+            return Ok(check(pts.to_vec(), 0.0));
+        }
+        let mut t = 0.01;
+        loop {
+            let s = douglas_peucker(pts, t);
+            if s.len() <= n.max(2) {
+                let mut r = check(s, t);
+                // Dropping vertices cuts corners: lift the interior vertices by the clearance deficit
+                // (plus 0.5 m) and verify again, a few times, staying under the box ceiling.
+                for _ in 0..4 {
+                    if r.verification.feasible || !original_ok {
+                        return Ok(r);
+                    }
+                    let deficit = mission.min_clearance_m() - r.verification.min_clearance_m + 0.5;
+                    let top = terrain.extent().z;
+                    let mut lifted = r.points.clone();
+                    let last = lifted.len() - 1;
+                    for p in &mut lifted[1..last] {
+                        p[2] = (p[2] + deficit.max(0.5)).min(top);
+                    }
+                    r = check(lifted, t);
+                }
+                if r.verification.feasible || !original_ok {
+                    return Ok(r);
+                }
+                return Err(format!(
+                    "no simplification to at most {n} waypoints keeps the path clear of the terrain: at tolerance {t:.2} m it has {} waypoints and is not verified; ask for more waypoints",
+                    r.points.len()
+                ));
+            }
+            t *= 2.0;
+        }
+    }
+    if let Some(tol) = tolerance_m {
+        let mut t = tol;
+        while t >= 0.01 {
+            let r = check(douglas_peucker(pts, t), t);
+            if r.verification.feasible || !original_ok {
+                return Ok(r);
+            }
+            t /= 2.0;
+        }
+    }
+    Ok(check(pts.to_vec(), 0.0))
+}
+
+/// Geodetic waypoints `(lat, lon, alt_m)`.
+pub fn geodetic(origin: &Origin, pts: &[P3]) -> Vec<(f64, f64, f64)> {
+    pts.iter().map(|p| origin.to_wgs84(*p)).collect()
+}
+
+/// QGroundControl plan (fileType "Plan"): home = start, one MAV_CMD_NAV_WAYPOINT (16) per waypoint in
+/// the absolute frame (frame 0, AltitudeMode 2).
+pub fn qgc_plan(origin: &Origin, pts: &[P3], cruise_mps: f64) -> Value {
+    let g = geodetic(origin, pts);
+    let items: Vec<Value> = g
+        .iter()
+        .enumerate()
+        .map(|(i, (lat, lon, alt))| {
+            json!({"type": "SimpleItem", "autoContinue": true, "command": 16, "doJumpId": i + 1, "frame": 0,
+                   "params": [0, 0, 0, null, lat, lon, alt], "AltitudeMode": 2, "Altitude": alt, "AMSLAltAboveTerrain": null})
+        })
+        .collect();
+    let (hl, ho, ha) = g[0];
+    json!({
+        "fileType": "Plan", "version": 1, "groundStation": "uavplan",
+        "mission": {"version": 2, "firmwareType": 12, "vehicleType": 2, "cruiseSpeed": cruise_mps, "hoverSpeed": 5,
+                    "globalPlanAltitudeMode": 2, "plannedHomePosition": [hl, ho, ha], "items": items},
+        "geoFence": {"circles": [], "polygons": [], "version": 2},
+        "rallyPoints": {"points": [], "version": 2}
+    })
+}
+
+/// `QGC WPL 110` text: row 0 = home (the start, current = 1), then one NAV_WAYPOINT per waypoint, all
+/// frame 0 (AMSL), tab separated: INDEX CURRENT FRAME COMMAND P1 P2 P3 P4 LAT LON ALT AUTOCONTINUE.
+pub fn wpl(origin: &Origin, pts: &[P3]) -> String {
+    let g = geodetic(origin, pts);
+    let mut s = String::from("QGC WPL 110\n");
+    let (hl, ho, ha) = g[0];
+    let _ = writeln!(s, "0\t1\t0\t16\t0\t0\t0\t0\t{hl:.9}\t{ho:.9}\t{ha:.3}\t1");
+    for (i, (lat, lon, alt)) in g.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "{}\t0\t0\t16\t0\t0\t0\t0\t{lat:.9}\t{lon:.9}\t{alt:.3}\t1",
+            i + 1
+        );
+    }
+    s
+}
+
+/// GeoJSON Feature with a 3D LineString; without an origin, local coordinates marked as such.
+pub fn geojson(origin: Option<&Origin>, pts: &[P3], properties: Value) -> Value {
+    let (coords, crs): (Vec<Value>, &str) = match origin {
+        Some(o) => (
+            geodetic(o, pts)
+                .into_iter()
+                .map(|(lat, lon, alt)| json!([lon, lat, alt]))
+                .collect(),
+            "WGS84 lon/lat; altitude = origin.alt_m + z (AMSL), not ellipsoidal",
+        ),
+        None => (
+            pts.iter().map(|p| json!(p)).collect(),
+            "LOCAL metres x east, y north, z up (no mission.origin): NOT longitude/latitude",
+        ),
+    };
+    let mut props = properties;
+    if let Some(m) = props.as_object_mut() {
+        m.insert("coordinates_reference".into(), json!(crs));
+        m.insert(
+            "altitude_reference".into(),
+            json!(if origin.is_some() { "amsl" } else { "local_z" }),
+        );
+    }
+    json!({"type": "Feature", "geometry": {"type": "LineString", "coordinates": coords}, "properties": props})
+}
+
+/// KML document with a LineString in `altitudeMode absolute`.
+pub fn kml(origin: &Origin, pts: &[P3], name: &str) -> String {
+    let coords: Vec<String> = geodetic(origin, pts)
+        .iter()
+        .map(|(lat, lon, alt)| format!("{lon:.9},{lat:.9},{alt:.3}"))
+        .collect();
+    let esc = name
+        .replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;");
+    format!(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\"><Document><name>{esc}</name><Placemark><name>{esc}</name>\n<LineString><altitudeMode>absolute</altitudeMode><coordinates>{}</coordinates></LineString></Placemark></Document></kml>\n",
+        coords.join(" ")
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::terrain::{Extent, Peak, Peaks};
+
+    fn setup() -> (Peaks, Mission, Vec<P3>) {
+        let t = Peaks::new(
+            Extent {
+                x: 100.0,
+                y: 100.0,
+                z: 400.0,
+            },
+            vec![Peak {
+                center: [50.0, 50.0],
+                height: 60.0,
+                spread: [10.0, 10.0],
+            }],
+        );
+        let m = Mission::new(&t, [0.0, 50.0, 10.0], [100.0, 50.0, 10.0], 2.0, None).unwrap();
+        // an arc over the hill, 101 vertices, 5 m above the summit
+        let pts: Vec<P3> = (0..=100)
+            .map(|i| {
+                let x = i as f64;
+                [
+                    x,
+                    50.0,
+                    10.0 + 55.0 * (std::f64::consts::PI * x / 100.0).sin(),
+                ]
+            })
+            .collect();
+        (t, m, pts)
+    }
+
+    #[test]
+    fn douglas_peucker_keeps_end_points_and_respects_the_tolerance() {
+        let (_, _, pts) = setup();
+        let s = douglas_peucker(&pts, 0.5);
+        assert_eq!((s[0], *s.last().unwrap()), (pts[0], pts[100]));
+        assert!(s.len() < pts.len());
+        for p in &pts {
+            let d = s
+                .windows(2)
+                .map(|w| point_segment(p, &w[0], &w[1]))
+                .fold(f64::INFINITY, f64::min);
+            assert!(d <= 0.5 + 1e-9);
+        }
+    }
+
+    #[test]
+    fn simplification_never_returns_an_unverified_path_when_the_original_is_verified() {
+        let (t, m, pts) = setup();
+        assert!(verify_polyline(&t, &m, &pts).feasible);
+        for tol in [0.1, 1.0, 5.0, 20.0, 60.0] {
+            let s = simplify(&t, &m, &pts, Some(tol), None).unwrap();
+            assert!(s.verification.feasible, "tolerance {tol}");
+            assert!(s.tolerance_m <= tol);
+        }
+        let s = simplify(&t, &m, &pts, None, Some(12)).unwrap();
+        assert!(s.points.len() <= 12 && s.verification.feasible);
+        assert!(
+            simplify(&t, &m, &pts, None, Some(2)).is_err(),
+            "two waypoints would cut through the hill"
+        );
+    }
+
+    #[test]
+    fn mission_formats_follow_their_rules_and_round_trip_coordinates() {
+        let (_, _, pts) = setup();
+        let o = Origin {
+            lat: 48.1,
+            lon: 11.5,
+            alt_m: 520.0,
+        };
+        let plan = qgc_plan(&o, &pts, 17.0);
+        assert_eq!(plan["fileType"], "Plan");
+        let items = plan["mission"]["items"].as_array().unwrap();
+        assert_eq!(items.len(), pts.len());
+        for (i, it) in items.iter().enumerate() {
+            assert_eq!(
+                (
+                    it["command"].as_u64(),
+                    it["frame"].as_u64(),
+                    it["AltitudeMode"].as_u64()
+                ),
+                (Some(16), Some(0), Some(2))
+            );
+            let p = it["params"].as_array().unwrap();
+            assert_eq!(p.len(), 7);
+            let q = o.to_local(
+                p[4].as_f64().unwrap(),
+                p[5].as_f64().unwrap(),
+                p[6].as_f64().unwrap(),
+            );
+            assert!(dist(&q, &pts[i]) < 1e-3, "{q:?} vs {:?}", pts[i]);
+        }
+        assert_eq!(
+            plan["mission"]["plannedHomePosition"][2].as_f64(),
+            Some(530.0)
+        );
+        let w = wpl(&o, &pts);
+        let lines: Vec<&str> = w.lines().collect();
+        assert_eq!(lines[0], "QGC WPL 110");
+        assert_eq!(lines.len(), pts.len() + 2);
+        for (k, l) in lines[1..].iter().enumerate() {
+            let f: Vec<&str> = l.split('\t').collect();
+            assert_eq!(f.len(), 12, "{l}");
+            assert_eq!(f[0], k.to_string());
+            assert_eq!(f[1], if k == 0 { "1" } else { "0" });
+            let (lat, lon): (f64, f64) = (f[8].parse().unwrap(), f[9].parse().unwrap());
+            let (el, eo, _) = o.to_wgs84(pts[k.saturating_sub(1)]);
+            assert!((lat - el).abs() < 1e-6 && (lon - eo).abs() < 1e-6);
+        }
+        let g = geojson(Some(&o), &pts, json!({"length_m": 1.0}));
+        assert_eq!(
+            (g["type"].as_str(), g["geometry"]["type"].as_str()),
+            (Some("Feature"), Some("LineString"))
+        );
+        let c0 = &g["geometry"]["coordinates"][0];
+        let (el, eo, ea) = o.to_wgs84(pts[0]);
+        assert!(
+            (c0[0].as_f64().unwrap() - eo).abs() < 1e-9
+                && (c0[1].as_f64().unwrap() - el).abs() < 1e-9
+                && c0[2].as_f64() == Some(ea)
+        );
+        let local = geojson(None, &pts, json!({}));
+        assert!(local["properties"]["coordinates_reference"]
+            .as_str()
+            .unwrap()
+            .starts_with("LOCAL"));
+        let k = kml(&o, &pts, "a <b>");
+        assert!(k.contains("<altitudeMode>absolute</altitudeMode>") && k.contains("a &lt;b&gt;"));
+        let first = k
+            .split("<coordinates>")
+            .nth(1)
+            .unwrap()
+            .split(' ')
+            .next()
+            .unwrap();
+        let v: Vec<f64> = first.split(',').map(|x| x.parse().unwrap()).collect();
+        assert!((v[0] - eo).abs() < 1e-8 && (v[1] - el).abs() < 1e-8);
+    }
+}

@@ -1,0 +1,249 @@
+//! Exports of a finished plan, parsed back and checked against their formats' rules.
+
+use crate::helpers::*;
+use serde_json::Value;
+
+async fn finished(app: &TestApp, body: &Value) -> String {
+    let r = app
+        .client
+        .post(app.url("/v1/plans?wait=60"))
+        .json(body)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 200);
+    let v: Value = r.json().await.unwrap();
+    assert_eq!(
+        v["result"]["feasible"], true,
+        "{}",
+        v["result"]["verification"]
+    );
+    v["id"].as_str().unwrap().to_string()
+}
+
+#[tokio::test]
+async fn a_geo_referenced_plan_exports_to_qgc_plan_wpl_geojson_and_kml_with_absolute_altitudes() {
+    let app = spawn().await;
+    let body = scenario("farm-grid");
+    let id = finished(&app, &body).await;
+    let origin = &body["mission"]["origin"];
+    let alt0 = origin["alt_m"].as_f64().unwrap();
+    let (_, job) = app.get_json(&format!("/v1/plans/{id}")).await;
+    let wps = job["result"]["waypoints"].as_array().unwrap().clone();
+
+    let r = app
+        .client
+        .get(app.url(&format!("/v1/plans/{id}/mission.plan")))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 200);
+    assert_eq!(r.headers()["x-uavplan-feasible"], "true");
+    let plan: Value = r.json().await.unwrap();
+    assert_eq!(
+        (plan["fileType"].as_str(), plan["version"].as_u64()),
+        (Some("Plan"), Some(1))
+    );
+    let items = plan["mission"]["items"].as_array().unwrap();
+    assert_eq!(items.len(), wps.len());
+    for (it, w) in items.iter().zip(&wps) {
+        assert_eq!(
+            (
+                it["command"].as_u64(),
+                it["frame"].as_u64(),
+                it["AltitudeMode"].as_u64()
+            ),
+            (Some(16), Some(0), Some(2))
+        );
+        assert!((it["params"][6].as_f64().unwrap() - (alt0 + w[2].as_f64().unwrap())).abs() < 1e-9);
+    }
+    let home = plan["mission"]["plannedHomePosition"].as_array().unwrap();
+    assert!(
+        (home[2].as_f64().unwrap() - (alt0 + body["mission"]["start"][2].as_f64().unwrap())).abs()
+            < 1e-9
+    );
+    assert!(
+        (home[0].as_f64().unwrap() - 47.0).abs() < 0.01
+            && (home[1].as_f64().unwrap() - 8.5).abs() < 0.01
+    );
+
+    let text = app
+        .client
+        .get(app.url(&format!("/v1/plans/{id}/mission.waypoints")))
+        .send()
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "QGC WPL 110");
+    assert_eq!(lines.len(), wps.len() + 2);
+    assert!(lines[1..].iter().all(|l| l.split('\t').count() == 12));
+    assert!(
+        lines[1].starts_with("0\t1\t0\t16\t"),
+        "row 0 is home: {}",
+        lines[1]
+    );
+
+    let g: Value = app
+        .client
+        .get(app.url(&format!("/v1/plans/{id}/path.geojson")))
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert_eq!(g["geometry"]["type"], "LineString");
+    let c = g["geometry"]["coordinates"].as_array().unwrap();
+    assert_eq!(c.len(), wps.len());
+    assert!(c.iter().all(|p| p.as_array().unwrap().len() == 3
+        && (-180.0..=180.0).contains(&p[0].as_f64().unwrap())
+        && (-90.0..=90.0).contains(&p[1].as_f64().unwrap())));
+    assert!(
+        g["properties"]["length_m"].is_number()
+            && g["properties"]["energy"]["total_wh"].is_number()
+    );
+
+    let k = app
+        .client
+        .get(app.url(&format!("/v1/plans/{id}/path.kml")))
+        .send()
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    assert!(k.starts_with("<?xml") && k.contains("<altitudeMode>absolute</altitudeMode>"));
+    assert_eq!(
+        k.split("<coordinates>")
+            .nth(1)
+            .unwrap()
+            .split("</coordinates>")
+            .next()
+            .unwrap()
+            .split(' ')
+            .count(),
+        wps.len()
+    );
+    app.shutdown().await.unwrap();
+}
+
+#[tokio::test]
+async fn simplified_exports_stay_verified_and_an_impossible_simplification_is_refused() {
+    let app = spawn().await;
+    let id = finished(&app, &scenario("farm-grid")).await;
+    let r = app
+        .client
+        .get(app.url(&format!("/v1/plans/{id}/mission.plan?max_waypoints=25")))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 200);
+    assert_eq!(r.headers()["x-uavplan-feasible"], "true");
+    let n: usize = r.headers()["x-uavplan-waypoints"]
+        .to_str()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(n <= 25, "{n}");
+    let plan: Value = r.json().await.unwrap();
+    assert_eq!(plan["mission"]["items"].as_array().unwrap().len(), n);
+    let r = app
+        .client
+        .get(app.url(&format!("/v1/plans/{id}/path.geojson?tolerance_m=50")))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(
+        r.headers()["x-uavplan-feasible"],
+        "true",
+        "a tolerance that breaks feasibility is tightened"
+    );
+    // paper-s1's straight line is blocked: two waypoints cannot be verified.
+    let id1 = finished(&app, &quick_s1(30)).await;
+    let r = app
+        .client
+        .get(app.url(&format!("/v1/plans/{id1}/path.geojson?max_waypoints=2")))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 422);
+    app.shutdown().await.unwrap();
+}
+
+#[tokio::test]
+async fn exports_that_need_an_origin_answer_409_and_geojson_falls_back_to_marked_local_coordinates()
+{
+    let app = spawn().await;
+    let id = finished(&app, &quick_s1(30)).await;
+    for f in ["mission.plan", "mission.waypoints", "path.kml"] {
+        let r = app
+            .client
+            .get(app.url(&format!("/v1/plans/{id}/{f}")))
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(r.status().as_u16(), 409, "{f}");
+        let p: Value = r.json().await.unwrap();
+        assert!(p["detail"].as_str().unwrap().contains("mission.origin"));
+    }
+    let g: Value = app
+        .client
+        .get(app.url(&format!("/v1/plans/{id}/path.geojson")))
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert!(g["properties"]["coordinates_reference"]
+        .as_str()
+        .unwrap()
+        .starts_with("LOCAL"));
+    app.shutdown().await.unwrap();
+}
+
+#[tokio::test]
+async fn plots_render_as_svg_for_every_view_and_the_viewer_page_is_served() {
+    let app = spawn().await;
+    let id = finished(&app, &quick_s1(30)).await;
+    for view in ["top", "profile", "convergence"] {
+        let r = app
+            .client
+            .get(app.url(&format!("/v1/plans/{id}/plot.svg?view={view}")))
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(r.status().as_u16(), 200, "{view}");
+        assert_eq!(r.headers()["content-type"], "image/svg+xml");
+        let s = r.text().await.unwrap();
+        assert!(s.contains("<svg") && s.len() > 2000, "{view}");
+    }
+    let r = app
+        .client
+        .get(app.url(&format!("/v1/plans/{id}/plot.svg?view=side")))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 400);
+    let page = app
+        .client
+        .get(app.url("/"))
+        .send()
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    assert!(
+        page.contains("<title>uavplan viewer</title>")
+            && !page.contains("http://")
+            && !page.contains("https://"),
+        "the viewer must not load anything from outside"
+    );
+    let (_, ex) = app.get_json("/v1/examples").await;
+    assert!(ex["farm-grid"]["mission"]["origin"].is_object() && ex["paper-s1"].is_object());
+    app.shutdown().await.unwrap();
+}
