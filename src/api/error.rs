@@ -46,6 +46,8 @@ pub enum ApiError {
     LimitExceeded(Vec<FieldError>),
     /// 400: a bad query parameter or header.
     BadParameter(String),
+    /// 422: an `Idempotency-Key` reused for a different request.
+    IdempotencyKeyReused(String),
     /// 404: no such job (never existed, evicted, or another tenant's).
     NotFound(String),
     /// 409: the job is in a state that does not allow this.
@@ -99,6 +101,11 @@ impl ApiError {
                 "bad_parameter",
                 "Bad query parameter or header",
             ),
+            Self::IdempotencyKeyReused(_) => (
+                StatusCode::UNPROCESSABLE_ENTITY,
+                "idempotency_key_reused",
+                "Idempotency-Key reused for a different request",
+            ),
             Self::NotFound(_) => (StatusCode::NOT_FOUND, "not_found", "Not found"),
             Self::Conflict(_) => (StatusCode::CONFLICT, "conflict", "Conflict"),
             Self::Unavailable { .. } => (
@@ -138,6 +145,7 @@ impl ApiError {
             | Self::UnsupportedMediaType(d)
             | Self::BadShape(d)
             | Self::BadParameter(d)
+            | Self::IdempotencyKeyReused(d)
             | Self::NotFound(d)
             | Self::Conflict(d) => (d.clone(), vec![]),
             Self::Unavailable { detail, .. } => (detail.clone(), vec![]),

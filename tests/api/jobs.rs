@@ -173,3 +173,38 @@ async fn shutdown_refuses_new_jobs_ends_event_streams_and_cancels_jobs_past_the_
     stopping.await.unwrap().unwrap();
     assert!(t.elapsed() < Duration::from_secs(20));
 }
+
+#[tokio::test]
+async fn an_idempotency_key_returns_the_same_job_for_the_same_request_and_refuses_a_different_one()
+{
+    let app = spawn().await;
+    let body = quick_s1(20);
+    let post = |b: Value, key: &'static str| {
+        let (client, url) = (app.client.clone(), app.url("/v1/plans"));
+        async move {
+            client
+                .post(url)
+                .header("Idempotency-Key", key)
+                .json(&b)
+                .send()
+                .await
+                .unwrap()
+        }
+    };
+    let first = post(body.clone(), "mission-42").await;
+    assert_eq!(first.status().as_u16(), 202);
+    let a: Value = first.json().await.unwrap();
+    let again = post(body.clone(), "mission-42").await;
+    assert!(matches!(again.status().as_u16(), 200 | 202));
+    let b: Value = again.json().await.unwrap();
+    assert_eq!(a["id"], b["id"], "a retry must not plan twice");
+    let mut other = body.clone();
+    other["planner"]["seed"] = 99.into();
+    let r = post(other, "mission-42").await;
+    assert_eq!(r.status().as_u16(), 422);
+    let p: Value = r.json().await.unwrap();
+    assert_eq!(p["code"], "idempotency_key_reused");
+    let fresh: Value = post(body, "mission-43").await.json().await.unwrap();
+    assert_ne!(fresh["id"], a["id"]);
+    app.shutdown().await.unwrap();
+}

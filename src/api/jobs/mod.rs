@@ -250,6 +250,8 @@ pub struct Jobs {
     running: AtomicUsize,
     draining: AtomicBool,
     shutdown: watch::Sender<bool>,
+    /// `Idempotency-Key` → (request fingerprint, job id); a key lives as long as its job.
+    idempotency: std::sync::Mutex<std::collections::HashMap<String, (u64, String)>>,
     /// Service metrics.
     pub metrics: Arc<Metrics>,
 }
@@ -268,6 +270,7 @@ impl Jobs {
             running: AtomicUsize::new(0),
             draining: AtomicBool::new(false),
             shutdown,
+            idempotency: Default::default(),
             metrics,
         })
     }
@@ -359,6 +362,31 @@ impl Jobs {
         Ok(job)
     }
 
+    /// Like [`Jobs::submit`], with an optional `Idempotency-Key` and the request's fingerprint: the same
+    /// key with the same request returns the existing job (`true`), with another request it is refused.
+    pub fn submit_idempotent(
+        self: &Arc<Self>,
+        key: Option<(String, u64)>,
+        spec: PlanSpec,
+    ) -> Result<(Arc<Job>, bool), ApiError> {
+        let Some((key, fingerprint)) = key else {
+            return Ok((self.submit(spec)?, false));
+        };
+        let mut keys = self.idempotency.lock().expect("idempotency lock");
+        if let Some((fp, id)) = keys.get(&key).cloned() {
+            match self.store.get(&id) {
+                Some(job) if fp == fingerprint => return Ok((job, true)),
+                Some(_) => return Err(ApiError::IdempotencyKeyReused(format!("Idempotency-Key {key:?} was used for a different request (job {id}); use a new key for a new request"))),
+                None => {
+                    keys.remove(&key);
+                }
+            }
+        }
+        let job = self.submit(spec)?;
+        keys.insert(key, (fingerprint, job.id.clone()));
+        Ok((job, false))
+    }
+
     /// The job with this id.
     pub fn get(&self, id: &str) -> Option<Arc<Job>> {
         self.store.get(id)
@@ -387,6 +415,12 @@ impl Jobs {
                 self.store.remove(&j.id);
                 n += 1;
             }
+        }
+        if n > 0 {
+            self.idempotency
+                .lock()
+                .expect("idempotency lock")
+                .retain(|_, (_, id)| self.store.get(id).is_some());
         }
         n
     }

@@ -65,15 +65,18 @@ async fn wait_done(job: &Job, d: Duration) {
 /// The body is a scenario file as it is (`terrain` + `mission`), optionally with `planner`, `vehicle`
 /// and `cost`. Everything is validated before the job is queued. Answers `202 Accepted` with the job
 /// record and `Location`; with `?wait=N` (or `Prefer: wait=N`) it waits up to N s and answers `200`
-/// with the finished job if it finished in time.
-#[utoipa::path(post, path = "/v1/plans", tag = "plans", request_body = PlanRequest, params(SubmitQuery),
+/// with the finished job if it finished in time. With an `Idempotency-Key` header, a retry of the same
+/// request returns the same job (200 when finished, else 202) instead of planning again; the same key
+/// with a different request is refused (422 `idempotency_key_reused`). Keys expire with their job.
+#[utoipa::path(post, path = "/v1/plans", tag = "plans", request_body = PlanRequest,
+    params(SubmitQuery, ("Idempotency-Key" = Option<String>, Header, description = "Retry-safe submits: the same key and request return the same job")),
     responses(
         (status = 202, description = "Queued (or still running after `wait`)", body = JobView),
         (status = 200, description = "Finished within `wait`", body = JobView),
         (status = 400, description = "Malformed JSON or bad `wait`", body = Problem, content_type = "application/problem+json"),
         (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
         (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 422, description = "Invalid values or a limit exceeded", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "Invalid values, a limit exceeded, or an Idempotency-Key reused for another request", body = Problem, content_type = "application/problem+json"),
         (status = 503, description = "Queue full or shutting down (see Retry-After)", body = Problem, content_type = "application/problem+json"),
     ))]
 pub async fn submit(
@@ -93,12 +96,13 @@ pub async fn submit(
             ApiError::Invalid(r.errors)
         }
     })?;
-    let job = st.jobs.submit(spec)?;
+    let key = idempotency_key(&headers, &req)?;
+    let (job, existing) = st.jobs.submit_idempotent(key, spec)?;
     if let Some(d) = wait {
         wait_done(&job, d).await;
     }
     let view = job.view();
-    let status = if view.done && wait.is_some() {
+    let status = if view.done && (wait.is_some() || existing) {
         StatusCode::OK
     } else {
         StatusCode::ACCEPTED
@@ -108,6 +112,34 @@ pub async fn submit(
         .map_err(|e| ApiError::Internal(e.to_string()))?;
     r.headers_mut().insert(header::LOCATION, loc);
     Ok(r)
+}
+
+/// FNV-1a, 64 bit: a request fingerprint that is stable across processes (unlike `DefaultHasher`).
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+/// The `Idempotency-Key` header (1–255 visible characters) with the fingerprint of the parsed request.
+fn idempotency_key(
+    headers: &HeaderMap,
+    req: &PlanRequest,
+) -> Result<Option<(String, u64)>, ApiError> {
+    let Some(v) = headers.get("idempotency-key") else {
+        return Ok(None);
+    };
+    let key = v
+        .to_str()
+        .ok()
+        .filter(|k| (1..=255).contains(&k.len()))
+        .ok_or_else(|| {
+            ApiError::BadParameter(
+                "Idempotency-Key must be 1 to 255 visible ASCII characters".into(),
+            )
+        })?;
+    let canonical = serde_json::to_vec(req).map_err(|e| ApiError::Internal(e.to_string()))?;
+    Ok(Some((key.to_string(), fnv1a(&canonical))))
 }
 
 fn find(st: &AppState, id: &str) -> Result<Arc<Job>, ApiError> {
