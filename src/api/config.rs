@@ -40,6 +40,11 @@ pub struct Settings {
     pub log_filter: String,
     /// Allowed CORS origins (`["*"]` for any; empty = no CORS headers).
     pub cors_origins: Vec<String>,
+    /// Submits (`POST /v1/plans`) allowed per client address and minute; 0 = no limit (the default:
+    /// behind a gateway, per-client limits usually live there).
+    pub rate_limit_per_minute: u32,
+    /// Submits a client may make in a burst before the per-minute rate applies.
+    pub rate_limit_burst: u32,
     /// Request limits.
     pub limits: Limits,
 }
@@ -61,6 +66,8 @@ impl Default for Settings {
             log_format: "text".into(),
             log_filter: "info,uavplan=info,tower_http=info".into(),
             cors_origins: vec![],
+            rate_limit_per_minute: 0,
+            rate_limit_burst: 10,
             limits: Limits::default(),
         }
     }

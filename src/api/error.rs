@@ -52,6 +52,13 @@ pub enum ApiError {
     NotFound(String),
     /// 409: the job is in a state that does not allow this.
     Conflict(String),
+    /// 429: the client's submit rate is exceeded.
+    RateLimited {
+        /// What was exceeded.
+        detail: String,
+        /// Seconds for the Retry-After header.
+        retry_after_s: u64,
+    },
     /// 503: queue full or shutting down.
     Unavailable {
         /// What is unavailable.
@@ -108,6 +115,11 @@ impl ApiError {
             ),
             Self::NotFound(_) => (StatusCode::NOT_FOUND, "not_found", "Not found"),
             Self::Conflict(_) => (StatusCode::CONFLICT, "conflict", "Conflict"),
+            Self::RateLimited { .. } => (
+                StatusCode::TOO_MANY_REQUESTS,
+                "rate_limited",
+                "Too many requests",
+            ),
             Self::Unavailable { .. } => (
                 StatusCode::SERVICE_UNAVAILABLE,
                 "unavailable",
@@ -148,7 +160,9 @@ impl ApiError {
             | Self::IdempotencyKeyReused(d)
             | Self::NotFound(d)
             | Self::Conflict(d) => (d.clone(), vec![]),
-            Self::Unavailable { detail, .. } => (detail.clone(), vec![]),
+            Self::Unavailable { detail, .. } | Self::RateLimited { detail, .. } => {
+                (detail.clone(), vec![])
+            }
         };
         Problem {
             kind: format!("https://uavplan.dev/problems/{}", code.replace('_', "-")),
@@ -175,7 +189,9 @@ impl IntoResponse for ApiError {
             header::CONTENT_TYPE,
             HeaderValue::from_static("application/problem+json"),
         );
-        if let Self::Unavailable { retry_after_s, .. } = self {
+        if let Self::Unavailable { retry_after_s, .. } | Self::RateLimited { retry_after_s, .. } =
+            self
+        {
             r.headers_mut()
                 .insert(header::RETRY_AFTER, HeaderValue::from(retry_after_s));
         }

@@ -11,6 +11,7 @@ pub mod extract;
 pub mod jobs;
 pub mod metrics;
 pub mod openapi;
+pub mod ratelimit;
 pub mod routes;
 
 use axum::extract::{DefaultBodyLimit, MatchedPath, Request, State};
@@ -37,17 +38,24 @@ use tower_http::trace::TraceLayer;
 pub struct AppState {
     /// The job service.
     pub jobs: Arc<Jobs>,
+    /// Per-client submit rate limits.
+    pub limiter: Arc<ratelimit::RateLimiter>,
 }
 
 impl AppState {
     /// State with an in-memory store.
     pub fn new(settings: Settings) -> Self {
+        let limiter = Arc::new(ratelimit::RateLimiter::new(
+            settings.rate_limit_per_minute,
+            settings.rate_limit_burst,
+        ));
         Self {
             jobs: Jobs::new(
                 settings,
                 Arc::new(MemoryStore::default()),
                 Arc::new(Metrics::default()),
             ),
+            limiter,
         }
     }
 }
@@ -89,6 +97,22 @@ async fn add_request_id(State(st): State<AppState>, req: Request, next: Next) ->
     Response::from_parts(parts, axum::body::Body::from(out))
 }
 
+/// Submit rate limit per client address (429 + Retry-After).
+async fn rate_limit(State(st): State<AppState>, req: Request, next: Next) -> Response {
+    let ip = req
+        .extensions()
+        .get::<axum::extract::ConnectInfo<std::net::SocketAddr>>()
+        .map(|c| c.0.ip());
+    if let Some(ip) = ip {
+        if let Err(retry_after_s) = st.limiter.check(ip) {
+            st.jobs.metrics.rejected("rate");
+            let per = st.jobs.settings().rate_limit_per_minute;
+            return error::ApiError::RateLimited { detail: format!("more than rate_limit_per_minute = {per} submits from {ip}; retry after {retry_after_s} s"), retry_after_s }.into_response();
+        }
+    }
+    next.run(req).await
+}
+
 /// axum's own rejections for unmatched routes and methods as problems.
 async fn fallback() -> error::ApiError {
     error::ApiError::NotFound("no such route; see /openapi.json".into())
@@ -104,7 +128,11 @@ pub fn app(state: AppState) -> Router {
     // Event streams get no timeout and no compression (compression buffers SSE).
     let streaming = Router::new().route("/v1/plans/{id}/events", get(routes::events::events));
     let api = Router::new()
-        .route("/v1/plans", post(routes::plans::submit))
+        .route(
+            "/v1/plans",
+            post(routes::plans::submit)
+                .route_layer(middleware::from_fn_with_state(state.clone(), rate_limit)),
+        )
         .route(
             "/v1/plans/{id}",
             get(routes::plans::get).delete(routes::plans::delete),
@@ -235,7 +263,11 @@ pub async fn serve(
         j2.drain(grace).await;
         let _ = drained_tx.send(());
     };
-    let server = axum::serve(listener, app(state)).with_graceful_shutdown(shutdown);
+    let server = axum::serve(
+        listener,
+        app(state).into_make_service_with_connect_info::<std::net::SocketAddr>(),
+    )
+    .with_graceful_shutdown(shutdown);
     // Connections still open 10 s after draining finished are dropped.
     let res = tokio::select! {
         r = server => r,

@@ -218,3 +218,30 @@ async fn discovery_and_operations_endpoints_answer() {
         assert!(m.contains(k), "metrics lack {k}:\n{m}");
     }
 }
+
+#[tokio::test]
+async fn submits_beyond_the_per_client_rate_get_429_with_retry_after() {
+    let app = spawn_with(|s| {
+        s.rate_limit_per_minute = 6;
+        s.rate_limit_burst = 2;
+    })
+    .await;
+    for _ in 0..2 {
+        assert_eq!(app.submit(&quick_s1(5)).await.status().as_u16(), 202);
+    }
+    let r = app.submit(&quick_s1(5)).await;
+    assert!(r.headers().get("retry-after").is_some());
+    let (s, v) = problem(r).await;
+    assert_eq!((s, v["code"].as_str()), (429, Some("rate_limited")));
+    assert_eq!(
+        app.client
+            .get(app.url("/livez"))
+            .send()
+            .await
+            .unwrap()
+            .status()
+            .as_u16(),
+        200,
+        "only submits are limited"
+    );
+}

@@ -77,6 +77,7 @@ async fn wait_done(job: &Job, d: Duration) {
         (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
         (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
         (status = 422, description = "Invalid values, a limit exceeded, or an Idempotency-Key reused for another request", body = Problem, content_type = "application/problem+json"),
+        (status = 429, description = "Submit rate per client exceeded (see Retry-After)", body = Problem, content_type = "application/problem+json"),
         (status = 503, description = "Queue full or shutting down (see Retry-After)", body = Problem, content_type = "application/problem+json"),
     ))]
 pub async fn submit(
