@@ -10,12 +10,14 @@ COPY config ./config
 RUN cargo build --release --locked --bin uavplan
 
 FROM debian:bookworm-slim
-RUN useradd --system --uid 10001 --no-create-home uavplan
+RUN useradd --system --uid 10001 --no-create-home uavplan && mkdir /data && chown 10001 /data
 COPY --from=builder /app/target/release/uavplan /usr/local/bin/uavplan
 COPY config/default.toml /etc/uavplan/default.toml
 # Containers listen on all interfaces; everything else is the embedded default, overridable by UAVPLAN_* vars.
 ENV UAVPLAN_BIND=0.0.0.0:8080 \
-    UAVPLAN_LOG_FORMAT=json
+    UAVPLAN_LOG_FORMAT=json \
+    UAVPLAN_DATA_DIR=/data
+VOLUME ["/data"]
 EXPOSE 8080
 USER 10001
 HEALTHCHECK --interval=30s --timeout=3s --start-period=5s CMD ["/usr/local/bin/uavplan", "healthcheck", "127.0.0.1:8080"]

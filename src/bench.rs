@@ -168,7 +168,7 @@ pub fn run(seeds: u64, speed_only: bool) -> String {
     let _ = writeln!(md, "| scenario | feasible | best | median | worst | median vs best-known | best-known (straight) | chosen stage (counts) |\n|---|---|---|---|---|---|---|---|");
     for (i, (bk, sl)) in BEST_KNOWN.iter().enumerate() {
         let mut lens = Vec::new();
-        let mut chosen = std::collections::BTreeMap::<&str, u32>::new();
+        let mut chosen = std::collections::BTreeMap::<String, u32>::new();
         for k in 0..seeds {
             let r = plan(
                 &spec(

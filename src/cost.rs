@@ -67,7 +67,7 @@ impl Default for CostWeights {
 }
 
 /// Every term of one evaluation.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, utoipa::ToSchema)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize, utoipa::ToSchema)]
 pub struct CostTerms {
     /// Vc: length of the sampled curve (m).
     pub length: f64,

@@ -53,7 +53,7 @@ impl Default for Vehicle {
 }
 
 /// The energy estimate of one path.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, utoipa::ToSchema)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct Energy {
     /// Cruise power (W).
     pub cruise_power_w: f64,

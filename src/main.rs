@@ -35,6 +35,9 @@ enum Command {
         /// Jobs running at once (overrides config).
         #[arg(long)]
         workers: Option<usize>,
+        /// Directory of the job store (overrides config and UAVPLAN_DATA_DIR).
+        #[arg(long)]
+        data_dir: Option<String>,
     },
     /// Print the OpenAPI document (what openapi/openapi.json holds).
     Openapi,
@@ -61,6 +64,7 @@ fn serve(
     bind: Option<String>,
     config: Option<std::path::PathBuf>,
     workers: Option<usize>,
+    data_dir: Option<String>,
 ) -> Result<(), String> {
     let mut s = uavplan::api::config::Settings::load(config.as_deref())?;
     if let Some(b) = bind {
@@ -68,6 +72,9 @@ fn serve(
     }
     if let Some(w) = workers {
         s.workers = w;
+    }
+    if let Some(d) = data_dir {
+        s.data_dir = d;
     }
     s.validate()?;
     uavplan::api::init_tracing(&s);
@@ -78,7 +85,7 @@ fn serve(
     rt.block_on(async move {
         let listener = tokio::net::TcpListener::bind(&s.bind).await.map_err(|e| format!("cannot listen on {}: {e}", s.bind))?;
         tracing::info!(addr = %listener.local_addr().map_err(|e| e.to_string())?, workers = s.worker_count(), "uavplan listening");
-        let state = uavplan::api::AppState::new(s);
+        let state = uavplan::api::AppState::build(s)?;
         uavplan::api::serve(state, listener, uavplan::api::shutdown_signal()).await.map_err(|e| e.to_string())
     })
 }
@@ -135,7 +142,8 @@ fn main() {
             bind,
             config,
             workers,
-        } => match serve(bind, config, workers) {
+            data_dir,
+        } => match serve(bind, config, workers, data_dir) {
             Ok(()) => 0,
             Err(e) => {
                 eprintln!("error: {e}");

@@ -27,7 +27,7 @@ pub const TOLERANCE_M: f64 = 1e-6;
 pub const CHECK_BUDGET: u64 = 4_000_000;
 
 /// The verdict on a polyline.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, utoipa::ToSchema)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize, utoipa::ToSchema)]
 pub struct Verification {
     /// Proven inside the box and clear of terrain + clearance (and under the ceiling) everywhere.
     pub feasible: bool,

@@ -45,6 +45,10 @@ pub struct Settings {
     pub rate_limit_per_minute: u32,
     /// Submits a client may make in a burst before the per-minute rate applies.
     pub rate_limit_burst: u32,
+    /// Where jobs are kept: `sqlite` (a file in `data_dir`; survives restarts) or `memory`.
+    pub store: String,
+    /// Directory of the SQLite job file (`uavplan.sqlite`); also `--data-dir` / `UAVPLAN_DATA_DIR`.
+    pub data_dir: String,
     /// Request limits.
     pub limits: Limits,
 }
@@ -68,6 +72,8 @@ impl Default for Settings {
             cors_origins: vec![],
             rate_limit_per_minute: 0,
             rate_limit_burst: 10,
+            store: "sqlite".into(),
+            data_dir: "data".into(),
             limits: Limits::default(),
         }
     }
@@ -110,6 +116,12 @@ impl Settings {
             return Err(format!(
                 "max_wait_s = {} must be below request_timeout_s = {}",
                 self.max_wait_s, self.request_timeout_s
+            ));
+        }
+        if !["sqlite", "memory"].contains(&self.store.as_str()) {
+            return Err(format!(
+                "store = {:?} must be \"sqlite\" or \"memory\"",
+                self.store
             ));
         }
         if !["text", "json"].contains(&self.log_format.as_str()) {

@@ -43,6 +43,21 @@ pub struct AppState {
 }
 
 impl AppState {
+    /// State as configured: with `store = "sqlite"` the job file in `data_dir` is opened and the jobs
+    /// in it recovered (finished ones readable, unfinished ones re-queued).
+    pub fn build(settings: Settings) -> Result<Self, String> {
+        let sqlite = settings.store == "sqlite";
+        let dir = std::path::PathBuf::from(&settings.data_dir);
+        let mut st = Self::new(settings);
+        if sqlite {
+            let p = jobs::persist::Sqlite::open(&dir)?;
+            st.jobs = st.jobs.with_persistence(p);
+            let n = st.jobs.recover()?;
+            tracing::info!(data_dir = %dir.display(), recovered = n, "job store opened");
+        }
+        Ok(st)
+    }
+
     /// State with an in-memory store.
     pub fn new(settings: Settings) -> Self {
         let limiter = Arc::new(ratelimit::RateLimiter::new(

@@ -25,17 +25,17 @@ use crate::scenario::PlanSpec;
 use crate::terrain::Terrain;
 use crate::verify::{verify_polyline, Verification};
 use rand::SeedableRng;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 use std::time::Instant;
 use utoipa::ToSchema;
 
 /// What one stage did.
-#[derive(Clone, Debug, Serialize, ToSchema)]
+#[derive(Clone, Debug, Serialize, Deserialize, ToSchema)]
 pub struct StageReport {
     /// `route_seed`, `optimize` or `polish`.
-    pub stage: &'static str,
+    pub stage: String,
     /// Length of the stage's path (m), sampled as waypoints.
     pub length_m: Option<f64>,
     /// Whether that path verified feasible on the exact terrain.
@@ -47,7 +47,7 @@ pub struct StageReport {
 }
 
 /// The planned path and everything measured about it.
-#[derive(Clone, Debug, Serialize, ToSchema)]
+#[derive(Clone, Debug, Serialize, Deserialize, ToSchema)]
 pub struct PlanResult {
     /// The polyline to fly, `[[x, y, z], …]`, verified against the exact terrain.
     #[schema(value_type = Vec<Vec<f64>>)]
@@ -72,7 +72,7 @@ pub struct PlanResult {
     /// Best cost after initialisation and after each iteration.
     pub convergence: Vec<f64>,
     /// Algorithm name.
-    pub algorithm: &'static str,
+    pub algorithm: String,
     /// Algorithm parameters used.
     #[schema(value_type = Object)]
     pub params: serde_json::Map<String, serde_json::Value>,
@@ -92,7 +92,7 @@ pub struct PlanResult {
     #[schema(value_type = String)]
     pub stop_reason: StopReason,
     /// Which candidate was returned: `polish`, `optimize` or `route_seed`.
-    pub chosen: &'static str,
+    pub chosen: String,
     /// Per-stage report.
     pub stages: Vec<StageReport>,
     /// Wall time of the whole pipeline (ms).
@@ -205,7 +205,7 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
             }
             let c = candidate(spec, &codec, "route_seed", x);
             stages.push(StageReport {
-                stage: "route_seed",
+                stage: "route_seed".into(),
                 length_m: Some(c.length),
                 feasible: Some(c.verification.feasible),
                 evaluations: 0,
@@ -214,7 +214,7 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
             candidates.push(c);
         } else {
             stages.push(StageReport {
-                stage: "route_seed",
+                stage: "route_seed".into(),
                 length_m: None,
                 feasible: None,
                 evaluations: 0,
@@ -240,7 +240,7 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     evaluations += run.evaluations;
     let best = candidate(spec, &codec, "optimize", run.best.clone());
     stages.push(StageReport {
-        stage: "optimize",
+        stage: "optimize".into(),
         length_m: Some(best.length),
         feasible: Some(best.verification.feasible),
         evaluations: run.evaluations,
@@ -284,7 +284,7 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         evaluations += spent;
         let c = polished.swap_remove(shortest_verified(&polished).unwrap_or(0));
         stages.push(StageReport {
-            stage: "polish",
+            stage: "polish".into(),
             length_m: Some(c.length),
             feasible: Some(c.verification.feasible),
             evaluations: spent,
@@ -326,7 +326,7 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         waypoints: c.waypoints,
         energy,
         convergence: run.convergence,
-        algorithm: cfg.algorithm.algorithm.name(),
+        algorithm: cfg.algorithm.algorithm.name().into(),
         params: cfg.algorithm.params.to_json(),
         seed: cfg.seed,
         population: cfg.population,
@@ -335,7 +335,7 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         iterations: run.iterations,
         evaluations,
         stop_reason: run.stop,
-        chosen: c.stage,
+        chosen: c.stage.into(),
         stages,
         elapsed_ms: ms(t0),
     }

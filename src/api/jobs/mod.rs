@@ -1,6 +1,7 @@
 //! Planning jobs: the record, the store behind a trait, and the bounded queue in front of the
 //! blocking-pool workers. Handlers talk to [`Jobs`] only; [`worker`] is the only code that plans.
 
+pub mod persist;
 pub mod store;
 pub mod worker;
 
@@ -51,7 +52,7 @@ impl JobStatus {
 }
 
 /// Optimizer progress of a running job.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, ToSchema)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, serde::Deserialize, ToSchema)]
 pub struct Progress {
     /// Iterations completed.
     pub iteration: u64,
@@ -72,6 +73,8 @@ pub struct Progress {
 pub struct JobState {
     /// Status.
     pub status: JobStatus,
+    /// Times the job was started: 1, or more when a restart of the service re-ran it.
+    pub attempts: u32,
     /// Latest progress.
     pub progress: Progress,
     /// Result (succeeded, or cancelled after it started).
@@ -97,6 +100,8 @@ pub struct Job {
     pub spec: PlanSpec,
     /// Set to stop the optimizer within one iteration.
     pub cancel: AtomicBool,
+    /// Set when a client (not a shutdown) cancelled the job.
+    pub user_cancelled: AtomicBool,
     state: Mutex<JobState>,
     tx: watch::Sender<u64>,
 }
@@ -128,6 +133,8 @@ pub struct JobView {
     pub seed: u64,
     /// Latest progress.
     pub progress: Progress,
+    /// Times the job was started (more than 1 after a service restart re-ran it from the start).
+    pub attempts: u32,
     /// Submission time (ms since the Unix epoch).
     pub submitted_at_ms: f64,
     /// Time spent queued (ms).
@@ -154,6 +161,7 @@ impl Job {
         let now = Instant::now();
         let state = JobState {
             status: JobStatus::Queued,
+            attempts: 1,
             progress: Progress {
                 of: spec.planner.iterations,
                 ..Progress::default()
@@ -171,6 +179,7 @@ impl Job {
             id,
             spec,
             cancel: AtomicBool::new(false),
+            user_cancelled: AtomicBool::new(false),
             state: Mutex::new(state),
             tx,
         }
@@ -226,6 +235,7 @@ impl Job {
             algorithm: self.spec.planner.algorithm.algorithm.name(),
             seed: self.spec.planner.seed,
             progress: s.progress,
+            attempts: s.attempts,
             submitted_at_ms: s.submitted_at.duration_since(UNIX_EPOCH).map_or(0.0, ms),
             queued_ms,
             run_ms,
@@ -250,6 +260,10 @@ pub struct Jobs {
     running: AtomicUsize,
     draining: AtomicBool,
     shutdown: watch::Sender<bool>,
+    /// The durable record of every job (None = memory only).
+    persist: Option<Arc<persist::Sqlite>>,
+    /// False after a store error, until a write succeeds again (readiness).
+    store_ok: AtomicBool,
     /// `Idempotency-Key` → (request fingerprint, job id); a key lives as long as its job.
     idempotency: std::sync::Mutex<std::collections::HashMap<String, (u64, String)>>,
     /// Service metrics.
@@ -270,6 +284,8 @@ impl Jobs {
             running: AtomicUsize::new(0),
             draining: AtomicBool::new(false),
             shutdown,
+            persist: None,
+            store_ok: AtomicBool::new(true),
             idempotency: Default::default(),
             metrics,
         })
@@ -304,8 +320,57 @@ impl Jobs {
         self.store.all()
     }
 
-    /// Queues a validated job, or refuses with 503 when the queue is full or the service is draining.
-    pub fn submit(self: &Arc<Self>, mut spec: PlanSpec) -> Result<Arc<Job>, ApiError> {
+    /// Adds durable storage (call before any submit, then [`Jobs::recover`]).
+    pub fn with_persistence(mut self: Arc<Self>, p: persist::Sqlite) -> Arc<Self> {
+        Arc::get_mut(&mut self)
+            .expect("persistence is attached before the job service is shared")
+            .persist = Some(Arc::new(p));
+        self
+    }
+
+    /// False after a store error (readiness fails until the store answers again).
+    pub fn store_ok(&self) -> bool {
+        match &self.persist {
+            Some(p) if !self.store_ok.load(Ordering::SeqCst) => {
+                let ok = p.healthy();
+                self.store_ok.store(ok, Ordering::SeqCst);
+                ok
+            }
+            _ => true,
+        }
+    }
+
+    fn persist(
+        &self,
+        what: &str,
+        f: impl FnOnce(&persist::Sqlite) -> Result<(), String>,
+    ) -> Result<(), String> {
+        let Some(p) = &self.persist else {
+            return Ok(());
+        };
+        let r = f(p);
+        if let Err(e) = &r {
+            tracing::error!(error = %e, "job store: {what} failed");
+            self.store_ok.store(false, Ordering::SeqCst);
+        } else {
+            self.store_ok.store(true, Ordering::SeqCst);
+        }
+        r
+    }
+
+    fn clamp_budget(&self, spec: &mut PlanSpec) {
+        let limit = Duration::from_secs_f64(self.settings.job_timeout_s);
+        spec.planner.max_duration = Some(spec.planner.max_duration.map_or(limit, |d| d.min(limit)));
+    }
+
+    /// Queues a validated job, or refuses with 503 when the queue is full, the service is draining or
+    /// the store cannot record it. `request` is the canonical request JSON (kept for restarts).
+    pub fn submit(
+        self: &Arc<Self>,
+        mut spec: PlanSpec,
+        request: String,
+        key: Option<(String, u64)>,
+    ) -> Result<Arc<Job>, ApiError> {
         if self.is_draining() {
             return Err(ApiError::Unavailable {
                 detail: "the service is shutting down; retry on another instance".into(),
@@ -330,12 +395,35 @@ impl Jobs {
                 retry_after_s: retry,
             });
         }
-        let limit = Duration::from_secs_f64(self.settings.job_timeout_s);
-        spec.planner.max_duration = Some(spec.planner.max_duration.map_or(limit, |d| d.min(limit)));
+        self.clamp_budget(&mut spec);
         let job = Arc::new(Job::new(uuid::Uuid::new_v4().to_string(), spec));
+        let row = persist::Row {
+            id: job.id.clone(),
+            request,
+            key,
+            status: "queued".into(),
+            attempts: 1,
+            submitted_at_ms: job.view().submitted_at_ms,
+            result: None,
+            error: None,
+            progress: None,
+        };
+        if self.persist("insert", |p| p.insert(&row)).is_err() {
+            self.queued.fetch_sub(1, Ordering::SeqCst);
+            return Err(ApiError::Unavailable {
+                detail: "the job store is unavailable (disk full or locked); retry later".into(),
+                retry_after_s: 5,
+            });
+        }
         self.store.insert(job.clone());
         self.metrics.submitted();
-        let (jobs, j) = (self.clone(), job.clone());
+        self.enqueue(job.clone());
+        Ok(job)
+    }
+
+    /// Runs `job` when a worker is free (the caller has counted it in `queued`).
+    fn enqueue(self: &Arc<Self>, job: Arc<Job>) {
+        let (jobs, j) = (self.clone(), job);
         tokio::spawn(async move {
             let permit = jobs.workers.clone().acquire_owned().await;
             jobs.queued.fetch_sub(1, Ordering::SeqCst);
@@ -344,6 +432,9 @@ impl Jobs {
                 return; // cancelled while queued: already marked
             }
             jobs.running.fetch_add(1, Ordering::SeqCst);
+            let _ = jobs.persist("status", |p| {
+                p.set_status(&j.id, "running", j.state().attempts)
+            });
             let span = tracing::info_span!("job", job_id = %j.id, algorithm = j.spec.planner.algorithm.algorithm.name(), seed = j.spec.planner.seed);
             let jj = j.clone();
             let started = Instant::now();
@@ -355,11 +446,108 @@ impl Jobs {
                     s.error = Some("the planner stopped unexpectedly".into());
                 });
             }
+            let st = j.state();
+            // A job stopped by a shutdown (not by its client) stays "running" in the store, so that
+            // the next start re-runs it: an accepted job is never lost.
+            let by_shutdown = st.status == JobStatus::Cancelled
+                && !j.user_cancelled.load(Ordering::SeqCst)
+                && jobs.is_draining();
+            if !by_shutdown {
+                jobs.persist_end(&j, &st);
+            }
             jobs.metrics
-                .job_finished(j.state().status.as_str(), started.elapsed().as_secs_f64());
+                .job_finished(st.status.as_str(), started.elapsed().as_secs_f64());
             jobs.running.fetch_sub(1, Ordering::SeqCst);
         });
-        Ok(job)
+    }
+
+    fn persist_end(&self, j: &Job, st: &JobState) {
+        let result = st
+            .result
+            .as_ref()
+            .and_then(|r| serde_json::to_string(&**r).ok());
+        let progress = serde_json::to_string(&st.progress).unwrap_or_default();
+        let _ = self.persist("finish", |p| {
+            p.finish(
+                &j.id,
+                st.status.as_str(),
+                result.as_deref(),
+                st.error.as_deref(),
+                &progress,
+            )
+        });
+    }
+
+    /// Reloads the store at start-up: finished jobs become readable again; queued jobs are queued;
+    /// jobs that were running are re-run from the start (same request and seed, so the same result)
+    /// with `attempts` + 1. Returns how many jobs were restored.
+    pub fn recover(self: &Arc<Self>) -> Result<usize, String> {
+        let Some(p) = self.persist.clone() else {
+            return Ok(0);
+        };
+        let rows = p.load()?;
+        let n = rows.len();
+        for row in rows {
+            let parsed = crate::scenario::parse_request(&row.request)
+                .map_err(|e| e.to_string())
+                .and_then(|r| {
+                    r.into_spec(&self.settings.limits)
+                        .map_err(|r| format!("{:?}", r.errors))
+                });
+            let mut spec = match parsed {
+                Ok(s) => s,
+                Err(e) => {
+                    tracing::warn!(job_id = %row.id, error = %e, "stored job no longer valid; dropped");
+                    let _ = p.remove(&row.id);
+                    continue;
+                }
+            };
+            self.clamp_budget(&mut spec);
+            let job = Arc::new(Job::new(row.id.clone(), spec));
+            let status = match row.status.as_str() {
+                "succeeded" => Some(JobStatus::Succeeded),
+                "failed" => Some(JobStatus::Failed),
+                "cancelled" => Some(JobStatus::Cancelled),
+                _ => None,
+            };
+            if let Some(k) = &row.key {
+                self.idempotency
+                    .lock()
+                    .expect("idempotency lock")
+                    .insert(k.0.clone(), (k.1, row.id.clone()));
+            }
+            match status {
+                Some(st) => {
+                    let result: Option<Arc<PlanResult>> = row
+                        .result
+                        .as_deref()
+                        .and_then(|r| serde_json::from_str(r).ok())
+                        .map(Arc::new);
+                    let progress: Progress = row
+                        .progress
+                        .as_deref()
+                        .and_then(|r| serde_json::from_str(r).ok())
+                        .unwrap_or_default();
+                    job.update(|s| {
+                        s.status = st;
+                        s.attempts = row.attempts;
+                        s.result = result;
+                        s.error = row.error.clone();
+                        s.progress = progress;
+                    });
+                    self.store.insert(job);
+                }
+                None => {
+                    let attempts = row.attempts + u32::from(row.status == "running");
+                    job.update(|s| s.attempts = attempts);
+                    let _ = p.set_status(&row.id, "queued", attempts);
+                    self.store.insert(job.clone());
+                    self.queued.fetch_add(1, Ordering::SeqCst);
+                    self.enqueue(job);
+                }
+            }
+        }
+        Ok(n)
     }
 
     /// Like [`Jobs::submit`], with an optional `Idempotency-Key` and the request's fingerprint: the same
@@ -368,9 +556,10 @@ impl Jobs {
         self: &Arc<Self>,
         key: Option<(String, u64)>,
         spec: PlanSpec,
+        request: String,
     ) -> Result<(Arc<Job>, bool), ApiError> {
         let Some((key, fingerprint)) = key else {
-            return Ok((self.submit(spec)?, false));
+            return Ok((self.submit(spec, request, None)?, false));
         };
         let mut keys = self.idempotency.lock().expect("idempotency lock");
         if let Some((fp, id)) = keys.get(&key).cloned() {
@@ -382,7 +571,7 @@ impl Jobs {
                 }
             }
         }
-        let job = self.submit(spec)?;
+        let job = self.submit(spec, request, Some((key.clone(), fingerprint)))?;
         keys.insert(key, (fingerprint, job.id.clone()));
         Ok((job, false))
     }
@@ -395,6 +584,7 @@ impl Jobs {
     /// Best-effort cancel: a queued job ends at once; a running one within one iteration.
     pub fn cancel(&self, id: &str) -> Option<Arc<Job>> {
         let job = self.store.get(id)?;
+        job.user_cancelled.store(true, Ordering::SeqCst);
         job.cancel.store(true, Ordering::SeqCst);
         if job.state().status == JobStatus::Queued {
             job.update(|s| {
@@ -402,6 +592,7 @@ impl Jobs {
                     s.status = JobStatus::Cancelled;
                 }
             });
+            self.persist_end(&job, &job.state());
         }
         Some(job)
     }
@@ -413,6 +604,7 @@ impl Jobs {
         for j in self.store.all() {
             if j.state().finished_at.is_some_and(|t| t.elapsed() >= ttl) {
                 self.store.remove(&j.id);
+                let _ = self.persist("remove", |p| p.remove(&j.id));
                 n += 1;
             }
         }

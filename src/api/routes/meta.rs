@@ -83,11 +83,13 @@ pub async fn livez() -> &'static str {
     "ok"
 }
 
-/// Readiness: accepting jobs (503 while shutting down).
+/// Readiness: accepting jobs (503 while shutting down or while the job store fails).
 #[utoipa::path(get, path = "/readyz", tag = "meta", responses((status = 200, body = String), (status = 503, body = String)))]
 pub async fn readyz(State(st): State<AppState>) -> (StatusCode, &'static str) {
     if st.jobs.is_draining() {
         (StatusCode::SERVICE_UNAVAILABLE, "draining")
+    } else if !st.jobs.store_ok() {
+        (StatusCode::SERVICE_UNAVAILABLE, "job store unavailable")
     } else {
         (StatusCode::OK, "ready")
     }

@@ -97,8 +97,9 @@ pub async fn submit(
             ApiError::Invalid(r.errors)
         }
     })?;
-    let key = idempotency_key(&headers, &req)?;
-    let (job, existing) = st.jobs.submit_idempotent(key, spec)?;
+    let canonical = serde_json::to_string(&req).map_err(|e| ApiError::Internal(e.to_string()))?;
+    let key = idempotency_key(&headers, &canonical)?;
+    let (job, existing) = st.jobs.submit_idempotent(key, spec, canonical)?;
     if let Some(d) = wait {
         wait_done(&job, d).await;
     }
@@ -122,10 +123,10 @@ fn fnv1a(bytes: &[u8]) -> u64 {
     })
 }
 
-/// The `Idempotency-Key` header (1–255 visible characters) with the fingerprint of the parsed request.
+/// The `Idempotency-Key` header (1–255 visible characters) with the fingerprint of the canonical request.
 fn idempotency_key(
     headers: &HeaderMap,
-    req: &PlanRequest,
+    canonical: &str,
 ) -> Result<Option<(String, u64)>, ApiError> {
     let Some(v) = headers.get("idempotency-key") else {
         return Ok(None);
@@ -139,8 +140,7 @@ fn idempotency_key(
                 "Idempotency-Key must be 1 to 255 visible ASCII characters".into(),
             )
         })?;
-    let canonical = serde_json::to_vec(req).map_err(|e| ApiError::Internal(e.to_string()))?;
-    Ok(Some((key.to_string(), fnv1a(&canonical))))
+    Ok(Some((key.to_string(), fnv1a(canonical.as_bytes()))))
 }
 
 fn find(st: &AppState, id: &str) -> Result<Arc<Job>, ApiError> {
