@@ -403,6 +403,10 @@ fn mean_curve(
         .collect()
 }
 
+fn write_figure(dir: &Path, name: &str, svg: &str) -> Result<(), String> {
+    std::fs::write(dir.join("figures").join(name), svg).map_err(|e| format!("{name}: {e}"))
+}
+
 /// Runs `uavplan experiment`.
 pub fn run(args: &ExperimentArgs) -> Result<(), String> {
     let started = Instant::now();
@@ -561,12 +565,7 @@ pub fn run(args: &ExperimentArgs) -> Result<(), String> {
                     "log10(best − optimum)",
                     &series,
                 )?;
-                std::fs::write(
-                    dir.join("figures")
-                        .join(format!("{suite}_{pn}_convergence.svg")),
-                    svg,
-                )
-                .map_err(|e| e.to_string())?;
+                write_figure(dir, &format!("{suite}_{pn}_convergence.svg"), &svg)?;
             }
         } else {
             scenario_csv(&format!("{suite}.csv"), &m, algs, &pnames, dir)?;
@@ -590,12 +589,7 @@ pub fn run(args: &ExperimentArgs) -> Result<(), String> {
                     "cost",
                     &clipped,
                 )?;
-                std::fs::write(
-                    dir.join("figures")
-                        .join(format!("{suite}_{pn}_convergence.svg")),
-                    svg,
-                )
-                .map_err(|e| e.to_string())?;
+                write_figure(dir, &format!("{suite}_{pn}_convergence.svg"), &svg)?;
                 let groups: Vec<(String, Vec<f64>)> = algs
                     .iter()
                     .map(|a| {
@@ -611,11 +605,7 @@ pub fn run(args: &ExperimentArgs) -> Result<(), String> {
                     "length (m)",
                     &groups,
                 )?;
-                std::fs::write(
-                    dir.join("figures").join(format!("{suite}_{pn}_box.svg")),
-                    svg,
-                )
-                .map_err(|e| e.to_string())?;
+                write_figure(dir, &format!("{suite}_{pn}_box.svg"), &svg)?;
                 let Some(Problem::Scenario { spec, .. }) =
                     problems.iter().find(|p| &p.name() == pn)
                 else {
@@ -654,23 +644,14 @@ pub fn run(args: &ExperimentArgs) -> Result<(), String> {
                     &spec.terrain,
                     &best_paths,
                 )?;
-                std::fs::write(
-                    dir.join("figures").join(format!("{suite}_{pn}_top.svg")),
-                    svg,
-                )
-                .map_err(|e| e.to_string())?;
+                write_figure(dir, &format!("{suite}_{pn}_top.svg"), &svg)?;
                 let svg = plot::profile(
                     &format!("{pn}: vertical profiles ({suite})"),
                     &spec.terrain,
                     &best_paths,
                     spec.mission.min_clearance_m(),
                 )?;
-                std::fs::write(
-                    dir.join("figures")
-                        .join(format!("{suite}_{pn}_profile.svg")),
-                    svg,
-                )
-                .map_err(|e| e.to_string())?;
+                write_figure(dir, &format!("{suite}_{pn}_profile.svg"), &svg)?;
             }
         }
         let straight: BTreeMap<String, f64> = problems
