@@ -613,6 +613,7 @@ impl Jobs {
                 .lock()
                 .expect("idempotency lock")
                 .retain(|_, (_, id)| self.store.get(id).is_some());
+            let _ = self.persist("compact", |p| p.compact());
         }
         n
     }

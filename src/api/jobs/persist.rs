@@ -68,6 +68,11 @@ impl Sqlite {
         let v: i64 = conn
             .pragma_query_value(None, "user_version", |r| r.get(0))
             .map_err(e)?;
+        if v == 0 {
+            // Before the first table exists: lets `compact` return freed pages to the file system.
+            conn.pragma_update(None, "auto_vacuum", "INCREMENTAL")
+                .map_err(e)?;
+        }
         for (i, m) in MIGRATIONS.iter().enumerate().skip(v as usize) {
             conn.execute_batch(m).map_err(e)?;
             conn.pragma_update(None, "user_version", (i + 1) as i64)
@@ -157,6 +162,15 @@ impl Sqlite {
         })
     }
 
+    /// Returns the pages of deleted rows to the file system and truncates the write-ahead log, so that
+    /// eviction keeps the file bounded (called after eviction).
+    pub fn compact(&self) -> Result<(), String> {
+        self.with(|c| {
+            c.execute_batch("PRAGMA incremental_vacuum;")?;
+            c.query_row("PRAGMA wal_checkpoint(TRUNCATE)", [], |_| Ok(()))
+        })
+    }
+
     /// True when the store answers (for readiness).
     pub fn healthy(&self) -> bool {
         self.with(|c| {
@@ -210,6 +224,7 @@ mod tests {
             .unwrap();
         assert_eq!(s.load().unwrap()[0].result.as_deref(), Some("{\"x\":1}"));
         s.remove("a").unwrap();
+        s.compact().unwrap();
         assert!(s.load().unwrap().is_empty() && s.healthy());
         std::fs::remove_dir_all(&dir).ok();
     }
