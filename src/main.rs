@@ -4,6 +4,7 @@
 //! - `uavplan plan SCENARIO.json [...]` — plan and print (or `--json`)
 //! - `uavplan algorithms` — the algorithms and their parameters
 //! - `uavplan openapi` — the OpenAPI document; `uavplan healthcheck [ADDR]` — probe /livez
+//! - `uavplan keygen --tenant NAME` — a new API key and its config entry (SHA-256 only)
 
 use clap::{Parser, Subcommand};
 
@@ -41,6 +42,13 @@ enum Command {
     },
     /// Print the OpenAPI document (what openapi/openapi.json holds).
     Openapi,
+    /// Make a new API key for a tenant: prints the key (give it to the client) and the config entry
+    /// holding only its SHA-256 (put that in the server's config).
+    Keygen {
+        /// Tenant the key stands for (1-64 characters of A-Z a-z 0-9 . _ -).
+        #[arg(long)]
+        tenant: String,
+    },
     /// Reproduce the paper's experiments (Tables 6–7, §5.3, §5.4): CSVs, figures and a report.
     Experiment(uavplan::experiment::ExperimentArgs),
     /// Measure speed and quality on the bundled scenarios; prints docs/benchmarks.md.
@@ -85,8 +93,15 @@ fn serve(
     rt.block_on(async move {
         let listener = tokio::net::TcpListener::bind(&s.bind).await.map_err(|e| format!("cannot listen on {}: {e}", s.bind))?;
         tracing::info!(addr = %listener.local_addr().map_err(|e| e.to_string())?, workers = s.worker_count(), "uavplan listening");
+        let admin = if s.admin_bind.is_empty() {
+            None
+        } else {
+            let a = tokio::net::TcpListener::bind(&s.admin_bind).await.map_err(|e| format!("cannot listen on admin_bind = {}: {e}", s.admin_bind))?;
+            tracing::info!(addr = %a.local_addr().map_err(|e| e.to_string())?, "admin endpoints (/metrics, /livez, /readyz) listening");
+            Some(a)
+        };
         let state = uavplan::api::AppState::build(s)?;
-        uavplan::api::serve(state, listener, uavplan::api::shutdown_signal()).await.map_err(|e| e.to_string())
+        uavplan::api::serve(state, listener, admin, uavplan::api::shutdown_signal()).await.map_err(|e| e.to_string())
     })
 }
 
@@ -134,6 +149,21 @@ fn main() {
                 1
             }
         },
+        Command::Keygen { tenant } => {
+            if uavplan::api::auth::valid_tenant(&tenant) {
+                let key = uavplan::api::auth::generate_key();
+                println!("# API key for tenant {tenant:?} (shown once; the server keeps only its SHA-256):");
+                println!("# {key}");
+                println!(
+                    "[[api_keys]]\ntenant = {tenant:?}\nsha256 = {:?}",
+                    uavplan::api::auth::digest_hex(&key)
+                );
+                0
+            } else {
+                eprintln!("error: --tenant must be 1 to 64 characters of A-Z a-z 0-9 . _ -");
+                2
+            }
+        }
         Command::Openapi => {
             print!("{}", uavplan::api::openapi::document());
             0

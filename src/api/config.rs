@@ -2,6 +2,7 @@
 //! optional TOML file (`--config FILE` or `UAVPLAN_CONFIG`), then `UAVPLAN_…` environment variables
 //! (`__` separates nested keys: `UAVPLAN_LIMITS__MAX_POPULATION=100`), then command-line flags.
 
+use super::auth::{entries_from_env, ApiKeyEntry, ApiKeys};
 use crate::scenario::Limits;
 use figment::providers::{Env, Format, Serialized, Toml};
 use figment::Figment;
@@ -40,8 +41,9 @@ pub struct Settings {
     pub log_filter: String,
     /// Allowed CORS origins (`["*"]` for any; empty = no CORS headers).
     pub cors_origins: Vec<String>,
-    /// Submits (`POST /v1/plans`) allowed per client address and minute; 0 = no limit (the default:
-    /// behind a gateway, per-client limits usually live there).
+    /// Submits (`POST /v1/plans`) allowed per minute for each API key's tenant (with `auth = "api_key"`)
+    /// or else each client address; 0 = no limit (the default: behind a gateway, per-client limits
+    /// usually live there).
     pub rate_limit_per_minute: u32,
     /// Submits a client may make in a burst before the per-minute rate applies.
     pub rate_limit_burst: u32,
@@ -49,6 +51,16 @@ pub struct Settings {
     pub store: String,
     /// Directory of the SQLite job file (`uavplan.sqlite`); also `--data-dir` / `UAVPLAN_DATA_DIR`.
     pub data_dir: String,
+    /// Largest SQLite job file (MiB); 0 = no limit. When full, submits get 503 and `readyz` fails
+    /// until eviction frees room, as on a full disk.
+    pub store_max_mb: u64,
+    /// `none` (no keys; the local default) or `api_key` (`Authorization: Bearer`; see [`super::auth`]).
+    pub auth: String,
+    /// API keys as tenant + SHA-256 digest; `UAVPLAN_API_KEYS=tenant:key,…` adds plain keys (hashed on load).
+    pub api_keys: Vec<ApiKeyEntry>,
+    /// Second listen address for `/metrics`, `/livez` and `/readyz` (e.g. `127.0.0.1:9090`), not
+    /// exposed with the API; empty = `/metrics` is served on `bind` (behind the API key when auth is on).
+    pub admin_bind: String,
     /// Request limits.
     pub limits: Limits,
 }
@@ -74,6 +86,10 @@ impl Default for Settings {
             rate_limit_burst: 10,
             store: "sqlite".into(),
             data_dir: "data".into(),
+            store_max_mb: 0,
+            auth: "none".into(),
+            api_keys: vec![],
+            admin_bind: String::new(),
             limits: Limits::default(),
         }
     }
@@ -89,8 +105,15 @@ impl Settings {
             }
             f = f.merge(Toml::file(p));
         }
-        f = f.merge(Env::prefixed("UAVPLAN_").ignore(&["CONFIG"]).split("__"));
-        let s: Settings = f.extract().map_err(|e| e.to_string())?;
+        f = f.merge(
+            Env::prefixed("UAVPLAN_")
+                .ignore(&["CONFIG", "API_KEYS"])
+                .split("__"),
+        );
+        let mut s: Settings = f.extract().map_err(|e| e.to_string())?;
+        if let Ok(v) = std::env::var("UAVPLAN_API_KEYS") {
+            s.api_keys.extend(entries_from_env(&v)?);
+        }
         s.validate()?;
         Ok(s)
     }
@@ -124,6 +147,19 @@ impl Settings {
                 self.store
             ));
         }
+        if !["none", "api_key"].contains(&self.auth.as_str()) {
+            return Err(format!(
+                "auth = {:?} must be \"none\" or \"api_key\"",
+                self.auth
+            ));
+        }
+        self.api_keys()?;
+        if !self.admin_bind.is_empty() && self.admin_bind.parse::<std::net::SocketAddr>().is_err() {
+            return Err(format!(
+                "admin_bind = {:?} is not an address like 127.0.0.1:9090 (or empty for none)",
+                self.admin_bind
+            ));
+        }
         if !["text", "json"].contains(&self.log_format.as_str()) {
             return Err(format!(
                 "log_format = {:?} must be \"text\" or \"json\"",
@@ -131,6 +167,11 @@ impl Settings {
             ));
         }
         Ok(())
+    }
+
+    /// The parsed API keys.
+    pub fn api_keys(&self) -> Result<ApiKeys, String> {
+        ApiKeys::new(self.auth == "api_key", &self.api_keys)
     }
 
     /// Workers after resolving 0 to the number of cores.

@@ -48,6 +48,8 @@ pub enum ApiError {
     BadParameter(String),
     /// 422: an `Idempotency-Key` reused for a different request.
     IdempotencyKeyReused(String),
+    /// 401: no API key, or not a valid one.
+    Unauthorized(String),
     /// 404: no such job (never existed, evicted, or another tenant's).
     NotFound(String),
     /// 409: the job is in a state that does not allow this.
@@ -113,6 +115,11 @@ impl ApiError {
                 "idempotency_key_reused",
                 "Idempotency-Key reused for a different request",
             ),
+            Self::Unauthorized(_) => (
+                StatusCode::UNAUTHORIZED,
+                "unauthorized",
+                "API key missing or not valid",
+            ),
             Self::NotFound(_) => (StatusCode::NOT_FOUND, "not_found", "Not found"),
             Self::Conflict(_) => (StatusCode::CONFLICT, "conflict", "Conflict"),
             Self::RateLimited { .. } => (
@@ -159,6 +166,7 @@ impl ApiError {
             | Self::BadParameter(d)
             | Self::IdempotencyKeyReused(d)
             | Self::NotFound(d)
+            | Self::Unauthorized(d)
             | Self::Conflict(d) => (d.clone(), vec![]),
             Self::Unavailable { detail, .. } | Self::RateLimited { detail, .. } => {
                 (detail.clone(), vec![])
@@ -189,6 +197,12 @@ impl IntoResponse for ApiError {
             header::CONTENT_TYPE,
             HeaderValue::from_static("application/problem+json"),
         );
+        if let Self::Unauthorized(_) = self {
+            r.headers_mut().insert(
+                header::WWW_AUTHENTICATE,
+                HeaderValue::from_static("Bearer realm=\"uavplan\""),
+            );
+        }
         if let Self::Unavailable { retry_after_s, .. } | Self::RateLimited { retry_after_s, .. } =
             self
         {

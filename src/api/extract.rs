@@ -1,9 +1,11 @@
-//! `ApiJson<T>`: axum's JSON extractor with every rejection turned into an [`ApiError`] problem.
-//! Accepts `application/json` (and `+json` types) and curl's default `application/x-www-form-urlencoded`.
+//! Extractors whose every rejection is an [`ApiError`] problem (never axum's `text/plain`):
+//! `ApiJson<T>` (accepts `application/json`, `+json` types and curl's default
+//! `application/x-www-form-urlencoded`), `ApiQuery<T>` and `ApiPath<T>` (400 `bad_parameter`).
 
 use super::error::ApiError;
 use axum::extract::rejection::JsonRejection;
-use axum::extract::{FromRequest, Request};
+use axum::extract::{FromRequest, FromRequestParts, Request};
+use axum::http::request::Parts;
 use axum::http::{header, HeaderValue, StatusCode};
 
 /// JSON body whose rejections are RFC 9457 problems.
@@ -51,3 +53,29 @@ where
 /// The configured body limit, put into request extensions so the rejection can name it.
 #[derive(Clone, Copy, Debug)]
 pub struct BodyLimit(pub usize);
+
+/// Query string whose rejections are 400 problems naming the parameter.
+pub struct ApiQuery<T>(pub T);
+
+impl<S: Send + Sync, T: serde::de::DeserializeOwned> FromRequestParts<S> for ApiQuery<T> {
+    type Rejection = ApiError;
+    async fn from_request_parts(parts: &mut Parts, state: &S) -> Result<Self, Self::Rejection> {
+        axum::extract::Query::<T>::from_request_parts(parts, state)
+            .await
+            .map(|q| Self(q.0))
+            .map_err(|r| ApiError::BadParameter(r.body_text()))
+    }
+}
+
+/// Path parameters whose rejections are 400 problems.
+pub struct ApiPath<T>(pub T);
+
+impl<S: Send + Sync, T: serde::de::DeserializeOwned + Send> FromRequestParts<S> for ApiPath<T> {
+    type Rejection = ApiError;
+    async fn from_request_parts(parts: &mut Parts, state: &S) -> Result<Self, Self::Rejection> {
+        axum::extract::Path::<T>::from_request_parts(parts, state)
+            .await
+            .map(|p| Self(p.0))
+            .map_err(|r| ApiError::BadParameter(r.body_text()))
+    }
+}

@@ -24,6 +24,15 @@ pub struct Metrics {
     inner: Mutex<Inner>,
 }
 
+/// The job store's state, for the gauges.
+#[derive(Clone, Copy, Debug)]
+pub struct Store {
+    /// Takes writes.
+    pub ok: bool,
+    /// File + WAL size (None with the memory store).
+    pub file_bytes: Option<u64>,
+}
+
 impl Metrics {
     fn with<R>(&self, f: impl FnOnce(&mut Inner) -> R) -> R {
         f(&mut self.inner.lock().expect("metrics lock"))
@@ -73,9 +82,14 @@ impl Metrics {
         by_status: &BTreeMap<&'static str, u64>,
         queued: usize,
         running: usize,
+        store: Store,
     ) -> String {
         self.with(|m| {
             let mut s = String::new();
+            let _ = writeln!(s, "# HELP uavplan_store_ok 1 while the job store takes writes (readiness).\n# TYPE uavplan_store_ok gauge\nuavplan_store_ok {}", u8::from(store.ok));
+            if let Some(b) = store.file_bytes {
+                let _ = writeln!(s, "# HELP uavplan_store_file_bytes Size of the SQLite job file and its WAL.\n# TYPE uavplan_store_file_bytes gauge\nuavplan_store_file_bytes {b}");
+            }
             let _ = writeln!(s, "# HELP uavplan_jobs Jobs in the store by status.\n# TYPE uavplan_jobs gauge");
             for (k, v) in by_status {
                 let _ = writeln!(s, "uavplan_jobs{{status=\"{k}\"}} {v}");

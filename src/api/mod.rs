@@ -5,6 +5,7 @@
 //! [`jobs`] queue, store and the worker (the only planner caller) · [`routes`] thin handlers ·
 //! [`metrics`] Prometheus text · [`openapi`] the spec.
 
+pub mod auth;
 pub mod config;
 pub mod error;
 pub mod extract;
@@ -40,17 +41,21 @@ pub struct AppState {
     pub jobs: Arc<Jobs>,
     /// Per-client submit rate limits.
     pub limiter: Arc<ratelimit::RateLimiter>,
+    /// API keys (empty and disabled with `auth = "none"`).
+    pub keys: Arc<auth::ApiKeys>,
 }
 
 impl AppState {
     /// State as configured: with `store = "sqlite"` the job file in `data_dir` is opened and the jobs
     /// in it recovered (finished ones readable, unfinished ones re-queued).
     pub fn build(settings: Settings) -> Result<Self, String> {
+        settings.validate()?;
         let sqlite = settings.store == "sqlite";
         let dir = std::path::PathBuf::from(&settings.data_dir);
+        let settings_max_mb = settings.store_max_mb;
         let mut st = Self::new(settings);
         if sqlite {
-            let p = jobs::persist::Sqlite::open(&dir)?;
+            let p = jobs::persist::Sqlite::open(&dir, settings_max_mb)?;
             st.jobs = st.jobs.with_persistence(p);
             let n = st.jobs.recover()?;
             tracing::info!(data_dir = %dir.display(), recovered = n, "job store opened");
@@ -58,8 +63,14 @@ impl AppState {
         Ok(st)
     }
 
-    /// State with an in-memory store.
+    /// State with an in-memory store. Panics on API-key settings that fail [`Settings::validate`]
+    /// (which [`AppState::build`] runs first).
     pub fn new(settings: Settings) -> Self {
+        let keys = Arc::new(
+            settings
+                .api_keys()
+                .unwrap_or_else(|e| panic!("invalid api key settings: {e}")),
+        );
         let limiter = Arc::new(ratelimit::RateLimiter::new(
             settings.rate_limit_per_minute,
             settings.rate_limit_burst,
@@ -71,6 +82,7 @@ impl AppState {
                 Arc::new(Metrics::default()),
             ),
             limiter,
+            keys,
         }
     }
 }
@@ -112,17 +124,31 @@ async fn add_request_id(State(st): State<AppState>, req: Request, next: Next) ->
     Response::from_parts(parts, axum::body::Body::from(out))
 }
 
-/// Submit rate limit per client address (429 + Retry-After).
+/// Submit rate limit per API-key tenant, or per client address without keys (429 + Retry-After).
+/// Runs after [`auth::require_key`], which put the [`auth::Caller`] in the extensions.
 async fn rate_limit(State(st): State<AppState>, req: Request, next: Next) -> Response {
+    let tenant = req
+        .extensions()
+        .get::<auth::Caller>()
+        .and_then(|c| c.tenant().map(str::to_string));
     let ip = req
         .extensions()
         .get::<axum::extract::ConnectInfo<std::net::SocketAddr>>()
         .map(|c| c.0.ip());
-    if let Some(ip) = ip {
-        if let Err(retry_after_s) = st.limiter.check(ip) {
+    let who = match (tenant, ip) {
+        (Some(t), _) => Some(format!("key {t}")),
+        (None, Some(ip)) => Some(ip.to_string()),
+        (None, None) => None,
+    };
+    if let Some(who) = who {
+        if let Err(retry_after_s) = st.limiter.check(&who) {
             st.jobs.metrics.rejected("rate");
             let per = st.jobs.settings().rate_limit_per_minute;
-            return error::ApiError::RateLimited { detail: format!("more than rate_limit_per_minute = {per} submits from {ip}; retry after {retry_after_s} s"), retry_after_s }.into_response();
+            return error::ApiError::RateLimited {
+                detail: format!("more than rate_limit_per_minute = {per} submits from {who}; retry after {retry_after_s} s"),
+                retry_after_s,
+            }
+            .into_response();
         }
     }
     next.run(req).await
@@ -140,9 +166,12 @@ pub fn app(state: AppState) -> Router {
         StatusCode::REQUEST_TIMEOUT,
         Duration::from_secs_f64(s.request_timeout_s),
     );
-    // Event streams get no timeout and no compression (compression buffers SSE).
-    let streaming = Router::new().route("/v1/plans/{id}/events", get(routes::events::events));
-    let api = Router::new()
+    let key = middleware::from_fn_with_state(state.clone(), auth::require_key);
+    // Event streams get no timeout.
+    let streaming = Router::new()
+        .route("/v1/plans/{id}/events", get(routes::events::events))
+        .route_layer(key.clone());
+    let mut protected = Router::new()
         .route(
             "/v1/plans",
             post(routes::plans::submit)
@@ -164,16 +193,19 @@ pub fn app(state: AppState) -> Router {
         .route("/v1/plans/{id}/path.geojson", get(routes::exports::geojson))
         .route("/v1/plans/{id}/path.kml", get(routes::exports::kml))
         .route("/v1/plans/{id}/plot.svg", get(routes::exports::plot))
-        .route("/", get(routes::meta::viewer))
         .route("/v1/examples", get(routes::meta::examples))
         .route("/v1/algorithms", get(routes::meta::algorithms))
-        .route("/v1/limits", get(routes::meta::limits))
+        .route("/v1/limits", get(routes::meta::limits));
+    if s.admin_bind.is_empty() {
+        protected = protected.route("/metrics", get(routes::meta::metrics));
+    }
+    let api = protected
+        .route_layer(key)
+        .route("/", get(routes::meta::viewer))
         .route("/livez", get(routes::meta::livez))
         .route("/readyz", get(routes::meta::readyz))
-        .route("/metrics", get(routes::meta::metrics))
         .route("/openapi.json", get(openapi::spec))
         .merge(utoipa_swagger_ui::SwaggerUi::new("/docs"))
-        .layer(CompressionLayer::new())
         .layer(timeout);
     let cors = if s.cors_origins.is_empty() {
         None
@@ -200,6 +232,9 @@ pub fn app(state: AppState) -> Router {
             state.clone(),
             add_request_id,
         ))
+        // Outside `add_request_id`, which rewrites problem bodies and must see them uncompressed.
+        // The default predicate leaves `text/event-stream` (and images) alone, so SSE is not buffered.
+        .layer(CompressionLayer::new())
         .with_state(state);
     let router = match cors {
         Some(c) => router.layer(c),
@@ -211,13 +246,24 @@ pub fn app(state: AppState) -> Router {
             TraceLayer::new_for_http()
                 .make_span_with(|req: &Request| {
                     let rid = req.headers().get("x-request-id").and_then(|v| v.to_str().ok()).unwrap_or("-");
-                    tracing::info_span!("request", method = %req.method(), uri = %req.uri(), request_id = %rid)
+                    tracing::info_span!("request", method = %req.method(), uri = %auth::redacted(req.uri()), request_id = %rid)
                 })
                 // 429/503 are deliberate backpressure, not failures: log responses at INFO, failures at WARN.
                 .on_response(tower_http::trace::DefaultOnResponse::new().level(tracing::Level::INFO))
                 .on_failure(tower_http::trace::DefaultOnFailure::new().level(tracing::Level::WARN)),
         )
         .layer(SetRequestIdLayer::x_request_id(MakeRequestUuid))
+}
+
+/// The admin router (`admin_bind`): `/metrics`, `/livez`, `/readyz`, without API keys; meant for a
+/// private network or loopback that only the operator's scraper reaches.
+pub fn admin_app(state: AppState) -> Router {
+    Router::new()
+        .route("/metrics", get(routes::meta::metrics))
+        .route("/livez", get(routes::meta::livez))
+        .route("/readyz", get(routes::meta::readyz))
+        .fallback(fallback)
+        .with_state(state)
 }
 
 /// Installs the tracing subscriber (text or JSON).
@@ -255,14 +301,20 @@ pub async fn shutdown_signal() {
     tokio::select! { _ = ctrl_c => {}, _ = term => {} }
 }
 
-/// Serves on `listener` until `stop` resolves, then drains: new submits get 503, event streams end,
-/// running jobs get `shutdown_grace_s` to finish before they are cancelled.
+/// Serves the API on `listener` (and [`admin_app`] on `admin`, if given) until `stop` resolves, then
+/// drains: new submits get 503, event streams end, running jobs get `shutdown_grace_s` to finish
+/// before they are cancelled.
 pub async fn serve(
     state: AppState,
     listener: tokio::net::TcpListener,
+    admin: Option<tokio::net::TcpListener>,
     stop: impl std::future::Future<Output = ()> + Send + 'static,
 ) -> std::io::Result<()> {
     let jobs = state.jobs.clone();
+    let admin = admin.map(|l| {
+        let router = admin_app(state.clone());
+        tokio::spawn(async move { axum::serve(l, router).await })
+    });
     let evictor = {
         let jobs = jobs.clone();
         tokio::spawn(async move {
@@ -296,6 +348,9 @@ pub async fn serve(
         _ = async { let _ = drained_rx.await; tokio::time::sleep(Duration::from_secs(10)).await } => Ok(()),
     };
     evictor.abort();
+    if let Some(a) = admin {
+        a.abort();
+    }
     tracing::info!("stopped");
     res
 }

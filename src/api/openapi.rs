@@ -15,7 +15,75 @@ use crate::scenario::{
 };
 use crate::verify::Verification;
 use axum::Json;
-use utoipa::OpenApi;
+use utoipa::openapi::path::ParameterIn;
+use utoipa::openapi::security::{HttpAuthScheme, HttpBuilder, SecurityRequirement, SecurityScheme};
+use utoipa::openapi::{ContentBuilder, Ref, RefOr, ResponseBuilder};
+use utoipa::{Modify, OpenApi};
+
+/// API keys: a bearer scheme on every `/v1/…` operation and `/metrics`, each also allowed without a
+/// key (`{}`) because auth is off by default, and each documenting the 401 it gives when auth is on.
+struct Security;
+
+impl Modify for Security {
+    fn modify(&self, api: &mut utoipa::openapi::OpenApi) {
+        let comps = api.components.get_or_insert_with(Default::default);
+        comps.add_security_scheme(
+            "bearer",
+            SecurityScheme::Http(
+                HttpBuilder::new()
+                    .scheme(HttpAuthScheme::Bearer)
+                    .description(Some("API key (`uavplan keygen`), needed when the service runs with `auth = \"api_key\"`. The events route also takes it as `?access_token=`."))
+                    .build(),
+            ),
+        );
+        for (path, item) in api.paths.paths.iter_mut() {
+            if !(path.starts_with("/v1/") || path == "/metrics") {
+                continue;
+            }
+            for op in [&mut item.get, &mut item.post, &mut item.delete]
+                .into_iter()
+                .flatten()
+            {
+                op.security = Some(vec![
+                    SecurityRequirement::default(),
+                    SecurityRequirement::new("bearer", Vec::<String>::new()),
+                ]);
+                let problem = ContentBuilder::new()
+                    .schema(Some(Ref::from_schema_name("Problem")))
+                    .build();
+                let has_params = path.contains('{')
+                    || op.parameters.as_ref().is_some_and(|p| {
+                        p.iter()
+                            .any(|p| matches!(p.parameter_in, ParameterIn::Query))
+                    });
+                if has_params {
+                    op.responses
+                        .responses
+                        .entry("400".into())
+                        .or_insert_with(|| {
+                            RefOr::T(
+                                ResponseBuilder::new()
+                                    .description("A path or query parameter that does not parse")
+                                    .content("application/problem+json", problem.clone())
+                                    .build(),
+                            )
+                        });
+                }
+                op.responses.responses.insert(
+                    "401".into(),
+                    RefOr::T(
+                        ResponseBuilder::new()
+                            .description(
+                                "API key missing or not valid (only with `auth = \"api_key\"`)",
+                            )
+                            .content("application/problem+json", problem)
+                            .build(),
+                    ),
+                );
+            }
+        }
+    }
+}
 
 /// The API description.
 #[derive(OpenApi)]
@@ -23,6 +91,7 @@ use utoipa::OpenApi;
     info(title = "uavplan", description = "3D path planning for agricultural UAVs over terrain: submit a mission, watch the optimizer converge, fetch a verified waypoint polyline with its cost and energy.", license(name = "MIT OR Apache-2.0")),
     paths(plans::submit, plans::get, plans::cancel, plans::delete, events::events, exports::qgc_plan, exports::waypoints, exports::geojson, exports::kml, exports::plot, meta::viewer, meta::examples, meta::algorithms, meta::limits, meta::livez, meta::readyz, meta::metrics),
     components(schemas(Origin, PlanRequest, TerrainDto, PeakDto, MissionDto, PlannerDto, PipelineDto, CostDto, PenaltyMode, Vehicle, JobView, JobStatus, JobLinks, Progress, PlanResult, StageReport, CostTerms, Energy, Verification, Problem, FieldError, Limits, meta::AlgorithmInfo, meta::LimitsView)),
+    modifiers(&Security),
     tags((name = "plans", description = "Planning jobs"), (name = "exports", description = "Ground-station missions, GeoJSON/KML and plots of a finished plan"), (name = "meta", description = "Discovery and operations"))
 )]
 pub struct ApiDoc;

@@ -1,9 +1,8 @@
 //! Per-client token buckets for submits: `rate_limit_per_minute` tokens a minute, `rate_limit_burst`
-//! at most; an empty bucket answers 429 with `Retry-After`. Keyed by the client address (API keys,
-//! when they exist, will key it instead). Idle buckets are dropped so memory stays bounded.
+//! at most; an empty bucket answers 429 with `Retry-After`. Keyed by the API key's tenant when auth is
+//! on, else by the client address. Idle buckets are dropped so memory stays bounded.
 
 use std::collections::HashMap;
-use std::net::IpAddr;
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
@@ -11,7 +10,7 @@ use std::time::{Duration, Instant};
 pub struct RateLimiter {
     per_second: f64,
     burst: f64,
-    buckets: Mutex<HashMap<IpAddr, (f64, Instant)>>,
+    buckets: Mutex<HashMap<String, (f64, Instant)>>,
 }
 
 impl RateLimiter {
@@ -25,7 +24,7 @@ impl RateLimiter {
     }
 
     /// Takes a token for `client`, or says how many seconds until one is available.
-    pub fn check(&self, client: IpAddr) -> Result<(), u64> {
+    pub fn check(&self, client: &str) -> Result<(), u64> {
         if self.per_second <= 0.0 {
             return Ok(());
         }
@@ -35,7 +34,7 @@ impl RateLimiter {
             let idle = Duration::from_secs_f64(self.burst / self.per_second);
             b.retain(|_, (_, t)| now.duration_since(*t) < idle);
         }
-        let (tokens, last) = b.entry(client).or_insert((self.burst, now));
+        let (tokens, last) = b.entry(client.to_string()).or_insert((self.burst, now));
         *tokens =
             (*tokens + now.duration_since(*last).as_secs_f64() * self.per_second).min(self.burst);
         *last = now;
@@ -55,7 +54,7 @@ mod tests {
     #[test]
     fn a_client_gets_its_burst_then_waits_and_other_clients_are_unaffected() {
         let r = RateLimiter::new(60, 3);
-        let (a, b): (IpAddr, IpAddr) = ("10.0.0.1".parse().unwrap(), "10.0.0.2".parse().unwrap());
+        let (a, b) = ("10.0.0.1", "key farm-b");
         for _ in 0..3 {
             assert!(r.check(a).is_ok());
         }

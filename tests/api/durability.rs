@@ -1,5 +1,6 @@
 //! Fault tests on the real binary: SIGKILL and SIGTERM with jobs queued and running, restart on the
-//! same data directory, every accepted job finishes with the result a clean run gives.
+//! same data directory, every accepted job finishes with the result a clean run gives; a full and a
+//! locked store give 503 and failing readiness, then recover; tenants stay isolated across restarts.
 
 use crate::helpers::*;
 use serde_json::Value;
@@ -11,6 +12,14 @@ struct Server {
     base: String,
 }
 
+/// A failed assertion must not leave the server running.
+impl Drop for Server {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
 fn free_port() -> u16 {
     std::net::TcpListener::bind("127.0.0.1:0")
         .unwrap()
@@ -20,6 +29,11 @@ fn free_port() -> u16 {
 }
 
 async fn start(dir: &std::path::Path, port: u16) -> Server {
+    start_with(dir, port, &[]).await
+}
+
+/// Starts the binary with extra `UAVPLAN_…` environment variables.
+async fn start_with(dir: &std::path::Path, port: u16, env: &[(&str, &str)]) -> Server {
     let child = Command::new(env!("CARGO_BIN_EXE_uavplan"))
         .args([
             "serve",
@@ -32,6 +46,7 @@ async fn start(dir: &std::path::Path, port: u16) -> Server {
         .arg(dir)
         .env("UAVPLAN_SHUTDOWN_GRACE_S", "0.3")
         .env("UAVPLAN_LOG_FILTER", "warn")
+        .envs(env.iter().copied())
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
@@ -182,9 +197,7 @@ async fn after_sigkill_and_restart_every_accepted_job_succeeds_with_the_clean_re
         clean_waypoints(&bodies[0]).await,
         "a re-run gives the clean run's result"
     );
-    let mut s2 = s2;
-    s2.child.kill().unwrap();
-    s2.child.wait().unwrap();
+    drop(s2); // kills it
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -204,14 +217,217 @@ async fn sigterm_during_load_loses_no_accepted_job_and_exits_zero() {
     assert!(ok.success());
     let status = s.child.wait().unwrap();
     assert!(status.success(), "exit status {status:?}");
-    let mut s2 = start(&dir, port).await;
+    let s2 = start(&dir, port).await;
     let finished = wait_all(&client, &s2.base, &ids).await;
     assert!(
         finished.iter().all(|v| v["status"] == "succeeded"),
         "{:?}",
         finished.iter().map(|v| &v["status"]).collect::<Vec<_>>()
     );
-    s2.child.kill().unwrap();
-    s2.child.wait().unwrap();
+    drop(s2); // kills it
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+async fn get_status(client: &reqwest::Client, url: String) -> (u16, Value) {
+    let r = client.get(url).send().await.unwrap();
+    let s = r.status().as_u16();
+    (s, r.json().await.unwrap_or(Value::Null))
+}
+
+/// A flat-grid request of about 300 KB (the store keeps the request with the job).
+fn big_job(i: u64) -> Value {
+    let n = 250;
+    let heights: Vec<Vec<f64>> = vec![vec![0.0; n]; n];
+    serde_json::json!({
+        "terrain": { "kind": "grid", "cell_size_m": 2.4, "max_altitude_m": 300.0, "heights": heights },
+        "mission": { "start": [30.0, 40.0, 50.0], "goal": [560.0, 540.0, 40.0], "min_clearance_m": 15.0, "max_agl_m": 120.0 },
+        "planner": { "iterations": 5, "population": 10, "seed": i }
+    })
+}
+
+#[tokio::test]
+async fn a_full_store_answers_503_fails_readiness_and_recovers_after_eviction() {
+    let dir = std::env::temp_dir().join(format!("uavplan-full-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let port = free_port();
+    let client = reqwest::Client::new();
+    let env = [("UAVPLAN_STORE_MAX_MB", "2"), ("UAVPLAN_JOB_TTL_S", "3")];
+    let s = start_with(&dir, port, &env).await;
+    let mut accepted = Vec::new();
+    let mut refused = None;
+    for i in 0..40 {
+        let r = client
+            .post(format!("{}/v1/plans", s.base))
+            .json(&big_job(i))
+            .send()
+            .await
+            .unwrap();
+        match r.status().as_u16() {
+            202 => accepted.push(
+                r.json::<Value>().await.unwrap()["id"]
+                    .as_str()
+                    .unwrap()
+                    .to_string(),
+            ),
+            503 => {
+                assert!(r.headers().contains_key("retry-after"));
+                refused = Some(r.json::<Value>().await.unwrap());
+                break;
+            }
+            other => panic!("submit {i}: unexpected status {other}"),
+        }
+    }
+    let refused = refused.expect("the 2 MiB store fills up within 40 requests of 300 KB");
+    assert_eq!(refused["code"], "unavailable");
+    assert!(
+        refused["detail"].as_str().unwrap().contains("job store"),
+        "{refused}"
+    );
+    assert!(!accepted.is_empty());
+    let (ready, _) = get_status(&client, format!("{}/readyz", s.base)).await;
+    assert_eq!(ready, 503, "readiness fails while the store is full");
+    let metrics = client
+        .get(format!("{}/metrics", s.base))
+        .send()
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    assert!(metrics.contains("uavplan_store_ok 0\n"), "{metrics}");
+    let bytes: f64 = metrics
+        .lines()
+        .find_map(|l| l.strip_prefix("uavplan_store_file_bytes "))
+        .expect("a file size gauge")
+        .parse()
+        .unwrap();
+    assert!(
+        bytes > 1.5 * 1024.0 * 1024.0,
+        "the file is near its 2 MiB cap: {bytes}"
+    );
+    assert_eq!(
+        get_status(&client, format!("{}/livez", s.base)).await.0,
+        200,
+        "the process lives"
+    );
+    let done = wait_all(&client, &s.base, &accepted).await;
+    assert!(
+        done.iter().all(|v| v["status"] == "succeeded"),
+        "accepted jobs still finish"
+    );
+    // Finished jobs are evicted after job_ttl_s = 3 s; that frees room and readiness comes back.
+    let t = Instant::now();
+    loop {
+        if get_status(&client, format!("{}/readyz", s.base)).await.0 == 200 {
+            break;
+        }
+        assert!(
+            t.elapsed() < Duration::from_secs(30),
+            "readiness did not recover"
+        );
+        tokio::time::sleep(Duration::from_millis(200)).await;
+    }
+    let r = client
+        .post(format!("{}/v1/plans", s.base))
+        .json(&big_job(99))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 202, "submits are accepted again");
+    drop(s); // kills it
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[tokio::test]
+async fn a_store_locked_by_another_process_answers_503_then_recovers() {
+    let dir = std::env::temp_dir().join(format!("uavplan-lock-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let port = free_port();
+    let client = reqwest::Client::new();
+    let s = start(&dir, port).await;
+    let post = || {
+        client
+            .post(format!("{}/v1/plans", s.base))
+            .json(&quick_s1(3))
+    };
+    assert_eq!(post().send().await.unwrap().status().as_u16(), 202);
+    let locker = rusqlite::Connection::open(dir.join("uavplan.sqlite")).unwrap();
+    locker.execute_batch("BEGIN EXCLUSIVE").unwrap();
+    let r = post().send().await.unwrap();
+    assert_eq!(
+        r.status().as_u16(),
+        503,
+        "a locked store refuses the submit"
+    );
+    let v: Value = r.json().await.unwrap();
+    assert!(v["detail"].as_str().unwrap().contains("locked"), "{v}");
+    assert_eq!(
+        get_status(&client, format!("{}/readyz", s.base)).await.0,
+        503
+    );
+    locker.execute_batch("COMMIT").unwrap();
+    drop(locker);
+    assert_eq!(
+        get_status(&client, format!("{}/readyz", s.base)).await.0,
+        200
+    );
+    assert_eq!(post().send().await.unwrap().status().as_u16(), 202);
+    drop(s); // kills it
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[tokio::test]
+async fn tenants_and_their_idempotency_keys_survive_a_restart() {
+    let dir = std::env::temp_dir().join(format!("uavplan-tenant-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let port = free_port();
+    let client = reqwest::Client::new();
+    let (ka, kb) = ("key-of-farm-a-0123456789", "key-of-farm-b-0123456789");
+    let env = [
+        ("UAVPLAN_AUTH", "api_key"),
+        (
+            "UAVPLAN_API_KEYS",
+            "farm-a:key-of-farm-a-0123456789,farm-b:key-of-farm-b-0123456789",
+        ),
+    ];
+    let mut s = start_with(&dir, port, &env).await;
+    let submit = |base: String, key: &'static str| {
+        client
+            .post(format!("{base}/v1/plans?wait=30"))
+            .bearer_auth(key)
+            .header("idempotency-key", "field-7")
+            .json(&quick_s1(5))
+            .send()
+    };
+    let a: Value = submit(s.base.clone(), ka)
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert_eq!(a["status"], "succeeded", "{a}");
+    s.child.kill().unwrap();
+    s.child.wait().unwrap();
+    let s2 = start_with(&dir, port, &env).await;
+    let url = format!("{}/v1/plans/{}", s2.base, a["id"].as_str().unwrap());
+    let own = client.get(&url).bearer_auth(ka).send().await.unwrap();
+    assert_eq!(own.status().as_u16(), 200);
+    let other = client.get(&url).bearer_auth(kb).send().await.unwrap();
+    assert_eq!(other.status().as_u16(), 404, "B still cannot see A's job");
+    let retry = submit(s2.base.clone(), ka).await.unwrap();
+    assert_eq!(retry.status().as_u16(), 200);
+    assert_eq!(
+        retry.json::<Value>().await.unwrap()["id"],
+        a["id"],
+        "A's key still finds A's job"
+    );
+    let b: Value = submit(s2.base.clone(), kb)
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert_ne!(b["id"], a["id"], "B's same key is B's own");
+    drop(s2); // kills it
     std::fs::remove_dir_all(&dir).ok();
 }

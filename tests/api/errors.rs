@@ -245,3 +245,59 @@ async fn submits_beyond_the_per_client_rate_get_429_with_retry_after() {
         "only submits are limited"
     );
 }
+
+#[tokio::test]
+async fn a_compressed_problem_is_still_a_valid_problem_with_its_request_id() {
+    let app = spawn().await;
+    // A client that does not decompress, to see what goes over the wire.
+    let raw = reqwest::Client::builder().no_gzip().build().unwrap();
+    let url = app.url("/v1/plans/no-such-job/path.geojson");
+    let r = raw
+        .get(&url)
+        .header("accept-encoding", "gzip")
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(
+        r.headers()["content-encoding"],
+        "gzip",
+        "problems are compressed when asked"
+    );
+    // The default test client decompresses: the body must be the problem, not bytes broken by a
+    // rewrite of the compressed body.
+    let (s, v) = problem(app.client.get(&url).send().await.unwrap()).await;
+    assert_eq!((s, v["code"].as_str()), (404, Some("not_found")));
+    app.shutdown().await.unwrap();
+}
+
+#[tokio::test]
+async fn a_query_or_path_parameter_that_does_not_parse_is_a_400_problem_naming_it() {
+    let app = spawn().await;
+    let r = app
+        .client
+        .post(app.url("/v1/plans?wait=soon"))
+        .json(&quick_s1(3))
+        .send()
+        .await
+        .unwrap();
+    let (s, v) = problem(r).await;
+    assert_eq!((s, v["code"].as_str()), (400, Some("bad_parameter")));
+    assert!(v["detail"].as_str().unwrap().contains("wait"), "{v}");
+    let r = app
+        .client
+        .get(app.url("/v1/plans/x/path.kml?tolerance_m=null"))
+        .send()
+        .await
+        .unwrap();
+    let (s, v) = problem(r).await;
+    assert_eq!(s, 400);
+    assert!(v["detail"].as_str().unwrap().contains("tolerance_m"), "{v}");
+    let r = app
+        .client
+        .get(app.url("/v1/plans/%FF"))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(problem(r).await.0, 400, "a path that is not UTF-8");
+    app.shutdown().await.unwrap();
+}

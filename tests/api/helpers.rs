@@ -7,6 +7,8 @@ use uavplan::api::AppState;
 
 pub struct TestApp {
     pub base: String,
+    /// The admin bind's base URL, when the settings asked for one (`admin_bind = "127.0.0.1:0"`).
+    pub admin: Option<String>,
     pub client: reqwest::Client,
     pub stop: Option<tokio::sync::oneshot::Sender<()>>,
     pub server: tokio::task::JoinHandle<std::io::Result<()>>,
@@ -40,16 +42,30 @@ pub async fn spawn_with(f: impl FnOnce(&mut Settings)) -> TestApp {
         .await
         .expect("bind");
     let base = format!("http://{}", listener.local_addr().expect("addr"));
+    let admin = if s.admin_bind.is_empty() {
+        None
+    } else {
+        Some(
+            tokio::net::TcpListener::bind(&s.admin_bind)
+                .await
+                .expect("bind admin"),
+        )
+    };
+    let admin_base = admin
+        .as_ref()
+        .map(|l| format!("http://{}", l.local_addr().expect("addr")));
     let (tx, rx) = tokio::sync::oneshot::channel::<()>();
     let server = tokio::spawn(uavplan::api::serve(
         AppState::new(s),
         listener,
+        admin,
         async move {
             let _ = rx.await;
         },
     ));
     TestApp {
         base,
+        admin: admin_base,
         client: reqwest::Client::new(),
         stop: Some(tx),
         server,

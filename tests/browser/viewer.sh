@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # End-to-end browser test of the viewer page in headless Chromium (Debian's `chromium` package):
 # load the viewer, run paper-s1, wait for the result, assert that the convergence chart and the top
-# view rendered, and save a screenshot. Usage: tests/browser/viewer.sh [OUT_DIR] (default target/browser).
+# view rendered, and save a screenshot; then the same with API keys on (the key in the URL fragment,
+# plots fetched with the header, the event stream with ?access_token=).
+# Usage: tests/browser/viewer.sh [OUT_DIR] (default target/browser).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out=${1:-target/browser}
@@ -30,3 +32,16 @@ grep -q 'verified feasible' "$out/viewer.html" || fail "the result is not report
 chrome --screenshot="$out/viewer.png" "$url"
 [ -s "$out/viewer.png" ] || fail "no screenshot"
 echo "viewer test passed: chart with $points points, top view rendered; screenshot $out/viewer.png"
+
+kill $pid; wait $pid 2>/dev/null || true
+key=viewer-test-key-0123456789
+UAVPLAN_AUTH=api_key UAVPLAN_API_KEYS="viewer:$key" UAVPLAN_STORE=memory \
+  "$bin" serve --bind 127.0.0.1:$port > "$out/server-auth.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 50); do "$bin" healthcheck 127.0.0.1:$port 2>/dev/null && break; sleep 0.1; done
+code=$(curl -s -o /dev/null -w '%{http_code}' "http://127.0.0.1:$port/v1/examples")
+[ "$code" = 401 ] || fail "with API keys on, /v1/examples without a key answered $code, not 401"
+chrome --dump-dom "$url#key=$key" > "$out/viewer-auth.html"
+grep -q 'data-state="done"' "$out/viewer-auth.html" || fail "with API keys: the run did not finish (state: $(grep -o 'data-state="[a-z]*"' "$out/viewer-auth.html"))"
+grep -Eq '<img id="top"[^>]*data-loaded="[1-9][0-9]*"' "$out/viewer-auth.html" || fail "with API keys: the top view did not render"
+echo "viewer test passed with API keys: run finished, plots fetched with the key"

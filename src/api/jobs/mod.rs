@@ -5,6 +5,7 @@ pub mod persist;
 pub mod store;
 pub mod worker;
 
+use super::auth::Caller;
 use super::config::Settings;
 use super::error::ApiError;
 use super::metrics::Metrics;
@@ -96,6 +97,8 @@ pub struct JobState {
 pub struct Job {
     /// Job id (UUID v4).
     pub id: String,
+    /// Tenant of the API key that created it (None with auth off); only that tenant sees the job.
+    pub owner: Option<String>,
     /// The validated problem.
     pub spec: PlanSpec,
     /// Set to stop the optimizer within one iteration.
@@ -150,13 +153,16 @@ pub struct JobView {
     pub links: JobLinks,
 }
 
+/// Idempotency keys are per tenant.
+type IdemKey = (Option<String>, String);
+
 fn ms(d: Duration) -> f64 {
     d.as_secs_f64() * 1e3
 }
 
 impl Job {
     /// A queued job.
-    pub fn new(id: String, spec: PlanSpec) -> Self {
+    pub fn new(id: String, spec: PlanSpec, owner: Option<String>) -> Self {
         let (tx, _) = watch::channel(0);
         let now = Instant::now();
         let state = JobState {
@@ -177,6 +183,7 @@ impl Job {
         };
         Self {
             id,
+            owner,
             spec,
             cancel: AtomicBool::new(false),
             user_cancelled: AtomicBool::new(false),
@@ -264,8 +271,10 @@ pub struct Jobs {
     persist: Option<Arc<persist::Sqlite>>,
     /// False after a store error, until a write succeeds again (readiness).
     store_ok: AtomicBool,
-    /// `Idempotency-Key` → (request fingerprint, job id); a key lives as long as its job.
-    idempotency: std::sync::Mutex<std::collections::HashMap<String, (u64, String)>>,
+    /// Size of the largest job a full store refused (the readiness probe writes as much).
+    failed_bytes: AtomicUsize,
+    /// (tenant, `Idempotency-Key`) → (request fingerprint, job id); a key lives as long as its job.
+    idempotency: std::sync::Mutex<std::collections::HashMap<IdemKey, (u64, String)>>,
     /// Service metrics.
     pub metrics: Arc<Metrics>,
 }
@@ -286,6 +295,7 @@ impl Jobs {
             shutdown,
             persist: None,
             store_ok: AtomicBool::new(true),
+            failed_bytes: AtomicUsize::new(0),
             idempotency: Default::default(),
             metrics,
         })
@@ -328,16 +338,25 @@ impl Jobs {
         self
     }
 
-    /// False after a store error (readiness fails until the store answers again).
+    /// False after a store error, until a probe shows the store would take the write that failed
+    /// (readiness): a retried submit would then succeed.
     pub fn store_ok(&self) -> bool {
         match &self.persist {
             Some(p) if !self.store_ok.load(Ordering::SeqCst) => {
-                let ok = p.healthy();
+                let ok = p.healthy(self.failed_bytes.load(Ordering::SeqCst));
+                if ok {
+                    self.failed_bytes.store(0, Ordering::SeqCst);
+                }
                 self.store_ok.store(ok, Ordering::SeqCst);
                 ok
             }
             _ => true,
         }
+    }
+
+    /// Size of the SQLite job file + WAL (None with the memory store).
+    pub fn store_bytes(&self) -> Option<u64> {
+        self.persist.as_ref().map(|p| p.file_bytes())
     }
 
     fn persist(
@@ -352,7 +371,10 @@ impl Jobs {
         if let Err(e) = &r {
             tracing::error!(error = %e, "job store: {what} failed");
             self.store_ok.store(false, Ordering::SeqCst);
-        } else {
+        } else if what == "insert" {
+            // Only a new job proves the store takes new jobs again; smaller writes (status, removal)
+            // may succeed on a store that is still too full for one.
+            self.failed_bytes.store(0, Ordering::SeqCst);
             self.store_ok.store(true, Ordering::SeqCst);
         }
         r
@@ -363,13 +385,15 @@ impl Jobs {
         spec.planner.max_duration = Some(spec.planner.max_duration.map_or(limit, |d| d.min(limit)));
     }
 
-    /// Queues a validated job, or refuses with 503 when the queue is full, the service is draining or
-    /// the store cannot record it. `request` is the canonical request JSON (kept for restarts).
+    /// Queues a validated job for `owner`, or refuses with 503 when the queue is full, the service is
+    /// draining or the store cannot record it. `request` is the canonical request JSON (kept for
+    /// restarts).
     pub fn submit(
         self: &Arc<Self>,
         mut spec: PlanSpec,
         request: String,
         key: Option<(String, u64)>,
+        owner: Option<String>,
     ) -> Result<Arc<Job>, ApiError> {
         if self.is_draining() {
             return Err(ApiError::Unavailable {
@@ -396,9 +420,10 @@ impl Jobs {
             });
         }
         self.clamp_budget(&mut spec);
-        let job = Arc::new(Job::new(uuid::Uuid::new_v4().to_string(), spec));
+        let job = Arc::new(Job::new(uuid::Uuid::new_v4().to_string(), spec, owner));
         let row = persist::Row {
             id: job.id.clone(),
+            owner: job.owner.clone(),
             request,
             key,
             status: "queued".into(),
@@ -409,6 +434,8 @@ impl Jobs {
             progress: None,
         };
         if self.persist("insert", |p| p.insert(&row)).is_err() {
+            self.failed_bytes
+                .fetch_max(row.request.len(), Ordering::SeqCst);
             self.queued.fetch_sub(1, Ordering::SeqCst);
             return Err(ApiError::Unavailable {
                 detail: "the job store is unavailable (disk full or locked); retry later".into(),
@@ -503,7 +530,7 @@ impl Jobs {
                 }
             };
             self.clamp_budget(&mut spec);
-            let job = Arc::new(Job::new(row.id.clone(), spec));
+            let job = Arc::new(Job::new(row.id.clone(), spec, row.owner.clone()));
             let status = match row.status.as_str() {
                 "succeeded" => Some(JobStatus::Succeeded),
                 "failed" => Some(JobStatus::Failed),
@@ -514,7 +541,7 @@ impl Jobs {
                 self.idempotency
                     .lock()
                     .expect("idempotency lock")
-                    .insert(k.0.clone(), (k.1, row.id.clone()));
+                    .insert((row.owner.clone(), k.0.clone()), (k.1, row.id.clone()));
             }
             match status {
                 Some(st) => {
@@ -552,38 +579,44 @@ impl Jobs {
 
     /// Like [`Jobs::submit`], with an optional `Idempotency-Key` and the request's fingerprint: the same
     /// key with the same request returns the existing job (`true`), with another request it is refused.
+    /// Keys are scoped to the tenant: two tenants may use the same key without meeting.
     pub fn submit_idempotent(
         self: &Arc<Self>,
         key: Option<(String, u64)>,
         spec: PlanSpec,
         request: String,
+        owner: Option<String>,
     ) -> Result<(Arc<Job>, bool), ApiError> {
         let Some((key, fingerprint)) = key else {
-            return Ok((self.submit(spec, request, None)?, false));
+            return Ok((self.submit(spec, request, None, owner)?, false));
         };
         let mut keys = self.idempotency.lock().expect("idempotency lock");
-        if let Some((fp, id)) = keys.get(&key).cloned() {
+        let scoped = (owner.clone(), key.clone());
+        if let Some((fp, id)) = keys.get(&scoped).cloned() {
             match self.store.get(&id) {
                 Some(job) if fp == fingerprint => return Ok((job, true)),
                 Some(_) => return Err(ApiError::IdempotencyKeyReused(format!("Idempotency-Key {key:?} was used for a different request (job {id}); use a new key for a new request"))),
                 None => {
-                    keys.remove(&key);
+                    keys.remove(&scoped);
                 }
             }
         }
-        let job = self.submit(spec, request, Some((key.clone(), fingerprint)))?;
-        keys.insert(key, (fingerprint, job.id.clone()));
+        let job = self.submit(spec, request, Some((key, fingerprint)), owner)?;
+        keys.insert(scoped, (fingerprint, job.id.clone()));
         Ok((job, false))
     }
 
-    /// The job with this id.
-    pub fn get(&self, id: &str) -> Option<Arc<Job>> {
-        self.store.get(id)
+    /// The job with this id, if `caller` owns it (another tenant's job is as absent as a missing one).
+    pub fn get(&self, id: &str, caller: &Caller) -> Option<Arc<Job>> {
+        self.store
+            .get(id)
+            .filter(|j| caller.owns(j.owner.as_deref()))
     }
 
-    /// Best-effort cancel: a queued job ends at once; a running one within one iteration.
-    pub fn cancel(&self, id: &str) -> Option<Arc<Job>> {
-        let job = self.store.get(id)?;
+    /// Best-effort cancel of `caller`'s job: a queued job ends at once; a running one within one
+    /// iteration.
+    pub fn cancel(&self, id: &str, caller: &Caller) -> Option<Arc<Job>> {
+        let job = self.get(id, caller)?;
         job.user_cancelled.store(true, Ordering::SeqCst);
         job.cancel.store(true, Ordering::SeqCst);
         if job.state().status == JobStatus::Queued {

@@ -7,10 +7,12 @@
 //! and for a finished job gets `204 No Content`, which tells `EventSource` to stop reconnecting.
 //! Keep-alive comments every `sse_keepalive_s`; `X-Accel-Buffering: no` for nginx.
 
+use crate::api::auth::Caller;
 use crate::api::error::{ApiError, Problem};
+use crate::api::extract::ApiPath;
 use crate::api::jobs::{Job, JobStatus};
 use crate::api::AppState;
-use axum::extract::{Path, State};
+use axum::extract::State;
 use axum::http::{HeaderMap, HeaderValue, StatusCode};
 use axum::response::sse::{Event, KeepAlive, Sse};
 use axum::response::{IntoResponse, Response};
@@ -80,20 +82,19 @@ impl Stream {
 
 /// Stream a job's status, progress and final result as Server-Sent Events.
 #[utoipa::path(get, path = "/v1/plans/{id}/events", tag = "plans",
-    params(("id" = String, Path, description = "Job id"), ("Last-Event-ID" = Option<String>, Header, description = "Resume after this event id")),
+    params(("id" = String, Path, description = "Job id"), ("Last-Event-ID" = Option<String>, Header, description = "Resume after this event id"),
+        ("access_token" = Option<String>, Query, description = "The API key, for `EventSource` clients that cannot set `Authorization` (it can end up in access logs; prefer the header)")),
     responses(
         (status = 200, description = "`text/event-stream` of `status`, `progress`, then `result` or `error` events", content_type = "text/event-stream", body = String),
         (status = 204, description = "The job finished before the given Last-Event-ID: nothing more to send"),
         (status = 404, body = Problem, content_type = "application/problem+json")))]
 pub async fn events(
     State(st): State<AppState>,
-    Path(id): Path<String>,
+    caller: Caller,
+    ApiPath(id): ApiPath<String>,
     headers: HeaderMap,
 ) -> Result<Response, ApiError> {
-    let job = st
-        .jobs
-        .get(&id)
-        .ok_or_else(|| ApiError::NotFound(format!("no job {id}")))?;
+    let job = super::find(&st, &id, &caller)?;
     let last_id = headers
         .get("last-event-id")
         .and_then(|v| v.to_str().ok())

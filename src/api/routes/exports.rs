@@ -1,12 +1,14 @@
 //! Exports of a finished plan: ground-station missions, GeoJSON/KML, and SVG plots.
 
+use crate::api::auth::Caller;
 use crate::api::error::{ApiError, Problem};
+use crate::api::extract::{ApiPath, ApiQuery};
 use crate::api::jobs::Job;
 use crate::api::AppState;
 use crate::export;
 use crate::invalid::FieldError;
 use crate::plan::PlanResult;
-use axum::extract::{Path, Query, State};
+use axum::extract::State;
 use axum::http::{header, HeaderMap, HeaderName, HeaderValue};
 use axum::response::{IntoResponse, Response};
 use serde::Deserialize;
@@ -22,11 +24,12 @@ pub struct SimplifyQuery {
     pub tolerance_m: Option<f64>,
 }
 
-fn finished(st: &AppState, id: &str) -> Result<(Arc<Job>, Arc<PlanResult>), ApiError> {
-    let job = st
-        .jobs
-        .get(id)
-        .ok_or_else(|| ApiError::NotFound(format!("no job {id}")))?;
+fn finished(
+    st: &AppState,
+    id: &str,
+    caller: &Caller,
+) -> Result<(Arc<Job>, Arc<PlanResult>), ApiError> {
+    let job = super::find(st, id, caller)?;
     let r = job.state().result.ok_or_else(|| {
         ApiError::Conflict(format!(
             "job {id} has no result yet (status {})",
@@ -100,10 +103,11 @@ fn file(body: String, ctype: &'static str, name: String, s: &export::Simplified)
               (status = 422, description = "Simplification refused", body = Problem, content_type = "application/problem+json")))]
 pub async fn qgc_plan(
     State(st): State<AppState>,
-    Path(id): Path<String>,
-    Query(q): Query<SimplifyQuery>,
+    caller: Caller,
+    ApiPath(id): ApiPath<String>,
+    ApiQuery(q): ApiQuery<SimplifyQuery>,
 ) -> Result<Response, ApiError> {
-    let (job, r) = finished(&st, &id)?;
+    let (job, r) = finished(&st, &id, &caller)?;
     let o = origin(&job)?;
     let s = simplified(&job, &r, &q)?;
     let body =
@@ -119,10 +123,11 @@ pub async fn qgc_plan(
               (status = 422, body = Problem, content_type = "application/problem+json")))]
 pub async fn waypoints(
     State(st): State<AppState>,
-    Path(id): Path<String>,
-    Query(q): Query<SimplifyQuery>,
+    caller: Caller,
+    ApiPath(id): ApiPath<String>,
+    ApiQuery(q): ApiQuery<SimplifyQuery>,
 ) -> Result<Response, ApiError> {
-    let (job, r) = finished(&st, &id)?;
+    let (job, r) = finished(&st, &id, &caller)?;
     let o = origin(&job)?;
     let s = simplified(&job, &r, &q)?;
     Ok(file(
@@ -141,10 +146,11 @@ pub async fn waypoints(
               (status = 422, body = Problem, content_type = "application/problem+json")))]
 pub async fn geojson(
     State(st): State<AppState>,
-    Path(id): Path<String>,
-    Query(q): Query<SimplifyQuery>,
+    caller: Caller,
+    ApiPath(id): ApiPath<String>,
+    ApiQuery(q): ApiQuery<SimplifyQuery>,
 ) -> Result<Response, ApiError> {
-    let (job, r) = finished(&st, &id)?;
+    let (job, r) = finished(&st, &id, &caller)?;
     let s = simplified(&job, &r, &q)?;
     let props = serde_json::json!({"plan_id": id, "algorithm": r.algorithm, "seed": r.seed, "length_m": r.length_m, "feasible": s.verification.feasible,
         "min_clearance_m": s.verification.min_clearance_m, "cost": r.cost, "energy": r.energy});
@@ -165,10 +171,11 @@ pub async fn geojson(
               (status = 422, body = Problem, content_type = "application/problem+json")))]
 pub async fn kml(
     State(st): State<AppState>,
-    Path(id): Path<String>,
-    Query(q): Query<SimplifyQuery>,
+    caller: Caller,
+    ApiPath(id): ApiPath<String>,
+    ApiQuery(q): ApiQuery<SimplifyQuery>,
 ) -> Result<Response, ApiError> {
-    let (job, r) = finished(&st, &id)?;
+    let (job, r) = finished(&st, &id, &caller)?;
     let o = origin(&job)?;
     let s = simplified(&job, &r, &q)?;
     let name = job
@@ -200,10 +207,11 @@ pub struct PlotQuery {
               (status = 404, body = Problem, content_type = "application/problem+json"), (status = 409, body = Problem, content_type = "application/problem+json")))]
 pub async fn plot(
     State(st): State<AppState>,
-    Path(id): Path<String>,
-    Query(q): Query<PlotQuery>,
+    caller: Caller,
+    ApiPath(id): ApiPath<String>,
+    ApiQuery(q): ApiQuery<PlotQuery>,
 ) -> Result<Response, ApiError> {
-    let (job, r) = finished(&st, &id)?;
+    let (job, r) = finished(&st, &id, &caller)?;
     let view = q.view.unwrap_or_else(|| "top".into());
     let name = job.spec.name.clone().unwrap_or_else(|| "plan".into());
     let path = vec![(

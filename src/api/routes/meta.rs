@@ -113,9 +113,15 @@ pub async fn metrics(State(st): State<AppState>) -> impl IntoResponse {
     }
     (
         [(header::CONTENT_TYPE, "text/plain; version=0.0.4")],
-        st.jobs
-            .metrics
-            .render(&by, st.jobs.queue_depth(), st.jobs.running()),
+        st.jobs.metrics.render(
+            &by,
+            st.jobs.queue_depth(),
+            st.jobs.running(),
+            crate::api::metrics::Store {
+                ok: st.jobs.store_ok(),
+                file_bytes: st.jobs.store_bytes(),
+            },
+        ),
     )
 }
 

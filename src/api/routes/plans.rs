@@ -1,16 +1,18 @@
 //! `/v1/plans`: submit, read, cancel.
 
+use super::find;
+use crate::api::auth::Caller;
 use crate::api::error::{ApiError, Problem};
 use crate::api::extract::ApiJson;
+use crate::api::extract::{ApiPath, ApiQuery};
 use crate::api::jobs::{Job, JobView};
 use crate::api::AppState;
 use crate::scenario::PlanRequest;
-use axum::extract::{Path, Query, State};
+use axum::extract::State;
 use axum::http::{header, HeaderMap, HeaderValue, StatusCode};
 use axum::response::{IntoResponse, Response};
 use axum::Json;
 use serde::Deserialize;
-use std::sync::Arc;
 use std::time::Duration;
 
 /// Query of `POST /v1/plans`.
@@ -82,7 +84,8 @@ async fn wait_done(job: &Job, d: Duration) {
     ))]
 pub async fn submit(
     State(st): State<AppState>,
-    Query(q): Query<SubmitQuery>,
+    caller: Caller,
+    ApiQuery(q): ApiQuery<SubmitQuery>,
     headers: HeaderMap,
     ApiJson(req): ApiJson<PlanRequest>,
 ) -> Result<Response, ApiError> {
@@ -99,7 +102,7 @@ pub async fn submit(
     })?;
     let canonical = serde_json::to_string(&req).map_err(|e| ApiError::Internal(e.to_string()))?;
     let key = idempotency_key(&headers, &canonical)?;
-    let (job, existing) = st.jobs.submit_idempotent(key, spec, canonical)?;
+    let (job, existing) = st.jobs.submit_idempotent(key, spec, canonical, caller.0)?;
     if let Some(d) = wait {
         wait_done(&job, d).await;
     }
@@ -143,23 +146,15 @@ fn idempotency_key(
     Ok(Some((key.to_string(), fnv1a(canonical.as_bytes()))))
 }
 
-fn find(st: &AppState, id: &str) -> Result<Arc<Job>, ApiError> {
-    st.jobs.get(id).ok_or_else(|| {
-        ApiError::NotFound(format!(
-            "no job {id} (never submitted, or evicted after job_ttl_s = {} s)",
-            st.jobs.settings().job_ttl_s
-        ))
-    })
-}
-
 /// Read a job: status, progress and, when finished, the result.
 #[utoipa::path(get, path = "/v1/plans/{id}", tag = "plans", params(("id" = String, Path, description = "Job id")),
     responses((status = 200, body = JobView), (status = 404, body = Problem, content_type = "application/problem+json")))]
 pub async fn get(
     State(st): State<AppState>,
-    Path(id): Path<String>,
+    caller: Caller,
+    ApiPath(id): ApiPath<String>,
 ) -> Result<Json<JobView>, ApiError> {
-    Ok(Json(find(&st, &id)?.view()))
+    Ok(Json(find(&st, &id, &caller)?.view()))
 }
 
 /// Cancel a job (best effort, idempotent). A queued job ends `cancelled` at once; a running one within
@@ -168,12 +163,13 @@ pub async fn get(
     responses((status = 202, description = "Cancellation requested; the record as it is now", body = JobView), (status = 404, body = Problem, content_type = "application/problem+json")))]
 pub async fn cancel(
     State(st): State<AppState>,
-    Path(id): Path<String>,
+    caller: Caller,
+    ApiPath(id): ApiPath<String>,
 ) -> Result<(StatusCode, Json<JobView>), ApiError> {
-    find(&st, &id)?;
+    find(&st, &id, &caller)?;
     let job = st
         .jobs
-        .cancel(&id)
+        .cancel(&id, &caller)
         .ok_or_else(|| ApiError::NotFound(format!("no job {id}")))?;
     Ok((StatusCode::ACCEPTED, Json(job.view())))
 }
@@ -183,7 +179,8 @@ pub async fn cancel(
     responses((status = 202, body = JobView), (status = 404, body = Problem, content_type = "application/problem+json")))]
 pub async fn delete(
     st: State<AppState>,
-    id: Path<String>,
+    caller: Caller,
+    id: ApiPath<String>,
 ) -> Result<(StatusCode, Json<JobView>), ApiError> {
-    cancel(st, id).await
+    cancel(st, caller, id).await
 }
