@@ -52,7 +52,7 @@ pub struct Settings {
     /// Directory of the SQLite job file (`uavplan.sqlite`); also `--data-dir` / `UAVPLAN_DATA_DIR`.
     pub data_dir: String,
     /// Largest SQLite job file (MiB); 0 = no limit. When full, submits get 503 and `readyz` fails
-    /// until eviction frees room, as on a full disk.
+    /// until eviction frees room, as on a full disk. The WAL beside it adds up to ~4 MiB between checkpoints.
     pub store_max_mb: u64,
     /// `none` (no keys; the local default) or `api_key` (`Authorization: Bearer`; see [`super::auth`]).
     pub auth: String,
