@@ -101,7 +101,7 @@ pub struct ApiKeys {
 }
 
 impl ApiKeys {
-    /// From settings (`auth`, `api_keys`), already validated.
+    /// From settings (`auth`, `api_keys`); a bad entry is refused with its field named.
     pub fn new(enabled: bool, entries: &[ApiKeyEntry]) -> Result<Self, String> {
         let mut keys = Vec::with_capacity(entries.len());
         for (i, e) in entries.iter().enumerate() {
