@@ -26,12 +26,6 @@ async fn spawn_with_keys(f: impl FnOnce(&mut uavplan::api::config::Settings)) ->
     .await
 }
 
-async fn status_of(req: reqwest::RequestBuilder) -> (u16, Value) {
-    let r = req.send().await.expect("request");
-    let s = r.status().as_u16();
-    (s, r.json().await.unwrap_or(Value::Null))
-}
-
 #[tokio::test]
 async fn with_auth_on_every_v1_route_needs_a_valid_key_and_health_stays_open() {
     let app = spawn_with_keys(|_| {}).await;
@@ -60,13 +54,13 @@ async fn with_auth_on_every_v1_route_needs_a_valid_key_and_health_stays_open() {
             assert_eq!(v["code"], "unauthorized");
         }
     }
-    let (s, v) = status_of(c.post(app.url("/v1/plans")).json(&quick_s1(5))).await;
+    let (s, v) = status_json(c.post(app.url("/v1/plans")).json(&quick_s1(5))).await;
     assert_eq!((s, v["code"].as_str()), (401, Some("unauthorized")));
     for open in ["/livez", "/readyz", "/openapi.json", "/"] {
         let r = c.get(app.url(open)).send().await.unwrap();
         assert_eq!(r.status().as_u16(), 200, "{open} stays open");
     }
-    let (s, _) = status_of(c.get(app.url("/v1/limits")).bearer_auth(KEY_A)).await;
+    let (s, _) = status_json(c.get(app.url("/v1/limits")).bearer_auth(KEY_A)).await;
     assert_eq!(s, 200);
     app.shutdown().await.unwrap();
 }
@@ -78,7 +72,7 @@ async fn one_tenant_gets_404_for_another_tenants_job_on_every_route() {
     let mut body = scenario("paper-s1");
     body["planner"] = serde_json::json!({ "iterations": 10, "population": 20 });
     body["mission"]["origin"] = serde_json::json!({ "lat": 47.0, "lon": 8.5, "alt_m": 450.0 });
-    let (s, job) = status_of(
+    let (s, job) = status_json(
         c.post(app.url("/v1/plans?wait=30"))
             .bearer_auth(KEY_A)
             .json(&body),
@@ -98,7 +92,7 @@ async fn one_tenant_gets_404_for_another_tenants_job_on_every_route() {
     for p in &reads {
         let own = c.get(app.url(p)).bearer_auth(KEY_A).send().await.unwrap();
         assert_eq!(own.status().as_u16(), 200, "the owner reads {p}");
-        let (s, v) = status_of(c.get(app.url(p)).bearer_auth(KEY_B)).await;
+        let (s, v) = status_json(c.get(app.url(p)).bearer_auth(KEY_B)).await;
         assert_eq!((s, v["code"].as_str()), (404, Some("not_found")), "{p}");
     }
     let by_query = c
@@ -132,10 +126,10 @@ async fn one_tenant_gets_404_for_another_tenants_job_on_every_route() {
         c.post(app.url(&format!("/v1/plans/{id}/cancel"))),
         c.delete(app.url(&format!("/v1/plans/{id}"))),
     ] {
-        let (s, _) = status_of(req.bearer_auth(KEY_B)).await;
+        let (s, _) = status_json(req.bearer_auth(KEY_B)).await;
         assert_eq!(s, 404, "B cannot cancel A's job");
     }
-    let (_, still) = status_of(
+    let (_, still) = status_json(
         c.get(app.url(&format!("/v1/plans/{id}")))
             .bearer_auth(KEY_A),
     )
@@ -154,18 +148,18 @@ async fn idempotency_keys_are_scoped_to_the_tenant() {
             .header("idempotency-key", "order-42")
             .json(&body)
     };
-    let (sa, a) = status_of(submit(KEY_A, quick_s1(5))).await;
-    let (sb, b) = status_of(submit(KEY_B, quick_s1(6))).await;
+    let (sa, a) = status_json(submit(KEY_A, quick_s1(5))).await;
+    let (sb, b) = status_json(submit(KEY_B, quick_s1(6))).await;
     assert_eq!(
         (sa, sb),
         (202, 202),
         "B's different request under the same key is B's own: {b}"
     );
     assert_ne!(a["id"], b["id"]);
-    let (sa2, a2) = status_of(submit(KEY_A, quick_s1(5))).await;
+    let (sa2, a2) = status_json(submit(KEY_A, quick_s1(5))).await;
     assert!(sa2 == 200 || sa2 == 202);
     assert_eq!(a2["id"], a["id"], "A's retry finds A's job");
-    let (s, v) = status_of(submit(KEY_A, quick_s1(6))).await;
+    let (s, v) = status_json(submit(KEY_A, quick_s1(6))).await;
     assert_eq!(
         (s, v["code"].as_str()),
         (422, Some("idempotency_key_reused"))
@@ -188,7 +182,7 @@ async fn the_submit_rate_limit_counts_per_key_not_per_address() {
             .json(&quick_s1(3))
     };
     for _ in 0..2 {
-        assert_eq!(status_of(post(KEY_A)).await.0, 202);
+        assert_eq!(status_json(post(KEY_A)).await.0, 202);
     }
     let r = post(KEY_A).send().await.unwrap();
     assert_eq!(r.status().as_u16(), 429);
@@ -201,7 +195,7 @@ async fn the_submit_rate_limit_counts_per_key_not_per_address() {
     let v: Value = r.json().await.unwrap();
     assert!(v["detail"].as_str().unwrap().contains("farm-a"), "{v}");
     assert_eq!(
-        status_of(post(KEY_B)).await.0,
+        status_json(post(KEY_B)).await.0,
         202,
         "B, from the same address, has its own budget"
     );
@@ -224,9 +218,9 @@ async fn metrics_move_to_the_admin_bind_when_one_is_configured() {
         let r = app.client.get(format!("{admin}{p}")).send().await.unwrap();
         assert_eq!(r.status().as_u16(), 200);
     }
-    let (s, _) = status_of(app.client.get(app.url("/metrics")).bearer_auth(KEY_A)).await;
+    let (s, _) = status_json(app.client.get(app.url("/metrics")).bearer_auth(KEY_A)).await;
     assert_eq!(s, 404, "not on the API bind");
-    let (s, _) = status_of(app.client.get(format!("{admin}/v1/limits"))).await;
+    let (s, _) = status_json(app.client.get(format!("{admin}/v1/limits"))).await;
     assert_eq!(s, 404, "the API is not on the admin bind");
     app.shutdown().await.unwrap();
 }

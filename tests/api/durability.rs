@@ -228,12 +228,6 @@ async fn sigterm_during_load_loses_no_accepted_job_and_exits_zero() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-async fn get_status(client: &reqwest::Client, url: String) -> (u16, Value) {
-    let r = client.get(url).send().await.unwrap();
-    let s = r.status().as_u16();
-    (s, r.json().await.unwrap_or(Value::Null))
-}
-
 /// A flat-grid request of about 300 KB (the store keeps the request with the job).
 fn big_job(i: u64) -> Value {
     let n = 250;
@@ -284,7 +278,7 @@ async fn a_full_store_answers_503_fails_readiness_and_recovers_after_eviction() 
         "{refused}"
     );
     assert!(!accepted.is_empty());
-    let (ready, _) = get_status(&client, format!("{}/readyz", s.base)).await;
+    let (ready, _) = status_json(client.get(format!("{}/readyz", s.base))).await;
     assert_eq!(ready, 503, "readiness fails while the store is full");
     let metrics = client
         .get(format!("{}/metrics", s.base))
@@ -306,7 +300,7 @@ async fn a_full_store_answers_503_fails_readiness_and_recovers_after_eviction() 
         "the file is near its 2 MiB cap: {bytes}"
     );
     assert_eq!(
-        get_status(&client, format!("{}/livez", s.base)).await.0,
+        status_json(client.get(format!("{}/livez", s.base))).await.0,
         200,
         "the process lives"
     );
@@ -318,7 +312,11 @@ async fn a_full_store_answers_503_fails_readiness_and_recovers_after_eviction() 
     // Finished jobs are evicted after job_ttl_s = 3 s; that frees room and readiness comes back.
     let t = Instant::now();
     loop {
-        if get_status(&client, format!("{}/readyz", s.base)).await.0 == 200 {
+        if status_json(client.get(format!("{}/readyz", s.base)))
+            .await
+            .0
+            == 200
+        {
             break;
         }
         assert!(
@@ -362,13 +360,17 @@ async fn a_store_locked_by_another_process_answers_503_then_recovers() {
     let v: Value = r.json().await.unwrap();
     assert!(v["detail"].as_str().unwrap().contains("locked"), "{v}");
     assert_eq!(
-        get_status(&client, format!("{}/readyz", s.base)).await.0,
+        status_json(client.get(format!("{}/readyz", s.base)))
+            .await
+            .0,
         503
     );
     locker.execute_batch("COMMIT").unwrap();
     drop(locker);
     assert_eq!(
-        get_status(&client, format!("{}/readyz", s.base)).await.0,
+        status_json(client.get(format!("{}/readyz", s.base)))
+            .await
+            .0,
         200
     );
     assert_eq!(post().send().await.unwrap().status().as_u16(), 202);

@@ -72,6 +72,13 @@ pub async fn spawn_with(f: impl FnOnce(&mut Settings)) -> TestApp {
     }
 }
 
+/// Sends `req`: its status and JSON body (Null when the body is not JSON).
+pub async fn status_json(req: reqwest::RequestBuilder) -> (u16, Value) {
+    let r = req.send().await.expect("request");
+    let s = r.status().as_u16();
+    (s, r.json().await.unwrap_or(Value::Null))
+}
+
 pub async fn spawn() -> TestApp {
     spawn_with(|_| {}).await
 }
@@ -89,9 +96,7 @@ impl TestApp {
             .expect("request")
     }
     pub async fn get_json(&self, p: &str) -> (u16, Value) {
-        let r = self.client.get(self.url(p)).send().await.expect("request");
-        let s = r.status().as_u16();
-        (s, r.json().await.unwrap_or(Value::Null))
+        status_json(self.client.get(self.url(p))).await
     }
     /// Polls a job until it is done (panics after `limit`).
     pub async fn wait_done(&self, id: &str, limit: Duration) -> Value {
