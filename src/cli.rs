@@ -1,9 +1,46 @@
-//! The `uavplan plan` and `uavplan algorithms` subcommands (the service lives in [`crate::api`]).
+//! The `uavplan plan` and `uavplan algorithms` subcommands (the service lives in [`crate::api`]),
+//! and how every subcommand writes to stdout: through [`emit`] or `writeln!` on a locked stdout, so
+//! that a reader that goes away (`uavplan openapi | head`) ends the command quietly instead of a panic.
 
-use crate::optim::{Algorithm, NoObserver};
+use crate::optim::{Algorithm, Snapshot};
 use crate::plan::{plan, PlanResult};
 use crate::scenario::{parse_request, Limits, PipelineDto, PlannerDto};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use std::io::{IsTerminal, Write};
 use std::sync::atomic::AtomicBool;
+
+/// Why a subcommand stopped before its end.
+#[derive(Debug)]
+pub enum Failure {
+    /// Standard output was closed by its reader (`| head`): stop quietly, exit 0.
+    ClosedPipe,
+    /// Anything else: printed as `error: …`.
+    Error(String),
+}
+
+impl From<std::io::Error> for Failure {
+    fn from(e: std::io::Error) -> Self {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            Failure::ClosedPipe
+        } else {
+            Failure::Error(e.to_string())
+        }
+    }
+}
+
+impl From<String> for Failure {
+    fn from(e: String) -> Self {
+        Failure::Error(e)
+    }
+}
+
+/// Writes `text` to stdout and flushes it.
+pub fn emit(text: &str) -> Result<(), Failure> {
+    let mut out = std::io::stdout().lock();
+    out.write_all(text.as_bytes())?;
+    out.flush()?;
+    Ok(())
+}
 
 /// Options of `uavplan plan`.
 #[derive(Clone, Debug, clap::Args)]
@@ -37,10 +74,33 @@ pub struct PlanArgs {
     /// Print one JSON object per run (with waypoints) instead of text.
     #[arg(long)]
     pub json: bool,
+    /// No progress bar (it is drawn on stderr only when stderr is a terminal).
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+/// The progress bar of one run: drawn on stderr when it is a terminal and `--quiet` is off, else
+/// hidden (indicatif then draws nothing).
+fn progress_bar(a: &PlanArgs, run: u64) -> ProgressBar {
+    let visible = !a.quiet && std::io::stderr().is_terminal();
+    let target = if visible {
+        ProgressDrawTarget::stderr()
+    } else {
+        ProgressDrawTarget::hidden()
+    };
+    let bar = ProgressBar::with_draw_target(None, target);
+    let style = ProgressStyle::with_template(
+        "run {prefix} [{bar:30}] {pos}/{len} iterations, {msg} ({elapsed})",
+    )
+    .map(|s| s.progress_chars("=> "))
+    .unwrap_or_else(|_| ProgressStyle::default_bar());
+    bar.set_style(style);
+    bar.set_prefix(format!("{}/{}", run + 1, a.runs.max(1)));
+    bar
 }
 
 /// Runs `uavplan plan`; returns the process exit code.
-pub fn plan_command(a: &PlanArgs) -> Result<i32, String> {
+pub fn plan_command(a: &PlanArgs) -> Result<i32, Failure> {
     let text = std::fs::read_to_string(&a.scenario)
         .map_err(|e| format!("{}: {e}", a.scenario.display()))?;
     let mut req = parse_request(&text).map_err(|e| format!("{}: {e}", a.scenario.display()))?;
@@ -76,15 +136,23 @@ pub fn plan_command(a: &PlanArgs) -> Result<i32, String> {
                 .collect::<Vec<_>>()
                 .join("\n")
         })?;
-        let r = plan(&spec, &mut NoObserver, &AtomicBool::new(false));
+        let bar = progress_bar(a, k);
+        let mut observe = |s: &Snapshot<'_>| {
+            bar.set_length(s.max_iters);
+            bar.set_position(s.iter);
+            bar.set_message(format!("best cost {:.1}", s.best_cost));
+        };
+        let r = plan(&spec, &mut observe, &AtomicBool::new(false));
+        bar.finish_and_clear();
         if r.feasible {
             feasible += 1;
             lengths.push(r.length_m);
         }
         if a.json {
-            println!("{}", serde_json::to_string(&r).map_err(|e| e.to_string())?);
+            let line = serde_json::to_string(&r).map_err(|e| e.to_string())?;
+            emit(&format!("{line}\n"))?;
         } else {
-            print_run(&r);
+            emit(&run_line(&r))?;
         }
     }
     if a.runs > 1 && !a.json {
@@ -95,29 +163,30 @@ pub fn plan_command(a: &PlanArgs) -> Result<i32, String> {
                 .copied()
                 .unwrap_or(f64::NAN)
         };
-        println!(
-            "summary: {feasible}/{} feasible; length best {:.3} median {:.3} worst {:.3}",
+        emit(&format!(
+            "summary: {feasible}/{} feasible; length best {:.3} median {:.3} worst {:.3}\n",
             a.runs,
             q(0.0),
             q(0.5),
             q(1.0)
-        );
+        ))?;
     }
     Ok(0)
 }
 
-fn print_run(r: &PlanResult) {
-    println!(
+fn run_line(r: &PlanResult) -> String {
+    format!(
         "{} seed {}: feasible {} length {:.3} m (straight {:.3}) min clearance {:.3} m | cost total {:.3} = length {:.3} + terrain {:.3} + boundary {:.3} + energy {:.3} | energy {:.1} Wh ({:.0} J: cruise {:.0}, vertical {:.0}, climb {:.0}), flight {:.1} s | evals {} | {:.1} ms | chosen {}",
         r.algorithm, r.seed, r.feasible, r.length_m, r.straight_line_m, r.min_clearance_m, r.cost.total, r.cost.length, r.cost.terrain, r.cost.boundary, r.cost.energy,
         r.energy.total_wh, r.energy.total_j, r.energy.cruise_j, r.energy.vertical_j, r.energy.climb_j, r.energy.flight_time_s, r.evaluations, r.elapsed_ms, r.chosen
-    );
+    ) + "\n"
 }
 
 /// Prints `uavplan algorithms`.
-pub fn algorithms_command() {
+pub fn algorithms_command() -> Result<(), Failure> {
+    let mut out = std::io::stdout().lock();
     for a in Algorithm::ALL {
-        println!("{:<7} {}", a.name(), a.summary());
+        writeln!(out, "{:<7} {}", a.name(), a.summary())?;
         for p in a.params() {
             let range = match p.kind {
                 crate::optim::params::Kind::Number { min, max } => {
@@ -129,13 +198,16 @@ pub fn algorithms_command() {
                 crate::optim::params::Kind::Bool => "bool".into(),
                 crate::optim::params::Kind::Choice { values } => format!("one of {values:?}"),
             };
-            println!(
+            writeln!(
+                out,
                 "    {:<20} default {:<10} {:<26} {}",
                 p.name,
                 serde_json::to_string(&p.default).unwrap_or_default(),
                 range,
                 p.description
-            );
+            )?;
         }
     }
+    out.flush()?;
+    Ok(())
 }

@@ -7,6 +7,7 @@
 //! - `uavplan keygen --tenant NAME` — a new API key and its config entry (SHA-256 only)
 
 use clap::{Parser, Subcommand};
+use uavplan::cli::{emit, Failure};
 
 #[derive(Parser)]
 #[command(
@@ -124,69 +125,60 @@ fn healthcheck(addr: &str) -> Result<(), String> {
     }
 }
 
-fn main() {
-    let cli = Cli::parse();
-    let code = match cli.command {
-        Command::Plan(a) => match uavplan::cli::plan_command(&a) {
-            Ok(c) => c,
-            Err(e) => {
-                eprintln!("error: {e}");
-                2
-            }
-        },
-        Command::Algorithms => {
-            uavplan::cli::algorithms_command();
-            0
-        }
+/// Runs one subcommand; `Ok` holds the exit code.
+fn run(command: Command) -> Result<i32, Failure> {
+    match command {
+        Command::Plan(a) => uavplan::cli::plan_command(&a),
+        Command::Algorithms => uavplan::cli::algorithms_command().map(|()| 0),
         Command::Bench { seeds, speed_only } => {
-            print!("{}", uavplan::bench::run(seeds, speed_only));
-            0
+            emit(&uavplan::bench::run(seeds, speed_only)).map(|()| 0)
         }
-        Command::Experiment(a) => match uavplan::experiment::run(&a) {
-            Ok(()) => 0,
-            Err(e) => {
-                eprintln!("error: {e}");
-                1
-            }
-        },
-        Command::Keygen { tenant } => {
-            if uavplan::api::auth::valid_tenant(&tenant) {
-                let key = uavplan::api::auth::generate_key();
-                println!("# API key for tenant {tenant:?} (shown once; the server keeps only its SHA-256):");
-                println!("# {key}");
-                println!(
-                    "[[api_keys]]\ntenant = {tenant:?}\nsha256 = {:?}",
-                    uavplan::api::auth::digest_hex(&key)
-                );
-                0
-            } else {
-                eprintln!("error: --tenant must be 1 to 64 characters of A-Z a-z 0-9 . _ -");
-                2
-            }
-        }
-        Command::Openapi => {
-            print!("{}", uavplan::api::openapi::document());
-            0
-        }
+        Command::Experiment(a) => uavplan::experiment::run(&a)
+            .map(|()| 0)
+            .map_err(Failure::Error),
+        Command::Keygen { tenant } => keygen(&tenant),
+        Command::Openapi => emit(&uavplan::api::openapi::document()).map(|()| 0),
         Command::Serve {
             bind,
             config,
             workers,
             data_dir,
-        } => match serve(bind, config, workers, data_dir) {
-            Ok(()) => 0,
-            Err(e) => {
-                eprintln!("error: {e}");
+        } => serve(bind, config, workers, data_dir)
+            .map(|()| 0)
+            .map_err(Failure::Error),
+        Command::Healthcheck { addr } => healthcheck(&addr).map(|()| 0).map_err(Failure::Error),
+    }
+}
+
+fn keygen(tenant: &str) -> Result<i32, Failure> {
+    if !uavplan::api::auth::valid_tenant(tenant) {
+        return Err(Failure::Error(
+            "--tenant must be 1 to 64 characters of A-Z a-z 0-9 . _ -".into(),
+        ));
+    }
+    let key = uavplan::api::auth::generate_key();
+    emit(&format!(
+        "# API key for tenant {tenant:?} (shown once; the server keeps only its SHA-256):\n# {key}\n[[api_keys]]\ntenant = {tenant:?}\nsha256 = {:?}\n",
+        uavplan::api::auth::digest_hex(&key)
+    ))?;
+    Ok(0)
+}
+
+fn main() {
+    let cli = Cli::parse();
+    // Usage errors exit 2 (clap's convention); failures of a command that ran exit 1.
+    let usage = matches!(cli.command, Command::Plan(_) | Command::Keygen { .. });
+    let code = match run(cli.command) {
+        Ok(c) => c,
+        Err(Failure::ClosedPipe) => 0,
+        Err(Failure::Error(e)) => {
+            eprintln!("error: {e}");
+            if usage {
+                2
+            } else {
                 1
             }
-        },
-        Command::Healthcheck { addr } => match healthcheck(&addr) {
-            Ok(()) => 0,
-            Err(e) => {
-                eprintln!("{e}");
-                1
-            }
-        },
+        }
     };
     std::process::exit(code);
 }

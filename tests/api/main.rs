@@ -1,6 +1,7 @@
 //! One integration-test binary: starts the real app on 127.0.0.1:0 and talks HTTP to it.
 
 mod auth;
+mod cli;
 mod durability;
 mod errors;
 mod exports;

@@ -1,0 +1,84 @@
+//! The CLI on the real binary: a reader that closes the pipe early ends a command quietly.
+
+use std::io::Read;
+use std::process::{Command, Stdio};
+
+/// Runs `uavplan ARGS`, reads `keep` bytes of its stdout, closes the pipe and waits for the exit.
+fn run_and_close_pipe(args: &[&str], keep: usize) -> (std::process::ExitStatus, String, Vec<u8>) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_uavplan"))
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn uavplan");
+    let mut head = vec![0u8; keep];
+    let mut stdout = child.stdout.take().expect("stdout");
+    stdout.read_exact(&mut head).expect("the first bytes");
+    drop(stdout);
+    let out = child.wait_with_output().expect("wait");
+    (
+        out.status,
+        String::from_utf8_lossy(&out.stderr).into(),
+        head,
+    )
+}
+
+#[test]
+fn openapi_piped_into_head_exits_zero_without_a_panic() {
+    // The document is larger than a pipe's buffer, so the command is still writing when the
+    // reader goes away.
+    let (status, stderr, head) = run_and_close_pipe(&["openapi"], 50);
+    assert!(head.starts_with(b"{"), "{head:?}");
+    assert_eq!(status.code(), Some(0), "stderr: {stderr}");
+    assert!(stderr.is_empty(), "stderr: {stderr}");
+}
+
+#[test]
+fn plan_json_piped_into_head_exits_zero_without_a_panic() {
+    let args = [
+        "plan",
+        "examples/scenarios/paper-s1.json",
+        "--json",
+        "--runs",
+        "40",
+        "--iterations",
+        "5",
+        "--population",
+        "10",
+    ];
+    let (status, stderr, _) = run_and_close_pipe(&args, 50);
+    assert_eq!(status.code(), Some(0), "stderr: {stderr}");
+    assert!(!stderr.contains("panicked"), "stderr: {stderr}");
+}
+
+#[test]
+fn plan_without_a_terminal_draws_no_progress_bar() {
+    let out = Command::new(env!("CARGO_BIN_EXE_uavplan"))
+        .args([
+            "plan",
+            "examples/scenarios/paper-s1.json",
+            "--iterations",
+            "20",
+        ])
+        .output()
+        .expect("run uavplan");
+    assert!(out.status.success());
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("feasible"), "{text}");
+}
+
+#[test]
+fn a_missing_scenario_file_is_an_error_naming_it() {
+    let out = Command::new(env!("CARGO_BIN_EXE_uavplan"))
+        .args(["plan", "examples/scenarios/no-such-file.json"])
+        .output()
+        .expect("run uavplan");
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("no-such-file.json"), "{err}");
+}
