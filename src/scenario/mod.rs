@@ -1,0 +1,157 @@
+//! The request/scenario JSON (the shape of `examples/scenarios/*.json`) and its parsing into validated
+//! core types. Parse at the edge: [`PlanRequest::into_spec`] is the only way to a [`PlanSpec`], and
+//! every rejection names its field with a JSON pointer and the limit it broke.
+//!
+//! One module per concern: [`terrain`] (terrain sources), [`mission`] (mission points and the safety
+//! envelope), [`planner`] (planner, vehicle and cost settings), [`limits`]; `checks` is the error
+//! accumulator they share.
+
+mod checks;
+pub mod limits;
+pub mod mission;
+pub mod planner;
+pub mod terrain;
+#[cfg(test)]
+mod tests;
+
+pub use limits::Limits;
+pub use mission::MissionDto;
+pub use planner::{
+    CostDto, PipelineDto, PlannerConfig, PlannerDto, Stages, DEFAULT_CONTROL_POINTS,
+    DEFAULT_ITERATIONS, DEFAULT_POPULATION, DEFAULT_SEED, DEFAULT_SPACING_M, PAPER_CONTROL_POINTS,
+};
+pub use terrain::{PeakDto, TerrainDto};
+
+use crate::cost::CostWeights;
+use crate::energy::Vehicle;
+use crate::geo::Origin;
+use crate::invalid::FieldError;
+use crate::mission::Mission;
+use crate::terrain::TerrainModel;
+use checks::Errors;
+use serde::{Deserialize, Serialize};
+use utoipa::ToSchema;
+
+#[cfg(test)]
+use crate::optim::Algorithm;
+
+/// A planning request: terrain and mission exactly as in the scenario files, plus optional planner,
+/// vehicle and cost settings.
+#[derive(Clone, Debug, Deserialize, Serialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PlanRequest {
+    /// Free-form scenario name (echoed).
+    #[serde(default)]
+    pub name: Option<String>,
+    /// Free-form description (ignored).
+    #[serde(default)]
+    pub description: Option<String>,
+    /// The terrain.
+    pub terrain: TerrainDto,
+    /// Start, goal and safety envelope.
+    pub mission: MissionDto,
+    /// Algorithm, budget and pipeline (all optional).
+    #[serde(default)]
+    pub planner: Option<PlannerDto>,
+    /// Vehicle for the energy model (default: the paper's 120 kg aircraft).
+    #[serde(default)]
+    pub vehicle: Option<Vehicle>,
+    /// Cost weighting.
+    #[serde(default)]
+    pub cost: Option<CostDto>,
+}
+
+/// A fully validated planning problem.
+#[derive(Clone, Debug)]
+pub struct PlanSpec {
+    /// Scenario name, if given.
+    pub name: Option<String>,
+    /// Terrain.
+    pub terrain: TerrainModel,
+    /// Mission.
+    pub mission: Mission,
+    /// Geo-reference of the local frame, if given.
+    pub origin: Option<Origin>,
+    /// Vehicle.
+    pub vehicle: Vehicle,
+    /// Cost weights.
+    pub weights: CostWeights,
+    /// Planner.
+    pub planner: PlannerConfig,
+}
+
+/// Why a request was refused.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rejection {
+    /// True when (only) configured limits were exceeded.
+    pub limit_exceeded: bool,
+    /// Every invalid field.
+    pub errors: Vec<FieldError>,
+}
+
+impl PlanRequest {
+    /// Validates everything and builds the planning problem, or names every bad field.
+    pub fn into_spec(&self, limits: &Limits) -> Result<PlanSpec, Rejection> {
+        let mut errs = Errors::default();
+        let terrain = self.terrain.parse(limits, &mut errs);
+        let planner = self
+            .planner
+            .clone()
+            .unwrap_or_default()
+            .parse(limits, &mut errs);
+        let vehicle = self.vehicle.unwrap_or_default();
+        planner::check_vehicle(&vehicle, &mut errs);
+        let weights = self.cost.clone().unwrap_or_default().parse(&mut errs);
+        self.mission.check_origin(&mut errs);
+        let mission = terrain
+            .as_ref()
+            .and_then(|t| self.mission.parse(t, &mut errs));
+        match (terrain, mission, planner) {
+            (Some(terrain), Some(mission), Some(planner)) if errs.list.is_empty() => Ok(PlanSpec {
+                name: self.name.clone(),
+                terrain,
+                mission,
+                origin: self.mission.origin,
+                vehicle,
+                weights,
+                planner,
+            }),
+            _ => Err(Rejection {
+                limit_exceeded: errs.limit_exceeded,
+                errors: errs.list,
+            }),
+        }
+    }
+}
+
+/// The paper's four scenarios (Table 3) as bundled in `examples/scenarios/`, compiled into the binary so
+/// that `uavplan bench` and `uavplan experiment` work from any directory.
+pub const PAPER_SCENARIOS: [(&str, &str); 4] = [
+    (
+        "paper-s1",
+        include_str!("../../examples/scenarios/paper-s1.json"),
+    ),
+    (
+        "paper-s2",
+        include_str!("../../examples/scenarios/paper-s2.json"),
+    ),
+    (
+        "paper-s3",
+        include_str!("../../examples/scenarios/paper-s3.json"),
+    ),
+    (
+        "paper-s4",
+        include_str!("../../examples/scenarios/paper-s4.json"),
+    ),
+];
+
+/// Further bundled examples (served by the viewer): a geo-referenced mission over a farmland grid.
+pub const EXTRA_EXAMPLES: [(&str, &str); 1] = [(
+    "farm-grid",
+    include_str!("../../examples/scenarios/farm-grid.json"),
+)];
+
+/// Reads a scenario file's text into a request (used by the CLI; the service uses axum's JSON extractor).
+pub fn parse_request(text: &str) -> Result<PlanRequest, String> {
+    serde_json::from_str(text).map_err(|e| e.to_string())
+}
