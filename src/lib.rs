@@ -2,7 +2,8 @@
 //!
 //! Layers (imports only point down):
 //! - numeric core: [`geom`], [`terrain`], [`path`], [`cost`], [`energy`], [`verify`], [`optim`],
-//!   [`functions`]: no HTTP, no tokio;
+//!   [`functions`]: no HTTP, no tokio; [`dem`] reads DEM files (GeoTIFF, Esri ASCII) and their CRSs
+//!   into what [`terrain::Raster`] needs;
 //! - [`scenario`]: the request/scenario JSON and its parsing into validated core types;
 //! - [`plan`]: the planning pipeline (route seeding → optimizer → polish → verified output), the only
 //!   code that runs an optimizer on a path problem;
@@ -16,6 +17,7 @@ pub mod api;
 pub mod bench;
 pub mod cli;
 pub mod cost;
+pub mod dem;
 pub mod energy;
 pub mod experiment;
 pub mod export;

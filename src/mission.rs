@@ -60,7 +60,15 @@ impl Mission {
                     ));
                 }
             }
-            if inside {
+            if inside && terrain.nodata_along([p[0], p[1]], [p[0], p[1]]).is_some() {
+                errs.push(FieldError::new(
+                    format!("#/mission/{name}"),
+                    format!(
+                        "{name} ({}, {}) is over terrain without data (nodata): not flyable",
+                        p[0], p[1]
+                    ),
+                ));
+            } else if inside {
                 let ground = terrain.height(p[0], p[1]);
                 let agl = p[2] - ground;
                 if agl < clearance {

@@ -14,6 +14,8 @@
 //!    evaluated value is a violation. An interval that cannot be certified within the check budget
 //!    counts as a violation (conservative).
 //!
+//! 3. no segment passes over ground without data ([`Terrain::nodata_along`]: nodata cells of a DEM).
+//!
 //! So `feasible = true` is a proof (up to `TOLERANCE_M`, 1 µm) that the flown polyline clears the exact
 //! terrain everywhere, not only at its vertices.
 
@@ -98,6 +100,11 @@ pub fn verify_polyline(terrain: &dyn Terrain, mission: &Mission, pts: &[[f64; 3]
         if bad(gb) {
             feasible = false;
             first_violation.get_or_insert(b);
+        }
+        if let Some(s) = terrain.nodata_along([a[0], a[1]], [b[0], b[1]]) {
+            // ground without data is not flyable, whatever the height
+            feasible = false;
+            first_violation.get_or_insert(lerp(&a, &b, s));
         }
         let lz = (b[2] - a[2]).abs();
         let lxy = (b[0] - a[0]).hypot(b[1] - a[1]);

@@ -66,6 +66,13 @@ impl Grid {
         Self::new(rows, cols, d, extent.z, heights)
     }
 
+    /// The same heights with node spacing `cell` (metres).
+    pub fn rescale(&mut self, cell: f64) {
+        assert!(cell > 0.0 && cell.is_finite(), "grid cell");
+        self.cell = cell;
+        self.inv_cell = 1.0 / cell;
+    }
+
     /// Number of rows (y direction).
     pub fn rows(&self) -> usize {
         self.rows
@@ -104,6 +111,37 @@ impl Grid {
     }
 }
 
+impl Grid {
+    /// Calls `f(max |x-difference|, max |y-difference|)` for every cell the rectangle touches
+    /// (differences between neighbouring nodes, in height units per cell).
+    fn for_cells(&self, x0: f64, y0: f64, x1: f64, y1: f64, mut f: impl FnMut(f64, f64)) {
+        let (r0, c0, _, _) = self.locate(x0, y0);
+        let (r1, c1, _, _) = self.locate(x1, y1);
+        for r in r0..=r1 {
+            for c in c0..=c1 {
+                let gx = (self.at(r, c + 1) - self.at(r, c))
+                    .abs()
+                    .max((self.at(r + 1, c + 1) - self.at(r + 1, c)).abs());
+                let gy = (self.at(r + 1, c) - self.at(r, c))
+                    .abs()
+                    .max((self.at(r + 1, c + 1) - self.at(r, c + 1)).abs());
+                f(gx, gy);
+            }
+        }
+    }
+
+    /// The largest node-to-node height difference along x and along y over the cells the rectangle
+    /// `[x0, x1] × [y0, y1]` touches: `|∂h/∂x| ≤ .0 / cell` and `|∂h/∂y| ≤ .1 / cell` there.
+    pub fn max_differences(&self, x0: f64, y0: f64, x1: f64, y1: f64) -> (f64, f64) {
+        let (mut mx, mut my) = (0.0f64, 0.0f64);
+        self.for_cells(x0, y0, x1, y1, |gx, gy| {
+            mx = mx.max(gx);
+            my = my.max(gy);
+        });
+        (mx, my)
+    }
+}
+
 impl Terrain for Grid {
     fn extent(&self) -> Extent {
         Extent {
@@ -127,20 +165,8 @@ impl Terrain for Grid {
     /// Inside a bilinear cell `|∂h/∂x|` is at most the larger x-difference of its two rows (likewise y),
     /// so the maximum over the touched cells of `hypot(max dx, max dy) / cell` bounds the slope.
     fn slope_bound(&self, x0: f64, y0: f64, x1: f64, y1: f64) -> f64 {
-        let (r0, c0, _, _) = self.locate(x0, y0);
-        let (r1, c1, _, _) = self.locate(x1, y1);
         let mut best: f64 = 0.0;
-        for r in r0..=r1 {
-            for c in c0..=c1 {
-                let gx = (self.at(r, c + 1) - self.at(r, c))
-                    .abs()
-                    .max((self.at(r + 1, c + 1) - self.at(r + 1, c)).abs());
-                let gy = (self.at(r + 1, c) - self.at(r, c))
-                    .abs()
-                    .max((self.at(r + 1, c + 1) - self.at(r, c + 1)).abs());
-                best = best.max(gx.hypot(gy));
-            }
-        }
+        self.for_cells(x0, y0, x1, y1, |gx, gy| best = best.max(gx.hypot(gy)));
         best * self.inv_cell
     }
 

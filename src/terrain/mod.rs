@@ -1,4 +1,4 @@
-//! Terrain models behind one trait: the paper's peaks (Eq. 1) and a heightmap grid.
+//! Terrain models behind one trait: the paper's peaks (Eq. 1), a heightmap grid and a DEM raster.
 //!
 //! Every terrain lives on the box `[0, X] × [0, Y] × [0, Z]` ([`Extent`]). Two kinds of height query:
 //! - [`Terrain::height`] is exact: the verifier ([`crate::verify`]) judges returned paths with it;
@@ -9,9 +9,13 @@
 
 mod grid;
 mod peaks;
+pub mod raster;
+
+use std::sync::Arc;
 
 pub use grid::Grid;
 pub use peaks::{Peak, Peaks};
+pub use raster::Raster;
 
 /// The planning box `[0, x] × [0, y] × [0, z]` in metres.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -51,6 +55,11 @@ pub trait Terrain: Send + Sync {
     /// The horizontal size of the smallest terrain feature (narrowest peak spread, or grid cell): sets
     /// how densely the cost function samples a path.
     fn feature_scale(&self) -> f64;
+    /// Where a local segment `a → b` first passes over ground without data (nodata in a DEM), as the
+    /// fraction along it; such ground is not flyable. None: every point has data (all analytic terrains).
+    fn nodata_along(&self, _a: [f64; 2], _b: [f64; 2]) -> Option<f64> {
+        None
+    }
 }
 
 /// The terrain of a request: one of the supported kinds.
@@ -60,6 +69,8 @@ pub enum TerrainModel {
     Peaks(Peaks),
     /// Heightmap with bilinear interpolation.
     Grid(Grid),
+    /// A DEM file's raster (shared: it can be large).
+    Raster(Arc<Raster>),
 }
 
 impl Terrain for TerrainModel {
@@ -67,6 +78,7 @@ impl Terrain for TerrainModel {
         match self {
             Self::Peaks(t) => t.extent(),
             Self::Grid(t) => t.extent(),
+            Self::Raster(t) => t.extent(),
         }
     }
     #[inline]
@@ -74,24 +86,34 @@ impl Terrain for TerrainModel {
         match self {
             Self::Peaks(t) => t.height(x, y),
             Self::Grid(t) => t.height(x, y),
+            Self::Raster(t) => t.height(x, y),
         }
     }
     fn slope_bound(&self, x0: f64, y0: f64, x1: f64, y1: f64) -> f64 {
         match self {
             Self::Peaks(t) => t.slope_bound(x0, y0, x1, y1),
             Self::Grid(t) => t.slope_bound(x0, y0, x1, y1),
+            Self::Raster(t) => t.slope_bound(x0, y0, x1, y1),
         }
     }
     fn fast_field(&self) -> Grid {
         match self {
             Self::Peaks(t) => t.fast_field(),
             Self::Grid(t) => t.fast_field(),
+            Self::Raster(t) => t.fast_field(),
         }
     }
     fn feature_scale(&self) -> f64 {
         match self {
             Self::Peaks(t) => t.feature_scale(),
             Self::Grid(t) => t.feature_scale(),
+            Self::Raster(t) => t.feature_scale(),
+        }
+    }
+    fn nodata_along(&self, a: [f64; 2], b: [f64; 2]) -> Option<f64> {
+        match self {
+            Self::Raster(t) => t.nodata_along(a, b),
+            _ => None,
         }
     }
 }
