@@ -61,6 +61,12 @@ pub struct Settings {
     /// Second listen address for `/metrics`, `/livez` and `/readyz` (e.g. `127.0.0.1:9090`), not
     /// exposed with the API; empty = `/metrics` is served on `bind` (behind the API key when auth is on).
     pub admin_bind: String,
+    /// Largest DEM file accepted by `POST /v1/terrains` (bytes; 413 beyond).
+    pub max_terrain_bytes: usize,
+    /// Most raster nodes (rows × cols) of an uploaded DEM (422 beyond).
+    pub max_terrain_nodes: usize,
+    /// Most MiB of DEM files one tenant may keep (0 = no limit; 422 `limit_exceeded` beyond).
+    pub terrain_quota_mb: u64,
     /// Request limits.
     pub limits: Limits,
 }
@@ -90,6 +96,9 @@ impl Default for Settings {
             auth: "none".into(),
             api_keys: vec![],
             admin_bind: String::new(),
+            max_terrain_bytes: crate::dem::DEFAULT_MAX_TERRAIN_BYTES,
+            max_terrain_nodes: crate::dem::DEFAULT_MAX_TERRAIN_NODES,
+            terrain_quota_mb: 1024,
             limits: Limits::default(),
         }
     }

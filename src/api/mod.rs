@@ -14,6 +14,7 @@ pub mod metrics;
 pub mod openapi;
 pub mod ratelimit;
 pub mod routes;
+pub mod terrains;
 
 use axum::extract::{DefaultBodyLimit, MatchedPath, Request, State};
 use axum::http::{header, HeaderValue, StatusCode};
@@ -43,6 +44,8 @@ pub struct AppState {
     pub limiter: Arc<ratelimit::RateLimiter>,
     /// API keys (empty and disabled with `auth = "none"`).
     pub keys: Arc<auth::ApiKeys>,
+    /// Stored terrains (`/v1/terrains`).
+    pub terrains: Arc<terrains::Terrains>,
 }
 
 impl AppState {
@@ -55,6 +58,8 @@ impl AppState {
         let settings_max_mb = settings.store_max_mb;
         let mut st = Self::new(settings);
         if sqlite {
+            let t = terrains::sqlite::Sqlite::open(&dir).map_err(|e| e.to_string())?;
+            st.terrains = Arc::new(terrains::Terrains::new(Arc::new(t), st.terrains.limits()));
             let p = jobs::persist::Sqlite::open(&dir, settings_max_mb)?;
             st.jobs = st.jobs.with_persistence(p);
             let n = st.jobs.recover()?;
@@ -75,7 +80,19 @@ impl AppState {
             settings.rate_limit_per_minute,
             settings.rate_limit_burst,
         ));
+        let upload = terrains::UploadLimits {
+            dem: crate::dem::Limits {
+                max_terrain_bytes: settings.max_terrain_bytes,
+                max_terrain_nodes: settings.max_terrain_nodes,
+            },
+            quota_bytes: settings.terrain_quota_mb << 20,
+        };
+        let terrains = Arc::new(terrains::Terrains::new(
+            Arc::new(terrains::memory::Memory::default()),
+            upload,
+        ));
         Self {
+            terrains,
             jobs: Jobs::new(
                 settings,
                 Arc::new(MemoryStore::default()),

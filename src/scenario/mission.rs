@@ -3,18 +3,94 @@
 use super::checks::Errors;
 use crate::geo::Origin;
 use crate::mission::Mission;
-use crate::terrain::TerrainModel;
+use crate::terrain::{Terrain, TerrainModel};
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
+
+/// A mission point: local `[x, y, z]` (m), or WGS 84 longitude/latitude with a height — `alt_m` in
+/// the DEM's vertical datum (AMSL for usual DEMs) or `agl_m` above the DEM there. Geo points need a
+/// geo-referenced terrain (`terrain.kind = "stored"` with a CRS).
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize, Serialize, ToSchema)]
+#[serde(untagged)]
+pub enum MissionPoint {
+    /// `[x, y, z]` in the local frame (x east, y north, z up; m).
+    #[schema(value_type = Vec<f64>)]
+    Local([f64; 3]),
+    /// `{"lon", "lat", "alt_m"}` or `{"lon", "lat", "agl_m"}`.
+    Geo(GeoPoint),
+}
+
+/// A WGS 84 point with one height.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize, Serialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct GeoPoint {
+    /// Longitude (°, WGS 84).
+    pub lon: f64,
+    /// Latitude (°, WGS 84).
+    pub lat: f64,
+    /// Height in the DEM's vertical datum (m); give this or `agl_m`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub alt_m: Option<f64>,
+    /// Height above the DEM at this point (m); give this or `alt_m`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub agl_m: Option<f64>,
+}
+
+impl From<[f64; 3]> for MissionPoint {
+    fn from(p: [f64; 3]) -> Self {
+        Self::Local(p)
+    }
+}
+
+impl MissionPoint {
+    /// The local `[x, y, z]` of this point over `terrain`, or None with the problem recorded at `ptr`.
+    pub(crate) fn local(
+        &self,
+        ptr: &str,
+        terrain: &TerrainModel,
+        errs: &mut Errors,
+    ) -> Option<[f64; 3]> {
+        let g = match self {
+            MissionPoint::Local(p) => return Some(*p),
+            MissionPoint::Geo(g) => g,
+        };
+        let projector = match terrain {
+            TerrainModel::Raster(r) if r.projector().frame().crs.epsg().is_some() => r.projector(),
+            _ => {
+                errs.push(ptr, "a {lon, lat} point needs a geo-referenced terrain (terrain.kind = \"stored\" with a CRS); give [x, y, z] instead");
+                return None;
+            }
+        };
+        let lon_ok = errs.finite_in(&format!("{ptr}/lon"), g.lon, -180.0, 180.0, "lon");
+        let lat_ok = errs.finite_in(&format!("{ptr}/lat"), g.lat, -89.0, 89.0, "lat");
+        let [x, y] = projector
+            .wgs84_to_local(g.lat, g.lon)
+            .filter(|_| lon_ok && lat_ok)?;
+        let height = match (g.alt_m, g.agl_m) {
+            (Some(h), None) => errs
+                .finite_in(&format!("{ptr}/alt_m"), h, -1e4, 1e5, "alt_m")
+                .then_some(h),
+            (None, Some(h)) => errs
+                .finite_in(&format!("{ptr}/agl_m"), h, -1e4, 1e5, "agl_m")
+                .then(|| terrain.height(x, y) + h),
+            _ => {
+                errs.push(ptr, "give exactly one of alt_m (height in the DEM's vertical datum) and agl_m (height above the ground)");
+                None
+            }
+        };
+        Some([x, y, height?])
+    }
+}
 
 /// Start, goal and the safety envelope.
 #[derive(Clone, Debug, Deserialize, Serialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct MissionDto {
-    /// Start `[x, y, z]` (m, local frame: x east, y north, z up).
-    pub start: [f64; 3],
-    /// Goal `[x, y, z]`.
-    pub goal: [f64; 3],
+    /// Start: `[x, y, z]` (m, local frame: x east, y north, z up), or `{"lon", "lat", "alt_m" | "agl_m"}`
+    /// over a geo-referenced terrain.
+    pub start: MissionPoint,
+    /// Goal, in the same forms as `start`.
+    pub goal: MissionPoint,
     /// Required clearance above terrain along the whole flown polyline (m). Default **0**, as in the
     /// paper: a real operator should set a margin (e.g. 10–30 m).
     #[serde(default)]
@@ -32,7 +108,9 @@ impl MissionDto {
     /// The validated mission over `terrain`, or `None` with the problems recorded in `errs`.
     pub(crate) fn parse(&self, terrain: &TerrainModel, errs: &mut Errors) -> Option<Mission> {
         let clearance = self.min_clearance_m.unwrap_or(0.0);
-        match Mission::new(terrain, self.start, self.goal, clearance, self.max_agl_m) {
+        let start = self.start.local("#/mission/start", terrain, errs);
+        let goal = self.goal.local("#/mission/goal", terrain, errs);
+        match Mission::new(terrain, start?, goal?, clearance, self.max_agl_m) {
             Ok(m) => Some(m),
             Err(es) => {
                 errs.list.extend(es);

@@ -15,12 +15,12 @@ pub mod terrain;
 mod tests;
 
 pub use limits::Limits;
-pub use mission::MissionDto;
+pub use mission::{GeoPoint, MissionDto, MissionPoint};
 pub use planner::{
     CostDto, PipelineDto, PlannerConfig, PlannerDto, Stages, DEFAULT_CONTROL_POINTS,
     DEFAULT_ITERATIONS, DEFAULT_POPULATION, DEFAULT_SEED, DEFAULT_SPACING_M, PAPER_CONTROL_POINTS,
 };
-pub use terrain::{PeakDto, TerrainDto};
+pub use terrain::{NoStoredTerrains, PeakDto, TerrainDto, TerrainLookup};
 
 use crate::cost::CostWeights;
 use crate::energy::Vehicle;
@@ -70,7 +70,8 @@ pub struct PlanSpec {
     pub terrain: TerrainModel,
     /// Mission.
     pub mission: Mission,
-    /// Geo-reference of the local frame, if given.
+    /// Geo-reference of the local frame, if given (`mission.origin`; a geo-referenced stored
+    /// terrain carries its own frame instead).
     pub origin: Option<Origin>,
     /// Vehicle.
     pub vehicle: Vehicle,
@@ -90,10 +91,20 @@ pub struct Rejection {
 }
 
 impl PlanRequest {
-    /// Validates everything and builds the planning problem, or names every bad field.
+    /// Validates everything and builds the planning problem, or names every bad field. A request
+    /// over a stored terrain needs [`PlanRequest::into_spec_with`].
     pub fn into_spec(&self, limits: &Limits) -> Result<PlanSpec, Rejection> {
+        self.into_spec_with(limits, &NoStoredTerrains)
+    }
+
+    /// [`PlanRequest::into_spec`], with stored terrains found by `lookup`.
+    pub fn into_spec_with(
+        &self,
+        limits: &Limits,
+        lookup: &dyn TerrainLookup,
+    ) -> Result<PlanSpec, Rejection> {
         let mut errs = Errors::default();
-        let terrain = self.terrain.parse(limits, &mut errs);
+        let terrain = self.terrain.parse(limits, lookup, &mut errs);
         let planner = self
             .planner
             .clone()

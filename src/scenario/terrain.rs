@@ -2,9 +2,29 @@
 
 use super::checks::Errors;
 use super::Limits;
-use crate::terrain::{Extent, Grid, Peak, Peaks, TerrainModel};
+use crate::terrain::{Extent, Grid, Peak, Peaks, Raster, TerrainModel};
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 use utoipa::ToSchema;
+
+/// Where `terrain.kind = "stored"` finds its raster: the service's terrain store (for the caller's
+/// tenant), or a DEM file given to the CLI.
+pub trait TerrainLookup {
+    /// The raster of terrain `id` under the box ceiling `max_altitude_m` (None: the lookup's default
+    /// headroom above the highest point), or why there is none.
+    fn raster(&self, id: &str, max_altitude_m: Option<f64>) -> Result<Arc<Raster>, String>;
+}
+
+/// A lookup that has no stored terrains (library and CLI use without `--terrain`).
+pub struct NoStoredTerrains;
+
+impl TerrainLookup for NoStoredTerrains {
+    fn raster(&self, id: &str, _: Option<f64>) -> Result<Arc<Raster>, String> {
+        Err(format!(
+            "no stored terrain {id}: stored terrains live in the service (POST /v1/terrains) or are given to the CLI with --terrain FILE"
+        ))
+    }
+}
 
 /// Terrain, tagged by `kind`.
 #[derive(Clone, Debug, Deserialize, Serialize, ToSchema)]
@@ -27,6 +47,16 @@ pub enum TerrainDto {
         /// Rows of heights (m), all of equal length, at least 2 × 2.
         heights: Vec<Vec<f64>>,
     },
+    /// A DEM uploaded with `POST /v1/terrains` (GeoTIFF or Esri ASCII grid), by its `id`. Its ground is
+    /// bilinear between pixel centres in the raster's own CRS; nodata is not flyable. A geo-referenced
+    /// DEM lets mission points be `{"lon", "lat", "alt_m" | "agl_m"}` and adds `waypoints_wgs84`.
+    Stored {
+        /// The terrain's id (from `POST /v1/terrains`).
+        id: String,
+        /// Box ceiling (m, the DEM's vertical datum); default: 1000 m above its highest point.
+        #[serde(default)]
+        max_altitude_m: Option<f64>,
+    },
 }
 
 /// One peak of Eq. 1.
@@ -43,14 +73,42 @@ pub struct PeakDto {
 
 impl TerrainDto {
     /// The validated terrain, or `None` with the problems recorded in `errs`.
-    pub(crate) fn parse(&self, limits: &Limits, errs: &mut Errors) -> Option<TerrainModel> {
+    pub(crate) fn parse(
+        &self,
+        limits: &Limits,
+        lookup: &dyn TerrainLookup,
+        errs: &mut Errors,
+    ) -> Option<TerrainModel> {
         match self {
+            TerrainDto::Stored { id, max_altitude_m } => {
+                parse_stored(id, *max_altitude_m, lookup, errs)
+            }
             TerrainDto::Peaks { size, peaks } => parse_peaks(size, peaks, limits, errs),
             TerrainDto::Grid {
                 cell_size_m,
                 max_altitude_m,
                 heights,
             } => parse_grid(*cell_size_m, *max_altitude_m, heights, limits, errs),
+        }
+    }
+}
+
+fn parse_stored(
+    id: &str,
+    top: Option<f64>,
+    lookup: &dyn TerrainLookup,
+    errs: &mut Errors,
+) -> Option<TerrainModel> {
+    if let Some(t) = top {
+        if !errs.finite_in("#/terrain/max_altitude_m", t, -1e4, 1e5, "max_altitude_m") {
+            return None;
+        }
+    }
+    match lookup.raster(id, top) {
+        Ok(r) => Some(TerrainModel::Raster(r)),
+        Err(e) => {
+            errs.push("#/terrain/id", e);
+            None
         }
     }
 }

@@ -31,7 +31,7 @@ mod requests {
             population: Some(0),
             ..Default::default()
         });
-        r.mission.start = [10.0, 10.0, -5.0];
+        r.mission.start = [10.0, 10.0, -5.0].into();
         if let TerrainDto::Peaks { peaks, .. } = &mut r.terrain {
             peaks[1].spread[0] = -1.0;
         }
@@ -127,7 +127,7 @@ mod properties {
                 name: None,
                 description: None,
                 terrain: TerrainDto::Peaks { size, peaks: vec![PeakDto { center: peak.0, height: peak.1, spread: peak.2 }] },
-                mission: MissionDto { start, goal, min_clearance_m: clearance, max_agl_m: agl, origin: None },
+                mission: MissionDto { start: start.into(), goal: goal.into(), min_clearance_m: clearance, max_agl_m: agl, origin: None },
                 planner: Some(PlannerDto { population, iterations, control_points, max_duration_s: duration, waypoint_spacing_m: spacing, ..Default::default() }),
                 vehicle: Some(Vehicle { speed_mps: speed, ..Vehicle::default() }),
                 cost: Some(CostDto { energy_weight: energy, penalty: None }),
@@ -153,7 +153,7 @@ mod properties {
                 name: None,
                 description: None,
                 terrain: TerrainDto::Grid { cell_size_m: cell, max_altitude_m: top, heights: rows },
-                mission: MissionDto { start: [0.0, 0.0, 1.0], goal: [1.0, 1.0, 1.0], min_clearance_m: None, max_agl_m: None, origin: None },
+                mission: MissionDto { start: [0.0, 0.0, 1.0].into(), goal: [1.0, 1.0, 1.0].into(), min_clearance_m: None, max_agl_m: None, origin: None },
                 planner: None,
                 vehicle: None,
                 cost: None,

@@ -1,0 +1,232 @@
+//! Stored terrains (`/v1/terrains`): DEM files uploaded once and planned over by id.
+//!
+//! A terrain is the uploaded file itself plus its metadata (see [`crate::terrain::raster::Metadata`]).
+//! The id is the SHA-256 of the file (and of the `crs` given for an ASCII grid), so the same upload
+//! gives the same id. Records belong to the tenant that uploaded them, exactly like jobs: another
+//! tenant's terrain is a 404. Backends implement [`TerrainStore`] — [`memory::Memory`] and
+//! [`sqlite::Sqlite`] (`<data_dir>/terrains.sqlite`, beside the job file) — and every backend runs the
+//! one conformance suite in `conformance.rs`.
+//!
+//! Parsed rasters are kept in a small cache ([`Terrains::raster`]), so planning over a stored
+//! terrain does not parse its file again for every job.
+
+#[cfg(test)]
+mod conformance;
+pub mod memory;
+pub mod sqlite;
+
+use crate::dem::{read_dem, Crs, DemError, ReadOptions};
+use crate::terrain::raster::Metadata;
+use crate::terrain::Raster;
+use serde_json::Value;
+use sha2::{Digest, Sha256};
+use std::collections::VecDeque;
+use std::sync::{Arc, Mutex};
+
+/// A store failure (disk full, file locked, I/O).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("terrain store: {0}")]
+pub struct StoreError(pub String);
+
+/// Where terrain files and their metadata are kept. `owner` is the tenant ("" with auth off).
+pub trait TerrainStore: Send + Sync {
+    /// Keeps a new record; false (and nothing written) when `owner` already has `id`.
+    fn insert(&self, owner: &str, id: &str, meta: &Value, file: &[u8]) -> Result<bool, StoreError>;
+    /// The metadata of `owner`'s terrain `id`.
+    fn meta(&self, owner: &str, id: &str) -> Result<Option<Value>, StoreError>;
+    /// The file of `owner`'s terrain `id`.
+    fn file(&self, owner: &str, id: &str) -> Result<Option<Vec<u8>>, StoreError>;
+    /// The metadata of all of `owner`'s terrains, oldest first.
+    fn list(&self, owner: &str) -> Result<Vec<Value>, StoreError>;
+    /// Deletes `owner`'s terrain `id`; false when there was none.
+    fn delete(&self, owner: &str, id: &str) -> Result<bool, StoreError>;
+    /// Bytes of all of `owner`'s files (for the quota).
+    fn owner_bytes(&self, owner: &str) -> Result<u64, StoreError>;
+}
+
+/// Limits of uploads.
+#[derive(Clone, Copy, Debug)]
+pub struct UploadLimits {
+    /// Largest file and raster (`max_terrain_bytes`, `max_terrain_nodes`).
+    pub dem: crate::dem::Limits,
+    /// Most bytes of files one tenant may keep (`terrain_quota_mb`; 0 = no limit).
+    pub quota_bytes: u64,
+}
+
+/// Why an upload or a lookup failed.
+#[derive(Debug, thiserror::Error)]
+pub enum TerrainError {
+    /// The file does not parse, or breaks a size limit.
+    #[error(transparent)]
+    Dem(#[from] DemError),
+    /// `crs` is not a supported `EPSG:NNNN`.
+    #[error("{0}")]
+    BadCrs(DemError),
+    /// The tenant's `terrain_quota_mb` would be exceeded.
+    #[error("{0}")]
+    Quota(String),
+    /// The store failed.
+    #[error(transparent)]
+    Store(#[from] StoreError),
+}
+
+/// Rasters parsed at most, kept in memory.
+const CACHE_ENTRIES: usize = 4;
+
+/// The terrain service: a store, upload limits and the raster cache.
+pub struct Terrains {
+    store: Arc<dyn TerrainStore>,
+    limits: UploadLimits,
+    cache: Mutex<VecDeque<(String, String, u64, Arc<Raster>)>>,
+}
+
+/// The outcome of an upload: the record, and whether it was new.
+pub struct Upload {
+    /// Metadata as stored.
+    pub meta: Value,
+    /// False when the same file was uploaded before (same id, same record).
+    pub created: bool,
+}
+
+/// The id of a file with the `crs` it was uploaded with: hex SHA-256.
+pub fn terrain_id(file: &[u8], crs: Option<&str>) -> String {
+    let mut h = Sha256::new();
+    h.update(file);
+    if let Some(c) = crs {
+        h.update(b"\0crs=");
+        h.update(c.as_bytes());
+    }
+    h.finalize().iter().map(|b| format!("{b:02x}")).collect()
+}
+
+impl Terrains {
+    /// The service over `store`.
+    pub fn new(store: Arc<dyn TerrainStore>, limits: UploadLimits) -> Self {
+        Self {
+            store,
+            limits,
+            cache: Mutex::new(VecDeque::new()),
+        }
+    }
+
+    /// Upload limits in force.
+    pub fn limits(&self) -> UploadLimits {
+        self.limits
+    }
+
+    /// Parses and keeps `file` for `owner` (blocking: call from a blocking thread).
+    pub fn upload(
+        &self,
+        owner: &str,
+        file: &[u8],
+        crs: Option<&str>,
+    ) -> Result<Upload, TerrainError> {
+        let parsed_crs = crs
+            .map(Crs::parse)
+            .transpose()
+            .map_err(TerrainError::BadCrs)?;
+        let id = terrain_id(file, crs);
+        if let Some(meta) = self.store.meta(owner, &id)? {
+            return Ok(Upload {
+                meta,
+                created: false,
+            });
+        }
+        let meta = describe(file, parsed_crs, &id, &self.limits.dem)?;
+        let used = self.store.owner_bytes(owner)?;
+        let quota = self.limits.quota_bytes;
+        if quota > 0 && used + file.len() as u64 > quota {
+            return Err(TerrainError::Quota(format!(
+                "this tenant keeps {used} bytes of terrains; {} more would exceed terrain_quota_mb = {} (delete terrains to make room)",
+                file.len(),
+                quota >> 20
+            )));
+        }
+        let created = self.store.insert(owner, &id, &meta, file)?;
+        Ok(Upload { meta, created })
+    }
+
+    /// The store.
+    pub fn store(&self) -> &dyn TerrainStore {
+        self.store.as_ref()
+    }
+
+    /// Deletes a terrain and drops it from the cache.
+    pub fn delete(&self, owner: &str, id: &str) -> Result<bool, StoreError> {
+        self.lock_cache()
+            .retain(|(o, i, _, _)| !(o == owner && i == id));
+        self.store.delete(owner, id)
+    }
+
+    /// `owner`'s terrain `id` as a raster under the box ceiling `ceiling_m`, parsed once and then
+    /// cached (blocking). None when there is no such terrain.
+    pub fn raster(
+        &self,
+        owner: &str,
+        id: &str,
+        ceiling_m: f64,
+    ) -> Result<Option<Arc<Raster>>, TerrainError> {
+        let key = ceiling_m.to_bits();
+        if let Some(r) = self.cached(owner, id, key) {
+            return Ok(Some(r));
+        }
+        let (Some(meta), Some(file)) = (self.store.meta(owner, id)?, self.store.file(owner, id)?)
+        else {
+            return Ok(None);
+        };
+        let crs = meta
+            .get("crs")
+            .and_then(Value::as_str)
+            .map(Crs::parse)
+            .transpose()?;
+        let crs = crs.filter(|_| meta.get("format").and_then(Value::as_str) == Some("esri_ascii"));
+        let opts = ReadOptions {
+            limits: self.limits.dem,
+            crs,
+        };
+        let raster = Arc::new(Raster::new(read_dem(&file, &opts)?, ceiling_m)?);
+        let mut cache = self.lock_cache();
+        if cache.len() >= CACHE_ENTRIES {
+            cache.pop_front();
+        }
+        cache.push_back((owner.into(), id.into(), key, raster.clone()));
+        Ok(Some(raster))
+    }
+
+    fn cached(&self, owner: &str, id: &str, key: u64) -> Option<Arc<Raster>> {
+        let cache = self.lock_cache();
+        cache
+            .iter()
+            .find(|(o, i, k, _)| o == owner && i == id && *k == key)
+            .map(|(_, _, _, r)| r.clone())
+    }
+
+    fn lock_cache(
+        &self,
+    ) -> std::sync::MutexGuard<'_, VecDeque<(String, String, u64, Arc<Raster>)>> {
+        self.cache.lock().unwrap_or_else(|p| p.into_inner())
+    }
+}
+
+/// Reads `file` and describes it (the record's metadata, under the upload's `id`).
+fn describe(
+    file: &[u8],
+    crs: Option<Crs>,
+    id: &str,
+    limits: &crate::dem::Limits,
+) -> Result<Value, TerrainError> {
+    let opts = ReadOptions {
+        limits: *limits,
+        crs,
+    };
+    let dem = read_dem(file, &opts)?;
+    let ceiling = dem.height_range()[1] + DEFAULT_HEADROOM_M;
+    let raster = Raster::new(dem, ceiling)?;
+    let mut meta: Metadata = raster.metadata().clone();
+    meta.id = id.to_string();
+    serde_json::to_value(&meta).map_err(|e| TerrainError::Store(StoreError(e.to_string())))
+}
+
+/// Default box ceiling over a stored terrain: this much above its highest point (m), unless the
+/// request's `terrain.max_altitude_m` says otherwise.
+pub const DEFAULT_HEADROOM_M: f64 = 1000.0;
