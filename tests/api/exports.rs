@@ -45,22 +45,37 @@ async fn a_geo_referenced_plan_exports_to_qgc_plan_wpl_geojson_and_kml_with_abso
         (Some("Plan"), Some(1))
     );
     let items = plan["mission"]["items"].as_array().unwrap();
-    assert_eq!(items.len(), wps.len());
-    for (it, w) in items.iter().zip(&wps) {
-        assert_eq!(
-            (
-                it["command"].as_u64(),
-                it["frame"].as_u64(),
-                it["AltitudeMode"].as_u64()
-            ),
-            (Some(16), Some(0), Some(2))
-        );
-        assert!((it["params"][6].as_f64().unwrap() - (alt0 + w[2].as_f64().unwrap())).abs() < 1e-9);
+    assert_eq!(items.len(), wps.len() + 2, "takeoff, the waypoints, land");
+    let code = |it: &Value| {
+        (
+            it["command"].as_u64(),
+            it["frame"].as_u64(),
+            it["AltitudeMode"].as_u64(),
+        )
+    };
+    let alt = |it: &Value| it["params"][6].as_f64().unwrap();
+    let start_amsl = alt0 + wps[0][2].as_f64().unwrap();
+    assert_eq!(
+        code(&items[0]),
+        (Some(22), Some(0), Some(2)),
+        "takeoff first"
+    );
+    assert!((alt(&items[0]) - start_amsl).abs() < 1e-9);
+    for (it, w) in items[1..=wps.len()].iter().zip(&wps) {
+        assert_eq!(code(it), (Some(16), Some(0), Some(2)));
+        assert!((alt(it) - (alt0 + w[2].as_f64().unwrap())).abs() < 1e-9);
     }
+    assert_eq!(
+        code(items.last().unwrap()),
+        (Some(21), Some(0), Some(2)),
+        "land by default"
+    );
+    assert_eq!(plan["mission"]["firmwareType"], 12, "PX4 by default");
     let home = plan["mission"]["plannedHomePosition"].as_array().unwrap();
+    let home_alt = home[2].as_f64().unwrap();
     assert!(
-        (home[2].as_f64().unwrap() - (alt0 + body["mission"]["start"][2].as_f64().unwrap())).abs()
-            < 1e-9
+        home_alt > alt0 && home_alt < start_amsl,
+        "home {home_alt} is on the ground under the start ({start_amsl} AMSL)"
     );
     assert!(
         (home[0].as_f64().unwrap() - 47.0).abs() < 0.01
@@ -78,13 +93,23 @@ async fn a_geo_referenced_plan_exports_to_qgc_plan_wpl_geojson_and_kml_with_abso
         .unwrap();
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines[0], "QGC WPL 110");
-    assert_eq!(lines.len(), wps.len() + 2);
+    assert_eq!(
+        lines.len(),
+        1 + 1 + 1 + wps.len() + 1,
+        "header, home, takeoff, waypoints, land"
+    );
     assert!(lines[1..].iter().all(|l| l.split('\t').count() == 12));
     assert!(
         lines[1].starts_with("0\t1\t0\t16\t"),
         "row 0 is home: {}",
         lines[1]
     );
+    assert!(
+        lines[2].starts_with("1\t0\t0\t22\t"),
+        "row 1 is the takeoff: {}",
+        lines[2]
+    );
+    assert!(lines.last().unwrap().contains("\t0\t0\t21\t"), "land last");
 
     let g: Value = app
         .client
@@ -149,7 +174,11 @@ async fn simplified_exports_stay_verified_and_an_impossible_simplification_is_re
         .unwrap();
     assert!(n <= 25, "{n}");
     let plan: Value = r.json().await.unwrap();
-    assert_eq!(plan["mission"]["items"].as_array().unwrap().len(), n);
+    assert_eq!(
+        plan["mission"]["items"].as_array().unwrap().len(),
+        n + 2,
+        "takeoff + {n} waypoints + land"
+    );
     let r = app
         .client
         .get(app.url(&format!("/v1/plans/{id}/path.geojson?tolerance_m=50")))
@@ -170,6 +199,59 @@ async fn simplified_exports_stay_verified_and_an_impossible_simplification_is_re
         .await
         .unwrap();
     assert_eq!(r.status().as_u16(), 422);
+    app.shutdown().await.unwrap();
+}
+
+#[tokio::test]
+async fn mission_exports_end_as_asked_target_the_chosen_firmware_and_refuse_unknown_options() {
+    let app = spawn().await;
+    let id = finished(&app, &scenario("farm-grid")).await;
+    let get = |q: String| {
+        let c = app.client.get(app.url(&format!("/v1/plans/{id}/{q}")));
+        async move { c.send().await.unwrap() }
+    };
+    for (end, last) in [("none", "16"), ("land", "21"), ("rtl", "20")] {
+        let text = get(format!("mission.waypoints?end={end}"))
+            .await
+            .text()
+            .await
+            .unwrap();
+        let row: Vec<&str> = text.lines().last().unwrap().split('\t').collect();
+        assert_eq!(row[3], last, "end={end}");
+        assert_eq!(
+            row[2],
+            if end == "rtl" { "2" } else { "0" },
+            "frame of {end}"
+        );
+        let plan: Value = get(format!("mission.plan?end={end}"))
+            .await
+            .json()
+            .await
+            .unwrap();
+        let items = plan["mission"]["items"].as_array().unwrap();
+        assert_eq!(items.last().unwrap()["command"].to_string(), last);
+        assert_eq!(items[0]["command"], 22);
+    }
+    for (fw, code) in [("px4", 12), ("ardupilot", 3)] {
+        let plan: Value = get(format!("mission.plan?firmware={fw}"))
+            .await
+            .json()
+            .await
+            .unwrap();
+        assert_eq!(plan["mission"]["firmwareType"], code, "{fw}");
+        assert_eq!(plan["mission"]["vehicleType"], 2);
+    }
+    for (q, field) in [
+        ("mission.plan?end=hover", "end"),
+        ("mission.plan?firmware=dji", "firmware"),
+        ("mission.waypoints?firmware=px4", "firmware"),
+        ("path.geojson?end=land", "end"),
+    ] {
+        let r = get(q.to_string()).await;
+        assert_eq!(r.status().as_u16(), 400, "{q}");
+        let p: Value = r.json().await.unwrap();
+        assert!(p["detail"].as_str().unwrap().contains(field), "{q}: {p}");
+    }
     app.shutdown().await.unwrap();
 }
 

@@ -6,6 +6,7 @@ use crate::api::extract::{ApiPath, ApiQuery};
 use crate::api::jobs::Job;
 use crate::api::AppState;
 use crate::export;
+use crate::export::mission::{Firmware, MissionEnd, MissionPath};
 use crate::invalid::FieldError;
 use crate::plan::PlanResult;
 use axum::extract::State;
@@ -22,6 +23,42 @@ pub struct SimplifyQuery {
     pub max_waypoints: Option<usize>,
     /// Douglas–Peucker tolerance (m); halved until the result verifies.
     pub tolerance_m: Option<f64>,
+}
+
+/// Options of `mission.waypoints`: simplification and how the mission ends.
+#[derive(Debug, Default, Deserialize, utoipa::IntoParams)]
+#[into_params(parameter_in = Query)]
+#[serde(deny_unknown_fields)]
+pub struct WaypointsQuery {
+    /// At most this many waypoints (refused with 422 if no such simplification stays verified).
+    pub max_waypoints: Option<usize>,
+    /// Douglas–Peucker tolerance (m); halved until the result verifies.
+    pub tolerance_m: Option<f64>,
+    /// After the last waypoint: `land` (default; `MAV_CMD_NAV_LAND` 21 at the goal, a vertical
+    /// descent over the last verified waypoint), `rtl` (`MAV_CMD_NAV_RETURN_TO_LAUNCH` 20: the
+    /// autopilot's own return, not checked against the terrain) or `none` (the vehicle holds over the goal).
+    #[param(inline)]
+    pub end: Option<MissionEnd>,
+}
+
+/// Options of `mission.plan`: simplification, how the mission ends, and the target autopilot.
+#[derive(Debug, Default, Deserialize, utoipa::IntoParams)]
+#[into_params(parameter_in = Query)]
+#[serde(deny_unknown_fields)]
+pub struct PlanQuery {
+    /// At most this many waypoints (refused with 422 if no such simplification stays verified).
+    pub max_waypoints: Option<usize>,
+    /// Douglas–Peucker tolerance (m); halved until the result verifies.
+    pub tolerance_m: Option<f64>,
+    /// After the last waypoint: `land` (default; `MAV_CMD_NAV_LAND` 21 at the goal, a vertical
+    /// descent over the last verified waypoint), `rtl` (`MAV_CMD_NAV_RETURN_TO_LAUNCH` 20: the
+    /// autopilot's own return, not checked against the terrain) or `none` (the vehicle holds over the goal).
+    #[param(inline)]
+    pub end: Option<MissionEnd>,
+    /// The autopilot, written as QGroundControl's `firmwareType`: `px4` (default, 12) or
+    /// `ardupilot` (3). The items are the same for both.
+    #[param(inline)]
+    pub firmware: Option<Firmware>,
 }
 
 fn finished(
@@ -42,9 +79,10 @@ fn finished(
 fn simplified(
     job: &Job,
     r: &PlanResult,
-    q: &SimplifyQuery,
+    max_waypoints: Option<usize>,
+    tolerance_m: Option<f64>,
 ) -> Result<export::Simplified, ApiError> {
-    if let Some(t) = q.tolerance_m {
+    if let Some(t) = tolerance_m {
         if !(t.is_finite() && t > 0.0 && t <= 1e4) {
             return Err(ApiError::Invalid(vec![FieldError::new(
                 "?tolerance_m",
@@ -52,7 +90,7 @@ fn simplified(
             )]));
         }
     }
-    if q.max_waypoints.is_some_and(|n| n < 2) {
+    if max_waypoints.is_some_and(|n| n < 2) {
         return Err(ApiError::Invalid(vec![FieldError::new(
             "?max_waypoints",
             "max_waypoints must be at least 2",
@@ -62,10 +100,27 @@ fn simplified(
         &job.spec.terrain,
         &job.spec.mission,
         &r.waypoints,
-        q.tolerance_m,
-        q.max_waypoints,
+        tolerance_m,
+        max_waypoints,
     )
     .map_err(|e| ApiError::Invalid(vec![FieldError::new("?max_waypoints", e)]))
+}
+
+/// The simplified path as a mission: home on the terrain under the start, ending as asked.
+fn mission_path<'a>(
+    job: &Job,
+    o: &'a crate::geo::Origin,
+    s: &'a export::Simplified,
+    end: Option<MissionEnd>,
+) -> MissionPath<'a> {
+    use crate::terrain::Terrain as _;
+    let start = s.points[0];
+    MissionPath {
+        origin: o,
+        points: &s.points,
+        ground_z: job.spec.terrain.height(start[0], start[1]),
+        end: end.unwrap_or_default(),
+    }
 }
 
 fn origin(job: &Job) -> Result<crate::geo::Origin, ApiError> {
@@ -96,8 +151,9 @@ fn file(body: String, ctype: &'static str, name: String, s: &export::Simplified)
     (h, body).into_response()
 }
 
-/// QGroundControl plan (absolute altitudes, home = start). Needs `mission.origin`.
-#[utoipa::path(get, path = "/v1/plans/{id}/mission.plan", tag = "exports", params(("id" = String, Path, description = "Job id"), SimplifyQuery),
+/// QGroundControl plan: takeoff, the waypoints, then the chosen end; absolute altitudes (frame 0),
+/// home on the ground under the start. Needs `mission.origin`.
+#[utoipa::path(get, path = "/v1/plans/{id}/mission.plan", tag = "exports", params(("id" = String, Path, description = "Job id"), PlanQuery),
     responses((status = 200, description = "QGroundControl .plan JSON", content_type = "application/json", body = Object),
               (status = 404, body = Problem, content_type = "application/problem+json"), (status = 409, description = "No result yet, or no origin", body = Problem, content_type = "application/problem+json"),
               (status = 422, description = "Simplification refused", body = Problem, content_type = "application/problem+json")))]
@@ -105,19 +161,25 @@ pub async fn qgc_plan(
     State(st): State<AppState>,
     caller: Caller,
     ApiPath(id): ApiPath<String>,
-    ApiQuery(q): ApiQuery<SimplifyQuery>,
+    ApiQuery(q): ApiQuery<PlanQuery>,
 ) -> Result<Response, ApiError> {
     let (job, r) = finished(&st, &id, &caller)?;
     let o = origin(&job)?;
-    let s = simplified(&job, &r, &q)?;
+    let s = simplified(&job, &r, q.max_waypoints, q.tolerance_m)?;
+    let m = mission_path(&job, &o, &s, q.end);
+    let plan = export::mission::qgc_plan(
+        &m,
+        q.firmware.unwrap_or_default(),
+        job.spec.vehicle.speed_mps,
+    );
     let body =
-        serde_json::to_string_pretty(&export::qgc_plan(&o, &s.points, job.spec.vehicle.speed_mps))
-            .map_err(|e| ApiError::Internal(e.to_string()))?;
+        serde_json::to_string_pretty(&plan).map_err(|e| ApiError::Internal(e.to_string()))?;
     Ok(file(body, "application/json", format!("{id}.plan"), &s))
 }
 
-/// Mission Planner / ArduPilot `QGC WPL 110` waypoints (row 0 = home). Needs `mission.origin`.
-#[utoipa::path(get, path = "/v1/plans/{id}/mission.waypoints", tag = "exports", params(("id" = String, Path, description = "Job id"), SimplifyQuery),
+/// Mission Planner / ArduPilot `QGC WPL 110` waypoints: row 0 = home (the ground under the start),
+/// then takeoff, the waypoints and the chosen end, all frame 0 (AMSL) but RTL. Needs `mission.origin`.
+#[utoipa::path(get, path = "/v1/plans/{id}/mission.waypoints", tag = "exports", params(("id" = String, Path, description = "Job id"), WaypointsQuery),
     responses((status = 200, description = "QGC WPL 110 text", content_type = "text/plain", body = String),
               (status = 404, body = Problem, content_type = "application/problem+json"), (status = 409, body = Problem, content_type = "application/problem+json"),
               (status = 422, body = Problem, content_type = "application/problem+json")))]
@@ -125,13 +187,14 @@ pub async fn waypoints(
     State(st): State<AppState>,
     caller: Caller,
     ApiPath(id): ApiPath<String>,
-    ApiQuery(q): ApiQuery<SimplifyQuery>,
+    ApiQuery(q): ApiQuery<WaypointsQuery>,
 ) -> Result<Response, ApiError> {
     let (job, r) = finished(&st, &id, &caller)?;
     let o = origin(&job)?;
-    let s = simplified(&job, &r, &q)?;
+    let s = simplified(&job, &r, q.max_waypoints, q.tolerance_m)?;
+    let text = export::mission::wpl(&mission_path(&job, &o, &s, q.end));
     Ok(file(
-        export::wpl(&o, &s.points),
+        text,
         "text/plain; charset=utf-8",
         format!("{id}.waypoints"),
         &s,
@@ -151,7 +214,7 @@ pub async fn geojson(
     ApiQuery(q): ApiQuery<SimplifyQuery>,
 ) -> Result<Response, ApiError> {
     let (job, r) = finished(&st, &id, &caller)?;
-    let s = simplified(&job, &r, &q)?;
+    let s = simplified(&job, &r, q.max_waypoints, q.tolerance_m)?;
     let props = serde_json::json!({"plan_id": id, "algorithm": r.algorithm, "seed": r.seed, "length_m": r.length_m, "feasible": s.verification.feasible,
         "min_clearance_m": s.verification.min_clearance_m, "cost": r.cost, "energy": r.energy});
     let body = serde_json::to_string(&export::geojson(job.spec.origin.as_ref(), &s.points, props))
@@ -177,7 +240,7 @@ pub async fn kml(
 ) -> Result<Response, ApiError> {
     let (job, r) = finished(&st, &id, &caller)?;
     let o = origin(&job)?;
-    let s = simplified(&job, &r, &q)?;
+    let s = simplified(&job, &r, q.max_waypoints, q.tolerance_m)?;
     let name = job
         .spec
         .name

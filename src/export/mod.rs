@@ -2,7 +2,8 @@
 //! formats ground stations load (QGroundControl `.plan`, `QGC WPL 110` `.waypoints`, GeoJSON, KML).
 //!
 //! Altitudes: every format gets absolute altitudes, `origin.alt_m + z` (AMSL, the origin's datum):
-//! QGC `frame 0` (MAV_FRAME_GLOBAL) with `AltitudeMode 2` (absolute); WPL frame 0; KML
+//! QGC `frame 0` (MAV_FRAME_GLOBAL) with `AltitudeMode 2` (absolute); WPL frame 0 (the mission
+//! items, takeoff and end included, are built once, in [`mission`]); KML
 //! `altitudeMode absolute`; GeoJSON's third coordinate with `properties.altitude_reference` naming the
 //! datum (RFC 7946 prescribes ellipsoidal heights; we state ours instead of converting with a geoid).
 
@@ -12,7 +13,8 @@ use crate::mission::Mission;
 use crate::terrain::Terrain;
 use crate::verify::{verify_polyline, Verification};
 use serde_json::{json, Value};
-use std::fmt::Write as _;
+
+pub mod mission;
 
 /// Douglas–Peucker in 3D: the vertices whose removal moves the polyline by at most `tol` metres.
 pub fn douglas_peucker(pts: &[P3], tol: f64) -> Vec<P3> {
@@ -144,45 +146,6 @@ pub fn geodetic(origin: &Origin, pts: &[P3]) -> Vec<(f64, f64, f64)> {
     pts.iter().map(|p| origin.to_wgs84(*p)).collect()
 }
 
-/// QGroundControl plan (fileType "Plan"): home = start, one MAV_CMD_NAV_WAYPOINT (16) per waypoint in
-/// the absolute frame (frame 0, AltitudeMode 2).
-pub fn qgc_plan(origin: &Origin, pts: &[P3], cruise_mps: f64) -> Value {
-    let g = geodetic(origin, pts);
-    let items: Vec<Value> = g
-        .iter()
-        .enumerate()
-        .map(|(i, (lat, lon, alt))| {
-            json!({"type": "SimpleItem", "autoContinue": true, "command": 16, "doJumpId": i + 1, "frame": 0,
-                   "params": [0, 0, 0, null, lat, lon, alt], "AltitudeMode": 2, "Altitude": alt, "AMSLAltAboveTerrain": null})
-        })
-        .collect();
-    let (hl, ho, ha) = g[0];
-    json!({
-        "fileType": "Plan", "version": 1, "groundStation": "uavplan",
-        "mission": {"version": 2, "firmwareType": 12, "vehicleType": 2, "cruiseSpeed": cruise_mps, "hoverSpeed": 5,
-                    "globalPlanAltitudeMode": 2, "plannedHomePosition": [hl, ho, ha], "items": items},
-        "geoFence": {"circles": [], "polygons": [], "version": 2},
-        "rallyPoints": {"points": [], "version": 2}
-    })
-}
-
-/// `QGC WPL 110` text: row 0 = home (the start, current = 1), then one NAV_WAYPOINT per waypoint, all
-/// frame 0 (AMSL), tab separated: INDEX CURRENT FRAME COMMAND P1 P2 P3 P4 LAT LON ALT AUTOCONTINUE.
-pub fn wpl(origin: &Origin, pts: &[P3]) -> String {
-    let g = geodetic(origin, pts);
-    let mut s = String::from("QGC WPL 110\n");
-    let (hl, ho, ha) = g[0];
-    let _ = writeln!(s, "0\t1\t0\t16\t0\t0\t0\t0\t{hl:.9}\t{ho:.9}\t{ha:.3}\t1");
-    for (i, (lat, lon, alt)) in g.iter().enumerate() {
-        let _ = writeln!(
-            s,
-            "{}\t0\t0\t16\t0\t0\t0\t0\t{lat:.9}\t{lon:.9}\t{alt:.3}\t1",
-            i + 1
-        );
-    }
-    s
-}
-
 /// GeoJSON Feature with a 3D LineString; without an origin, local coordinates marked as such.
 pub fn geojson(origin: Option<&Origin>, pts: &[P3], properties: Value) -> Value {
     let (coords, crs): (Vec<Value>, &str) = match origin {
@@ -291,52 +254,13 @@ mod tests {
     }
 
     #[test]
-    fn mission_formats_follow_their_rules_and_round_trip_coordinates() {
+    fn geojson_and_kml_round_trip_coordinates_with_absolute_altitudes() {
         let (_, _, pts) = setup();
         let o = Origin {
             lat: 48.1,
             lon: 11.5,
             alt_m: 520.0,
         };
-        let plan = qgc_plan(&o, &pts, 17.0);
-        assert_eq!(plan["fileType"], "Plan");
-        let items = plan["mission"]["items"].as_array().unwrap();
-        assert_eq!(items.len(), pts.len());
-        for (i, it) in items.iter().enumerate() {
-            assert_eq!(
-                (
-                    it["command"].as_u64(),
-                    it["frame"].as_u64(),
-                    it["AltitudeMode"].as_u64()
-                ),
-                (Some(16), Some(0), Some(2))
-            );
-            let p = it["params"].as_array().unwrap();
-            assert_eq!(p.len(), 7);
-            let q = o.to_local(
-                p[4].as_f64().unwrap(),
-                p[5].as_f64().unwrap(),
-                p[6].as_f64().unwrap(),
-            );
-            assert!(dist(&q, &pts[i]) < 1e-3, "{q:?} vs {:?}", pts[i]);
-        }
-        assert_eq!(
-            plan["mission"]["plannedHomePosition"][2].as_f64(),
-            Some(530.0)
-        );
-        let w = wpl(&o, &pts);
-        let lines: Vec<&str> = w.lines().collect();
-        assert_eq!(lines[0], "QGC WPL 110");
-        assert_eq!(lines.len(), pts.len() + 2);
-        for (k, l) in lines[1..].iter().enumerate() {
-            let f: Vec<&str> = l.split('\t').collect();
-            assert_eq!(f.len(), 12, "{l}");
-            assert_eq!(f[0], k.to_string());
-            assert_eq!(f[1], if k == 0 { "1" } else { "0" });
-            let (lat, lon): (f64, f64) = (f[8].parse().unwrap(), f[9].parse().unwrap());
-            let (el, eo, _) = o.to_wgs84(pts[k.saturating_sub(1)]);
-            assert!((lat - el).abs() < 1e-6 && (lon - eo).abs() < 1e-6);
-        }
         let g = geojson(Some(&o), &pts, json!({"length_m": 1.0}));
         assert_eq!(
             (g["type"].as_str(), g["geometry"]["type"].as_str()),

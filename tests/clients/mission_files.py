@@ -1,0 +1,240 @@
+"""Checks uavplan's mission exports with third-party readers (run by tests/clients/mission_files.sh).
+
+usage: mission_files.py BASE_URL SCENARIO.json OUT_DIR
+
+`.waypoints` files are read by pymavlink's MAVWPLoader; `.plan` files are checked against the rules of
+QGroundControl's loader. Expected coordinates come from pyproj: the service's local frame is East/North
+in the tangent plane at `mission.origin` (PROJ `topocentric`, h_0 = 0, read back at up = 0) with altitude
+`origin.alt_m + z`.
+"""
+
+import json
+import os
+import sys
+import time
+import urllib.error
+import urllib.request
+
+import pyproj
+from pymavlink import mavutil, mavwp
+
+TAKEOFF, WAYPOINT, LAND, RTL = 22, 16, 21, 20
+FRAME_GLOBAL, FRAME_MISSION = 0, 2
+END_COMMAND = {"none": WAYPOINT, "land": LAND, "rtl": RTL}
+FIRMWARE_TYPE = {"px4": 12, "ardupilot": 3}
+DEG_TOL, ALT_TOL = 1e-7, 1e-3  # MISSION_ITEM_INT carries 1e-7 degrees; the file writes millimetres
+
+
+def http(base, path, body=None):
+    """(status, content type, bytes) of a GET, or of a POST when `body` is given."""
+    data = None if body is None else json.dumps(body).encode()
+    req = urllib.request.Request(base + path, data, {"Content-Type": "application/json"})
+    try:
+        with urllib.request.urlopen(req, timeout=180) as r:
+            return r.status, r.headers.get("Content-Type", ""), r.read()
+    except urllib.error.HTTPError as e:
+        return e.code, e.headers.get("Content-Type", ""), e.read()
+
+
+def plan_job(base, scenario):
+    """Submits the scenario and returns the finished job."""
+    status, _, raw = http(base, "/v1/plans?wait=60", scenario)
+    assert status in (200, 202), (status, raw[:500])
+    job = json.loads(raw)
+    deadline = time.time() + 600
+    while job["status"] in ("queued", "running") and time.time() < deadline:
+        time.sleep(1)
+        job = json.loads(http(base, f"/v1/plans/{job['id']}")[2])
+    assert job["status"] == "succeeded", job["status"]
+    assert job["result"]["feasible"], job["result"]["verification"]
+    return job
+
+
+def expected_waypoints(origin, local):
+    """(lat, lon, alt) of each local waypoint, by PROJ."""
+    to_geo = pyproj.Transformer.from_pipeline(
+        "+proj=pipeline +step +inv +proj=topocentric +ellps=WGS84 "
+        f"+lat_0={origin['lat']} +lon_0={origin['lon']} +h_0=0 +step +inv +proj=cart +ellps=WGS84"
+    )
+    out = []
+    for x, y, z in local:
+        lon, lat, _ = to_geo.transform(x, y, 0.0)
+        out.append((lat, lon, origin["alt_m"] + z))
+    return out
+
+
+def near(got, want, what):
+    (la, lo, al), (el, eo, ea) = got, want
+    assert abs(la - el) <= DEG_TOL and abs(lo - eo) <= DEG_TOL, f"{what}: {got} vs {want}"
+    assert abs(al - ea) <= ALT_TOL, f"{what}: altitude {al} vs {ea}"
+
+
+def check_wire(w):
+    """The item survives the MAVLink wire as MISSION_ITEM_INT (what a ground station uploads)."""
+    mav = mavutil.mavlink.MAVLink(None)
+    args = [1, 1, w.seq, w.frame, w.command, w.current, w.autocontinue, w.param1, w.param2,
+            w.param3, w.param4, round(w.x * 1e7), round(w.y * 1e7), w.z]
+    if mavutil.mavlink20():
+        args.append(mavutil.mavlink.MAV_MISSION_TYPE_MISSION)
+    msg = mavutil.mavlink.MAVLink_mission_item_int_message(*args)
+    back = mav.decode(bytearray(msg.pack(mav)))
+    assert (back.command, back.frame, back.seq) == (w.command, w.frame, w.seq)
+    assert abs(back.x / 1e7 - w.x) <= DEG_TOL and abs(back.y / 1e7 - w.y) <= DEG_TOL
+
+
+def check_waypoints_file(path, end, expected):
+    loader = mavwp.MAVWPLoader()
+    n = loader.load(path)
+    items = [loader.wp(i) for i in range(n)]
+    assert n == 2 + len(expected) + (end != "none"), (n, len(expected), end)
+    assert [w.seq for w in items] == list(range(n))
+    assert all(w.autocontinue == 1 for w in items)
+    home, takeoff = items[0], items[1]
+    assert (home.command, home.current, home.frame) == (WAYPOINT, 1, FRAME_GLOBAL), home
+    assert abs(home.x - expected[0][0]) <= DEG_TOL and abs(home.y - expected[0][1]) <= DEG_TOL
+    assert home.z < expected[0][2], f"home {home.z} must be on the ground below the start {expected[0][2]}"
+    assert takeoff.command == TAKEOFF, f"item 1 is command {takeoff.command}, not NAV_TAKEOFF"
+    wps = items[2:2 + len(expected)]
+    assert takeoff.frame == wps[0].frame == FRAME_GLOBAL, "takeoff in the waypoints' frame"
+    near((takeoff.x, takeoff.y, takeoff.z), expected[0], "takeoff")
+    for k, (w, e) in enumerate(zip(wps, expected)):
+        assert (w.command, w.frame, w.current) == (WAYPOINT, FRAME_GLOBAL, 0), (k, w)
+        near((w.x, w.y, w.z), e, f"waypoint {k}")
+    last = items[-1]
+    assert last.command == END_COMMAND[end], (end, last)
+    if end == "land":
+        assert last.frame == FRAME_GLOBAL
+        near((last.x, last.y, last.z), expected[-1], "land")
+    if end == "rtl":
+        assert last.frame == FRAME_MISSION
+    for w in items:
+        check_wire(w)
+    return n
+
+
+def is_double(v, null_ok=True):
+    """QJsonValue::Double, or Null where JsonHelper::validateKeyTypes reads Null as NaN."""
+    return (type(v) in (int, float)) or (null_ok and v is None)
+
+
+def validate_keys(obj, rules, where):
+    """QGroundControl's JsonHelper::validateKeys: required keys present, present keys typed."""
+    types = {"String": lambda v: isinstance(v, str), "Double": is_double,
+             "Bool": lambda v: isinstance(v, bool), "Array": lambda v: isinstance(v, list),
+             "Object": lambda v: isinstance(v, dict)}
+    for key, kind, required in rules:
+        assert key in obj or not required, f"{where}: required key {key} missing"
+        if key in obj:
+            assert types[kind](obj[key]), f"{where}: {key} must be {kind}, is {obj[key]!r}"
+
+
+def check_plan_loads_in_qgc(plan):
+    """The checks QGroundControl makes when it opens a .plan file."""
+    validate_keys(plan, [("groundStation", "String", True), ("fileType", "String", True),
+                         ("version", "Double", True)], "plan")
+    assert plan["fileType"] == "Plan" and plan["version"] == 1, "QGC reads Plan version 1 only"
+    validate_keys(plan, [("mission", "Object", True), ("geoFence", "Object", True),
+                         ("rallyPoints", "Object", True)], "plan")
+    m = plan["mission"]
+    assert m.get("version") == 2, "mission version 2"
+    validate_keys(m, [("plannedHomePosition", "Array", True), ("items", "Array", True),
+                      ("firmwareType", "Double", True), ("vehicleType", "Double", False),
+                      ("cruiseSpeed", "Double", False), ("hoverSpeed", "Double", False),
+                      ("globalPlanAltitudeMode", "Double", False)], "mission")
+    home = m["plannedHomePosition"]
+    assert len(home) == 3 and all(is_double(v, False) for v in home), home
+    assert -90 <= home[0] <= 90 and -180 <= home[1] <= 180
+    jump_ids = []
+    for i, it in enumerate(m["items"]):
+        where = f"item {i}"
+        assert isinstance(it, dict), where
+        validate_keys(it, [("type", "String", True)], where)
+        assert it["type"] == "SimpleItem", f"{where}: type {it['type']}"
+        validate_keys(it, [("frame", "Double", True), ("command", "Double", True),
+                           ("params", "Array", True), ("autoContinue", "Bool", True),
+                           ("doJumpId", "Double", False)], where)
+        assert len(it["params"]) == 7, f"{where}: params must contain 7 values"
+        assert all(is_double(p) for p in it["params"]), f"{where}: params double or null"
+        if any(k in it for k in ("AltitudeMode", "Altitude", "AMSLAltAboveTerrain")):
+            validate_keys(it, [("AltitudeMode", "Double", True), ("Altitude", "Double", True),
+                               ("AMSLAltAboveTerrain", "Double", True)], where)
+            assert it["AltitudeMode"] in range(6), f"{where}: AltitudeMode {it['AltitudeMode']}"
+        jump_ids.append(it.get("doJumpId"))
+    assert all(j is not None for j in jump_ids) and jump_ids == sorted(set(jump_ids)), jump_ids
+    assert jump_ids[0] >= 1, "doJumpId 0 is home's"
+    fence, rally = plan["geoFence"], plan["rallyPoints"]
+    assert isinstance(fence.get("circles"), list) and isinstance(fence.get("polygons"), list)
+    assert isinstance(rally.get("points"), list) and "version" in fence and "version" in rally
+
+
+def check_plan_content(plan, firmware, end, expected, speed):
+    m = plan["mission"]
+    assert (m["firmwareType"], m["vehicleType"]) == (FIRMWARE_TYPE[firmware], 2), firmware
+    assert m["cruiseSpeed"] == m["hoverSpeed"] > 0, "QGC times multirotor missions with hoverSpeed"
+    assert speed is None or m["cruiseSpeed"] == speed, (m["cruiseSpeed"], speed)
+    home = m["plannedHomePosition"]
+    assert abs(home[0] - expected[0][0]) <= DEG_TOL and abs(home[1] - expected[0][1]) <= DEG_TOL
+    assert home[2] < expected[0][2], "home is on the ground below the start"
+    items = m["items"]
+    assert len(items) == 1 + len(expected) + (end != "none")
+    pos = lambda it: tuple(it["params"][4:7])  # noqa: E731
+    takeoff, wps, last = items[0], items[1:1 + len(expected)], items[-1]
+    assert (takeoff["command"], takeoff["frame"]) == (TAKEOFF, FRAME_GLOBAL), takeoff
+    near(pos(takeoff), expected[0], "takeoff")
+    for k, (it, e) in enumerate(zip(wps, expected)):
+        assert (it["command"], it["frame"], it["AltitudeMode"]) == (WAYPOINT, FRAME_GLOBAL, 2), it
+        assert it["Altitude"] == it["params"][6]
+        near(pos(it), e, f"plan waypoint {k}")
+    assert takeoff["AltitudeMode"] == wps[0]["AltitudeMode"] and takeoff["Altitude"] == wps[0]["Altitude"]
+    assert last["command"] == END_COMMAND[end], (end, last)
+
+
+def fetch(base, path, out_dir, name):
+    status, ctype, raw = http(base, path)
+    assert status == 200, (path, status, raw[:300])
+    with open(os.path.join(out_dir, name), "wb") as f:
+        f.write(raw)
+    return os.path.join(out_dir, name), raw
+
+
+def check_bad_option(base, path, field):
+    status, ctype, raw = http(base, path)
+    assert status == 400 and ctype.startswith("application/problem+json"), (path, status, ctype)
+    assert field in json.loads(raw)["detail"], raw
+
+
+def main(base, scenario_path, out_dir):
+    with open(scenario_path) as f:
+        scenario = json.load(f)
+    job = plan_job(base, scenario)
+    jid, origin = job["id"], scenario["mission"]["origin"]
+    expected = expected_waypoints(origin, job["result"]["waypoints"])
+    speed = scenario.get("vehicle", {}).get("speed_mps")  # None: the service's default
+    prefix = f"/v1/plans/{jid}"
+    for end in ("none", "land", "rtl"):
+        path, raw = fetch(base, f"{prefix}/mission.waypoints?end={end}", out_dir, f"farm-grid-{end}.waypoints")
+        n = check_waypoints_file(path, end, expected)
+        print(f"pymavlink {path}: {n} items, item 1 = NAV_TAKEOFF, last = {END_COMMAND[end]}")
+        if end == "land":
+            assert fetch(base, f"{prefix}/mission.waypoints", out_dir, "farm-grid.waypoints")[1] == raw, \
+                "the default end is land"
+    for firmware in ("px4", "ardupilot"):
+        for end in ("land", "rtl"):
+            path, raw = fetch(base, f"{prefix}/mission.plan?firmware={firmware}&end={end}", out_dir,
+                              f"farm-grid-{firmware}-{end}.plan")
+            plan = json.loads(raw)
+            check_plan_loads_in_qgc(plan)
+            check_plan_content(plan, firmware, end, expected, speed)
+            print(f"QGC rules {path}: {len(plan['mission']['items'])} items, firmwareType "
+                  f"{plan['mission']['firmwareType']}")
+    default = json.loads(fetch(base, f"{prefix}/mission.plan", out_dir, "farm-grid.plan")[1])
+    assert default == json.loads(open(os.path.join(out_dir, "farm-grid-px4-land.plan")).read()), \
+        "the defaults are firmware=px4, end=land"
+    check_bad_option(base, f"{prefix}/mission.waypoints?end=hover", "end")
+    check_bad_option(base, f"{prefix}/mission.plan?firmware=dji", "firmware")
+    check_bad_option(base, f"{prefix}/mission.waypoints?firmware=px4", "firmware")
+    print(f"mission files: {len(expected)} waypoints checked against pyproj in every file")
+
+
+if __name__ == "__main__":
+    main(*sys.argv[1:4])

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Loads the service's mission exports with parsers nobody here wrote:
+#   - `.waypoints` (QGC WPL 110) with pymavlink's MAVWPLoader (ArduPilot's / MAVProxy's reader), for
+#     each `?end=none|land|rtl`: item 1 is NAV_TAKEOFF (22), the last item matches `end`, and every
+#     waypoint's frame, latitude, longitude and altitude match the job's local waypoints converted by
+#     pyproj (PROJ's topocentric conversion), not by our own code;
+#   - `.plan` (QGroundControl) for `?firmware=px4|ardupilot`, checked by the rules of QGroundControl's
+#     loader (PlanMasterController / MissionController::_loadJsonMissionFileV2 / MissionItem::load /
+#     SimpleMissionItem::load), and the same takeoff/waypoints/end content.
+#
+#   bash tests/clients/mission_files.sh [OUT_DIR]     # default OUT_DIR: target/clients
+#
+# The server runs from target/release/uavplan (built if missing) on a free loopback port with the
+# memory store, and plans examples/scenarios/farm-grid.json. Installs pymavlink and pyproj from PyPI
+# at the pinned versions. The downloaded files are kept in OUT_DIR.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+
+OUT=${1:-target/clients}
+PINS=("pymavlink==2.4.50" "pyproj==3.7.2")
+for pin in "${PINS[@]}"; do
+  name=${pin%%==*} version=${pin##*==}
+  if ! python3 -c "import importlib.metadata as m, sys; sys.exit(m.version('$name') != '$version')" 2>/dev/null; then
+    python3 -m pip install --quiet --disable-pip-version-check "$pin"
+  fi
+done
+[[ -x target/release/uavplan ]] || cargo build --release --locked --bin uavplan
+
+PORT=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])')
+BASE="http://127.0.0.1:$PORT"
+mkdir -p "$OUT"
+UAVPLAN_STORE=memory UAVPLAN_LOG_FILTER=warn \
+  target/release/uavplan serve --bind "127.0.0.1:$PORT" 2>"$OUT/server.log" &
+SERVER=$!
+trap 'kill $SERVER 2>/dev/null || true' EXIT
+for _ in $(seq 100); do
+  curl -fs "$BASE/livez" >/dev/null && break
+  sleep 0.1
+done
+
+python3 tests/clients/mission_files.py "$BASE" examples/scenarios/farm-grid.json "$OUT"
+kill -0 $SERVER
