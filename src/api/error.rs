@@ -38,6 +38,8 @@ pub enum ApiError {
     UnsupportedMediaType(String),
     /// 413: body over the configured size.
     TooLarge(usize),
+    /// 413: a terrain file over `max_terrain_bytes`.
+    TerrainTooLarge(usize),
     /// 422: JSON of the wrong shape (unknown field, wrong type).
     BadShape(String),
     /// 422: values that fail validation.
@@ -85,7 +87,7 @@ impl ApiError {
                 "unsupported_media_type",
                 "Unsupported media type",
             ),
-            Self::TooLarge(_) => (
+            Self::TooLarge(_) | Self::TerrainTooLarge(_) => (
                 StatusCode::PAYLOAD_TOO_LARGE,
                 "body_too_large",
                 "Request body too large",
@@ -154,6 +156,10 @@ impl ApiError {
             }
             Self::TooLarge(n) => (
                 format!("the request body exceeds the limit max_body_bytes = {n}"),
+                vec![],
+            ),
+            Self::TerrainTooLarge(n) => (
+                format!("the terrain file exceeds the limit max_terrain_bytes = {n}"),
                 vec![],
             ),
             Self::Internal(_) => (

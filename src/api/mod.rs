@@ -188,7 +188,15 @@ pub fn app(state: AppState) -> Router {
     let streaming = Router::new()
         .route("/v1/plans/{id}/events", get(routes::events::events))
         .route_layer(key.clone());
-    let mut protected = Router::new()
+    // Uploads get their own body limit (DEM files are larger than JSON requests).
+    let upload_limit = s.max_terrain_bytes;
+    let uploads = Router::new()
+        .route("/v1/terrains", post(routes::terrains::upload))
+        .layer(DefaultBodyLimit::max(upload_limit))
+        .layer(axum::Extension(routes::terrains::TerrainLimit(
+            upload_limit,
+        )));
+    let protected = Router::new()
         .route(
             "/v1/plans",
             post(routes::plans::submit)
@@ -210,9 +218,15 @@ pub fn app(state: AppState) -> Router {
         .route("/v1/plans/{id}/path.geojson", get(routes::exports::geojson))
         .route("/v1/plans/{id}/path.kml", get(routes::exports::kml))
         .route("/v1/plans/{id}/plot.svg", get(routes::exports::plot))
+        .route("/v1/terrains", get(routes::terrains::list))
+        .route(
+            "/v1/terrains/{id}",
+            get(routes::terrains::get).delete(routes::terrains::delete),
+        )
         .route("/v1/examples", get(routes::meta::examples))
         .route("/v1/algorithms", get(routes::meta::algorithms))
         .route("/v1/limits", get(routes::meta::limits));
+    let mut protected = protected.merge(uploads);
     if s.admin_bind.is_empty() {
         protected = protected.route("/metrics", get(routes::meta::metrics));
     }

@@ -4,14 +4,15 @@
 
 use super::error::Problem;
 use super::jobs::{JobLinks, JobStatus, JobView, Progress};
-use super::routes::{events, exports, meta, plans};
+use super::routes::{events, exports, meta, plans, terrains};
 use crate::cost::{CostTerms, PenaltyMode};
 use crate::energy::{Energy, Vehicle};
 use crate::geo::Origin;
 use crate::invalid::FieldError;
 use crate::plan::{PlanResult, StageReport};
 use crate::scenario::{
-    CostDto, Limits, MissionDto, PeakDto, PipelineDto, PlanRequest, PlannerDto, TerrainDto,
+    CostDto, GeoPoint, Limits, MissionDto, MissionPoint, PeakDto, PipelineDto, PlanRequest,
+    PlannerDto, TerrainDto,
 };
 use crate::verify::Verification;
 use axum::Json;
@@ -89,10 +90,10 @@ impl Modify for Security {
 #[derive(OpenApi)]
 #[openapi(
     info(title = "uavplan", description = "3D path planning for agricultural UAVs over terrain: submit a mission, watch the optimizer converge, fetch a verified waypoint polyline with its cost and energy.", license(name = "MIT OR Apache-2.0")),
-    paths(plans::submit, plans::get, plans::cancel, plans::delete, events::events, exports::qgc_plan, exports::waypoints, exports::geojson, exports::kml, exports::plot, meta::viewer, meta::examples, meta::algorithms, meta::limits, meta::livez, meta::readyz, meta::metrics),
-    components(schemas(Origin, PlanRequest, TerrainDto, PeakDto, MissionDto, PlannerDto, PipelineDto, CostDto, PenaltyMode, Vehicle, JobView, JobStatus, JobLinks, Progress, PlanResult, StageReport, CostTerms, Energy, Verification, Problem, FieldError, Limits, meta::AlgorithmInfo, meta::LimitsView)),
+    paths(plans::submit, plans::get, plans::cancel, plans::delete, events::events, exports::qgc_plan, exports::waypoints, exports::geojson, exports::kml, exports::plot, terrains::upload, terrains::list, terrains::get, terrains::delete, meta::viewer, meta::examples, meta::algorithms, meta::limits, meta::livez, meta::readyz, meta::metrics),
+    components(schemas(Origin, PlanRequest, TerrainDto, PeakDto, MissionDto, MissionPoint, GeoPoint, PlannerDto, PipelineDto, CostDto, PenaltyMode, Vehicle, JobView, JobStatus, JobLinks, Progress, PlanResult, StageReport, CostTerms, Energy, Verification, Problem, FieldError, Limits, meta::AlgorithmInfo, meta::LimitsView)),
     modifiers(&Security),
-    tags((name = "plans", description = "Planning jobs"), (name = "exports", description = "Ground-station missions, GeoJSON/KML and plots of a finished plan"), (name = "meta", description = "Discovery and operations"))
+    tags((name = "plans", description = "Planning jobs"), (name = "exports", description = "Ground-station missions, GeoJSON/KML and plots of a finished plan"), (name = "terrains", description = "Stored DEM files (GeoTIFF, Esri ASCII) to plan over"), (name = "meta", description = "Discovery and operations"))
 )]
 pub struct ApiDoc;
 

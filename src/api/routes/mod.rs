@@ -4,6 +4,7 @@ pub mod events;
 pub mod exports;
 pub mod meta;
 pub mod plans;
+pub mod terrains;
 
 use crate::api::auth::Caller;
 use crate::api::error::ApiError;

@@ -47,6 +47,33 @@ fn wait_from(q: &SubmitQuery, headers: &HeaderMap, max: f64) -> Result<Option<Du
     }
 }
 
+/// Validates the request; over a stored terrain on the blocking pool, since its raster may have to
+/// be parsed first.
+async fn parse(
+    st: &AppState,
+    req: &PlanRequest,
+    caller: &Caller,
+) -> Result<Result<crate::scenario::PlanSpec, crate::scenario::Rejection>, ApiError> {
+    let limits = st.jobs.settings().limits;
+    if !matches!(req.terrain, crate::scenario::TerrainDto::Stored { .. }) {
+        return Ok(req.into_spec(&limits));
+    }
+    let (terrains, req, owner) = (
+        st.terrains.clone(),
+        req.clone(),
+        caller.tenant().unwrap_or("").to_string(),
+    );
+    tokio::task::spawn_blocking(move || {
+        let lookup = crate::api::terrains::TenantTerrains {
+            terrains: &terrains,
+            owner: &owner,
+        };
+        req.into_spec_with(&limits, &lookup)
+    })
+    .await
+    .map_err(|e| ApiError::Internal(e.to_string()))
+}
+
 async fn wait_done(job: &Job, d: Duration) {
     let mut rx = job.subscribe();
     let _ = tokio::time::timeout(d, async {
@@ -90,7 +117,7 @@ pub async fn submit(
     ApiJson(req): ApiJson<PlanRequest>,
 ) -> Result<Response, ApiError> {
     let wait = wait_from(&q, &headers, st.jobs.settings().max_wait_s)?;
-    let spec = req.into_spec(&st.jobs.settings().limits).map_err(|r| {
+    let spec = parse(&st, &req, &caller).await?.map_err(|r| {
         st.jobs
             .metrics
             .rejected(if r.limit_exceeded { "limit" } else { "invalid" });

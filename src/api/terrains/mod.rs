@@ -158,15 +158,16 @@ impl Terrains {
         self.store.delete(owner, id)
     }
 
-    /// `owner`'s terrain `id` as a raster under the box ceiling `ceiling_m`, parsed once and then
-    /// cached (blocking). None when there is no such terrain.
+    /// `owner`'s terrain `id` as a raster under the box ceiling `ceiling_m` (None:
+    /// [`DEFAULT_HEADROOM_M`] above its highest point), parsed once and then cached (blocking). None
+    /// when there is no such terrain.
     pub fn raster(
         &self,
         owner: &str,
         id: &str,
-        ceiling_m: f64,
+        ceiling_m: Option<f64>,
     ) -> Result<Option<Arc<Raster>>, TerrainError> {
-        let key = ceiling_m.to_bits();
+        let key = ceiling_m.map_or(u64::MAX, f64::to_bits);
         if let Some(r) = self.cached(owner, id, key) {
             return Ok(Some(r));
         }
@@ -174,6 +175,8 @@ impl Terrains {
         else {
             return Ok(None);
         };
+        let top = meta["height_range_m"][1].as_f64().unwrap_or(0.0);
+        let ceiling_m = ceiling_m.unwrap_or(top + DEFAULT_HEADROOM_M);
         let crs = meta
             .get("crs")
             .and_then(Value::as_str)
@@ -205,6 +208,26 @@ impl Terrains {
         &self,
     ) -> std::sync::MutexGuard<'_, VecDeque<(String, String, u64, Arc<Raster>)>> {
         self.cache.lock().unwrap_or_else(|p| p.into_inner())
+    }
+}
+
+/// The stored terrains of one tenant, as the request parser looks them up (blocking).
+pub struct TenantTerrains<'a> {
+    /// The service.
+    pub terrains: &'a Terrains,
+    /// The tenant ("" with auth off).
+    pub owner: &'a str,
+}
+
+impl crate::scenario::TerrainLookup for TenantTerrains<'_> {
+    fn raster(&self, id: &str, max_altitude_m: Option<f64>) -> Result<Arc<Raster>, String> {
+        match self.terrains.raster(self.owner, id, max_altitude_m) {
+            Ok(Some(r)) => Ok(r),
+            Ok(None) => Err(format!(
+                "no stored terrain {id} for this tenant (upload it with POST /v1/terrains)"
+            )),
+            Err(e) => Err(format!("stored terrain {id}: {e}")),
+        }
     }
 }
 
