@@ -15,6 +15,8 @@ use crate::scenario::{
 };
 use crate::verify::Verification;
 use axum::Json;
+use utoipa::openapi::extensions::Extensions;
+use utoipa::openapi::link::LinkBuilder;
 use utoipa::openapi::path::ParameterIn;
 use utoipa::openapi::security::{HttpAuthScheme, HttpBuilder, SecurityRequirement, SecurityScheme};
 use utoipa::openapi::{ContentBuilder, Ref, RefOr, ResponseBuilder};
@@ -63,7 +65,7 @@ impl Modify for Security {
                         .or_insert_with(|| {
                             RefOr::T(
                                 ResponseBuilder::new()
-                                    .description("A path or query parameter that does not parse")
+                                    .description("A path or query parameter that does not parse, or a query value out of its documented range (`bad_parameter`)")
                                     .content("application/problem+json", problem.clone())
                                     .build(),
                             )
@@ -85,13 +87,59 @@ impl Modify for Security {
     }
 }
 
+/// OpenAPI links from a submit's answer (200 or 202) to every operation on the job, with `id` taken
+/// from the answer's body: what lets a client (and schemathesis's stateful phase) follow a submit.
+struct Links;
+
+impl Modify for Links {
+    fn modify(&self, api: &mut utoipa::openapi::OpenApi) {
+        let targets = [
+            ("get", "Read the job"),
+            ("cancel", "Cancel the job"),
+            ("delete", "Cancel the job"),
+            ("events", "Follow the job's progress"),
+            ("geojson", "The path as GeoJSON"),
+            ("kml", "The path as KML"),
+            ("qgc_plan", "The QGroundControl mission"),
+            ("waypoints", "The Mission Planner waypoints"),
+            ("plot", "An SVG plot"),
+        ];
+        let Some(submit) = api
+            .paths
+            .paths
+            .get_mut("/v1/plans")
+            .and_then(|p| p.post.as_mut())
+        else {
+            return;
+        };
+        for status in ["200", "202"] {
+            let Some(RefOr::T(r)) = submit.responses.responses.get_mut(status) else {
+                continue;
+            };
+            for (op, what) in targets {
+                // utoipa 5.5 serialises `Link::operation_id` as `operation_id` (its `Link` lacks the
+                // camelCase renaming), which is no Link Object field: `operationId` goes in through
+                // the link's flattened extension map instead.
+                let mut id = Extensions::default();
+                id.insert("operationId".into(), op.into());
+                let link = LinkBuilder::new()
+                    .parameter("id", "$response.body#/id")
+                    .description(what)
+                    .extensions(Some(id))
+                    .build();
+                r.links.insert(op.to_string(), RefOr::T(link));
+            }
+        }
+    }
+}
+
 /// The API description.
 #[derive(OpenApi)]
 #[openapi(
     info(title = "uavplan", description = "3D path planning for agricultural UAVs over terrain: submit a mission, watch the optimizer converge, fetch a verified waypoint polyline with its cost and energy.", license(name = "MIT OR Apache-2.0")),
     paths(plans::submit, plans::get, plans::cancel, plans::delete, events::events, exports::qgc_plan, exports::waypoints, exports::geojson, exports::kml, exports::plot, meta::viewer, meta::examples, meta::algorithms, meta::limits, meta::livez, meta::readyz, meta::metrics),
     components(schemas(Origin, PlanRequest, TerrainDto, PeakDto, MissionDto, PlannerDto, PipelineDto, CostDto, PenaltyMode, Vehicle, JobView, JobStatus, JobLinks, Progress, PlanResult, StageReport, CostTerms, Energy, Verification, Problem, FieldError, Limits, meta::AlgorithmInfo, meta::LimitsView)),
-    modifiers(&Security),
+    modifiers(&Security, &Links),
     tags((name = "plans", description = "Planning jobs"), (name = "exports", description = "Ground-station missions, GeoJSON/KML and plots of a finished plan"), (name = "meta", description = "Discovery and operations"))
 )]
 pub struct ApiDoc;

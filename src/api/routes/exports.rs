@@ -16,11 +16,14 @@ use std::sync::Arc;
 
 /// Waypoint simplification for exports (the simplified polyline is re-verified on the exact terrain).
 #[derive(Debug, Default, Deserialize, utoipa::IntoParams)]
+#[into_params(parameter_in = Query)]
 #[serde(deny_unknown_fields)]
 pub struct SimplifyQuery {
-    /// At most this many waypoints (refused with 422 if no such simplification stays verified).
+    /// At most this many waypoints, at least 2 (refused with 422 if no such simplification stays verified).
+    #[param(minimum = 2)]
     pub max_waypoints: Option<usize>,
-    /// Douglas–Peucker tolerance (m); halved until the result verifies.
+    /// Douglas–Peucker tolerance (m), in (0, 10000]; halved until the result verifies.
+    #[param(exclusive_minimum = 0, maximum = 10000)]
     pub tolerance_m: Option<f64>,
 }
 
@@ -46,17 +49,15 @@ fn simplified(
 ) -> Result<export::Simplified, ApiError> {
     if let Some(t) = q.tolerance_m {
         if !(t.is_finite() && t > 0.0 && t <= 1e4) {
-            return Err(ApiError::Invalid(vec![FieldError::new(
-                "?tolerance_m",
-                format!("tolerance_m = {t} must be in (0, 10000]"),
-            )]));
+            return Err(ApiError::BadParameter(format!(
+                "tolerance_m = {t} must be in (0, 10000]"
+            )));
         }
     }
     if q.max_waypoints.is_some_and(|n| n < 2) {
-        return Err(ApiError::Invalid(vec![FieldError::new(
-            "?max_waypoints",
-            "max_waypoints must be at least 2",
-        )]));
+        return Err(ApiError::BadParameter(
+            "max_waypoints must be at least 2".into(),
+        ));
     }
     export::simplify(
         &job.spec.terrain,
@@ -193,10 +194,12 @@ pub async fn kml(
 
 /// Which plot.
 #[derive(Debug, Deserialize, utoipa::IntoParams)]
+#[into_params(parameter_in = Query)]
 #[serde(deny_unknown_fields)]
 pub struct PlotQuery {
     /// `top` (terrain contours with the path), `profile` (altitude over the terrain under the path,
     /// with the clearance band) or `convergence` (best cost per iteration).
+    #[param(pattern = "^(top|profile|convergence)$")]
     pub view: Option<String>,
 }
 

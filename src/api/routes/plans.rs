@@ -17,10 +17,12 @@ use std::time::Duration;
 
 /// Query of `POST /v1/plans`.
 #[derive(Debug, Deserialize, utoipa::IntoParams)]
+#[into_params(parameter_in = Query)]
 #[serde(deny_unknown_fields)]
 pub struct SubmitQuery {
-    /// Wait up to this many seconds for the job to finish: 200 with the finished job, else 202.
-    /// Same as the header `Prefer: wait=N`.
+    /// Wait up to this many seconds (0 to `max_wait_s`, see `GET /v1/limits`) for the job to finish:
+    /// 200 with the finished job, else 202. Same as the header `Prefer: wait=N`.
+    #[param(minimum = 0)]
     pub wait: Option<f64>,
 }
 
@@ -75,10 +77,10 @@ async fn wait_done(job: &Job, d: Duration) {
     responses(
         (status = 202, description = "Queued (or still running after `wait`)", body = JobView),
         (status = 200, description = "Finished within `wait`", body = JobView),
-        (status = 400, description = "Malformed JSON or bad `wait`", body = Problem, content_type = "application/problem+json"),
+        (status = 400, description = "Malformed JSON (`malformed_json`, `errors` says where parsing stopped), or a `wait` that does not parse or is out of range (`bad_parameter`)", body = Problem, content_type = "application/problem+json"),
         (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
         (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 422, description = "Invalid values, a limit exceeded, or an Idempotency-Key reused for another request", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "JSON of the wrong shape or invalid values (`invalid_request`), a limit exceeded (`limit_exceeded`), both with `errors`; or an Idempotency-Key reused for another request", body = Problem, content_type = "application/problem+json"),
         (status = 429, description = "Submit rate per client exceeded (see Retry-After)", body = Problem, content_type = "application/problem+json"),
         (status = 503, description = "Queue full or shutting down (see Retry-After)", body = Problem, content_type = "application/problem+json"),
     ))]
