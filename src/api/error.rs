@@ -24,7 +24,8 @@ pub struct Problem {
     /// The request id (`x-request-id`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub request_id: Option<String>,
-    /// Invalid fields, for validation problems.
+    /// Where the request body is wrong, as `{pointer, detail}`: every 4xx about the body (malformed,
+    /// too large, wrong shape, invalid values, limits) has at least one.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub errors: Vec<FieldError>,
 }
@@ -32,19 +33,19 @@ pub struct Problem {
 /// Every way a request can fail.
 #[derive(Debug)]
 pub enum ApiError {
-    /// 400: the body is not JSON.
-    MalformedJson(String),
+    /// 400: the body is not JSON (the pointer says where parsing stopped).
+    MalformedJson(FieldError),
     /// 415: wrong content type.
     UnsupportedMediaType(String),
     /// 413: body over the configured size.
     TooLarge(usize),
-    /// 422: JSON of the wrong shape (unknown field, wrong type).
-    BadShape(String),
+    /// 422: JSON of the wrong shape (missing or unknown member, wrong type), at a pointer.
+    BadShape(FieldError),
     /// 422: values that fail validation.
     Invalid(Vec<FieldError>),
     /// 422: a configured limit was exceeded.
     LimitExceeded(Vec<FieldError>),
-    /// 400: a bad query parameter or header.
+    /// 400: a query parameter that does not parse or is out of range, or a bad path or header.
     BadParameter(String),
     /// 422: an `Idempotency-Key` reused for a different request.
     IdempotencyKeyReused(String),
@@ -144,25 +145,22 @@ impl ApiError {
     pub fn problem(&self) -> Problem {
         let (status, code, title) = self.parts();
         let (detail, errors) = match self {
-            Self::Invalid(e) | Self::LimitExceeded(e) => {
-                let d = if e.len() == 1 {
-                    format!("{}: {}", e[0].pointer, e[0].detail)
-                } else {
-                    format!("{} fields failed validation", e.len())
-                };
-                (d, e.clone())
+            Self::Invalid(e) | Self::LimitExceeded(e) => (summary(e), e.clone()),
+            Self::MalformedJson(e) | Self::BadShape(e) => {
+                (summary(std::slice::from_ref(e)), vec![e.clone()])
             }
-            Self::TooLarge(n) => (
-                format!("the request body exceeds the limit max_body_bytes = {n}"),
-                vec![],
-            ),
+            Self::TooLarge(n) => {
+                let e = FieldError::new(
+                    "#",
+                    format!("the request body exceeds the limit max_body_bytes = {n}"),
+                );
+                (e.detail.clone(), vec![e])
+            }
             Self::Internal(_) => (
                 "something went wrong; the request id identifies it in the logs".into(),
                 vec![],
             ),
-            Self::MalformedJson(d)
-            | Self::UnsupportedMediaType(d)
-            | Self::BadShape(d)
+            Self::UnsupportedMediaType(d)
             | Self::BadParameter(d)
             | Self::IdempotencyKeyReused(d)
             | Self::NotFound(d)
@@ -181,6 +179,16 @@ impl ApiError {
             request_id: None,
             errors,
         }
+    }
+}
+
+/// One line for `detail`: the one error (prefixed by its pointer unless that is the whole body), or
+/// how many there are.
+fn summary(errors: &[FieldError]) -> String {
+    match errors {
+        [e] if e.pointer == "#" => e.detail.clone(),
+        [e] => format!("{}: {}", e.pointer, e.detail),
+        _ => format!("{} fields failed validation", errors.len()),
     }
 }
 

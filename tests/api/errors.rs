@@ -301,3 +301,162 @@ async fn a_query_or_path_parameter_that_does_not_parse_is_a_400_problem_naming_i
     assert_eq!(problem(r).await.0, 400, "a path that is not UTF-8");
     app.shutdown().await.unwrap();
 }
+
+/// Posts `body` as JSON text: the problem's status, the whole document, and its one field error.
+async fn body_problem(app: &TestApp, body: &str) -> (u16, Value, (String, String)) {
+    let r = app
+        .client
+        .post(app.url("/v1/plans"))
+        .header("content-type", "application/json")
+        .body(body.to_string())
+        .send()
+        .await
+        .unwrap();
+    let (s, v) = problem(r).await;
+    let errors = v["errors"].as_array().cloned().unwrap_or_default();
+    assert_eq!(errors.len(), 1, "one {{pointer, detail}}: {v}");
+    let e = (
+        errors[0]["pointer"].as_str().unwrap().to_string(),
+        errors[0]["detail"].as_str().unwrap().to_string(),
+    );
+    for rust in [
+        "PlanRequest",
+        "MissionDto",
+        "TerrainDto",
+        "struct",
+        "f64",
+        "usize",
+        "sequence",
+    ] {
+        assert!(!v.to_string().contains(rust), "a Rust name ({rust}) in {v}");
+    }
+    (s, v, e)
+}
+
+#[tokio::test]
+async fn an_empty_object_is_422_pointing_at_the_first_missing_member() {
+    let app = spawn().await;
+    let (s, v, e) = body_problem(&app, "{}").await;
+    assert_eq!((s, v["code"].as_str()), (422, Some("invalid_request")));
+    assert_eq!(e, ("#/terrain".into(), "terrain is required".into()));
+}
+
+#[tokio::test]
+async fn an_array_body_is_422_saying_the_body_must_be_a_json_object() {
+    let app = spawn().await;
+    for body in ["[]", "[1, 2]", "7", "\"plan\""] {
+        let (s, _, e) = body_problem(&app, body).await;
+        assert_eq!(s, 422, "{body}");
+        assert_eq!(
+            e,
+            ("#".into(), "the request body must be a JSON object".into()),
+            "{body}"
+        );
+    }
+}
+
+#[tokio::test]
+async fn a_wrong_type_deep_inside_is_422_pointing_at_the_element() {
+    let app = spawn().await;
+    let mut b = scenario("paper-s1");
+    b["mission"]["start"][2] = "high".into();
+    let (s, _, e) = body_problem(&app, &b.to_string()).await;
+    assert_eq!((s, e.0.as_str()), (422, "#/mission/start/2"));
+    assert!(e.1.contains("expected a number"), "{e:?}");
+    let mut b = scenario("paper-s1");
+    b["planner"] = serde_json::json!({"iterations": -5});
+    let (s, _, e) = body_problem(&app, &b.to_string()).await;
+    assert_eq!((s, e.0.as_str()), (422, "#/planner/iterations"));
+    assert!(e.1.contains("expected a non-negative integer"), "{e:?}");
+}
+
+#[tokio::test]
+async fn an_unknown_member_is_422_pointing_at_it() {
+    let app = spawn().await;
+    let mut b = scenario("paper-s1");
+    b["mission"]["speed"] = 3.into();
+    let (s, _, e) = body_problem(&app, &b.to_string()).await;
+    assert_eq!((s, e.0.as_str()), (422, "#/mission/speed"));
+    assert!(
+        e.1.starts_with("unknown field `speed`, expected one of"),
+        "{e:?}"
+    );
+}
+
+#[tokio::test]
+async fn malformed_and_oversized_bodies_carry_the_errors_list_too() {
+    let app = spawn_with(|s| s.max_body_bytes = 2000).await;
+    let (s, v, e) = body_problem(&app, r#"{"mission": {"start": [1, 2,"#).await;
+    assert_eq!((s, v["code"].as_str()), (400, Some("malformed_json")));
+    assert_eq!(e.0, "#/mission/start", "where parsing stopped");
+    let (s, _, e) = body_problem(&app, &scenario("paper-s4").to_string()).await;
+    assert_eq!((s, e.0.as_str()), (413, "#"));
+    assert!(e.1.contains("max_body_bytes = 2000"), "{e:?}");
+}
+
+/// GET or POST `path`: (status, code, detail).
+async fn query_problem(app: &TestApp, post: bool, path: &str) -> (u16, String, String) {
+    let req = if post {
+        app.client.post(app.url(path)).json(&quick_s1(3))
+    } else {
+        app.client.get(app.url(path))
+    };
+    let (s, v) = problem(req.send().await.unwrap()).await;
+    (
+        s,
+        v["code"].as_str().unwrap().into(),
+        v["detail"].as_str().unwrap().into(),
+    )
+}
+
+#[tokio::test]
+async fn every_query_parameter_out_of_range_or_unparseable_is_400_bad_parameter_naming_it() {
+    let app = spawn_with(|s| s.max_wait_s = 5.0).await;
+    let r = app
+        .client
+        .post(app.url("/v1/plans?wait=5"))
+        .json(&quick_s1(3))
+        .send()
+        .await
+        .unwrap();
+    let id = r.json::<Value>().await.unwrap()["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    app.wait_done(&id, std::time::Duration::from_secs(60)).await;
+    let (geo, plot) = (
+        format!("/v1/plans/{id}/path.geojson"),
+        format!("/v1/plans/{id}/plot.svg"),
+    );
+    let cases: Vec<(bool, String, &str)> = vec![
+        (true, "/v1/plans?wait=-1".into(), "wait"),
+        (true, "/v1/plans?wait=6".into(), "max_wait_s = 5"),
+        (true, "/v1/plans?wait=soon".into(), "wait"),
+        (true, "/v1/plans?wait=NaN".into(), "wait"),
+        (false, format!("{geo}?max_waypoints=0"), "max_waypoints"),
+        (false, format!("{geo}?max_waypoints=1"), "max_waypoints"),
+        (false, format!("{geo}?max_waypoints=-3"), "max_waypoints"),
+        (false, format!("{geo}?max_waypoints=many"), "max_waypoints"),
+        (false, format!("{geo}?tolerance_m=0"), "tolerance_m"),
+        (false, format!("{geo}?tolerance_m=-1"), "tolerance_m"),
+        (false, format!("{geo}?tolerance_m=20000"), "tolerance_m"),
+        (false, format!("{geo}?tolerance_m=inf"), "tolerance_m"),
+        (false, format!("{geo}?tolerance_m=x"), "tolerance_m"),
+        (false, format!("{plot}?view=side"), "view"),
+        (false, format!("{geo}?colour=red"), "colour"),
+    ];
+    for (post, path, names) in cases {
+        let (s, code, detail) = query_problem(&app, post, &path).await;
+        assert_eq!(
+            (s, code.as_str()),
+            (400, "bad_parameter"),
+            "{path}: {detail}"
+        );
+        assert!(detail.contains(names), "{path}: {detail}");
+        assert!(
+            !detail.contains("f64") && !detail.contains("usize"),
+            "{path}: {detail}"
+        );
+    }
+    app.shutdown().await.unwrap();
+}
