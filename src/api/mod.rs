@@ -14,6 +14,7 @@ pub mod metrics;
 pub mod openapi;
 pub mod ratelimit;
 pub mod routes;
+pub mod schema_error;
 pub mod terrains;
 
 use axum::extract::{DefaultBodyLimit, MatchedPath, Request, State};

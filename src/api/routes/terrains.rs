@@ -38,10 +38,10 @@ impl<S: Send + Sync> FromRequest<S> for RawFile {
             .map(RawFile)
             .map_err(|r| match r.status() {
                 StatusCode::PAYLOAD_TOO_LARGE => ApiError::TerrainTooLarge(limit),
-                _ => ApiError::MalformedJson(format!(
-                    "could not read the request body: {}",
-                    r.body_text()
-                )),
+                _ => ApiError::Invalid(vec![FieldError::new(
+                    "#",
+                    format!("could not read the request body: {}", r.body_text()),
+                )]),
             })
     }
 }
