@@ -57,6 +57,24 @@ fn geodetic(x: [f64; 3]) -> (f64, f64, f64) {
     (lat.to_degrees(), lon.to_degrees(), h)
 }
 
+/// Places local points `[x, y, z]` on WGS 84 as `(lat, lon, alt_m)`: `mission.origin` ([`Origin`])
+/// does, and so does the frame of a geo-referenced DEM ([`crate::dem::Projector`]).
+pub trait Georef: Send + Sync {
+    /// `(lat, lon, alt_m)` of local point `p`.
+    fn to_wgs84(&self, p: [f64; 3]) -> (f64, f64, f64);
+    /// What `alt_m` is measured from, for the files that say so.
+    fn altitude_reference(&self) -> &'static str;
+}
+
+impl Georef for Origin {
+    fn to_wgs84(&self, p: [f64; 3]) -> (f64, f64, f64) {
+        Origin::to_wgs84(self, p)
+    }
+    fn altitude_reference(&self) -> &'static str {
+        "altitude = origin.alt_m + z (AMSL), not ellipsoidal"
+    }
+}
+
 impl Origin {
     /// `(lat, lon, alt_m)` of local point `p`.
     pub fn to_wgs84(&self, p: [f64; 3]) -> (f64, f64, f64) {

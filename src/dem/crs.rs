@@ -214,6 +214,20 @@ impl Projector {
     }
 }
 
+/// Local `[x, y, z]` on WGS 84: the horizontal position through the frame, `z` as it is (the DEM's
+/// vertical datum). NaN for a local grid, which has no geo-reference.
+impl crate::geo::Georef for Projector {
+    fn to_wgs84(&self, p: [f64; 3]) -> (f64, f64, f64) {
+        let (lat, lon) = self
+            .local_to_wgs84(p[0], p[1])
+            .unwrap_or((f64::NAN, f64::NAN));
+        (lat, lon, p[2])
+    }
+    fn altitude_reference(&self) -> &'static str {
+        "altitude = z, the DEM's vertical datum (AMSL for usual DEMs), not ellipsoidal"
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -14,7 +14,7 @@
 //! (`origin.alt_m` + the terrain height there): the vehicle stands there before it takes off.
 
 use super::geodetic;
-use crate::geo::Origin;
+use crate::geo::Georef;
 use crate::geom::P3;
 use serde::Deserialize;
 use serde_json::{json, Value};
@@ -67,10 +67,10 @@ const FRAME_GLOBAL: u8 = 0;
 const FRAME_MISSION: u8 = 2;
 
 /// A planned path ready to be written as a mission.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy)]
 pub struct MissionPath<'a> {
     /// The geo-reference of the local frame.
-    pub origin: &'a Origin,
+    pub origin: &'a dyn Georef,
     /// The waypoints (local metres), start first; at least one.
     pub points: &'a [P3],
     /// Local z of the terrain under the start: where home is.

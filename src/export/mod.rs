@@ -7,7 +7,7 @@
 //! `altitudeMode absolute`; GeoJSON's third coordinate with `properties.altitude_reference` naming the
 //! datum (RFC 7946 prescribes ellipsoidal heights; we state ours instead of converting with a geoid).
 
-use crate::geo::Origin;
+use crate::geo::Georef;
 use crate::geom::{dist, lerp, P3};
 use crate::mission::Mission;
 use crate::terrain::Terrain;
@@ -142,23 +142,23 @@ pub fn simplify(
 }
 
 /// Geodetic waypoints `(lat, lon, alt_m)`.
-pub fn geodetic(origin: &Origin, pts: &[P3]) -> Vec<(f64, f64, f64)> {
+pub fn geodetic(origin: &dyn Georef, pts: &[P3]) -> Vec<(f64, f64, f64)> {
     pts.iter().map(|p| origin.to_wgs84(*p)).collect()
 }
 
-/// GeoJSON Feature with a 3D LineString; without an origin, local coordinates marked as such.
-pub fn geojson(origin: Option<&Origin>, pts: &[P3], properties: Value) -> Value {
-    let (coords, crs): (Vec<Value>, &str) = match origin {
+/// GeoJSON Feature with a 3D LineString; without a geo-reference, local coordinates marked as such.
+pub fn geojson(origin: Option<&dyn Georef>, pts: &[P3], properties: Value) -> Value {
+    let (coords, crs): (Vec<Value>, String) = match origin {
         Some(o) => (
             geodetic(o, pts)
                 .into_iter()
                 .map(|(lat, lon, alt)| json!([lon, lat, alt]))
                 .collect(),
-            "WGS84 lon/lat; altitude = origin.alt_m + z (AMSL), not ellipsoidal",
+            format!("WGS84 lon/lat; {}", o.altitude_reference()),
         ),
         None => (
             pts.iter().map(|p| json!(p)).collect(),
-            "LOCAL metres x east, y north, z up (no mission.origin): NOT longitude/latitude",
+            "LOCAL metres x east, y north, z up (no mission.origin): NOT longitude/latitude".into(),
         ),
     };
     let mut props = properties;
@@ -173,7 +173,7 @@ pub fn geojson(origin: Option<&Origin>, pts: &[P3], properties: Value) -> Value 
 }
 
 /// KML document with a LineString in `altitudeMode absolute`.
-pub fn kml(origin: &Origin, pts: &[P3], name: &str) -> String {
+pub fn kml(origin: &dyn Georef, pts: &[P3], name: &str) -> String {
     let coords: Vec<String> = geodetic(origin, pts)
         .iter()
         .map(|(lat, lon, alt)| format!("{lon:.9},{lat:.9},{alt:.3}"))

@@ -10,7 +10,7 @@ use utoipa::ToSchema;
 /// A mission point: local `[x, y, z]` (m), or WGS 84 longitude/latitude with a height — `alt_m` in
 /// the DEM's vertical datum (AMSL for usual DEMs) or `agl_m` above the DEM there. Geo points need a
 /// geo-referenced terrain (`terrain.kind = "stored"` with a CRS).
-#[derive(Clone, Copy, Debug, PartialEq, Deserialize, Serialize, ToSchema)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, ToSchema)]
 #[serde(untagged)]
 pub enum MissionPoint {
     /// `[x, y, z]` in the local frame (x east, y north, z up; m).
@@ -34,6 +34,43 @@ pub struct GeoPoint {
     /// Height above the DEM at this point (m); give this or `alt_m`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub agl_m: Option<f64>,
+}
+
+/// By hand rather than `#[serde(untagged)]`, which buffers the value and so loses the position of
+/// an error inside it (`#/mission/start/2`) and names the Rust type in its message.
+impl<'de> Deserialize<'de> for MissionPoint {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(PointVisitor)
+    }
+}
+
+struct PointVisitor;
+
+impl<'de> serde::de::Visitor<'de> for PointVisitor {
+    type Value = MissionPoint;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("[x, y, z] or {\"lon\", \"lat\", \"alt_m\" | \"agl_m\"}")
+    }
+
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<MissionPoint, A::Error> {
+        use serde::de::Error;
+        let mut p = [0.0; 3];
+        for (i, v) in p.iter_mut().enumerate() {
+            *v = seq
+                .next_element()?
+                .ok_or_else(|| A::Error::invalid_length(i, &"three numbers [x, y, z]"))?;
+        }
+        if seq.next_element::<serde::de::IgnoredAny>()?.is_some() {
+            return Err(A::Error::invalid_length(4, &"three numbers [x, y, z]"));
+        }
+        Ok(MissionPoint::Local(p))
+    }
+
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, map: A) -> Result<MissionPoint, A::Error> {
+        GeoPoint::deserialize(serde::de::value::MapAccessDeserializer::new(map))
+            .map(MissionPoint::Geo)
+    }
 }
 
 impl From<[f64; 3]> for MissionPoint {

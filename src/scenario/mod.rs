@@ -90,6 +90,19 @@ pub struct Rejection {
     pub errors: Vec<FieldError>,
 }
 
+impl PlanSpec {
+    /// How the local frame lies on WGS 84: a geo-referenced stored terrain's own frame, else
+    /// `mission.origin`; None when neither is given.
+    pub fn georef(&self) -> Option<&dyn crate::geo::Georef> {
+        match &self.terrain {
+            TerrainModel::Raster(r) if r.projector().frame().crs.epsg().is_some() => {
+                Some(r.projector())
+            }
+            _ => self.origin.as_ref().map(|o| o as &dyn crate::geo::Georef),
+        }
+    }
+}
+
 impl PlanRequest {
     /// Validates everything and builds the planning problem, or names every bad field. A request
     /// over a stored terrain needs [`PlanRequest::into_spec_with`].

@@ -110,7 +110,7 @@ fn simplified(
 /// The simplified path as a mission: home on the terrain under the start, ending as asked.
 fn mission_path<'a>(
     job: &Job,
-    o: &'a crate::geo::Origin,
+    o: &'a dyn crate::geo::Georef,
     s: &'a export::Simplified,
     end: Option<MissionEnd>,
 ) -> MissionPath<'a> {
@@ -124,8 +124,8 @@ fn mission_path<'a>(
     }
 }
 
-fn origin(job: &Job) -> Result<crate::geo::Origin, ApiError> {
-    job.spec.origin.ok_or_else(|| ApiError::Conflict("this export needs geo-referencing: submit the mission with `mission.origin` {lat, lon, alt_m}".into()))
+fn origin(job: &Job) -> Result<&dyn crate::geo::Georef, ApiError> {
+    job.spec.georef().ok_or_else(|| ApiError::Conflict("this export needs geo-referencing: submit the mission with `mission.origin` {lat, lon, alt_m}, or plan over a geo-referenced stored terrain".into()))
 }
 
 fn file(body: String, ctype: &'static str, name: String, s: &export::Simplified) -> Response {
@@ -167,7 +167,7 @@ pub async fn qgc_plan(
     let (job, r) = finished(&st, &id, &caller)?;
     let o = origin(&job)?;
     let s = simplified(&job, &r, q.max_waypoints, q.tolerance_m)?;
-    let m = mission_path(&job, &o, &s, q.end);
+    let m = mission_path(&job, o, &s, q.end);
     let plan = export::mission::qgc_plan(
         &m,
         q.firmware.unwrap_or_default(),
@@ -193,7 +193,7 @@ pub async fn waypoints(
     let (job, r) = finished(&st, &id, &caller)?;
     let o = origin(&job)?;
     let s = simplified(&job, &r, q.max_waypoints, q.tolerance_m)?;
-    let text = export::mission::wpl(&mission_path(&job, &o, &s, q.end));
+    let text = export::mission::wpl(&mission_path(&job, o, &s, q.end));
     Ok(file(
         text,
         "text/plain; charset=utf-8",
@@ -218,7 +218,7 @@ pub async fn geojson(
     let s = simplified(&job, &r, q.max_waypoints, q.tolerance_m)?;
     let props = serde_json::json!({"plan_id": id, "algorithm": r.algorithm, "seed": r.seed, "length_m": r.length_m, "feasible": s.verification.feasible,
         "min_clearance_m": s.verification.min_clearance_m, "cost": r.cost, "energy": r.energy});
-    let body = serde_json::to_string(&export::geojson(job.spec.origin.as_ref(), &s.points, props))
+    let body = serde_json::to_string(&export::geojson(job.spec.georef(), &s.points, props))
         .map_err(|e| ApiError::Internal(e.to_string()))?;
     Ok(file(
         body,
@@ -248,7 +248,7 @@ pub async fn kml(
         .clone()
         .unwrap_or_else(|| format!("uavplan {id}"));
     Ok(file(
-        export::kml(&o, &s.points, &name),
+        export::kml(o, &s.points, &name),
         "application/vnd.google-earth.kml+xml",
         format!("{id}.kml"),
         &s,
