@@ -226,24 +226,11 @@ pub async fn plot(
             &job.spec.terrain,
             &path,
             job.spec.mission.min_clearance_m(),
+            job.spec.origin.map(|o| o.alt_m),
         )
         .map_err(ApiError::Internal),
-        "convergence" => {
-            let pts: Vec<(f64, f64)> = r
-                .convergence
-                .iter()
-                .enumerate()
-                .filter(|(_, c)| c.is_finite())
-                .map(|(i, c)| (i as f64, *c))
-                .collect();
-            crate::plot::lines(
-                &format!("{name}: convergence"),
-                "iteration",
-                "best cost",
-                &[(r.algorithm.to_string(), pts)],
-            )
-            .map_err(ApiError::Internal)
-        }
+        "convergence" => crate::plot::plan_convergence(&format!("{name}: convergence"), &r)
+            .map_err(ApiError::Internal),
         other => Err(ApiError::BadParameter(format!(
             "view = {other:?} must be top, profile or convergence"
         ))),

@@ -1,0 +1,240 @@
+//! Figures over terrain: the top view (contours and paths) and the vertical profile.
+
+use super::frame::{err, header, span, tick, Area, Entry, Swatch};
+use super::Res;
+use crate::geom::dist;
+use crate::terrain::Terrain;
+use plotters::prelude::*;
+
+/// Contour segments of `terrain` at `levels` heights by marching squares on an `n × n` sampling.
+fn contours(terrain: &dyn Terrain, n: usize, levels: usize) -> Vec<(f64, [(f64, f64); 2])> {
+    let e = terrain.extent();
+    let (dx, dy) = (e.x / (n - 1) as f64, e.y / (n - 1) as f64);
+    let h: Vec<f64> = (0..n * n)
+        .map(|k| terrain.height((k % n) as f64 * dx, (k / n) as f64 * dy))
+        .collect();
+    let hmax = h.iter().copied().fold(0.0, f64::max);
+    let mut out = Vec::new();
+    for l in 1..=levels {
+        let lv = hmax * l as f64 / (levels + 1) as f64;
+        for r in 0..n - 1 {
+            for c in 0..n - 1 {
+                let corners = [(c, r), (c + 1, r), (c + 1, r + 1), (c, r + 1)];
+                let val = |k: usize| h[corners[k].1 * n + corners[k].0];
+                let mut pts = Vec::with_capacity(4);
+                for k in 0..4 {
+                    let (a, b) = (val(k), val((k + 1) % 4));
+                    if (a < lv) != (b < lv) {
+                        let t = (lv - a) / (b - a);
+                        let (p, q) = (corners[k], corners[(k + 1) % 4]);
+                        pts.push((
+                            (p.0 as f64 + t * (q.0 as f64 - p.0 as f64)) * dx,
+                            (p.1 as f64 + t * (q.1 as f64 - p.1 as f64)) * dy,
+                        ));
+                    }
+                }
+                for pair in pts.chunks(2) {
+                    if pair.len() == 2 {
+                        out.push((lv, [pair[0], pair[1]]));
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Top view: terrain contours and each named path (x east, y north), start ● and goal ■.
+pub fn top_view(title: &str, terrain: &dyn Terrain, paths: &[(String, Vec<[f64; 3]>)]) -> Res {
+    let e = terrain.extent();
+    let colour = |i: usize| Palette99::pick(i).to_rgba();
+    let mut legend: Vec<Entry> = (paths.iter().enumerate())
+        .map(|(i, (n, _))| Entry::new(n.clone(), colour(i), Swatch::Line))
+        .collect();
+    legend.push(Entry::new("start", BLACK.to_rgba(), Swatch::Dot));
+    legend.push(Entry::new("goal", BLACK.to_rgba(), Swatch::Square));
+    legend.push(Entry::new(
+        "terrain contours (darker = higher)",
+        RGBColor(120, 120, 120).to_rgba(),
+        Swatch::Line,
+    ));
+    let mut s = String::new();
+    {
+        let root = SVGBackend::with_string(&mut s, (760, 760)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let body = header(&root, title, &legend, &[])?;
+        let mut chart = ChartBuilder::on(&body)
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(50)
+            .build_cartesian_2d(0.0..e.x, 0.0..e.y)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc("x (m, east)")
+            .y_desc("y (m, north)")
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
+            .disable_mesh()
+            .draw()
+            .map_err(err)?;
+        let segs = contours(terrain, 80, 8);
+        let hmax = segs.iter().map(|s| s.0).fold(1e-9, f64::max);
+        chart
+            .draw_series(segs.iter().map(|(lv, [a, b])| {
+                let g = (200.0 - 150.0 * lv / hmax) as u8;
+                PathElement::new(vec![*a, *b], RGBColor(g, g, g).stroke_width(1))
+            }))
+            .map_err(err)?;
+        for (i, (_, p)) in paths.iter().enumerate() {
+            let line = p.iter().map(|q| (q[0], q[1])).collect::<Vec<_>>();
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    line,
+                    colour(i).stroke_width(2),
+                )))
+                .map_err(err)?;
+        }
+        if let Some((_, p)) = paths.first() {
+            if let (Some(a), Some(b)) = (p.first(), p.last()) {
+                let (hx, hy) = (e.x * 0.008, e.y * 0.008);
+                let goal = [(b[0] - hx, b[1] - hy), (b[0] + hx, b[1] + hy)];
+                chart
+                    .draw_series(std::iter::once(Circle::new(
+                        (a[0], a[1]),
+                        6,
+                        BLACK.filled(),
+                    )))
+                    .map_err(err)?;
+                chart
+                    .draw_series(std::iter::once(Rectangle::new(goal, BLACK.filled())))
+                    .map_err(err)?;
+            }
+        }
+        root.present().map_err(err)?;
+    }
+    Ok(s)
+}
+
+/// Distance flown, altitude and terrain height under each point of `p`.
+fn along(terrain: &dyn Terrain, p: &[[f64; 3]]) -> Vec<(f64, f64, f64)> {
+    let mut d = 0.0;
+    p.iter()
+        .enumerate()
+        .map(|(i, q)| {
+            if i > 0 {
+                d += dist(&p[i - 1], q);
+            }
+            (d, q[2], terrain.height(q[0], q[1]))
+        })
+        .collect()
+}
+
+/// Vertical profile: altitude along each path against the distance flown, the terrain under it
+/// shaded in the same colour and, when `clearance > 0`, terrain + clearance dashed. With
+/// `origin_alt_m` (the mission origin's altitude) heights are AMSL, `z + origin_alt_m`, the datum of
+/// every export; without it they are the local z, and the axis says which.
+pub fn profile(
+    title: &str,
+    terrain: &dyn Terrain,
+    paths: &[(String, Vec<[f64; 3]>)],
+    clearance: f64,
+    origin_alt_m: Option<f64>,
+) -> Res {
+    let base = origin_alt_m.unwrap_or(0.0);
+    let prof: Vec<Vec<(f64, f64, f64)>> = (paths.iter())
+        .map(|(_, p)| {
+            along(terrain, p)
+                .into_iter()
+                .map(|q| (q.0, q.1 + base, q.2 + base))
+                .collect()
+        })
+        .collect();
+    let colour = |i: usize| Palette99::pick(i).to_rgba();
+    let mut legend: Vec<Entry> = (paths.iter().enumerate())
+        .map(|(i, (n, _))| Entry::new(n.clone(), colour(i), Swatch::Line))
+        .collect();
+    let each = if paths.len() > 1 {
+        " (in each path's colour)"
+    } else {
+        ""
+    };
+    let c0 = colour(0);
+    legend.push(Entry::new(
+        format!("terrain under the path{each}"),
+        c0.mix(0.2),
+        Swatch::Band,
+    ));
+    if clearance > 0.0 {
+        let name = format!("terrain + min clearance {clearance} m{each}");
+        legend.push(Entry::new(name, c0.mix(0.6), Swatch::Dashed));
+    }
+    let (ylabel, note) = match origin_alt_m {
+        Some(a) => (
+            "altitude AMSL (m)",
+            format!("altitude AMSL = local z + mission.origin.alt_m ({a} m), as in every export"),
+        ),
+        None => (
+            "local z (m)",
+            "heights are the local z (m above the terrain datum): the mission has no origin"
+                .to_string(),
+        ),
+    };
+    let mut s = String::new();
+    {
+        let root = SVGBackend::with_string(&mut s, (900, 520)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let body = header(&root, title, &legend, &[note])?;
+        draw_profile(&body, &prof, clearance, base, ylabel)?;
+        root.present().map_err(err)?;
+    }
+    Ok(s)
+}
+
+fn draw_profile(
+    body: &Area,
+    prof: &[Vec<(f64, f64, f64)>],
+    clearance: f64,
+    base: f64,
+    ylabel: &str,
+) -> Result<(), String> {
+    let (x0, x1) = span(prof.iter().flatten().map(|q| q.0));
+    let (_, y1) = span(prof.iter().flatten().flat_map(|q| [q.1, q.2 + clearance]));
+    let mut chart = ChartBuilder::on(body)
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(x0..x1, base..y1.max(base + 1.0))
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("distance along the path (m)")
+        .y_desc(ylabel)
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
+        .draw()
+        .map_err(err)?;
+    for (i, v) in prof.iter().enumerate() {
+        let c = Palette99::pick(i).to_rgba();
+        let ground = v.iter().map(|q| (q.0, q.2));
+        chart
+            .draw_series(AreaSeries::new(ground, base, c.mix(0.12)))
+            .map_err(err)?;
+        if clearance > 0.0 {
+            let band = v.iter().map(|q| (q.0, q.2 + clearance));
+            chart
+                .draw_series(DashedLineSeries::new(
+                    band,
+                    4,
+                    4,
+                    c.mix(0.6).stroke_width(1),
+                ))
+                .map_err(err)?;
+        }
+        let flown = v.iter().map(|q| (q.0, q.1));
+        chart
+            .draw_series(LineSeries::new(flown, c.stroke_width(2)))
+            .map_err(err)?;
+    }
+    Ok(())
+}
