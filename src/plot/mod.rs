@@ -61,13 +61,9 @@ fn draw_lines(c: &LineChart) -> Res {
             p.iter().filter(ok).copied().collect()
         })
         .collect();
-    let (x0, x1) = span(
-        shown
-            .iter()
-            .flatten()
-            .map(|q| q.0)
-            .chain(c.mark.as_ref().map(|m| m.x)),
-    );
+    // x spans every point, clipped ones too: the axis still starts at the first iteration.
+    let all_x = c.series.iter().flat_map(|(_, p)| p.iter().map(|q| q.0));
+    let (x0, x1) = span(all_x.chain(c.mark.as_ref().map(|m| m.x)));
     let (y0, y1) = span(
         shown
             .iter()
