@@ -4,6 +4,7 @@ mod auth;
 mod cli;
 mod durability;
 mod errors;
+mod events;
 mod exports;
 mod helpers;
 mod jobs;
