@@ -77,6 +77,74 @@ pub struct PlanArgs {
     /// No progress bar (it is drawn on stderr only when stderr is a terminal).
     #[arg(long, short)]
     pub quiet: bool,
+    /// A DEM file (GeoTIFF or Esri ASCII grid) to plan over instead of the scenario's terrain;
+    /// mission points may then be `{"lon", "lat", "alt_m" | "agl_m"}`.
+    #[arg(long)]
+    pub terrain: Option<std::path::PathBuf>,
+    /// CRS of an Esri ASCII grid given with `--terrain` (`EPSG:NNNN`).
+    #[arg(long, requires = "terrain")]
+    pub crs: Option<String>,
+}
+
+/// A DEM file given to the CLI, read once, as the terrain of any `stored` id.
+struct FileTerrain {
+    dem: crate::dem::Dem,
+    top: f64,
+    cache: std::cell::RefCell<Option<(Option<f64>, std::sync::Arc<crate::terrain::Raster>)>>,
+}
+
+impl FileTerrain {
+    fn read(path: &std::path::Path, crs: Option<&str>) -> Result<Self, String> {
+        let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let crs = crs
+            .map(crate::dem::Crs::parse)
+            .transpose()
+            .map_err(|e| format!("--crs: {e}"))?;
+        let opts = crate::dem::ReadOptions {
+            crs,
+            ..Default::default()
+        };
+        let dem =
+            crate::dem::read_dem(&bytes, &opts).map_err(|e| format!("{}: {e}", path.display()))?;
+        let top = dem.height_range()[1];
+        Ok(Self {
+            dem,
+            top,
+            cache: Default::default(),
+        })
+    }
+}
+
+impl crate::scenario::TerrainLookup for FileTerrain {
+    fn raster(
+        &self,
+        _id: &str,
+        max_altitude_m: Option<f64>,
+    ) -> Result<std::sync::Arc<crate::terrain::Raster>, String> {
+        if let Some((top, r)) = &*self.cache.borrow() {
+            if *top == max_altitude_m {
+                return Ok(r.clone());
+            }
+        }
+        let ceiling = max_altitude_m.unwrap_or(self.top + crate::api::terrains::DEFAULT_HEADROOM_M);
+        let r = std::sync::Arc::new(
+            crate::terrain::Raster::new(self.dem.clone(), ceiling).map_err(|e| e.to_string())?,
+        );
+        *self.cache.borrow_mut() = Some((max_altitude_m, r.clone()));
+        Ok(r)
+    }
+}
+
+/// `uavplan terrain info FILE`: the metadata the service would store for the file, as JSON.
+pub fn terrain_info(path: &std::path::Path, crs: Option<&str>) -> Result<i32, Failure> {
+    let t = FileTerrain::read(path, crs)?;
+    let raster = crate::scenario::TerrainLookup::raster(&t, "", None)?;
+    let mut meta = raster.metadata().clone();
+    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    meta.id = crate::api::terrains::terrain_id(&bytes, crs);
+    let text = serde_json::to_string_pretty(&meta).map_err(|e| e.to_string())?;
+    emit(&format!("{text}\n"))?;
+    Ok(0)
 }
 
 /// The progress bar of one run: drawn on stderr when it is a terminal and `--quiet` is off, else
@@ -104,6 +172,21 @@ pub fn plan_command(a: &PlanArgs) -> Result<i32, Failure> {
     let text = std::fs::read_to_string(&a.scenario)
         .map_err(|e| format!("{}: {e}", a.scenario.display()))?;
     let mut req = parse_request(&text).map_err(|e| format!("{}: {e}", a.scenario.display()))?;
+    let file = a
+        .terrain
+        .as_deref()
+        .map(|p| FileTerrain::read(p, a.crs.as_deref()))
+        .transpose()?;
+    if file.is_some() && !matches!(req.terrain, crate::scenario::TerrainDto::Stored { .. }) {
+        req.terrain = crate::scenario::TerrainDto::Stored {
+            id: "cli".into(),
+            max_altitude_m: None,
+        };
+    }
+    let lookup: &dyn crate::scenario::TerrainLookup = match &file {
+        Some(f) => f,
+        None => &crate::scenario::NoStoredTerrains,
+    };
     let mut p = req.planner.clone().unwrap_or_default();
     let over = PlannerDto {
         algorithm: a.algorithm.clone().or(p.algorithm.take()),
@@ -129,13 +212,15 @@ pub fn plan_command(a: &PlanArgs) -> Result<i32, Failure> {
             seed: Some(base_seed + k),
             ..over.clone()
         });
-        let spec = req.into_spec(&Limits::default()).map_err(|r| {
-            r.errors
-                .iter()
-                .map(|e| format!("{}: {}", e.pointer, e.detail))
-                .collect::<Vec<_>>()
-                .join("\n")
-        })?;
+        let spec = req
+            .into_spec_with(&Limits::default(), lookup)
+            .map_err(|r| {
+                r.errors
+                    .iter()
+                    .map(|e| format!("{}: {}", e.pointer, e.detail))
+                    .collect::<Vec<_>>()
+                    .join("\n")
+            })?;
         let bar = progress_bar(a, k);
         let mut observe = |s: &Snapshot<'_>| {
             bar.set_length(s.max_iters);

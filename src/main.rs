@@ -26,6 +26,11 @@ enum Command {
     Plan(uavplan::cli::PlanArgs),
     /// List the algorithms and their parameters.
     Algorithms,
+    /// DEM files: `uavplan terrain info FILE` prints what the service would store for it.
+    Terrain {
+        #[command(subcommand)]
+        command: TerrainCommand,
+    },
     /// Run the HTTP service.
     Serve {
         /// Listen address (overrides config and UAVPLAN_BIND).
@@ -66,6 +71,18 @@ enum Command {
         /// Address of the service.
         #[arg(default_value = "127.0.0.1:8080")]
         addr: String,
+    },
+}
+
+#[derive(Subcommand)]
+enum TerrainCommand {
+    /// The metadata of a DEM file (GeoTIFF or Esri ASCII grid) as JSON.
+    Info {
+        /// The DEM file.
+        file: std::path::PathBuf,
+        /// CRS of an Esri ASCII grid (`EPSG:NNNN`); without it the grid is local.
+        #[arg(long)]
+        crs: Option<String>,
     },
 }
 
@@ -130,6 +147,9 @@ fn run(command: Command) -> Result<i32, Failure> {
     match command {
         Command::Plan(a) => uavplan::cli::plan_command(&a),
         Command::Algorithms => uavplan::cli::algorithms_command().map(|()| 0),
+        Command::Terrain {
+            command: TerrainCommand::Info { file, crs },
+        } => uavplan::cli::terrain_info(&file, crs.as_deref()),
         Command::Bench { seeds, speed_only } => {
             emit(&uavplan::bench::run(seeds, speed_only)).map(|()| 0)
         }

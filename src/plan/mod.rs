@@ -97,6 +97,35 @@ pub struct PlanResult {
     pub stages: Vec<StageReport>,
     /// Wall time of the whole pipeline (ms).
     pub elapsed_ms: f64,
+    /// Over a geo-referenced stored terrain: `waypoints` as `[lon, lat, alt_m]` (WGS 84 degrees,
+    /// GeoJSON order; `alt_m` = z, the DEM's vertical datum).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(value_type = Option<Vec<Vec<f64>>>)]
+    pub waypoints_wgs84: Option<Vec<[f64; 3]>>,
+    /// Over a stored terrain: how local x/y/z relate to the DEM (its CRS, the plane x/y live in and
+    /// that plane's coordinates of local (0, 0); z is the DEM's height datum).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(value_type = Option<Object>)]
+    pub frame: Option<crate::dem::Frame>,
+}
+
+/// `waypoints_wgs84` and `frame` of a plan over a stored terrain (None, None otherwise).
+fn geo_fields(
+    spec: &PlanSpec,
+    pts: &[[f64; 3]],
+) -> (Option<Vec<[f64; 3]>>, Option<crate::dem::Frame>) {
+    let crate::terrain::TerrainModel::Raster(r) = &spec.terrain else {
+        return (None, None);
+    };
+    let p = r.projector();
+    let wgs = pts
+        .iter()
+        .map(|w| {
+            p.local_to_wgs84(w[0], w[1])
+                .map(|(lat, lon)| [lon, lat, w[2]])
+        })
+        .collect::<Option<Vec<_>>>();
+    (wgs, Some(*p.frame()))
 }
 
 struct Candidate {
@@ -315,7 +344,10 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         s[2] - spec.terrain.height(s[0], s[1]),
         g[2] - spec.terrain.height(g[0], g[1]),
     );
+    let (waypoints_wgs84, frame) = geo_fields(spec, &c.waypoints);
     PlanResult {
+        waypoints_wgs84,
+        frame,
         cost: problem.terms(&c.x),
         control_points: codec.polygon(&c.x),
         straight_line_m: dist(&s, &g),
