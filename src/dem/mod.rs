@@ -252,4 +252,4 @@ impl Dem {
 }
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;
