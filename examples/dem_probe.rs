@@ -2,19 +2,50 @@
 //! time to parse it, optionally every height as read, and the ground model at given points.
 //!
 //! `cargo run --release --example dem_probe -- FILE [--crs EPSG:N] [--points POINTS.json]
-//! [--heights] [--repeat N]`. POINTS.json: `{"crs": [[x, y], …], "wgs84": [[lat, lon], …]}` (either
-//! key optional); each point's height is the bilinear ground model, `null` over nodata or outside.
+//! [--heights] [--repeat N]`. POINTS.json: `{"crs": [[x, y], …], "wgs84": [[lat, lon], …],
+//! "local": [[x, y], …]}` (every key optional); each point's height is the bilinear ground model,
+//! `null` over nodata or outside; `local_of_wgs84` gives the planning-frame coordinates of the WGS 84
+//! points. With `--repeat N` it also times the pieces (TIFF decoding, hashing) and reports CPU time.
 
 use std::time::Instant;
 
 use serde_json::{json, Value};
 use uavplan::dem::{read_dem, Crs, ReadOptions};
-use uavplan::terrain::Raster;
+use uavplan::terrain::{Raster, Terrain};
 
 fn arg(args: &[String], name: &str) -> Option<String> {
     args.iter()
         .position(|a| a == name)
         .and_then(|i| args.get(i + 1).cloned())
+}
+
+/// CPU time of this thread so far (ms), from /proc (Linux; 10 ms ticks), or NaN elsewhere.
+fn cpu_ms() -> f64 {
+    let stat = std::fs::read_to_string("/proc/thread-self/stat").unwrap_or_default();
+    // fields after the parenthesised command name: state is field 3, utime 14, stime 15
+    let rest = stat.rsplit(')').next().unwrap_or("");
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    match (
+        f.get(11).and_then(|v| v.parse::<f64>().ok()),
+        f.get(12).and_then(|v| v.parse::<f64>().ok()),
+    ) {
+        (Some(u), Some(s)) => (u + s) * 10.0,
+        _ => f64::NAN,
+    }
+}
+
+/// Wall time of the pieces of a GeoTIFF parse: TIFF decoding alone and hashing alone (ms).
+fn pieces(bytes: &[u8]) -> Value {
+    use sha2::Digest;
+    let t = Instant::now();
+    let _ = sha2::Sha256::digest(bytes);
+    let hash_ms = t.elapsed().as_secs_f64() * 1e3;
+    let t = Instant::now();
+    let decoded = tiff::decoder::Decoder::new(std::io::Cursor::new(bytes))
+        .and_then(|mut d| d.read_image())
+        .is_ok();
+    let decode_ms = t.elapsed().as_secs_f64() * 1e3;
+    json!({ "hash_ms": hash_ms, "tiff_decode_ms": decoded.then_some(decode_ms) })
 }
 
 fn pairs(v: &Value, key: &str) -> Vec<[f64; 2]> {
@@ -41,12 +72,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let repeat: usize = arg(&args, "--repeat").map_or(Ok(1), |r| r.parse())?;
     let mut times = Vec::new();
     let mut dem = None;
+    let cpu0 = cpu_ms();
     for _ in 0..repeat.max(1) {
         let t = Instant::now();
         let d = read_dem(&bytes, &opts);
         times.push(t.elapsed().as_secs_f64() * 1e3);
         dem = Some(d);
     }
+    let cpu_mean = (cpu_ms() - cpu0) / times.len() as f64;
     times.sort_by(f64::total_cmp);
     let dem = match dem.unwrap() {
         Ok(d) => d,
@@ -72,6 +105,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .iter()
         .map(|p| raster.height_at_crs(p[0], p[1]))
         .collect();
+    let at_local: Vec<Option<f64>> = pairs(&points, "local")
+        .iter()
+        .map(|p| (!raster.nodata_at(p[0], p[1])).then(|| raster.height(p[0], p[1])))
+        .collect();
+    let local_of_wgs84: Vec<Option<[f64; 2]>> = pairs(&points, "wgs84")
+        .iter()
+        .map(|p| raster.projector().wgs84_to_local(p[0], p[1]))
+        .collect();
     let at_wgs84: Vec<Option<f64>> = pairs(&points, "wgs84")
         .iter()
         .map(|p| {
@@ -82,11 +123,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .collect();
     let out = json!({
         "metadata": raster.metadata(),
-        "parse_ms": { "min": times[0], "median": times[times.len() / 2] },
+        "parse_ms": { "min": times[0], "median": times[times.len() / 2], "cpu_mean": cpu_mean },
+        "pieces": (repeat > 1).then(|| pieces(&bytes)),
         "build_ms": build_ms,
         "heights": heights,
         "at_crs": at_crs,
         "at_wgs84": at_wgs84,
+        "local_of_wgs84": local_of_wgs84,
+        "at_local": at_local,
     });
     println!("{out}");
     Ok(())

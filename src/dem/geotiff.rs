@@ -50,7 +50,16 @@ pub(crate) fn read(bytes: &[u8], limits: &Limits) -> Result<RawDem, DemError> {
     let point = key(&keys, GT_RASTER_TYPE) == Some(RASTER_PIXEL_IS_POINT);
     let (first_centre, step) = georef(&mut d, point)?;
     let mut nodata_value = nodata(&mut d)?;
-    let image = d.read_image().map_err(tiff_err)?;
+    let image = d.read_image().map_err(|e| {
+        let tiled = matches!(d.get_chunk_type(), tiff::decoder::ChunkType::Tile);
+        match e.to_string() {
+            m if tiled && m.contains("lzw end code") => DemError::Tiff(format!(
+                "{m}: LZW tiles cut by the raster's edge are not decoded by the tiff crate 0.11 \
+                 (image-rs/image-tiff#395); re-save with DEFLATE, or with strips"
+            )),
+            _ => tiff_err(e),
+        }
+    })?;
     if matches!(image, DecodingResult::F32(_)) {
         // GDAL compares nodata in the band's type: the f32 nearest to the tag's decimal text.
         nodata_value = nodata_value.map(|v| v as f32 as f64);

@@ -20,6 +20,8 @@ pub(crate) struct TestTiff {
     pub tie: [f64; 2],
     pub scale: [f64; 2],
     pub nodata: Option<&'static str>,
+    /// Write a ModelTransformation instead of the scale and tie point.
+    pub transform: Option<[f64; 16]>,
     pub compression: Compression,
     pub predictor: Predictor,
     pub big: bool,
@@ -38,6 +40,7 @@ impl TestTiff {
             tie: [500_000.0, 5_300_000.0],
             scale: [2.0, 2.0],
             nodata: None,
+            transform: None,
             compression: Compression::Uncompressed,
             predictor: Predictor::None,
             big: false,
@@ -120,6 +123,23 @@ fn a_float32_utm_geotiff_reads_every_height_and_its_pixel_centres() {
         assert_eq!(d.first_centre, [500_001.0, 5_299_999.0]);
         assert_eq!(d.step, [2.0, -2.0]);
     }
+}
+
+#[test]
+fn a_model_transformation_georeferences_like_scale_and_tie_point_and_rotation_is_refused() {
+    let mut t = TestTiff::utm32(3, 3, |_, _| 1.0);
+    let mut m = [0.0; 16];
+    (m[0], m[3], m[5], m[7], m[15]) = (2.0, 500_000.0, -2.0, 5_300_000.0, 1.0);
+    t.transform = Some(m);
+    let d = read(&t.bytes()).unwrap();
+    assert_eq!(
+        (d.first_centre, d.step),
+        ([500_001.0, 5_299_999.0], [2.0, -2.0])
+    );
+    m[1] = 0.1;
+    t.transform = Some(m);
+    let e = read(&t.bytes()).unwrap_err().to_string();
+    assert!(e.contains("rotates or shears"), "{e}");
 }
 
 #[test]

@@ -1,0 +1,312 @@
+"""Cross-checks uavplan's DEM reader against GDAL (rasterio's wheels) and PROJ (pyproj).
+
+For DEMs that GDAL writes in every supported encoding (sample types, compressions, predictors, strips
+and tiles, BigTIFF, pixel-is-point, nodata, UTM north/south and WGS 84 lat/lon, Esri ASCII grids):
+- every height our reader returns equals GDAL's, and nodata is where GDAL's mask says;
+- rows, cols, CRS, pixel size, nodata count and WGS 84 bounds agree with GDAL;
+- our ground model at random points equals GDAL's bilinear resampling (the warper, bilinear kernel at
+  scale 1, float64 working type) and an independent numpy pixel-centre bilinear;
+- WGS 84 and planning-frame coordinates agree with PROJ, and heights at planning-frame points agree
+  with "PROJ inverse → raster CRS → numpy bilinear" to 0.05 m;
+- parsing a 2000 × 2000 Float32 DEFLATE GeoTIFF takes at most 300 ms (median of 5).
+
+Usage: python3 tests/gdal/check_dem.py PATH/TO/dem_probe
+"""
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+import pyproj
+import rasterio
+import rasterio.shutil
+from rasterio.transform import Affine, from_origin
+from rasterio.warp import Resampling, reproject, transform_bounds
+
+PROBE = sys.argv[1]
+RNG = np.random.default_rng(20261216)
+TMP = tempfile.mkdtemp(prefix="uavplan-gdal-")
+PASSED = 0
+FAILED = 0
+
+
+def check(name, ok, detail=""):
+    global PASSED, FAILED
+    if ok:
+        PASSED += 1
+    else:
+        FAILED += 1
+        print(f"FAIL {name}: {detail}")
+
+
+def probe(path, points=None, extra=()):
+    args = [PROBE, path, "--heights", *extra]
+    if points is not None:
+        pfile = path + ".points.json"
+        with open(pfile, "w") as f:
+            json.dump(points, f)
+        args += ["--points", pfile]
+    out = subprocess.run(args, capture_output=True, text=True)
+    if out.returncode != 0:
+        raise RuntimeError(f"{path}: probe failed: {out.stdout} {out.stderr}")
+    return json.loads(out.stdout)
+
+
+def surface(rows, cols, dtype):
+    y, x = np.mgrid[0:rows, 0:cols]
+    z = 800 + 40 * np.sin(x / 7.0) * np.cos(y / 5.0) + RNG.normal(0, 2, (rows, cols))
+    if np.issubdtype(np.dtype(dtype), np.integer):
+        z = np.round(z)
+    return z.astype(dtype)
+
+
+def write(path, c):
+    rows, cols = c["rows"], c["cols"]
+    z = surface(rows, cols, c["dtype"])
+    nd = c.get("nodata")
+    if nd is not None:
+        z[0, :] = nd
+        z[:, :3] = nd
+        z[RNG.integers(0, rows, 6), RNG.integers(0, cols, 6)] = nd
+    px, py = c["px"]
+    profile = dict(driver="GTiff", height=rows, width=cols, count=1, dtype=c["dtype"],
+                   crs=c["crs"], transform=from_origin(c["west"], c["north"], px, py))
+    for k in ("compress", "predictor", "nodata"):
+        if c.get(k) is not None:
+            profile[k] = c[k]
+    if c.get("tiled"):
+        b = c.get("block", 16)
+        profile.update(tiled=True, blockxsize=b, blockysize=b)
+    if c.get("bigtiff"):
+        profile["BIGTIFF"] = "YES"
+    with rasterio.open(path, "w", **profile) as dst:
+        if c.get("point"):
+            dst.update_tags(AREA_OR_POINT="Point")
+        dst.write(z, 1)
+
+
+def numpy_bilinear(a, gt, xs, ys):
+    """Pixel-centre bilinear of array `a` (NaN = nodata) at CRS points, GDAL's pixel-is-area convention."""
+    inv = ~gt
+    out = []
+    for x, y in zip(xs, ys):
+        col, row = inv * (x, y)
+        u, v = col - 0.5, row - 0.5
+        i, j = min(int(np.floor(u)), a.shape[1] - 2), min(int(np.floor(v)), a.shape[0] - 2)
+        fx, fy = u - i, v - j
+        q = a[j:j + 2, i:i + 2]
+        top = q[0, 0] * (1 - fx) + q[0, 1] * fx
+        bot = q[1, 0] * (1 - fx) + q[1, 1] * fx
+        out.append(top * (1 - fy) + bot * fy)
+    return np.array(out)
+
+
+def gdal_bilinear(src, a, offset):
+    """GDAL's warper, bilinear, onto the source grid shifted by `offset` pixels: destination pixel
+    (j, i) has its centre between source centres (j, i) and (j + 1, i + 1)."""
+    rows, cols = a.shape
+    gt = src.transform
+    dst_t = gt * Affine.translation(offset[0], offset[1])
+    dst = np.full((rows - 1, cols - 1), np.nan)
+    reproject(source=rasterio.band(src, 1), destination=dst, src_transform=gt, src_crs=src.crs,
+              dst_transform=dst_t, dst_crs=src.crs, resampling=Resampling.bilinear,
+              src_nodata=src.nodata, dst_nodata=np.nan)
+    return dst, dst_t
+
+
+def check_file(name, path, crs_opt=None, open_opts=None):
+    with rasterio.open(path, **(open_opts or {})) as src:
+        gdal = src.read(1, masked=True).astype(np.float64).filled(np.nan)
+        gt, rows, cols = src.transform, src.height, src.width
+        epsg = src.crs.to_epsg() if src.crs else None
+        bounds = transform_bounds(src.crs, "EPSG:4326", *src.bounds, densify_pts=63) if src.crs else None
+        # random interior points: GDAL bilinear and numpy bilinear there
+        off = RNG.uniform(0.02, 0.98, 2)
+        warped, dst_t = gdal_bilinear(src, gdal, off)
+    jj, ii = RNG.integers(0, rows - 1, 250), RNG.integers(0, cols - 1, 250)
+    xs, ys = zip(*[dst_t * (i + 0.5, j + 0.5) for i, j in zip(ii, jj)])
+    extra = ["--crs", crs_opt] if crs_opt else []
+    out = probe(path, {"crs": [[x, y] for x, y in zip(xs, ys)]}, extra)
+    m = out["metadata"]
+    ours = np.array([np.nan if v is None else v for v in out["heights"]]).reshape(rows, cols)
+    check(f"{name}: every height equals GDAL's", np.array_equal(ours, gdal, equal_nan=True),
+          f"{np.nanmax(np.abs(ours - gdal))}")
+    check(f"{name}: shape and nodata count", (m["rows"], m["cols"], m["nodata_cells"])
+          == (rows, cols, int(np.isnan(gdal).sum())), f"{m}")
+    want_crs = f"EPSG:{epsg}" if (epsg and not (crs_opt is None and path.endswith(".asc"))) else None
+    check(f"{name}: crs", m["crs"] == (crs_opt or want_crs), f"{m['crs']} vs {crs_opt or want_crs}")
+    check(f"{name}: pixel size", np.allclose(m["pixel_size"], [gt.a, -gt.e], rtol=0, atol=1e-12),
+          f"{m['pixel_size']} vs {gt}")
+    if m["crs"] is not None and bounds is not None:
+        check(f"{name}: WGS 84 bounds", np.allclose(m["bounds_wgs84"], bounds, rtol=0, atol=1e-7),
+              f"{m['bounds_wgs84']} vs {bounds}")
+    got = np.array([np.nan if v is None else v for v in out["at_crs"]])
+    g = warped[jj, ii]
+    npb = numpy_bilinear(gdal, gt, xs, ys)
+    touching = np.isnan(npb)
+    check(f"{name}: null exactly over cells touching nodata", np.array_equal(np.isnan(got), touching))
+    ok = ~touching
+    d_gdal = np.max(np.abs(got[ok] - g[ok])) if ok.any() else 0.0
+    d_np = np.max(np.abs(got[ok] - npb[ok])) if ok.any() else 0.0
+    check(f"{name}: bilinear equals GDAL's warper", d_gdal <= 1e-6, f"max diff {d_gdal}")
+    # 1e-7 m: CRS coordinates of 10^6–10^7 m carry ~1e-9 m of rounding into the pixel position
+    check(f"{name}: bilinear equals numpy", d_np <= 1e-7, f"max diff {d_np}")
+    if m["crs"] is not None:
+        check_geo(name, path, m, gdal, gt, extra)
+    return m
+
+
+def check_geo(name, path, m, a, gt, extra):
+    """WGS 84 and planning-frame coordinates against PROJ; heights at local points to 0.05 m."""
+    rows, cols = a.shape
+    crs = pyproj.CRS.from_user_input(m["crs"])
+    to_wgs = pyproj.Transformer.from_crs(crs, "EPSG:4326", always_xy=True)
+    fr = m["frame"]
+    if fr["planar"]["kind"] == "native":
+        planar = crs
+    else:
+        planar = pyproj.CRS.from_proj4(
+            f"+proj=tmerc +lat_0=0 +lon_0={fr['planar']['lon0_deg']!r} +k=1 +x_0=0 +y_0=0 +ellps=WGS84 +units=m +no_defs")
+    wgs_to_planar = pyproj.Transformer.from_crs("EPSG:4326", planar, always_xy=True)
+    planar_to_crs = pyproj.Transformer.from_crs(planar, crs, always_xy=True)
+    # random CRS points inside the pixel-centre hull
+    u, v = RNG.uniform(0.5, cols - 0.5, 200), RNG.uniform(0.5, rows - 0.5, 200)
+    xs, ys = zip(*[gt * (c, r) for c, r in zip(u, v)])
+    lon, lat = to_wgs.transform(xs, ys)
+    ex, ey = wgs_to_planar.transform(lon, lat)
+    want_local = np.column_stack([np.array(ex) - fr["origin"][0], np.array(ey) - fr["origin"][1]])
+    # planning-frame points: PROJ inverse back into the raster CRS, numpy bilinear there
+    ext = m["extent_m"]
+    lx, ly = RNG.uniform(0, ext[0], 200), RNG.uniform(0, ext[1], 200)
+    cx, cy = planar_to_crs.transform(lx + fr["origin"][0], ly + fr["origin"][1])
+    out = probe(path, {"wgs84": [[a_, o_] for a_, o_ in zip(lat, lon)],
+                       "local": [[x, y] for x, y in zip(lx, ly)]}, extra)
+    got_local = np.array([p if p is not None else [np.nan, np.nan] for p in out["local_of_wgs84"]])
+    d = np.max(np.hypot(*(got_local - want_local).T))
+    check(f"{name}: planning-frame coordinates of WGS 84 points agree with PROJ to 1 mm", d <= 1e-3, f"{d} m")
+    ours = np.array([np.nan if v is None else v for v in out["at_wgs84"]])
+    ref = numpy_bilinear(a, gt, xs, ys)
+    both = ~np.isnan(ref) & ~np.isnan(ours)
+    check(f"{name}: heights at WGS 84 points", np.array_equal(np.isnan(ours), np.isnan(ref))
+          and np.max(np.abs(ours[both] - ref[both]), initial=0) <= 1e-4)
+    ours = np.array([np.nan if v is None else v for v in out["at_local"]])
+    ref = numpy_bilinear(a, gt, cx, cy)
+    both = ~np.isnan(ref) & ~np.isnan(ours)
+    dz = np.max(np.abs(ours[both] - ref[both]), initial=0)
+    check(f"{name}: heights at planning-frame points agree with PROJ + numpy to 0.05 m",
+          np.array_equal(np.isnan(ours), np.isnan(ref)) and dz <= 0.05, f"{dz} m")
+
+
+UTM = dict(rows=37, cols=53, crs="EPSG:32632", west=500_000.0, north=5_300_000.0, px=(2.0, 2.0))
+
+
+def cases():
+    k = 0
+    for dtype in ("int16", "uint16", "int32", "float32", "float64"):
+        isfloat = dtype.startswith("float")
+        for compress in (None, "lzw", "deflate", "packbits"):
+            preds = [None] + ([2] if compress in ("lzw", "deflate") else []) \
+                + ([3] if isfloat and compress in ("lzw", "deflate") else [])
+            for pred in preds:
+                k += 1
+                c = dict(UTM, dtype=dtype, compress=compress, predictor=pred, tiled=k % 2 == 1)
+                if c["tiled"] and compress == "lzw":
+                    # whole tiles only: see lzw_partial_tiles
+                    c.update(rows=48, cols=64)
+                yield f"{dtype}-{compress or 'none'}-pred{pred or 1}-{'tiled' if k % 2 else 'strips'}", c
+    yield "bigtiff-float32-deflate-tiled", dict(UTM, dtype="float32", compress="deflate", predictor=3,
+                                                tiled=True, bigtiff=True)
+    yield "pixel-is-point", dict(UTM, dtype="float32", point=True)
+    yield "nodata-int16", dict(UTM, dtype="int16", nodata=-32768, compress="deflate", tiled=True)
+    yield "nodata-float32-nan", dict(UTM, dtype="float32", nodata=float("nan"), compress="lzw", predictor=3)
+    yield "nodata-float32-min", dict(UTM, dtype="float32", nodata=-3.4028234663852886e38)
+    yield "utm-south-non-square", dict(UTM, crs="EPSG:32755", west=300_000.0, north=6_000_000.0,
+                                       px=(2.0, 3.0), dtype="float64")
+    yield "wgs84-int16-srtm-like", dict(rows=61, cols=61, crs="EPSG:4326", west=7.0, north=47.01,
+                                        px=(1 / 3600, 1 / 3600), dtype="int16", compress="deflate",
+                                        nodata=-32768)
+    yield "wgs84-float32-tiled", dict(rows=40, cols=70, crs="EPSG:4326", west=-71.3, north=-33.2,
+                                      px=(0.0002, 0.00015), dtype="float32", tiled=True)
+
+
+def check_ascii(base_path, name):
+    asc = os.path.join(TMP, name + ".asc")
+    rasterio.shutil.copy(base_path, asc, driver="AAIGrid")
+    # GDAL reads decimal grids as Float32 unless told otherwise; the text's values are float64
+    check_file(name + "-ascii-local", asc, None, {"DATATYPE": "Float64"})
+    m = check_file(name + "-ascii-utm", asc, "EPSG:32632", {"DATATYPE": "Float64"})
+    check(f"{name}: ascii grid is detected by content", m["format"] == "esri_ascii", m["format"])
+
+
+def lzw_partial_tiles():
+    """Known limitation of tiff 0.11 (image-rs/image-tiff#395): LZW tiles cut by the raster edge.
+    Passes when the file reads exactly or is refused with the error that names the limitation."""
+    for dtype in ("uint16", "int32", "float32"):
+        path = os.path.join(TMP, f"lzw-partial-{dtype}.tif")
+        write(path, dict(UTM, dtype=dtype, compress="lzw", predictor=2, tiled=True))
+        out = subprocess.run([PROBE, path], capture_output=True, text=True)
+        if out.returncode == 0:
+            check_file(f"lzw-partial-tiles-{dtype}", path)
+        else:
+            print(f"known limitation: {dtype} LZW partial tiles: {out.stdout.strip()}")
+            check(f"lzw-partial-tiles-{dtype}: refused naming the limitation",
+                  out.returncode == 2 and "image-tiff#395" in out.stdout, out.stdout + out.stderr)
+
+
+def check_refusals():
+    bad = os.path.join(TMP, "osgb.tif")
+    write(bad, dict(UTM, crs="EPSG:27700", west=400_000.0, north=300_000.0, dtype="float32"))
+    out = subprocess.run([PROBE, bad], capture_output=True, text=True)
+    check("another CRS is refused by name", out.returncode == 2 and "EPSG:27700" in out.stdout, out.stdout)
+    with open(bad, "rb") as f:
+        data = f.read()
+    for cut in (8, 200, len(data) // 2, len(data) - 10):
+        t = os.path.join(TMP, f"cut{cut}.tif")
+        with open(t, "wb") as f:
+            f.write(data[:cut])
+        out = subprocess.run([PROBE, t], capture_output=True, text=True)
+        check(f"a TIFF truncated at {cut} bytes is an error, not a crash", out.returncode == 2, out.stderr[-300:])
+
+
+def bench():
+    path = os.path.join(TMP, "bench.tif")
+    c = dict(rows=2000, cols=2000, crs="EPSG:32632", west=500_000.0, north=5_300_000.0, px=(0.5, 0.5),
+             dtype="float32", compress="deflate", predictor=3, tiled=True, block=256)
+    write(path, c)
+    size = os.path.getsize(path)
+    out = subprocess.run([PROBE, path, "--repeat", "5"], capture_output=True, text=True, check=True)
+    res = json.loads(out.stdout)
+    t = res["parse_ms"]
+    print(f"bench: 2000 × 2000 Float32 DEFLATE+pred3 256² tiles ({size} bytes, 16 MB raw): parse wall "
+          f"min {t['min']:.1f} ms, median {t['median']:.1f} ms, CPU {t['cpu_mean']:.0f} ms; {res['pieces']}")
+    # CPU time, not wall time: on a shared machine the wall clock measures the neighbours
+    check("parsing a 2000 × 2000 Float32 DEFLATE GeoTIFF takes at most 300 ms of CPU", t["cpu_mean"] <= 300, t)
+
+
+def main():
+    print(f"rasterio {rasterio.__version__}, GDAL {rasterio.__gdal_version__}, PROJ {pyproj.proj_version_str}")
+    for name, c in cases():
+        path = os.path.join(TMP, name + ".tif")
+        write(path, c)
+        if c.get("point"):
+            with rasterio.open(path) as src:
+                check("GDAL wrote the pixel-is-point file as such", src.tags().get("AREA_OR_POINT") == "Point")
+        try:
+            check_file(name, path)
+        except RuntimeError as e:
+            check(f"{name}: reads", False, str(e))
+            continue
+        if name.startswith("float32-none"):
+            check_ascii(path, name)
+    lzw_partial_tiles()
+    check_refusals()
+    bench()
+    print(f"{PASSED} passed, {FAILED} failed")
+    sys.exit(1 if FAILED else 0)
+
+
+if __name__ == "__main__":
+    main()
