@@ -78,16 +78,14 @@ impl TestTiff {
         }
         let enc = img.encoder();
         enc.write_tag(Tag::GeoKeyDirectoryTag, &dir[..]).unwrap();
-        enc.write_tag(
-            Tag::ModelPixelScaleTag,
-            &[self.scale[0], self.scale[1], 0.0][..],
-        )
-        .unwrap();
-        enc.write_tag(
-            Tag::ModelTiepointTag,
-            &[0.0, 0.0, 0.0, self.tie[0], self.tie[1], 0.0][..],
-        )
-        .unwrap();
+        if let Some(m) = self.transform {
+            enc.write_tag(Tag::ModelTransformationTag, &m[..]).unwrap();
+        } else {
+            let scale = [self.scale[0], self.scale[1], 0.0];
+            enc.write_tag(Tag::ModelPixelScaleTag, &scale[..]).unwrap();
+            let tie = [0.0, 0.0, 0.0, self.tie[0], self.tie[1], 0.0];
+            enc.write_tag(Tag::ModelTiepointTag, &tie[..]).unwrap();
+        }
         if let Some(nd) = self.nodata {
             enc.write_tag(Tag::GdalNodata, nd).unwrap();
         }
@@ -129,12 +127,13 @@ fn a_float32_utm_geotiff_reads_every_height_and_its_pixel_centres() {
 fn a_model_transformation_georeferences_like_scale_and_tie_point_and_rotation_is_refused() {
     let mut t = TestTiff::utm32(3, 3, |_, _| 1.0);
     let mut m = [0.0; 16];
-    (m[0], m[3], m[5], m[7], m[15]) = (2.0, 500_000.0, -2.0, 5_300_000.0, 1.0);
+    // differs from the default tie point and scale, so only the transformation can produce it
+    (m[0], m[3], m[5], m[7], m[15]) = (4.0, 600_000.0, -3.0, 5_100_000.0, 1.0);
     t.transform = Some(m);
     let d = read(&t.bytes()).unwrap();
     assert_eq!(
         (d.first_centre, d.step),
-        ([500_001.0, 5_299_999.0], [2.0, -2.0])
+        ([600_002.0, 5_099_998.5], [4.0, -3.0])
     );
     m[1] = 0.1;
     t.transform = Some(m);
