@@ -102,8 +102,8 @@ async fn a_late_subscriber_gets_the_current_state_and_result_and_a_resume_after_
     let (status, ev) = app.events(id, None).await;
     assert_eq!(status, 200);
     let names: Vec<&str> = ev.iter().map(|e| e.0.as_str()).collect();
-    assert_eq!(names, vec!["status", "progress", "result"]);
-    assert_eq!(ev[0].2["status"], "succeeded");
+    assert_eq!(names, vec!["progress", "status", "result"]);
+    assert_eq!(ev[1].2["status"], "succeeded");
     let last = ev.last().unwrap().1.clone();
     let (status, _) = app.events(id, Some(&last)).await;
     assert_eq!(status, 204);

@@ -3,6 +3,7 @@
 mod auth;
 mod durability;
 mod errors;
+mod events;
 mod exports;
 mod helpers;
 mod jobs;

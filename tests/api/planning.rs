@@ -59,8 +59,8 @@ async fn a_submitted_scenario_streams_monotone_progress_then_a_result_whose_poly
     );
     let ids: Vec<u64> = events.iter().map(|e| e.1.parse().unwrap()).collect();
     assert!(
-        ids.windows(2).all(|w| w[1] >= w[0]),
-        "event ids not monotone: {ids:?}"
+        ids.windows(2).all(|w| w[1] > w[0]),
+        "event ids not strictly increasing: {ids:?}"
     );
 
     let (code, done) = app.get_json(&loc).await;

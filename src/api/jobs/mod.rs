@@ -2,6 +2,7 @@
 //! blocking-pool workers. Handlers talk to [`Jobs`] only; [`worker`] is the only code that plans.
 
 pub mod persist;
+pub mod sse;
 pub mod store;
 pub mod worker;
 
@@ -82,8 +83,12 @@ pub struct JobState {
     pub result: Option<Arc<PlanResult>>,
     /// Failure reason.
     pub error: Option<String>,
-    /// Event sequence number: grows with every change (SSE ids).
+    /// Change sequence number: grows by one with every change of the state.
     pub seq: u64,
+    /// `seq` of the change that set the current status.
+    pub status_seq: u64,
+    /// `seq` of the change that set the current progress.
+    pub progress_seq: u64,
     /// Submission time.
     pub submitted_at: SystemTime,
     submitted: Instant,
@@ -91,6 +96,18 @@ pub struct JobState {
     finished: Option<Instant>,
     /// When it reached a terminal status (for eviction).
     pub finished_at: Option<Instant>,
+}
+
+impl JobState {
+    /// What the job's event ids are derived from (see [`sse`]).
+    pub fn marks(&self) -> sse::Marks {
+        sse::Marks {
+            status: self.status,
+            status_seq: self.status_seq,
+            has_progress: self.progress.iteration > 0,
+            progress_seq: self.progress_seq,
+        }
+    }
 }
 
 /// One planning job.
@@ -175,6 +192,8 @@ impl Job {
             result: None,
             error: None,
             seq: 1,
+            status_seq: 1,
+            progress_seq: 1,
             submitted_at: SystemTime::now(),
             submitted: now,
             started: None,
@@ -201,8 +220,15 @@ impl Job {
     pub fn update(&self, f: impl FnOnce(&mut JobState)) {
         let seq = {
             let mut s = self.state.lock().expect("job state lock");
-            let before = s.status;
+            let (before, progress) = (s.status, s.progress);
             f(&mut s);
+            s.seq += 1;
+            if s.status != before {
+                s.status_seq = s.seq;
+            }
+            if s.progress != progress {
+                s.progress_seq = s.seq;
+            }
             if s.status == JobStatus::Running && before == JobStatus::Queued {
                 s.started = Some(Instant::now());
             }
@@ -210,7 +236,6 @@ impl Job {
                 s.finished = Some(Instant::now());
                 s.finished_at = s.finished;
             }
-            s.seq += 1;
             s.seq
         };
         self.tx.send_replace(seq);

@@ -2,14 +2,17 @@
 //!
 //! Events: `status` (on every status change), `progress` (throttled to `sse_progress_interval_ms`),
 //! then a final `result` (succeeded or cancelled; data = the job record) or `error` (failed), then the
-//! stream ends. A late subscriber first gets the current state. Every event's `id` is the job's
-//! sequence number; a reconnect with `Last-Event-ID` at or past the current one skips the snapshot,
-//! and for a finished job gets `204 No Content`, which tells `EventSource` to stop reconnecting.
+//! stream ends. A late subscriber first gets the current state. Event ids come from the job's change
+//! sequence numbers ([`crate::api::jobs::sse`]): they strictly increase, and a reconnect with
+//! `Last-Event-ID: N` gets only the events with an id above N (the latest progress and status if they
+//! changed since, and the terminal event); for a job that finished at or before N it gets
+//! `204 No Content`, which tells `EventSource` to stop reconnecting.
 //! Keep-alive comments every `sse_keepalive_s`; `X-Accel-Buffering: no` for nginx.
 
 use crate::api::auth::Caller;
 use crate::api::error::{ApiError, Problem};
 use crate::api::extract::ApiPath;
+use crate::api::jobs::sse::{self, Kind};
 use crate::api::jobs::{Job, JobStatus};
 use crate::api::AppState;
 use axum::extract::State;
@@ -27,8 +30,8 @@ struct Stream {
     job: Arc<Job>,
     rx: watch::Receiver<u64>,
     shutdown: watch::Receiver<bool>,
-    last_status: Option<JobStatus>,
-    last_iter: Option<u64>,
+    /// Id of the last event sent (or the client's `Last-Event-ID`).
+    sent: u64,
     last_progress: Instant,
     interval: Duration,
     pending: VecDeque<Event>,
@@ -48,35 +51,34 @@ impl Stream {
     fn collect(&mut self) -> bool {
         let s = self.job.state();
         let terminal = s.status.is_terminal();
-        if self.last_status != Some(s.status) {
-            self.last_status = Some(s.status);
-            self.pending.push_back(event(
-                "status",
-                s.seq,
-                &serde_json::json!({ "status": s.status, "seq": s.seq }),
-            ));
-        }
-        let mut held = false;
-        if self.last_iter != Some(s.progress.iteration) && s.progress.iteration > 0 {
-            if terminal || self.last_progress.elapsed() >= self.interval {
-                self.last_iter = Some(s.progress.iteration);
-                self.last_progress = Instant::now();
-                self.pending
-                    .push_back(event("progress", s.seq, &s.progress));
-            } else {
-                held = true;
-            }
-        }
-        if terminal {
-            let name = if s.status == JobStatus::Failed {
-                "error"
-            } else {
-                "result"
+        for (id, kind) in sse::due(s.marks(), self.sent) {
+            let ev = match kind {
+                Kind::Progress if !terminal && self.last_progress.elapsed() < self.interval => {
+                    return true; // later events wait for it: ids stay in order
+                }
+                Kind::Progress => {
+                    self.last_progress = Instant::now();
+                    event("progress", id, &s.progress)
+                }
+                Kind::Status => event(
+                    "status",
+                    id,
+                    &serde_json::json!({ "status": s.status, "seq": s.status_seq }),
+                ),
+                Kind::Terminal => {
+                    self.done = true;
+                    let name = if s.status == JobStatus::Failed {
+                        "error"
+                    } else {
+                        "result"
+                    };
+                    event(name, id, &self.job.view())
+                }
             };
-            self.pending.push_back(event(name, s.seq, &self.job.view()));
-            self.done = true;
+            self.sent = id;
+            self.pending.push_back(ev);
         }
-        held
+        false
     }
 }
 
@@ -99,57 +101,58 @@ pub async fn events(
         .get("last-event-id")
         .and_then(|v| v.to_str().ok())
         .and_then(|v| v.trim().parse::<u64>().ok());
-    let now = job.state();
-    let mut s = Stream {
+    let marks = job.state().marks();
+    if let (Some(n), Some(end)) = (last_id, sse::terminal_id(marks)) {
+        if n >= end {
+            return Ok(StatusCode::NO_CONTENT.into_response());
+        }
+    }
+    let s = Stream {
         rx: job.subscribe(),
         shutdown: st.jobs.shutdown_signal(),
         job,
-        last_status: None,
-        last_iter: None,
+        sent: last_id.unwrap_or(0),
         last_progress: Instant::now() - Duration::from_secs(3600),
         interval: Duration::from_millis(st.jobs.settings().sse_progress_interval_ms),
         pending: VecDeque::new(),
         done: false,
     };
-    if last_id.is_some_and(|n| n >= now.seq) {
-        if now.status.is_terminal() {
-            return Ok(StatusCode::NO_CONTENT.into_response());
-        }
-        s.last_status = Some(now.status);
-        s.last_iter = Some(now.progress.iteration);
-    }
-    let body = stream::unfold(s, |mut s| async move {
-        loop {
-            if let Some(ev) = s.pending.pop_front() {
-                return Some((Ok::<Event, Infallible>(ev), s));
-            }
-            if s.done {
-                return None;
-            }
-            s.rx.borrow_and_update();
-            let held = s.collect();
-            if !s.pending.is_empty() {
-                continue;
-            }
-            let wait = if held {
-                s.interval.saturating_sub(s.last_progress.elapsed())
-            } else {
-                Duration::from_secs(3600)
-            };
-            tokio::select! {
-                r = s.rx.changed() => if r.is_err() { s.done = true; },
-                _ = s.shutdown.wait_for(|v| *v) => {
-                    s.pending.push_back(Event::default().event("status").retry(Duration::from_secs(5)).json_data(serde_json::json!({"status": "shutting_down"})).unwrap_or_default());
-                    s.done = true;
-                }
-                _ = tokio::time::sleep(wait) => {}
-            }
-        }
-    });
     let keep =
         KeepAlive::new().interval(Duration::from_secs_f64(st.jobs.settings().sse_keepalive_s));
-    let mut r = Sse::new(body).keep_alive(keep).into_response();
+    let mut r = Sse::new(stream::unfold(s, next))
+        .keep_alive(keep)
+        .into_response();
     r.headers_mut()
         .insert("x-accel-buffering", HeaderValue::from_static("no"));
     Ok(r)
+}
+
+/// The next event of the stream, waiting for a change, a held-back progress or shutdown.
+async fn next(mut s: Stream) -> Option<(Result<Event, Infallible>, Stream)> {
+    loop {
+        if let Some(ev) = s.pending.pop_front() {
+            return Some((Ok(ev), s));
+        }
+        if s.done {
+            return None;
+        }
+        s.rx.borrow_and_update();
+        let held = s.collect();
+        if !s.pending.is_empty() {
+            continue;
+        }
+        let wait = if held {
+            s.interval.saturating_sub(s.last_progress.elapsed())
+        } else {
+            Duration::from_secs(3600)
+        };
+        tokio::select! {
+            r = s.rx.changed() => if r.is_err() { s.done = true; },
+            _ = s.shutdown.wait_for(|v| *v) => {
+                s.pending.push_back(Event::default().event("status").retry(Duration::from_secs(5)).json_data(serde_json::json!({"status": "shutting_down"})).unwrap_or_default());
+                s.done = true;
+            }
+            _ = tokio::time::sleep(wait) => {}
+        }
+    }
 }
