@@ -7,6 +7,7 @@ COPY src ./src
 COPY examples ./examples
 COPY openapi ./openapi
 COPY config ./config
+COPY migrations ./migrations
 RUN cargo build --release --locked --bin uavplan
 
 FROM debian:bookworm-slim

@@ -39,6 +39,12 @@ enum Command {
         /// Directory of the job store (overrides config and UAVPLAN_DATA_DIR).
         #[arg(long)]
         data_dir: Option<String>,
+        /// Job store: sqlite, memory or postgres (overrides config and UAVPLAN_STORE).
+        #[arg(long)]
+        store: Option<String>,
+        /// PostgreSQL URL for --store postgres (overrides config and UAVPLAN_DATABASE_URL).
+        #[arg(long)]
+        database_url: Option<String>,
     },
     /// Print the OpenAPI document (what openapi/openapi.json holds).
     Openapi,
@@ -68,12 +74,25 @@ enum Command {
     },
 }
 
-fn serve(
+/// Command-line overrides of `serve`.
+struct ServeFlags {
     bind: Option<String>,
     config: Option<std::path::PathBuf>,
     workers: Option<usize>,
     data_dir: Option<String>,
-) -> Result<(), String> {
+    store: Option<String>,
+    database_url: Option<String>,
+}
+
+fn serve(f: ServeFlags) -> Result<(), String> {
+    let ServeFlags {
+        bind,
+        config,
+        workers,
+        data_dir,
+        store,
+        database_url,
+    } = f;
     let mut s = uavplan::api::config::Settings::load(config.as_deref())?;
     if let Some(b) = bind {
         s.bind = b;
@@ -83,6 +102,12 @@ fn serve(
     }
     if let Some(d) = data_dir {
         s.data_dir = d;
+    }
+    if let Some(v) = store {
+        s.store = v;
+    }
+    if let Some(u) = database_url {
+        s.database_url = u;
     }
     s.validate()?;
     uavplan::api::init_tracing(&s);
@@ -100,7 +125,7 @@ fn serve(
             tracing::info!(addr = %a.local_addr().map_err(|e| e.to_string())?, "admin endpoints (/metrics, /livez, /readyz) listening");
             Some(a)
         };
-        let state = uavplan::api::AppState::build(s)?;
+        let state = uavplan::api::AppState::build(s).await?;
         uavplan::api::serve(state, listener, admin, uavplan::api::shutdown_signal()).await.map_err(|e| e.to_string())
     })
 }
@@ -173,7 +198,16 @@ fn main() {
             config,
             workers,
             data_dir,
-        } => match serve(bind, config, workers, data_dir) {
+            store,
+            database_url,
+        } => match serve(ServeFlags {
+            bind,
+            config,
+            workers,
+            data_dir,
+            store,
+            database_url,
+        }) {
             Ok(()) => 0,
             Err(e) => {
                 eprintln!("error: {e}");

@@ -47,8 +47,19 @@ pub struct Settings {
     pub rate_limit_per_minute: u32,
     /// Submits a client may make in a burst before the per-minute rate applies.
     pub rate_limit_burst: u32,
-    /// Where jobs are kept: `sqlite` (a file in `data_dir`; survives restarts) or `memory`.
+    /// Where jobs are kept: `sqlite` (a file in `data_dir`; survives restarts), `memory`, or
+    /// `postgres` (`database_url`; many replicas share it). Also `--store` / `UAVPLAN_STORE`.
     pub store: String,
+    /// PostgreSQL URL for `store = "postgres"` (`postgres://user@host:5432/db`); also
+    /// `--database-url` / `UAVPLAN_DATABASE_URL`.
+    pub database_url: String,
+    /// Connections to PostgreSQL per replica.
+    pub database_pool_size: usize,
+    /// Lease of a running job (s): renewed every 0.5 s by its worker; when a replica dies, its jobs
+    /// return to the queue this long after its last heartbeat.
+    pub lease_s: f64,
+    /// Times a job may be started before a lost lease fails it instead of re-queueing it.
+    pub max_attempts: u32,
     /// Directory of the SQLite job file (`uavplan.sqlite`); also `--data-dir` / `UAVPLAN_DATA_DIR`.
     pub data_dir: String,
     /// Largest SQLite job file (MiB); 0 = no limit. When full, submits get 503 and `readyz` fails
@@ -85,6 +96,10 @@ impl Default for Settings {
             rate_limit_per_minute: 0,
             rate_limit_burst: 10,
             store: "sqlite".into(),
+            database_url: String::new(),
+            database_pool_size: 16,
+            lease_s: 10.0,
+            max_attempts: 3,
             data_dir: "data".into(),
             store_max_mb: 0,
             auth: "none".into(),
@@ -107,6 +122,8 @@ impl Settings {
         }
         f = f.merge(
             Env::prefixed("UAVPLAN_")
+                // UAVPLAN_TEST_*: settings of the test suites, not of the service.
+                .filter(|k| !k.as_str().to_ascii_uppercase().starts_with("TEST_"))
                 .ignore(&["CONFIG", "API_KEYS"])
                 .split("__"),
         );
@@ -141,11 +158,23 @@ impl Settings {
                 self.max_wait_s, self.request_timeout_s
             ));
         }
-        if !["sqlite", "memory"].contains(&self.store.as_str()) {
+        if !["sqlite", "memory", "postgres"].contains(&self.store.as_str()) {
             return Err(format!(
-                "store = {:?} must be \"sqlite\" or \"memory\"",
+                "store = {:?} must be \"sqlite\", \"memory\" or \"postgres\"",
                 self.store
             ));
+        }
+        if self.store == "postgres" && self.database_url.is_empty() {
+            return Err(
+                "store = \"postgres\" needs database_url (or --database-url, UAVPLAN_DATABASE_URL)"
+                    .into(),
+            );
+        }
+        if !(self.lease_s >= 1.0 && self.lease_s <= 600.0) {
+            return Err(format!("lease_s = {} must be in [1, 600]", self.lease_s));
+        }
+        if self.max_attempts == 0 || self.database_pool_size == 0 {
+            return Err("max_attempts and database_pool_size must be at least 1".into());
         }
         if !["none", "api_key"].contains(&self.auth.as_str()) {
             return Err(format!(

@@ -22,7 +22,7 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::Router;
 use config::Settings;
-use jobs::{Jobs, MemoryStore};
+use jobs::Jobs;
 use metrics::Metrics;
 use std::sync::Arc;
 use std::time::Duration;
@@ -47,25 +47,43 @@ pub struct AppState {
 
 impl AppState {
     /// State as configured: with `store = "sqlite"` the job file in `data_dir` is opened and the jobs
-    /// in it recovered (finished ones readable, unfinished ones re-queued).
-    pub fn build(settings: Settings) -> Result<Self, String> {
+    /// that were running re-queued; with `store = "postgres"` the database is migrated and shared with
+    /// the other replicas.
+    pub async fn build(settings: Settings) -> Result<Self, String> {
+        use jobs::store::{postgres::Postgres, sqlite::Sqlite, JobStore};
         settings.validate()?;
-        let sqlite = settings.store == "sqlite";
-        let dir = std::path::PathBuf::from(&settings.data_dir);
-        let settings_max_mb = settings.store_max_mb;
-        let mut st = Self::new(settings);
-        if sqlite {
-            let p = jobs::persist::Sqlite::open(&dir, settings_max_mb)?;
-            st.jobs = st.jobs.with_persistence(p);
-            let n = st.jobs.recover()?;
-            tracing::info!(data_dir = %dir.display(), recovered = n, "job store opened");
-        }
-        Ok(st)
+        let (store, listen): (Arc<dyn JobStore>, _) = match settings.store.as_str() {
+            "postgres" => {
+                let pg =
+                    Postgres::connect(&settings.database_url, settings.database_pool_size).await?;
+                let c = pg.config().clone();
+                tracing::info!("job store: PostgreSQL");
+                (Arc::new(pg) as Arc<dyn JobStore>, Some(c))
+            }
+            "sqlite" => {
+                let dir = std::path::PathBuf::from(&settings.data_dir);
+                let s = Sqlite::open(&dir, settings.store_max_mb)?;
+                let n = s.recover().await.map_err(|e| e.to_string())?;
+                tracing::info!(data_dir = %dir.display(), requeued = n, "job store opened");
+                (Arc::new(s) as Arc<dyn JobStore>, None)
+            }
+            _ => (Arc::new(Sqlite::memory()) as Arc<dyn JobStore>, None),
+        };
+        Ok(Self::with_store(settings, store, listen))
     }
 
     /// State with an in-memory store. Panics on API-key settings that fail [`Settings::validate`]
     /// (which [`AppState::build`] runs first).
     pub fn new(settings: Settings) -> Self {
+        let store = Arc::new(jobs::store::sqlite::Sqlite::memory());
+        Self::with_store(settings, store, None)
+    }
+
+    fn with_store(
+        settings: Settings,
+        store: Arc<dyn jobs::JobStore>,
+        listen: Option<tokio_postgres::Config>,
+    ) -> Self {
         let keys = Arc::new(
             settings
                 .api_keys()
@@ -76,11 +94,7 @@ impl AppState {
             settings.rate_limit_burst,
         ));
         Self {
-            jobs: Jobs::new(
-                settings,
-                Arc::new(MemoryStore::default()),
-                Arc::new(Metrics::default()),
-            ),
+            jobs: Jobs::new(settings, store, listen, Arc::new(Metrics::default())),
             limiter,
             keys,
         }
@@ -315,19 +329,7 @@ pub async fn serve(
         let router = admin_app(state.clone());
         tokio::spawn(async move { axum::serve(l, router).await })
     });
-    let evictor = {
-        let jobs = jobs.clone();
-        tokio::spawn(async move {
-            let every = Duration::from_secs(jobs.settings().job_ttl_s.clamp(1, 60));
-            loop {
-                tokio::time::sleep(every).await;
-                let n = jobs.evict();
-                if n > 0 {
-                    tracing::info!(evicted = n, "evicted finished jobs");
-                }
-            }
-        })
-    };
+    let tasks = jobs.start();
     let (drained_tx, drained_rx) = tokio::sync::oneshot::channel::<()>();
     let grace = Duration::from_secs_f64(jobs.settings().shutdown_grace_s);
     let j2 = jobs.clone();
@@ -347,7 +349,9 @@ pub async fn serve(
         r = server => r,
         _ = async { let _ = drained_rx.await; tokio::time::sleep(Duration::from_secs(10)).await } => Ok(()),
     };
-    evictor.abort();
+    for t in tasks {
+        t.abort();
+    }
     if let Some(a) = admin {
         a.abort();
     }

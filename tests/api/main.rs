@@ -8,3 +8,5 @@ mod exports;
 mod helpers;
 mod jobs;
 mod planning;
+mod replicas;
+mod scaleout;

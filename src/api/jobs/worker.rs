@@ -1,24 +1,41 @@
 //! The job worker: the only code in the service that runs the planner. It runs on tokio's blocking
-//! pool; progress goes to the job record (latest value wins, the solver never blocks).
+//! pool and never touches the store: progress goes to a watch channel (latest value wins, the solver
+//! never blocks), which the attempt's driver ([`super::runner`]) writes to the store.
 
-use super::{Job, JobStatus, Progress};
+use super::{JobStatus, Progress};
 use crate::optim::Snapshot;
-use crate::plan::plan;
-use std::sync::atomic::Ordering;
-use std::sync::Arc;
+use crate::plan::{plan, PlanResult};
+use crate::scenario::PlanSpec;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
+use tokio::sync::watch;
 
-/// How often progress wakes subscribers at most (the record itself is updated every iteration).
-const NOTIFY_EVERY: Duration = Duration::from_millis(50);
+/// How often progress is published at most (the driver writes it to the store less often).
+const PUBLISH_EVERY: Duration = Duration::from_millis(50);
 
-/// Plans `job` to completion, cancellation or failure. Panics in the planner are caught and reported
-/// as a failed job.
-pub fn run(job: &Job) {
-    job.update(|s| s.status = JobStatus::Running);
+/// How a planning run ended.
+pub struct Outcome {
+    /// Succeeded, cancelled or failed.
+    pub status: JobStatus,
+    /// The path (also when cancelled after starting).
+    pub result: Option<PlanResult>,
+    /// Why it failed.
+    pub error: Option<String>,
+    /// Final progress.
+    pub progress: Progress,
+}
+
+/// Plans `spec` to completion, cancellation (`cancel`) or failure, publishing progress on `tx`.
+/// Panics in the planner are caught and reported as a failed job.
+pub fn run(spec: &PlanSpec, cancel: &AtomicBool, tx: &watch::Sender<Option<Progress>>) -> Outcome {
     tracing::info!("job started");
-    let mut last = Instant::now() - NOTIFY_EVERY;
+    let mut last = Instant::now() - PUBLISH_EVERY;
+    let mut latest = Progress {
+        of: spec.planner.iterations,
+        ..Progress::default()
+    };
     let mut observer = |snap: &Snapshot<'_>| {
-        let p = Progress {
+        latest = Progress {
             iteration: snap.iter,
             of: snap.max_iters,
             evaluations: snap.evals,
@@ -26,17 +43,17 @@ pub fn run(job: &Job) {
             mean_cost: snap.mean_cost.is_finite().then_some(snap.mean_cost),
             elapsed_ms: snap.elapsed.as_secs_f64() * 1e3,
         };
-        if last.elapsed() >= NOTIFY_EVERY || snap.iter == snap.max_iters {
+        if last.elapsed() >= PUBLISH_EVERY || snap.iter == snap.max_iters {
             last = Instant::now();
-            job.update(|s| s.progress = p);
+            tx.send_replace(Some(latest));
         }
     };
     let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        plan(&job.spec, &mut observer, &job.cancel)
+        plan(spec, &mut observer, cancel)
     }));
     match outcome {
         Ok(r) => {
-            let cancelled = job.cancel.load(Ordering::SeqCst);
+            let cancelled = cancel.load(Ordering::SeqCst);
             tracing::info!(
                 feasible = r.feasible,
                 length_m = r.length_m,
@@ -44,24 +61,34 @@ pub fn run(job: &Job) {
                 cancelled,
                 "job finished"
             );
-            job.update(|s| {
-                s.progress.iteration = r.iterations;
-                s.progress.evaluations = r.evaluations;
-                s.progress.best_cost = r.convergence.last().copied().filter(|c| c.is_finite());
-                s.status = if cancelled {
+            let mut progress = latest;
+            progress.iteration = r.iterations;
+            progress.evaluations = r.evaluations;
+            progress.best_cost = r.convergence.last().copied().filter(|c| c.is_finite());
+            Outcome {
+                status: if cancelled {
                     JobStatus::Cancelled
                 } else {
                     JobStatus::Succeeded
-                };
-                s.result = Some(Arc::new(r));
-            });
+                },
+                result: Some(r),
+                error: None,
+                progress,
+            }
         }
         Err(_) => {
             tracing::error!("planner panicked");
-            job.update(|s| {
-                s.status = JobStatus::Failed;
-                s.error = Some("internal planner error".into());
-            });
+            failed("internal planner error", latest)
         }
+    }
+}
+
+/// A failed outcome.
+pub fn failed(why: &str, progress: Progress) -> Outcome {
+    Outcome {
+        status: JobStatus::Failed,
+        result: None,
+        error: Some(why.into()),
+        progress,
     }
 }

@@ -7,13 +7,15 @@
 //! `Last-Event-ID: N` gets only the events with an id above N (the latest progress and status if they
 //! changed since, and the terminal event); for a job that finished at or before N it gets
 //! `204 No Content`, which tells `EventSource` to stop reconnecting.
+//! The stream reads the job from the store whenever it changes (on any replica: local writes and
+//! PostgreSQL NOTIFY wake it) and at least once a second, so it works from every replica.
 //! Keep-alive comments every `sse_keepalive_s`; `X-Accel-Buffering: no` for nginx.
 
 use crate::api::auth::Caller;
 use crate::api::error::{ApiError, Problem};
 use crate::api::extract::ApiPath;
 use crate::api::jobs::sse::{self, Kind};
-use crate::api::jobs::{Job, JobStatus};
+use crate::api::jobs::{Job, JobStatus, Jobs};
 use crate::api::AppState;
 use axum::extract::State;
 use axum::http::{HeaderMap, HeaderValue, StatusCode};
@@ -26,8 +28,16 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 use tokio::sync::watch;
 
+/// How often a stream re-reads its job without being woken (missed notifications, PgBouncer).
+const SLOW_POLL: Duration = Duration::from_secs(1);
+
+/// Store failures in a row after which a stream ends (the client reconnects with Last-Event-ID).
+const MAX_READ_ERRORS: u32 = 10;
+
 struct Stream {
-    job: Arc<Job>,
+    jobs: Arc<Jobs>,
+    id: String,
+    errors: u32,
     rx: watch::Receiver<u64>,
     shutdown: watch::Receiver<bool>,
     /// Id of the last event sent (or the client's `Last-Event-ID`).
@@ -48,8 +58,8 @@ fn event(name: &str, id: u64, data: &impl serde::Serialize) -> Event {
 
 impl Stream {
     /// Queues the events the current state calls for; returns whether a progress event is held back.
-    fn collect(&mut self) -> bool {
-        let s = self.job.state();
+    fn collect(&mut self, job: &Job) -> bool {
+        let s = job.state();
         let terminal = s.status.is_terminal();
         for (id, kind) in sse::due(s.marks(), self.sent) {
             let ev = match kind {
@@ -72,7 +82,7 @@ impl Stream {
                     } else {
                         "result"
                     };
-                    event(name, id, &self.job.view())
+                    event(name, id, &job.view())
                 }
             };
             self.sent = id;
@@ -96,7 +106,7 @@ pub async fn events(
     ApiPath(id): ApiPath<String>,
     headers: HeaderMap,
 ) -> Result<Response, ApiError> {
-    let job = super::find(&st, &id, &caller)?;
+    let job = super::find(&st, &id, &caller).await?;
     let last_id = headers
         .get("last-event-id")
         .and_then(|v| v.to_str().ok())
@@ -108,9 +118,11 @@ pub async fn events(
         }
     }
     let s = Stream {
-        rx: job.subscribe(),
+        rx: st.jobs.subscribe(&id),
         shutdown: st.jobs.shutdown_signal(),
-        job,
+        jobs: st.jobs.clone(),
+        id,
+        errors: 0,
         sent: last_id.unwrap_or(0),
         last_progress: Instant::now() - Duration::from_secs(3600),
         interval: Duration::from_millis(st.jobs.settings().sse_progress_interval_ms),
@@ -137,14 +149,27 @@ async fn next(mut s: Stream) -> Option<(Result<Event, Infallible>, Stream)> {
             return None;
         }
         s.rx.borrow_and_update();
-        let held = s.collect();
+        let held = match s.jobs.load(&s.id).await {
+            Ok(Some(job)) => {
+                s.errors = 0;
+                s.collect(&job)
+            }
+            Ok(None) => return None, // evicted
+            Err(_) => {
+                s.errors += 1;
+                if s.errors >= MAX_READ_ERRORS {
+                    return None;
+                }
+                false
+            }
+        };
         if !s.pending.is_empty() {
             continue;
         }
         let wait = if held {
             s.interval.saturating_sub(s.last_progress.elapsed())
         } else {
-            Duration::from_secs(3600)
+            SLOW_POLL
         };
         tokio::select! {
             r = s.rx.changed() => if r.is_err() { s.done = true; },

@@ -24,12 +24,12 @@ pub struct SimplifyQuery {
     pub tolerance_m: Option<f64>,
 }
 
-fn finished(
+async fn finished(
     st: &AppState,
     id: &str,
     caller: &Caller,
 ) -> Result<(Arc<Job>, Arc<PlanResult>), ApiError> {
-    let job = super::find(st, id, caller)?;
+    let job = super::find(st, id, caller).await?;
     let r = job.state().result.ok_or_else(|| {
         ApiError::Conflict(format!(
             "job {id} has no result yet (status {})",
@@ -107,7 +107,7 @@ pub async fn qgc_plan(
     ApiPath(id): ApiPath<String>,
     ApiQuery(q): ApiQuery<SimplifyQuery>,
 ) -> Result<Response, ApiError> {
-    let (job, r) = finished(&st, &id, &caller)?;
+    let (job, r) = finished(&st, &id, &caller).await?;
     let o = origin(&job)?;
     let s = simplified(&job, &r, &q)?;
     let body =
@@ -127,7 +127,7 @@ pub async fn waypoints(
     ApiPath(id): ApiPath<String>,
     ApiQuery(q): ApiQuery<SimplifyQuery>,
 ) -> Result<Response, ApiError> {
-    let (job, r) = finished(&st, &id, &caller)?;
+    let (job, r) = finished(&st, &id, &caller).await?;
     let o = origin(&job)?;
     let s = simplified(&job, &r, &q)?;
     Ok(file(
@@ -150,7 +150,7 @@ pub async fn geojson(
     ApiPath(id): ApiPath<String>,
     ApiQuery(q): ApiQuery<SimplifyQuery>,
 ) -> Result<Response, ApiError> {
-    let (job, r) = finished(&st, &id, &caller)?;
+    let (job, r) = finished(&st, &id, &caller).await?;
     let s = simplified(&job, &r, &q)?;
     let props = serde_json::json!({"plan_id": id, "algorithm": r.algorithm, "seed": r.seed, "length_m": r.length_m, "feasible": s.verification.feasible,
         "min_clearance_m": s.verification.min_clearance_m, "cost": r.cost, "energy": r.energy});
@@ -175,7 +175,7 @@ pub async fn kml(
     ApiPath(id): ApiPath<String>,
     ApiQuery(q): ApiQuery<SimplifyQuery>,
 ) -> Result<Response, ApiError> {
-    let (job, r) = finished(&st, &id, &caller)?;
+    let (job, r) = finished(&st, &id, &caller).await?;
     let o = origin(&job)?;
     let s = simplified(&job, &r, &q)?;
     let name = job
@@ -211,7 +211,7 @@ pub async fn plot(
     ApiPath(id): ApiPath<String>,
     ApiQuery(q): ApiQuery<PlotQuery>,
 ) -> Result<Response, ApiError> {
-    let (job, r) = finished(&st, &id, &caller)?;
+    let (job, r) = finished(&st, &id, &caller).await?;
     let view = q.view.unwrap_or_else(|| "top".into());
     let name = job.spec.name.clone().unwrap_or_else(|| "plan".into());
     let path = vec![(

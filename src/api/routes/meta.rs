@@ -88,7 +88,7 @@ pub async fn livez() -> &'static str {
 pub async fn readyz(State(st): State<AppState>) -> (StatusCode, &'static str) {
     if st.jobs.is_draining() {
         (StatusCode::SERVICE_UNAVAILABLE, "draining")
-    } else if !st.jobs.store_ok() {
+    } else if !st.jobs.store_ok().await {
         (StatusCode::SERVICE_UNAVAILABLE, "job store unavailable")
     } else {
         (StatusCode::OK, "ready")
@@ -108,17 +108,18 @@ pub async fn metrics(State(st): State<AppState>) -> impl IntoResponse {
     .iter()
     .map(|s| (s.as_str(), 0))
     .collect();
-    for j in st.jobs.all() {
-        *by.entry(j.state().status.as_str()).or_default() += 1;
+    let counts = st.jobs.counts().await.ok();
+    for (i, n) in counts.unwrap_or_default().iter().enumerate() {
+        by.insert(crate::api::jobs::service::status_name(i), *n);
     }
     (
         [(header::CONTENT_TYPE, "text/plain; version=0.0.4")],
         st.jobs.metrics.render(
             &by,
-            st.jobs.queue_depth(),
+            counts.map_or(0, |c| c[0] as usize),
             st.jobs.running(),
             crate::api::metrics::Store {
-                ok: st.jobs.store_ok(),
+                ok: counts.is_some() && st.jobs.store_ok_cached(),
                 file_bytes: st.jobs.store_bytes(),
             },
         ),

@@ -12,8 +12,8 @@ use crate::api::AppState;
 use std::sync::Arc;
 
 /// The caller's job `id`, or 404 (never submitted, evicted, or another tenant's: indistinguishable).
-pub(crate) fn find(st: &AppState, id: &str, caller: &Caller) -> Result<Arc<Job>, ApiError> {
-    st.jobs.get(id, caller).ok_or_else(|| {
+pub(crate) async fn find(st: &AppState, id: &str, caller: &Caller) -> Result<Arc<Job>, ApiError> {
+    st.jobs.get(id, caller).await?.map(Arc::new).ok_or_else(|| {
         ApiError::NotFound(format!(
             "no job {id} (never submitted, or evicted after job_ttl_s = {} s)",
             st.jobs.settings().job_ttl_s

@@ -5,7 +5,7 @@ use crate::api::auth::Caller;
 use crate::api::error::{ApiError, Problem};
 use crate::api::extract::ApiJson;
 use crate::api::extract::{ApiPath, ApiQuery};
-use crate::api::jobs::{Job, JobView};
+use crate::api::jobs::JobView;
 use crate::api::AppState;
 use crate::scenario::PlanRequest;
 use axum::extract::State;
@@ -45,21 +45,6 @@ fn wait_from(q: &SubmitQuery, headers: &HeaderMap, max: f64) -> Result<Option<Du
             "wait = {w} must be between 0 and max_wait_s = {max}"
         ))),
     }
-}
-
-async fn wait_done(job: &Job, d: Duration) {
-    let mut rx = job.subscribe();
-    let _ = tokio::time::timeout(d, async {
-        loop {
-            if job.state().status.is_terminal() {
-                return;
-            }
-            if rx.changed().await.is_err() {
-                return;
-            }
-        }
-    })
-    .await;
 }
 
 /// Submit a planning job.
@@ -102,10 +87,14 @@ pub async fn submit(
     })?;
     let canonical = serde_json::to_string(&req).map_err(|e| ApiError::Internal(e.to_string()))?;
     let key = idempotency_key(&headers, &canonical)?;
-    let (job, existing) = st.jobs.submit_idempotent(key, spec, canonical, caller.0)?;
-    if let Some(d) = wait {
-        wait_done(&job, d).await;
-    }
+    let (job, existing) = st
+        .jobs
+        .submit_idempotent(key, spec, canonical, caller.0)
+        .await?;
+    let job = match wait {
+        Some(d) => st.jobs.wait_done(&job.id, d).await?.unwrap_or(job),
+        None => job,
+    };
     let view = job.view();
     let status = if view.done && (wait.is_some() || existing) {
         StatusCode::OK
@@ -154,7 +143,7 @@ pub async fn get(
     caller: Caller,
     ApiPath(id): ApiPath<String>,
 ) -> Result<Json<JobView>, ApiError> {
-    Ok(Json(find(&st, &id, &caller)?.view()))
+    Ok(Json(find(&st, &id, &caller).await?.view()))
 }
 
 /// Cancel a job (best effort, idempotent). A queued job ends `cancelled` at once; a running one within
@@ -166,10 +155,11 @@ pub async fn cancel(
     caller: Caller,
     ApiPath(id): ApiPath<String>,
 ) -> Result<(StatusCode, Json<JobView>), ApiError> {
-    find(&st, &id, &caller)?;
+    find(&st, &id, &caller).await?;
     let job = st
         .jobs
         .cancel(&id, &caller)
+        .await?
         .ok_or_else(|| ApiError::NotFound(format!("no job {id}")))?;
     Ok((StatusCode::ACCEPTED, Json(job.view())))
 }

@@ -1,0 +1,211 @@
+//! The queue's moving parts on every replica: worker loops that claim jobs from the store, the
+//! driver of one attempt (heartbeat, progress writes ≤ 2 Hz, cancel flag), and housekeeping (the
+//! reaper of expired leases, eviction of finished jobs).
+
+use super::store::{Beat, Finish, Lease};
+use super::worker::{self, Outcome};
+use super::{JobStatus, Jobs, Progress};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+use tokio::sync::watch;
+
+/// Heartbeat (and progress write) interval of a running attempt: progress reaches the store at
+/// ≤ 2 Hz and a cancel request from any replica is seen within this.
+pub const HEARTBEAT: Duration = Duration::from_millis(500);
+
+/// How often an idle worker looks for work without being woken (missed notifications, PgBouncer).
+const IDLE_POLL: Duration = Duration::from_millis(250);
+
+/// How often the reaper looks for expired leases.
+const REAP_EVERY: Duration = Duration::from_secs(1);
+
+/// Claims and runs jobs until shutdown.
+pub async fn worker_loop(jobs: Arc<Jobs>) {
+    let mut shutdown = jobs.shutdown_signal();
+    loop {
+        if jobs.is_draining() {
+            return;
+        }
+        let wake = jobs.hub.queue.notified();
+        tokio::pin!(wake);
+        wake.as_mut().enable();
+        match jobs.store.claim(&jobs.worker_id, jobs.lease()).await {
+            Ok(Some((rec, request))) => {
+                jobs.hub.changed(&rec.id);
+                let lease = Lease {
+                    id: rec.id.clone(),
+                    attempt: rec.attempts,
+                    owner: jobs.worker_id.clone(),
+                };
+                run_attempt(&jobs, lease, &request, rec.cancel_requested).await;
+                continue;
+            }
+            Ok(None) => {}
+            Err(e) => jobs.store_failed("claim", &e, 0),
+        }
+        tokio::select! {
+            _ = wake => {}
+            _ = tokio::time::sleep(IDLE_POLL) => {}
+            _ = shutdown.wait_for(|v| *v) => return,
+        }
+    }
+}
+
+/// Runs one claimed attempt to its end and records it (fenced by the lease).
+async fn run_attempt(jobs: &Arc<Jobs>, lease: Lease, request: &str, cancel_requested: bool) {
+    let started = Instant::now();
+    let spec = match jobs.spec_from_request(&lease.id, request) {
+        Ok(s) => s,
+        Err(e) => {
+            let why = format!("the stored request is no longer valid: {e}");
+            end(
+                jobs,
+                &lease,
+                worker::failed(&why, Progress::default()),
+                started,
+            )
+            .await;
+            return;
+        }
+    };
+    let cancel = Arc::new(AtomicBool::new(cancel_requested));
+    jobs.local_started(&lease.id, cancel.clone());
+    let (tx, rx) = watch::channel(None::<Progress>);
+    let span = tracing::info_span!("job", job_id = %lease.id, attempt = lease.attempt,
+        algorithm = spec.planner.algorithm.algorithm.name(), seed = spec.planner.seed);
+    let c = cancel.clone();
+    let handle = tokio::task::spawn_blocking(move || span.in_scope(|| worker::run(&spec, &c, &tx)));
+    let (outcome, user_cancel, lost) = drive(jobs, &lease, handle, rx, &cancel).await;
+    record(jobs, &lease, outcome, user_cancel || lost, lost, started).await;
+    jobs.local_finished(&lease.id);
+}
+
+/// Writes the end of an attempt: nothing when the lease was lost; back to the queue when this
+/// replica's shutdown (not a client) stopped it; else the outcome.
+async fn record(
+    jobs: &Arc<Jobs>,
+    lease: &Lease,
+    o: Outcome,
+    user_cancel: bool,
+    lost: bool,
+    started: Instant,
+) {
+    if lost {
+        tracing::warn!(job_id = %lease.id, attempt = lease.attempt, "lease lost: this attempt's result is discarded");
+        return;
+    }
+    if o.status == JobStatus::Cancelled && !user_cancel && jobs.is_draining() {
+        if let Err(e) = jobs.store.release(lease).await {
+            jobs.store_failed("release", &e, 0);
+        }
+        jobs.hub.changed(&lease.id);
+        jobs.hub.queue_changed();
+        return;
+    }
+    end(jobs, lease, o, started).await;
+}
+
+/// Heartbeats while the planner runs: (outcome, cancelled by a client, lease lost).
+async fn drive(
+    jobs: &Arc<Jobs>,
+    lease: &Lease,
+    mut handle: tokio::task::JoinHandle<Outcome>,
+    mut rx: watch::Receiver<Option<Progress>>,
+    cancel: &AtomicBool,
+) -> (Outcome, bool, bool) {
+    let (mut user_cancel, mut lost) = (cancel.load(Ordering::SeqCst), false);
+    let mut tick = tokio::time::interval(HEARTBEAT);
+    tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+    loop {
+        tokio::select! {
+            r = &mut handle => {
+                let o = r.unwrap_or_else(|_| worker::failed("the planner stopped unexpectedly", Progress::default()));
+                return (o, user_cancel, lost);
+            }
+            _ = tick.tick(), if !lost => {
+                let p = rx.has_changed().unwrap_or(false).then(|| *rx.borrow_and_update()).flatten();
+                match jobs.store.heartbeat(lease, jobs.lease(), p.as_ref()).await {
+                    Ok(Beat::Held { cancel: c }) => {
+                        if c && !user_cancel {
+                            user_cancel = true;
+                            cancel.store(true, Ordering::SeqCst);
+                        }
+                        if p.is_some() {
+                            jobs.hub.changed(&lease.id);
+                        }
+                    }
+                    Ok(Beat::Lost) => {
+                        lost = true;
+                        cancel.store(true, Ordering::SeqCst);
+                    }
+                    Err(e) => jobs.store_failed("heartbeat", &e, 0),
+                }
+            }
+        }
+    }
+}
+
+/// Records the end of an attempt, retrying while the store is unreachable (at most one lease
+/// period: after that the lease is gone and another replica re-runs the job).
+async fn end(jobs: &Arc<Jobs>, lease: &Lease, o: Outcome, started: Instant) {
+    let f = Finish {
+        status: o.status,
+        result: o
+            .result
+            .as_ref()
+            .and_then(|r| serde_json::to_string(r).ok()),
+        error: o.error,
+        progress: o.progress,
+    };
+    let deadline = Instant::now() + jobs.lease();
+    loop {
+        match jobs.store.finish(lease, &f).await {
+            Ok(Some(_)) => {
+                jobs.metrics
+                    .job_finished(f.status.as_str(), started.elapsed().as_secs_f64());
+                break;
+            }
+            Ok(None) => {
+                tracing::warn!(job_id = %lease.id, "lease lost before the result was written; discarded");
+                break;
+            }
+            Err(e) if Instant::now() < deadline => {
+                jobs.store_failed("finish", &e, 0);
+                tokio::time::sleep(Duration::from_millis(250)).await;
+            }
+            Err(e) => {
+                tracing::error!(job_id = %lease.id, error = %e, "could not record the result; the job will be re-run");
+                break;
+            }
+        }
+    }
+    jobs.hub.changed(&lease.id);
+}
+
+/// Reaps expired leases every second and evicts finished jobs past their time to live.
+pub async fn housekeeping(jobs: Arc<Jobs>) {
+    let evict_every = Duration::from_secs(jobs.settings().job_ttl_s.clamp(1, 60));
+    let mut last_evict = Instant::now();
+    loop {
+        tokio::time::sleep(REAP_EVERY).await;
+        match jobs.store.reap(jobs.settings().max_attempts).await {
+            Ok(ids) if !ids.is_empty() => {
+                tracing::warn!(jobs = ?ids, "leases expired: jobs re-queued (or failed after max_attempts)");
+                for id in &ids {
+                    jobs.hub.changed(id);
+                }
+                jobs.hub.queue_changed();
+            }
+            Ok(_) => {}
+            Err(e) => jobs.store_failed("reap", &e, 0),
+        }
+        if last_evict.elapsed() >= evict_every {
+            last_evict = Instant::now();
+            let n = jobs.evict().await;
+            if n > 0 {
+                tracing::info!(evicted = n, "evicted finished jobs");
+            }
+        }
+    }
+}

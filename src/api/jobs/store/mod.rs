@@ -1,0 +1,268 @@
+//! Where jobs live: one [`JobStore`] trait with an embedded SQLite implementation ([`sqlite`], also
+//! in memory) and a PostgreSQL one ([`postgres`]) for many replicas, both held to the same contract
+//! by one suite ([`conformance`]).
+//!
+//! The store is the source of truth for everything a client can see (status, attempts, progress,
+//! result, idempotency keys); a replica keeps only the jobs it is running. The queue is in the store
+//! too: a worker claims the oldest queued job with a lease, renews it by heartbeat, and every write
+//! of its attempt is fenced by (attempt number, lease owner, status running), so a worker that lost
+//! its lease cannot overwrite the attempt that replaced it. Every change a client can see bumps the
+//! row's `seq` (and `status_seq` / `progress_seq`), from which SSE ids are derived ([`super::sse`]).
+//!
+//! Table design: one `jobs` table keyed by job id. Further kinds of stored objects (e.g. terrains)
+//! get their own tables and migrations beside it; nothing here assumes `jobs` is the only table.
+
+#[cfg(test)]
+pub mod conformance;
+pub mod postgres;
+pub mod sqlite;
+
+use super::{JobStatus, Progress};
+use std::time::{Duration, SystemTime, UNIX_EPOCH};
+
+/// A job as stored, without its request (which [`JobStore::request`] reads).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Record {
+    /// Job id.
+    pub id: String,
+    /// Tenant that owns the job (None with auth off).
+    pub owner: Option<String>,
+    /// Idempotency key and request fingerprint.
+    pub key: Option<(String, u64)>,
+    /// Status.
+    pub status: JobStatus,
+    /// Times the job was started (1, +1 for every lost lease or restart).
+    pub attempts: u32,
+    /// Change sequence number: +1 on every change a client can see.
+    pub seq: u64,
+    /// `seq` of the change that set the status.
+    pub status_seq: u64,
+    /// `seq` of the change that set the progress.
+    pub progress_seq: u64,
+    /// Latest progress.
+    pub progress: Progress,
+    /// Result JSON (succeeded, or cancelled after starting).
+    pub result: Option<String>,
+    /// Failure reason.
+    pub error: Option<String>,
+    /// A client asked to cancel the running job.
+    pub cancel_requested: bool,
+    /// Submission time (ms since the Unix epoch).
+    pub submitted_at_ms: f64,
+    /// Start of the latest attempt.
+    pub started_at_ms: Option<f64>,
+    /// When it became terminal.
+    pub finished_at_ms: Option<f64>,
+}
+
+/// A job to add to the queue.
+#[derive(Clone, Debug)]
+pub struct NewJob {
+    /// Job id.
+    pub id: String,
+    /// Owner tenant.
+    pub owner: Option<String>,
+    /// Canonical request JSON (kept for re-runs).
+    pub request: String,
+    /// Idempotency key and request fingerprint.
+    pub key: Option<(String, u64)>,
+    /// Initial progress (iteration 0 of the budget).
+    pub progress: Progress,
+    /// Submission time (ms since the Unix epoch).
+    pub submitted_at_ms: f64,
+}
+
+/// What an insert did.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Inserted {
+    /// Queued as a new job.
+    New(Record),
+    /// The owner's idempotency key already names this job (nothing was inserted).
+    Existing(Record),
+    /// `queue_capacity` queued jobs are waiting already.
+    QueueFull,
+}
+
+/// The attempt a worker holds: every write it makes is fenced by these.
+#[derive(Clone, Debug)]
+pub struct Lease {
+    /// Job id.
+    pub id: String,
+    /// Attempt number (the job's `attempts` when claimed).
+    pub attempt: u32,
+    /// Worker (replica) id.
+    pub owner: String,
+}
+
+/// Answer to a heartbeat.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Beat {
+    /// The lease holds (and was renewed); `cancel` = a client asked to cancel.
+    Held {
+        /// Cancel requested.
+        cancel: bool,
+    },
+    /// The attempt is no longer this worker's (reaped, or finished elsewhere): stop, write nothing.
+    Lost,
+}
+
+/// The end of an attempt.
+#[derive(Clone, Debug)]
+pub struct Finish {
+    /// Succeeded, failed or cancelled.
+    pub status: JobStatus,
+    /// Result JSON.
+    pub result: Option<String>,
+    /// Failure reason.
+    pub error: Option<String>,
+    /// Final progress.
+    pub progress: Progress,
+}
+
+/// A store failure: the database is unreachable, locked or full. Callers answer 503.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct StoreError(pub String);
+
+impl std::fmt::Display for StoreError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+/// Result of a store call.
+pub type StoreResult<T> = Result<T, StoreError>;
+
+/// Jobs by status: queued, running, succeeded, failed, cancelled.
+pub type Counts = [u64; 5];
+
+/// The job store. Every method is one short statement or transaction; none is held while planning.
+#[async_trait::async_trait]
+pub trait JobStore: Send + Sync {
+    /// `sqlite`, `memory` or `postgres`.
+    fn kind(&self) -> &'static str;
+    /// Queues `job` unless the owner's idempotency key names a job already (then that one), or
+    /// `queue_cap` jobs are queued.
+    async fn insert(&self, job: &NewJob, queue_cap: usize) -> StoreResult<Inserted>;
+    /// The job with this id.
+    async fn get(&self, id: &str) -> StoreResult<Option<Record>>;
+    /// The request JSON of a job.
+    async fn request(&self, id: &str) -> StoreResult<Option<String>>;
+    /// Claims the oldest queued job for `owner` with a lease of `lease`: (record, request).
+    async fn claim(&self, owner: &str, lease: Duration) -> StoreResult<Option<(Record, String)>>;
+    /// Renews the lease and, if given, records progress (bumping `seq`); fenced.
+    async fn heartbeat(
+        &self,
+        l: &Lease,
+        lease: Duration,
+        progress: Option<&Progress>,
+    ) -> StoreResult<Beat>;
+    /// Ends the attempt; fenced: None when the lease was lost (nothing written), else the new `seq`.
+    async fn finish(&self, l: &Lease, end: &Finish) -> StoreResult<Option<u64>>;
+    /// Gives the attempt back to the queue (shutdown): queued again with `attempts` + 1; fenced.
+    async fn release(&self, l: &Lease) -> StoreResult<bool>;
+    /// Cancels: a queued job becomes cancelled at once, a running one gets `cancel_requested`.
+    /// Returns the record after the change (None: no such job).
+    async fn cancel(&self, id: &str) -> StoreResult<Option<Record>>;
+    /// Returns running jobs whose lease expired to the queue (`attempts` + 1), or fails them once
+    /// they had `max_attempts`, or cancels them if cancel was requested. Returns their ids.
+    async fn reap(&self, max_attempts: u32) -> StoreResult<Vec<String>>;
+    /// Re-queues every running job at start-up, for a store that only this process uses (SQLite);
+    /// a shared store returns 0 and leaves it to the leases.
+    async fn recover(&self) -> StoreResult<usize>;
+    /// Deletes finished jobs that finished before `before_ms` (and their idempotency keys).
+    async fn evict(&self, before_ms: f64) -> StoreResult<usize>;
+    /// Jobs by status.
+    async fn counts(&self) -> StoreResult<Counts>;
+    /// True when the store takes a write of `bytes` now (readiness).
+    async fn healthy(&self, bytes: usize) -> bool;
+    /// Bytes the store occupies on this machine (SQLite file + WAL), if it is local.
+    fn file_bytes(&self) -> Option<u64> {
+        None
+    }
+    /// Housekeeping after eviction (SQLite returns freed pages to the file system).
+    async fn compact(&self) -> StoreResult<()> {
+        Ok(())
+    }
+}
+
+/// Wall-clock now in ms since the Unix epoch.
+pub fn now_ms() -> f64 {
+    SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map_or(0.0, |d| d.as_secs_f64() * 1e3)
+}
+
+/// Index of a status in [`Counts`].
+pub fn status_index(s: JobStatus) -> usize {
+    match s {
+        JobStatus::Queued => 0,
+        JobStatus::Running => 1,
+        JobStatus::Succeeded => 2,
+        JobStatus::Failed => 3,
+        JobStatus::Cancelled => 4,
+    }
+}
+
+/// Progress as stored (JSON text: exact for f64, readable with any SQL client).
+pub(crate) fn progress_json(p: &Progress) -> String {
+    serde_json::to_string(p).unwrap_or_else(|_| "{}".into())
+}
+
+/// Progress from its stored text (a row from an older version may have none).
+pub(crate) fn progress_from(s: Option<&str>) -> Progress {
+    s.and_then(|t| serde_json::from_str(t).ok())
+        .unwrap_or_default()
+}
+
+/// The error a job gets when it lost its worker `max_attempts` times.
+pub(crate) const LOST_TOO_OFTEN: &str =
+    "the job's worker stopped (lease expired) max_attempts times; not retried again";
+
+/// Says once per process, on the terminal (past the test harness's capture), that the PostgreSQL
+/// tests are skipped and why.
+pub fn say_postgres_skipped(what: &str) {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        use std::io::Write;
+        let _ = writeln!(
+            std::io::stderr(),
+            "SKIPPED: {what}: UAVPLAN_TEST_DATABASE_URL is not set (a PostgreSQL URL such as postgres://postgres@127.0.0.1:5432/postgres; .ci/run sets it)"
+        );
+    });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::Arc;
+
+    async fn sqlite_file() -> Option<Arc<dyn JobStore>> {
+        let dir = std::env::temp_dir().join(format!(
+            "uavplan-conformance-{}",
+            uuid::Uuid::new_v4().simple()
+        ));
+        Some(Arc::new(sqlite::Sqlite::open(&dir, 0).expect("open")))
+    }
+
+    async fn memory() -> Option<Arc<dyn JobStore>> {
+        Some(Arc::new(sqlite::Sqlite::memory()))
+    }
+
+    /// A PostgreSQL store on a fresh database, or None (skipped) without `UAVPLAN_TEST_DATABASE_URL`.
+    async fn postgres() -> Option<Arc<dyn JobStore>> {
+        let Ok(url) = std::env::var("UAVPLAN_TEST_DATABASE_URL") else {
+            say_postgres_skipped("PostgreSQL job store conformance tests");
+            return None;
+        };
+        let db = postgres::create_scratch_database(&url, "uavplan_test")
+            .await
+            .expect("create a test database");
+        Some(Arc::new(
+            postgres::Postgres::connect(&db, 8).await.expect("connect"),
+        ))
+    }
+
+    crate::job_store_conformance!(sqlite_in_a_file, sqlite_file());
+    crate::job_store_conformance!(sqlite_in_memory, memory());
+    crate::job_store_conformance!(postgresql, postgres());
+}

@@ -1,0 +1,556 @@
+//! The embedded job store: a SQLite file under the data directory (rusqlite, bundled library), WAL
+//! mode, one connection behind a mutex (one writer), schema versioned by `PRAGMA user_version`; or
+//! the same schema in memory (`store = "memory"`). Only this process uses the file, so at start-up
+//! every job that was running is re-queued at once ([`JobStore::recover`]); leases and the reaper
+//! still work as with PostgreSQL (they matter when a worker task dies without finishing).
+
+use super::{
+    now_ms, progress_from, progress_json, status_index, Beat, Counts, Finish, Inserted, JobStore,
+    Lease, NewJob, Record, StoreError, StoreResult, LOST_TOO_OFTEN,
+};
+use crate::api::jobs::{JobStatus, Progress};
+use rusqlite::{params, Connection, OptionalExtension, Row};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::time::Duration;
+
+/// Migrations, in order; `user_version` is the number applied.
+const MIGRATIONS: &[&str] = &[
+    "CREATE TABLE jobs (
+        id TEXT PRIMARY KEY,
+        request TEXT NOT NULL,
+        idempotency_key TEXT,
+        fingerprint INTEGER,
+        status TEXT NOT NULL,
+        attempts INTEGER NOT NULL DEFAULT 1,
+        submitted_at_ms REAL NOT NULL,
+        result TEXT,
+        error TEXT,
+        progress TEXT
+    );
+    CREATE UNIQUE INDEX jobs_idempotency ON jobs(idempotency_key) WHERE idempotency_key IS NOT NULL;",
+    // 2: jobs belong to a tenant (API keys); idempotency keys are unique per tenant; a table for the
+    // readiness write probe.
+    "ALTER TABLE jobs ADD COLUMN owner TEXT;
+    DROP INDEX jobs_idempotency;
+    CREATE UNIQUE INDEX jobs_idempotency_by_owner ON jobs(coalesce(owner, ''), idempotency_key)
+        WHERE idempotency_key IS NOT NULL;
+    CREATE TABLE health (k INTEGER PRIMARY KEY, pad BLOB);",
+    // 3: the store is the source of truth: change sequence numbers (SSE ids), leases, cancel
+    // requests, times; the queue reads an index.
+    "ALTER TABLE jobs ADD COLUMN seq INTEGER NOT NULL DEFAULT 1;
+    ALTER TABLE jobs ADD COLUMN status_seq INTEGER NOT NULL DEFAULT 1;
+    ALTER TABLE jobs ADD COLUMN progress_seq INTEGER NOT NULL DEFAULT 1;
+    ALTER TABLE jobs ADD COLUMN cancel_requested INTEGER NOT NULL DEFAULT 0;
+    ALTER TABLE jobs ADD COLUMN started_at_ms REAL;
+    ALTER TABLE jobs ADD COLUMN finished_at_ms REAL;
+    ALTER TABLE jobs ADD COLUMN lease_owner TEXT;
+    ALTER TABLE jobs ADD COLUMN lease_expires_at_ms REAL;
+    UPDATE jobs SET finished_at_ms = (julianday('now') - 2440587.5) * 86400000.0
+        WHERE status IN ('succeeded', 'failed', 'cancelled');
+    CREATE INDEX jobs_queue ON jobs(submitted_at_ms, id) WHERE status = 'queued';
+    CREATE INDEX jobs_finished ON jobs(finished_at_ms) WHERE finished_at_ms IS NOT NULL;",
+];
+
+/// How long a write waits for a lock held by another process (a backup, the sqlite3 shell) before it
+/// fails with 503. Short, because the write runs on a request's thread; this service is the only
+/// writer, so in normal operation there is no wait at all.
+const BUSY_TIMEOUT_MS: u64 = 500;
+
+/// Bytes the readiness probe writes (and deletes again) when a write has failed.
+const PROBE_BYTES: i64 = 64 * 1024;
+
+/// Columns of a [`Record`], in [`record`]'s order.
+const COLS: &str = "id, owner, idempotency_key, fingerprint, status, attempts, seq, status_seq, progress_seq, progress, result, error, cancel_requested, submitted_at_ms, started_at_ms, finished_at_ms";
+
+/// The fence of every worker write: `?1` id, `?2` attempt, `?3` lease owner.
+const FENCE: &str = "id = ?1 AND attempts = ?2 AND lease_owner = ?3 AND status = 'running'";
+
+/// The SQLite job store.
+pub struct Sqlite {
+    conn: Mutex<Connection>,
+    /// The data directory (None in memory).
+    dir: Option<PathBuf>,
+}
+
+fn e(x: rusqlite::Error) -> StoreError {
+    StoreError(x.to_string())
+}
+
+fn record(r: &Row<'_>) -> rusqlite::Result<Record> {
+    let key: Option<String> = r.get(2)?;
+    let fp: Option<i64> = r.get(3)?;
+    let status: String = r.get(4)?;
+    let progress: Option<String> = r.get(9)?;
+    Ok(Record {
+        id: r.get(0)?,
+        owner: r.get(1)?,
+        key: key.zip(fp).map(|(k, f)| (k, f as u64)),
+        status: JobStatus::parse(&status).ok_or_else(|| {
+            rusqlite::Error::FromSqlConversionFailure(
+                4,
+                rusqlite::types::Type::Text,
+                format!("unknown status {status:?}").into(),
+            )
+        })?,
+        attempts: r.get(5)?,
+        seq: r.get::<_, i64>(6)? as u64,
+        status_seq: r.get::<_, i64>(7)? as u64,
+        progress_seq: r.get::<_, i64>(8)? as u64,
+        progress: progress_from(progress.as_deref()),
+        result: r.get(10)?,
+        error: r.get(11)?,
+        cancel_requested: r.get(12)?,
+        submitted_at_ms: r.get(13)?,
+        started_at_ms: r.get(14)?,
+        finished_at_ms: r.get(15)?,
+    })
+}
+
+fn migrate(conn: &Connection) -> Result<(), String> {
+    let v: i64 = conn
+        .pragma_query_value(None, "user_version", |r| r.get(0))
+        .map_err(|x| x.to_string())?;
+    if v as usize > MIGRATIONS.len() {
+        return Err(format!(
+            "the job file has schema version {v}, newer than this build knows ({}); use a newer uavplan",
+            MIGRATIONS.len()
+        ));
+    }
+    for (i, m) in MIGRATIONS.iter().enumerate().skip(v as usize) {
+        conn.execute_batch(&format!(
+            "BEGIN IMMEDIATE; {m}; PRAGMA user_version = {}; COMMIT;",
+            i + 1
+        ))
+        .map_err(|x| format!("migration {}: {x}", i + 1))?;
+    }
+    Ok(())
+}
+
+impl Sqlite {
+    /// Opens (creating if needed) `dir/uavplan.sqlite` and applies pending migrations, each in one
+    /// transaction with its version. `max_mb` > 0 caps the file (writes beyond fail as on a full disk).
+    pub fn open(dir: &Path, max_mb: u64) -> Result<Self, String> {
+        std::fs::create_dir_all(dir)
+            .map_err(|x| format!("data directory {}: {x}", dir.display()))?;
+        let conn = Connection::open(dir.join("uavplan.sqlite")).map_err(|x| x.to_string())?;
+        let s = |x: rusqlite::Error| x.to_string();
+        // Before anything writes the header (journal_mode = WAL does): on a new file this is what
+        // lets `compact` return freed pages to the file system.
+        conn.pragma_update(None, "auto_vacuum", "INCREMENTAL")
+            .map_err(s)?;
+        conn.busy_timeout(Duration::from_millis(BUSY_TIMEOUT_MS))
+            .map_err(s)?;
+        let mode: i64 = conn
+            .pragma_query_value(None, "auto_vacuum", |r| r.get(0))
+            .map_err(s)?;
+        if mode != 2 {
+            // A file made without it (by a build before this was fixed): one VACUUM converts it.
+            conn.execute_batch("VACUUM")
+                .map_err(|x| format!("converting the job file to incremental auto-vacuum: {x}"))?;
+        }
+        conn.pragma_update(None, "journal_mode", "WAL").map_err(s)?;
+        conn.pragma_update(None, "synchronous", "NORMAL")
+            .map_err(s)?;
+        migrate(&conn)?;
+        if max_mb > 0 {
+            let page: i64 = conn
+                .pragma_query_value(None, "page_size", |r| r.get(0))
+                .map_err(s)?;
+            let pages = (max_mb as i64).saturating_mul(1 << 20) / page.max(512);
+            conn.pragma_update(None, "max_page_count", pages)
+                .map_err(s)?;
+        }
+        Ok(Self {
+            conn: Mutex::new(conn),
+            dir: Some(dir.to_path_buf()),
+        })
+    }
+
+    /// The same schema in memory: nothing survives the process.
+    pub fn memory() -> Self {
+        let conn = Connection::open_in_memory().expect("an in-memory SQLite database");
+        migrate(&conn).expect("migrations apply to an empty database");
+        Self {
+            conn: Mutex::new(conn),
+            dir: None,
+        }
+    }
+
+    fn with<R>(&self, f: impl FnOnce(&Connection) -> rusqlite::Result<R>) -> StoreResult<R> {
+        let c = self
+            .conn
+            .lock()
+            .map_err(|_| StoreError("job store lock poisoned".into()))?;
+        f(&c).map_err(e)
+    }
+
+    fn get_sync(&self, c: &Connection, id: &str) -> rusqlite::Result<Option<Record>> {
+        c.query_row(
+            &format!("SELECT {COLS} FROM jobs WHERE id = ?1"),
+            [id],
+            record,
+        )
+        .optional()
+    }
+
+    fn by_key(
+        &self,
+        c: &Connection,
+        owner: &Option<String>,
+        key: &str,
+    ) -> rusqlite::Result<Option<Record>> {
+        c.query_row(
+            &format!("SELECT {COLS} FROM jobs WHERE coalesce(owner, '') = coalesce(?1, '') AND idempotency_key = ?2"),
+            params![owner, key],
+            record,
+        )
+        .optional()
+    }
+}
+
+fn ms(d: Duration) -> f64 {
+    d.as_secs_f64() * 1e3
+}
+
+#[async_trait::async_trait]
+impl JobStore for Sqlite {
+    fn kind(&self) -> &'static str {
+        if self.dir.is_some() {
+            "sqlite"
+        } else {
+            "memory"
+        }
+    }
+
+    async fn insert(&self, j: &NewJob, queue_cap: usize) -> StoreResult<Inserted> {
+        self.with(|c| {
+            if let Some((k, _)) = &j.key {
+                if let Some(r) = self.by_key(c, &j.owner, k)? {
+                    return Ok(Inserted::Existing(r));
+                }
+            }
+            let n = c.execute(
+                "INSERT INTO jobs (id, owner, request, idempotency_key, fingerprint, status, attempts, progress, submitted_at_ms)
+                 SELECT ?1, ?2, ?3, ?4, ?5, 'queued', 1, ?6, ?7
+                 WHERE (SELECT count(*) FROM jobs WHERE status = 'queued') < ?8",
+                params![j.id, j.owner, j.request, j.key.as_ref().map(|k| k.0.clone()), j.key.as_ref().map(|k| k.1 as i64), progress_json(&j.progress), j.submitted_at_ms, queue_cap as i64],
+            )?;
+            if n == 0 {
+                return Ok(Inserted::QueueFull);
+            }
+            Ok(self.get_sync(c, &j.id)?.map_or(Inserted::QueueFull, Inserted::New))
+        })
+    }
+
+    async fn get(&self, id: &str) -> StoreResult<Option<Record>> {
+        self.with(|c| self.get_sync(c, id))
+    }
+
+    async fn request(&self, id: &str) -> StoreResult<Option<String>> {
+        self.with(|c| {
+            c.query_row("SELECT request FROM jobs WHERE id = ?1", [id], |r| r.get(0))
+                .optional()
+        })
+    }
+
+    async fn claim(&self, owner: &str, lease: Duration) -> StoreResult<Option<(Record, String)>> {
+        let now = now_ms();
+        self.with(|c| {
+            let id: Option<String> = c
+                .query_row(
+                    "UPDATE jobs SET status = 'running', lease_owner = ?1, lease_expires_at_ms = ?2,
+                        started_at_ms = ?3, seq = seq + 1, status_seq = seq + 1
+                     WHERE id = (SELECT id FROM jobs WHERE status = 'queued' ORDER BY submitted_at_ms, id LIMIT 1)
+                     RETURNING id",
+                    params![owner, now + ms(lease), now],
+                    |r| r.get(0),
+                )
+                .optional()?;
+            let Some(id) = id else { return Ok(None) };
+            let rec = self.get_sync(c, &id)?;
+            let req: String = c.query_row("SELECT request FROM jobs WHERE id = ?1", [&id], |r| r.get(0))?;
+            Ok(rec.map(|r| (r, req)))
+        })
+    }
+
+    async fn heartbeat(
+        &self,
+        l: &Lease,
+        lease: Duration,
+        progress: Option<&Progress>,
+    ) -> StoreResult<Beat> {
+        let until = now_ms() + ms(lease);
+        self.with(|c| {
+            let cancel: Option<bool> = match progress {
+                Some(p) => c.query_row(
+                    &format!("UPDATE jobs SET lease_expires_at_ms = ?4, progress = ?5, seq = seq + 1, progress_seq = seq + 1 WHERE {FENCE} RETURNING cancel_requested"),
+                    params![l.id, l.attempt, l.owner, until, progress_json(p)],
+                    |r| r.get(0),
+                ),
+                None => c.query_row(
+                    &format!("UPDATE jobs SET lease_expires_at_ms = ?4 WHERE {FENCE} RETURNING cancel_requested"),
+                    params![l.id, l.attempt, l.owner, until],
+                    |r| r.get(0),
+                ),
+            }
+            .optional()?;
+            Ok(cancel.map_or(Beat::Lost, |cancel| Beat::Held { cancel }))
+        })
+    }
+
+    async fn finish(&self, l: &Lease, end: &Finish) -> StoreResult<Option<u64>> {
+        let p = progress_json(&end.progress);
+        self.with(|c| {
+            c.query_row(
+                &format!(
+                    "UPDATE jobs SET status = ?4, result = ?5, error = ?6, progress = ?7,
+                    progress_seq = CASE WHEN progress IS ?7 THEN progress_seq ELSE seq + 1 END,
+                    seq = seq + 1, status_seq = seq + 1, finished_at_ms = ?8,
+                    lease_owner = NULL, lease_expires_at_ms = NULL
+                 WHERE {FENCE} RETURNING seq"
+                ),
+                params![
+                    l.id,
+                    l.attempt,
+                    l.owner,
+                    end.status.as_str(),
+                    end.result,
+                    end.error,
+                    p,
+                    now_ms()
+                ],
+                |r| r.get::<_, i64>(0),
+            )
+            .optional()
+            .map(|s| s.map(|s| s as u64))
+        })
+    }
+
+    async fn release(&self, l: &Lease) -> StoreResult<bool> {
+        self.with(|c| {
+            c.execute(
+                &format!("UPDATE jobs SET status = 'queued', attempts = attempts + 1, lease_owner = NULL,
+                    lease_expires_at_ms = NULL, seq = seq + 1, status_seq = seq + 1 WHERE {FENCE}"),
+                params![l.id, l.attempt, l.owner],
+            )
+            .map(|n| n == 1)
+        })
+    }
+
+    async fn cancel(&self, id: &str) -> StoreResult<Option<Record>> {
+        let now = now_ms();
+        self.with(|c| {
+            c.execute(
+                "UPDATE jobs SET status = 'cancelled', finished_at_ms = ?2, seq = seq + 1, status_seq = seq + 1
+                 WHERE id = ?1 AND status = 'queued'",
+                params![id, now],
+            )?;
+            c.execute(
+                "UPDATE jobs SET cancel_requested = 1 WHERE id = ?1 AND status = 'running'",
+                [id],
+            )?;
+            self.get_sync(c, id)
+        })
+    }
+
+    async fn reap(&self, max_attempts: u32) -> StoreResult<Vec<String>> {
+        let now = now_ms();
+        self.with(|c| {
+            let mut st = c.prepare(
+                "UPDATE jobs SET
+                    status = CASE WHEN cancel_requested THEN 'cancelled' WHEN attempts >= ?2 THEN 'failed' ELSE 'queued' END,
+                    error = CASE WHEN cancel_requested THEN error WHEN attempts >= ?2 THEN ?3 ELSE error END,
+                    finished_at_ms = CASE WHEN cancel_requested OR attempts >= ?2 THEN ?1 ELSE NULL END,
+                    attempts = CASE WHEN cancel_requested OR attempts >= ?2 THEN attempts ELSE attempts + 1 END,
+                    lease_owner = NULL, lease_expires_at_ms = NULL, seq = seq + 1, status_seq = seq + 1
+                 WHERE status = 'running' AND lease_expires_at_ms < ?1 RETURNING id",
+            )?;
+            let ids = st.query_map(params![now, max_attempts, LOST_TOO_OFTEN], |r| r.get(0))?;
+            ids.collect()
+        })
+    }
+
+    async fn recover(&self) -> StoreResult<usize> {
+        self.with(|c| {
+            c.execute(
+                "UPDATE jobs SET status = 'queued', attempts = attempts + 1, lease_owner = NULL,
+                    lease_expires_at_ms = NULL, seq = seq + 1, status_seq = seq + 1 WHERE status = 'running'",
+                [],
+            )
+        })
+    }
+
+    async fn evict(&self, before_ms: f64) -> StoreResult<usize> {
+        self.with(|c| {
+            c.execute(
+                "DELETE FROM jobs WHERE status IN ('succeeded', 'failed', 'cancelled') AND finished_at_ms < ?1",
+                [before_ms],
+            )
+        })
+    }
+
+    async fn counts(&self) -> StoreResult<Counts> {
+        self.with(|c| {
+            let mut out = [0u64; 5];
+            let mut st = c.prepare("SELECT status, count(*) FROM jobs GROUP BY status")?;
+            let rows = st.query_map([], |r| Ok((r.get::<_, String>(0)?, r.get::<_, i64>(1)?)))?;
+            for row in rows {
+                let (s, n) = row?;
+                if let Some(s) = JobStatus::parse(&s) {
+                    out[status_index(s)] = n as u64;
+                }
+            }
+            Ok(out)
+        })
+    }
+
+    /// Writes and deletes a row of at least 64 KiB (or `bytes`), which fails on a full disk, a full
+    /// `store_max_mb` quota or a lock held elsewhere.
+    async fn healthy(&self, bytes: usize) -> bool {
+        let n = PROBE_BYTES.max(bytes as i64);
+        self.with(|c| {
+            c.execute(
+                "INSERT OR REPLACE INTO health (k, pad) VALUES (1, zeroblob(?1))",
+                params![n],
+            )?;
+            c.execute("DELETE FROM health", []).map(|_| ())
+        })
+        .is_ok()
+    }
+
+    fn file_bytes(&self) -> Option<u64> {
+        let dir = self.dir.as_ref()?;
+        Some(
+            ["uavplan.sqlite", "uavplan.sqlite-wal"]
+                .iter()
+                .filter_map(|f| std::fs::metadata(dir.join(f)).ok())
+                .map(|m| m.len())
+                .sum(),
+        )
+    }
+
+    /// Returns the pages of deleted rows to the file system and truncates the write-ahead log, so that
+    /// eviction keeps the file bounded.
+    async fn compact(&self) -> StoreResult<()> {
+        if self.dir.is_none() {
+            return Ok(());
+        }
+        self.with(|c| {
+            // Frees one page per step: run it to the end (`execute_batch` would stop after one).
+            let mut st = c.prepare("PRAGMA incremental_vacuum")?;
+            let mut rows = st.query([])?;
+            while rows.next()?.is_some() {}
+            drop(rows);
+            drop(st);
+            c.query_row("PRAGMA wal_checkpoint(TRUNCATE)", [], |_| Ok(()))
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn dir(tag: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!(
+            "uavplan-sqlite-{tag}-{}",
+            uuid::Uuid::new_v4().simple()
+        ));
+        let _ = std::fs::remove_dir_all(&d);
+        d
+    }
+
+    #[tokio::test]
+    async fn a_version_1_file_is_migrated_its_jobs_have_no_owner_and_a_newer_file_is_refused() {
+        let d = dir("v1");
+        std::fs::create_dir_all(&d).unwrap();
+        {
+            let c = Connection::open(d.join("uavplan.sqlite")).unwrap();
+            c.pragma_update(None, "journal_mode", "WAL").unwrap(); // and no auto_vacuum, as v1 files were
+            c.execute_batch(MIGRATIONS[0]).unwrap();
+            c.pragma_update(None, "user_version", 1).unwrap();
+            c.execute("INSERT INTO jobs (id, request, idempotency_key, fingerprint, status, submitted_at_ms, progress) VALUES ('old', '{}', 'k', 7, 'succeeded', 1.0, NULL)", []).unwrap();
+        }
+        let s = Sqlite::open(&d, 0).unwrap();
+        let r = s.get("old").await.unwrap().unwrap();
+        assert_eq!(
+            (r.owner, r.status, r.key),
+            (None, JobStatus::Succeeded, Some(("k".into(), 7)))
+        );
+        assert!(
+            r.finished_at_ms.is_some(),
+            "finished rows get a finish time (for eviction)"
+        );
+        let mode: i64 = s
+            .with(|c| c.pragma_query_value(None, "auto_vacuum", |r| r.get(0)))
+            .unwrap();
+        assert_eq!(mode, 2, "converted to incremental auto-vacuum");
+        assert!(s.healthy(1 << 20).await);
+        drop(s);
+        let c = Connection::open(d.join("uavplan.sqlite")).unwrap();
+        c.pragma_update(None, "user_version", 99).unwrap();
+        let err = Sqlite::open(&d, 0).err().unwrap();
+        assert!(err.contains("schema version 99"), "{err}");
+        std::fs::remove_dir_all(&d).ok();
+    }
+
+    #[tokio::test]
+    async fn jobs_running_when_the_process_stopped_are_requeued_with_one_more_attempt_on_reopening()
+    {
+        let d = dir("recover");
+        {
+            let s = Sqlite::open(&d, 0).unwrap();
+            let j = NewJob {
+                id: "a".into(),
+                owner: None,
+                request: "{}".into(),
+                key: None,
+                progress: Progress::default(),
+                submitted_at_ms: 1.0,
+            };
+            s.insert(&j, 10).await.unwrap();
+            s.claim("gone", Duration::from_secs(60))
+                .await
+                .unwrap()
+                .unwrap();
+        }
+        let s = Sqlite::open(&d, 0).unwrap();
+        assert_eq!(s.recover().await.unwrap(), 1);
+        let r = s.get("a").await.unwrap().unwrap();
+        assert_eq!((r.status, r.attempts), (JobStatus::Queued, 2));
+        std::fs::remove_dir_all(&d).ok();
+    }
+
+    #[tokio::test]
+    async fn compacting_after_evicting_every_job_returns_the_space_to_the_file_system() {
+        let d = dir("vac");
+        let s = Sqlite::open(&d, 0).unwrap();
+        s.compact().await.unwrap();
+        let empty = s.file_bytes().unwrap();
+        let big = "x".repeat(100_000);
+        for i in 0..100 {
+            let j = NewJob {
+                id: format!("j{i}"),
+                owner: None,
+                request: big.clone(),
+                key: None,
+                progress: Progress::default(),
+                submitted_at_ms: 1.0,
+            };
+            s.insert(&j, 1000).await.unwrap();
+            s.cancel(&j.id).await.unwrap();
+        }
+        s.compact().await.unwrap();
+        let full = s.file_bytes().unwrap();
+        assert_eq!(s.evict(now_ms() + 1000.0).await.unwrap(), 100);
+        s.compact().await.unwrap();
+        let after = s.file_bytes().unwrap();
+        assert!(full > 10_000_000, "{full}");
+        assert!(
+            after < empty + 200_000,
+            "file {after} B after deleting everything (empty {empty} B, full {full} B)"
+        );
+        std::fs::remove_dir_all(&d).ok();
+    }
+}

@@ -1,0 +1,195 @@
+//! A PostgreSQL restart under load, against two replicas of the real binary: while the database is
+//! down, submits answer 503 with Retry-After and /readyz fails; after it is back, both recover by
+//! themselves and every job accepted before, during (none) and after the outage succeeds.
+//!
+//! It stops the database server, so it runs only when asked: `UAVPLAN_TEST_PG_RESTART=<version>/<cluster>`
+//! (e.g. `15/main`, as `pg_lsclusters` names it) and `UAVPLAN_TEST_DATABASE_URL`; it is its own test
+//! binary, so no other test shares the outage. Otherwise it says it was skipped and why.
+
+use serde_json::Value;
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+use uavplan::api::jobs::store::postgres;
+
+struct Replica {
+    child: Child,
+    base: String,
+}
+
+impl Drop for Replica {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+fn say_skipped(why: &str) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr(), "SKIPPED: PostgreSQL restart test: {why}");
+}
+
+fn pg_ctl(cluster: &str, action: &str) {
+    let (version, name) = cluster
+        .split_once('/')
+        .expect("UAVPLAN_TEST_PG_RESTART is VERSION/CLUSTER");
+    let mut cmd = Command::new("pg_ctlcluster");
+    cmd.args(["--skip-systemctl-redirect", version, name, action]);
+    if action == "stop" {
+        cmd.args(["-m", "fast"]);
+    }
+    let ok = cmd.status().expect("run pg_ctlcluster");
+    assert!(ok.success(), "pg_ctlcluster {cluster} {action}: {ok:?}");
+}
+
+async fn replica(db: &str) -> Replica {
+    let port = std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port();
+    let child = Command::new(env!("CARGO_BIN_EXE_uavplan"))
+        .args([
+            "serve",
+            "--bind",
+            &format!("127.0.0.1:{port}"),
+            "--workers",
+            "1",
+            "--store",
+            "postgres",
+            "--database-url",
+            db,
+        ])
+        .env("UAVPLAN_LEASE_S", "3")
+        .env("UAVPLAN_LOG_FILTER", "warn")
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("start the binary");
+    let r = Replica {
+        child,
+        base: format!("http://127.0.0.1:{port}"),
+    };
+    wait_ready(&r.base, Duration::from_secs(30)).await;
+    r
+}
+
+async fn code(req: reqwest::RequestBuilder) -> u16 {
+    match tokio::time::timeout(Duration::from_secs(10), req.send()).await {
+        Ok(Ok(r)) => r.status().as_u16(),
+        _ => 0,
+    }
+}
+
+async fn wait_ready(base: &str, limit: Duration) {
+    let (c, t) = (reqwest::Client::new(), Instant::now());
+    while code(c.get(format!("{base}/readyz"))).await != 200 {
+        assert!(t.elapsed() < limit, "{base} not ready after {limit:?}");
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+}
+
+fn job(seed: u64) -> Value {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenarios/paper-s4.json");
+    let mut b: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    b["planner"] = serde_json::json!({ "iterations": 1500, "population": 100, "pipeline": "paper", "seed": seed });
+    b
+}
+
+async fn submit(base: &str, seed: u64) -> reqwest::Response {
+    reqwest::Client::new()
+        .post(format!("{base}/v1/plans"))
+        .json(&job(seed))
+        .send()
+        .await
+        .expect("request")
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_database_restart_under_load_gives_503s_then_recovers_without_losing_an_accepted_job() {
+    let (Ok(url), Ok(cluster)) = (
+        std::env::var("UAVPLAN_TEST_DATABASE_URL"),
+        std::env::var("UAVPLAN_TEST_PG_RESTART"),
+    ) else {
+        say_skipped("needs UAVPLAN_TEST_DATABASE_URL and UAVPLAN_TEST_PG_RESTART=VERSION/CLUSTER (it stops the server)");
+        return;
+    };
+    let db = postgres::create_scratch_database(&url, "uavplan_test")
+        .await
+        .expect("test database");
+    let (a, b) = (replica(&db).await, replica(&db).await);
+    let mut ids = Vec::new();
+    for seed in 0..4 {
+        let r = submit(if seed % 2 == 0 { &a.base } else { &b.base }, seed).await;
+        assert_eq!(r.status().as_u16(), 202);
+        ids.push(
+            r.json::<Value>().await.unwrap()["id"]
+                .as_str()
+                .unwrap()
+                .to_string(),
+        );
+    }
+    tokio::time::sleep(Duration::from_millis(500)).await;
+    pg_ctl(&cluster, "stop");
+    let down = Instant::now();
+    for r in [&a, &b] {
+        let refused = submit(&r.base, 9).await;
+        assert_eq!(
+            refused.status().as_u16(),
+            503,
+            "a submit while the database is down"
+        );
+        assert!(refused.headers().contains_key("retry-after"));
+        let p: Value = refused.json().await.unwrap();
+        assert!(
+            p["detail"]
+                .as_str()
+                .unwrap_or_default()
+                .contains("job store"),
+            "{p}"
+        );
+        assert_eq!(
+            code(reqwest::Client::new().get(format!("{}/readyz", r.base))).await,
+            503
+        );
+    }
+    tokio::time::sleep(Duration::from_secs(2)).await;
+    pg_ctl(&cluster, "start");
+    let outage = down.elapsed();
+    for r in [&a, &b] {
+        wait_ready(&r.base, Duration::from_secs(30)).await;
+    }
+    let r = submit(&b.base, 5).await;
+    assert_eq!(r.status().as_u16(), 202, "submits are accepted again");
+    ids.push(
+        r.json::<Value>().await.unwrap()["id"]
+            .as_str()
+            .unwrap()
+            .to_string(),
+    );
+    let t = Instant::now();
+    for id in &ids {
+        loop {
+            let v: Value = reqwest::get(format!("{}/v1/plans/{id}", a.base))
+                .await
+                .unwrap()
+                .json()
+                .await
+                .unwrap_or(Value::Null);
+            if v["done"] == true {
+                assert_eq!(v["status"], "succeeded", "{v}");
+                break;
+            }
+            assert!(
+                t.elapsed() < Duration::from_secs(120),
+                "job {id} did not finish after the restart: {v}"
+            );
+            tokio::time::sleep(Duration::from_millis(100)).await;
+        }
+    }
+    eprintln!(
+        "database down for {outage:?}; all {} accepted jobs succeeded",
+        ids.len()
+    );
+    let _ = postgres::drop_scratch_database(&url, &db).await;
+}
