@@ -97,7 +97,7 @@ fn pct(v: &mut [f64], p: f64) -> f64 {
 /// Progress written by a worker outside replica B, as seen on B's event stream.
 async fn sse_delay(db: &str, samples: u64) -> Vec<f64> {
     let b = replica(db, 1, &[("UAVPLAN_SSE_PROGRESS_INTERVAL_MS", "0")]).await;
-    let (_, busy) = post(&b.base, &s4(200_000, 1), None).await; // keeps B's only worker busy
+    let (_, busy) = post(&b.base, &s4(20_000, 1), None).await; // keeps B's only worker busy
     let busy_id = busy["id"].as_str().unwrap().to_string();
     let t = Instant::now();
     while crate::replicas::get(&b.base, &busy_id).await["status"] != "running" {
@@ -181,9 +181,13 @@ async fn scale_out_benchmark() {
     let n = 3000;
     println!("| queue drain (claim + finish, no-op jobs, {n} jobs) | jobs/s |\n| --- | --- |");
     for (replicas, per) in [(1, 4), (3, 4)] {
-        let db = scratch_db().await.unwrap();
-        let rate = drain_rate(&db, replicas, per, n).await;
-        println!("| {replicas} replica(s) × {per} workers | {rate:.0} |");
+        for sync in ["on", "off"] {
+            let db = scratch_db().await.unwrap();
+            // synchronous_commit = off: commits do not wait for the WAL flush (what it costs here).
+            let url = format!("{db}?options=-c%20synchronous_commit%3D{sync}");
+            let rate = drain_rate(&url, replicas, per, n).await;
+            println!("| {replicas} replica(s) × {per} workers, synchronous_commit = {sync} | {rate:.0} |");
+        }
     }
     let db = scratch_db().await.unwrap();
     let mut d = sse_delay(&db, 200).await;

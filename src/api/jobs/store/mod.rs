@@ -15,6 +15,7 @@
 #[cfg(test)]
 pub mod conformance;
 pub mod postgres;
+pub mod scratch;
 pub mod sqlite;
 
 use super::{JobStatus, Progress};

@@ -1,0 +1,104 @@
+//! SQLite-only behaviour: migrations of old files, recovery at start-up, compaction.
+
+use super::*;
+
+fn dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!(
+        "uavplan-sqlite-{tag}-{}",
+        uuid::Uuid::new_v4().simple()
+    ));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+#[tokio::test]
+async fn a_version_1_file_is_migrated_its_jobs_have_no_owner_and_a_newer_file_is_refused() {
+    let d = dir("v1");
+    std::fs::create_dir_all(&d).unwrap();
+    {
+        let c = Connection::open(d.join("uavplan.sqlite")).unwrap();
+        c.pragma_update(None, "journal_mode", "WAL").unwrap(); // and no auto_vacuum, as v1 files were
+        c.execute_batch(MIGRATIONS[0]).unwrap();
+        c.pragma_update(None, "user_version", 1).unwrap();
+        c.execute("INSERT INTO jobs (id, request, idempotency_key, fingerprint, status, submitted_at_ms, progress) VALUES ('old', '{}', 'k', 7, 'succeeded', 1.0, NULL)", []).unwrap();
+    }
+    let s = Sqlite::open(&d, 0).unwrap();
+    let r = s.get("old").await.unwrap().unwrap();
+    assert_eq!(
+        (r.owner, r.status, r.key),
+        (None, JobStatus::Succeeded, Some(("k".into(), 7)))
+    );
+    assert!(
+        r.finished_at_ms.is_some(),
+        "finished rows get a finish time (for eviction)"
+    );
+    let mode: i64 = s
+        .with(|c| c.pragma_query_value(None, "auto_vacuum", |r| r.get(0)))
+        .unwrap();
+    assert_eq!(mode, 2, "converted to incremental auto-vacuum");
+    assert!(s.healthy(1 << 20).await);
+    drop(s);
+    let c = Connection::open(d.join("uavplan.sqlite")).unwrap();
+    c.pragma_update(None, "user_version", 99).unwrap();
+    let err = Sqlite::open(&d, 0).err().unwrap();
+    assert!(err.contains("schema version 99"), "{err}");
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[tokio::test]
+async fn jobs_running_when_the_process_stopped_are_requeued_with_one_more_attempt_on_reopening() {
+    let d = dir("recover");
+    {
+        let s = Sqlite::open(&d, 0).unwrap();
+        let j = NewJob {
+            id: "a".into(),
+            owner: None,
+            request: "{}".into(),
+            key: None,
+            progress: Progress::default(),
+            submitted_at_ms: 1.0,
+        };
+        s.insert(&j, 10).await.unwrap();
+        s.claim("gone", Duration::from_secs(60))
+            .await
+            .unwrap()
+            .unwrap();
+    }
+    let s = Sqlite::open(&d, 0).unwrap();
+    assert_eq!(s.recover().await.unwrap(), 1);
+    let r = s.get("a").await.unwrap().unwrap();
+    assert_eq!((r.status, r.attempts), (JobStatus::Queued, 2));
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[tokio::test]
+async fn compacting_after_evicting_every_job_returns_the_space_to_the_file_system() {
+    let d = dir("vac");
+    let s = Sqlite::open(&d, 0).unwrap();
+    s.compact().await.unwrap();
+    let empty = s.file_bytes().unwrap();
+    let big = "x".repeat(100_000);
+    for i in 0..100 {
+        let j = NewJob {
+            id: format!("j{i}"),
+            owner: None,
+            request: big.clone(),
+            key: None,
+            progress: Progress::default(),
+            submitted_at_ms: 1.0,
+        };
+        s.insert(&j, 1000).await.unwrap();
+        s.cancel(&j.id).await.unwrap();
+    }
+    s.compact().await.unwrap();
+    let full = s.file_bytes().unwrap();
+    assert_eq!(s.evict(now_ms() + 1000.0).await.unwrap(), 100);
+    s.compact().await.unwrap();
+    let after = s.file_bytes().unwrap();
+    assert!(full > 10_000_000, "{full}");
+    assert!(
+        after < empty + 200_000,
+        "file {after} B after deleting everything (empty {empty} B, full {full} B)"
+    );
+    std::fs::remove_dir_all(&d).ok();
+}
