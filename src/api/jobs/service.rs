@@ -131,10 +131,15 @@ impl Jobs {
         self.store.kind()
     }
 
+    /// Records a store failure: logged as an error when the store was healthy until now, then at
+    /// debug level until it recovers (an outage does not flood the log from every worker and stream).
     pub(super) fn store_failed(&self, what: &str, e: &StoreError, bytes: usize) {
-        tracing::error!(error = %e, "job store: {what} failed");
         self.failed_bytes.fetch_max(bytes, Ordering::SeqCst);
-        self.store_ok.store(false, Ordering::SeqCst);
+        if self.store_ok.swap(false, Ordering::SeqCst) {
+            tracing::error!(error = %e, "job store: {what} failed; answering 503 until it recovers");
+        } else {
+            tracing::debug!(error = %e, "job store: {what} failed");
+        }
     }
 
     /// Readiness: false while the store is unreachable (PostgreSQL is probed every time), or after a
@@ -149,8 +154,12 @@ impl Jobs {
             .await;
         if ok {
             self.failed_bytes.store(0, Ordering::SeqCst);
+            if !self.store_ok.swap(true, Ordering::SeqCst) {
+                tracing::info!("job store reachable again");
+            }
+        } else {
+            self.store_ok.store(false, Ordering::SeqCst);
         }
-        self.store_ok.store(ok, Ordering::SeqCst);
         ok
     }
 
