@@ -45,6 +45,12 @@ enum Command {
         /// Directory of the job store (overrides config and UAVPLAN_DATA_DIR).
         #[arg(long)]
         data_dir: Option<String>,
+        /// Job store: sqlite, memory or postgres (overrides config and UAVPLAN_STORE).
+        #[arg(long)]
+        store: Option<String>,
+        /// PostgreSQL URL for --store postgres (overrides config and UAVPLAN_DATABASE_URL).
+        #[arg(long)]
+        database_url: Option<String>,
     },
     /// Print the OpenAPI document (what openapi/openapi.json holds).
     Openapi,
@@ -86,12 +92,25 @@ enum TerrainCommand {
     },
 }
 
-fn serve(
+/// Command-line overrides of `serve`.
+struct ServeFlags {
     bind: Option<String>,
     config: Option<std::path::PathBuf>,
     workers: Option<usize>,
     data_dir: Option<String>,
-) -> Result<(), String> {
+    store: Option<String>,
+    database_url: Option<String>,
+}
+
+fn serve(f: ServeFlags) -> Result<(), String> {
+    let ServeFlags {
+        bind,
+        config,
+        workers,
+        data_dir,
+        store,
+        database_url,
+    } = f;
     let mut s = uavplan::api::config::Settings::load(config.as_deref())?;
     if let Some(b) = bind {
         s.bind = b;
@@ -101,6 +120,12 @@ fn serve(
     }
     if let Some(d) = data_dir {
         s.data_dir = d;
+    }
+    if let Some(v) = store {
+        s.store = v;
+    }
+    if let Some(u) = database_url {
+        s.database_url = u;
     }
     s.validate()?;
     uavplan::api::init_tracing(&s);
@@ -118,7 +143,7 @@ fn serve(
             tracing::info!(addr = %a.local_addr().map_err(|e| e.to_string())?, "admin endpoints (/metrics, /livez, /readyz) listening");
             Some(a)
         };
-        let state = uavplan::api::AppState::build(s)?;
+        let state = uavplan::api::AppState::build(s).await?;
         uavplan::api::serve(state, listener, admin, uavplan::api::shutdown_signal()).await.map_err(|e| e.to_string())
     })
 }
@@ -163,9 +188,18 @@ fn run(command: Command) -> Result<i32, Failure> {
             config,
             workers,
             data_dir,
-        } => serve(bind, config, workers, data_dir)
-            .map(|()| 0)
-            .map_err(Failure::Error),
+            store,
+            database_url,
+        } => serve(ServeFlags {
+            bind,
+            config,
+            workers,
+            data_dir,
+            store,
+            database_url,
+        })
+        .map(|()| 0)
+        .map_err(Failure::Error),
         Command::Healthcheck { addr } => healthcheck(&addr).map(|()| 0).map_err(Failure::Error),
     }
 }

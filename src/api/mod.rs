@@ -24,7 +24,7 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::Router;
 use config::Settings;
-use jobs::{Jobs, MemoryStore};
+use jobs::Jobs;
 use metrics::Metrics;
 use std::sync::Arc;
 use std::time::Duration;
@@ -51,27 +51,57 @@ pub struct AppState {
 
 impl AppState {
     /// State as configured: with `store = "sqlite"` the job file in `data_dir` is opened and the jobs
-    /// in it recovered (finished ones readable, unfinished ones re-queued).
-    pub fn build(settings: Settings) -> Result<Self, String> {
+    /// that were running re-queued; with `store = "postgres"` the database is migrated and shared with
+    /// the other replicas.
+    pub async fn build(settings: Settings) -> Result<Self, String> {
+        use jobs::store::{postgres::Postgres, sqlite::Sqlite, JobStore};
         settings.validate()?;
-        let sqlite = settings.store == "sqlite";
-        let dir = std::path::PathBuf::from(&settings.data_dir);
-        let settings_max_mb = settings.store_max_mb;
-        let mut st = Self::new(settings);
-        if sqlite {
-            let t = terrains::sqlite::Sqlite::open(&dir).map_err(|e| e.to_string())?;
-            st.terrains = Arc::new(terrains::Terrains::new(Arc::new(t), st.terrains.limits()));
-            let p = jobs::persist::Sqlite::open(&dir, settings_max_mb)?;
-            st.jobs = st.jobs.with_persistence(p);
-            let n = st.jobs.recover()?;
-            tracing::info!(data_dir = %dir.display(), recovered = n, "job store opened");
-        }
-        Ok(st)
+        let (store, listen): (Arc<dyn JobStore>, _) = match settings.store.as_str() {
+            "postgres" => {
+                let pg =
+                    Postgres::connect(&settings.database_url, settings.database_pool_size).await?;
+                let c = pg.config().clone();
+                tracing::info!("job store: PostgreSQL");
+                (Arc::new(pg) as Arc<dyn JobStore>, Some(c))
+            }
+            "sqlite" => {
+                let dir = std::path::PathBuf::from(&settings.data_dir);
+                let s = Sqlite::open(&dir, settings.store_max_mb)?;
+                let n = s.recover().await.map_err(|e| e.to_string())?;
+                tracing::info!(data_dir = %dir.display(), requeued = n, "job store opened");
+                (Arc::new(s) as Arc<dyn JobStore>, None)
+            }
+            _ => (Arc::new(Sqlite::memory()) as Arc<dyn JobStore>, None),
+        };
+        // Terrains: an SQLite file in data_dir, except with the memory store. (Not yet in PostgreSQL:
+        // with several replicas each keeps its own; see docs/deploy.md.)
+        let terrain_store: Arc<dyn terrains::TerrainStore> = if settings.store == "memory" {
+            Arc::new(terrains::memory::Memory::default())
+        } else {
+            let dir = std::path::PathBuf::from(&settings.data_dir);
+            Arc::new(terrains::sqlite::Sqlite::open(&dir).map_err(|e| e.to_string())?)
+        };
+        Ok(Self::with_store(settings, store, listen, terrain_store))
     }
 
     /// State with an in-memory store. Panics on API-key settings that fail [`Settings::validate`]
     /// (which [`AppState::build`] runs first).
     pub fn new(settings: Settings) -> Self {
+        let store = Arc::new(jobs::store::sqlite::Sqlite::memory());
+        Self::with_store(
+            settings,
+            store,
+            None,
+            Arc::new(terrains::memory::Memory::default()),
+        )
+    }
+
+    fn with_store(
+        settings: Settings,
+        store: Arc<dyn jobs::JobStore>,
+        listen: Option<tokio_postgres::Config>,
+        terrain_store: Arc<dyn terrains::TerrainStore>,
+    ) -> Self {
         let keys = Arc::new(
             settings
                 .api_keys()
@@ -88,17 +118,13 @@ impl AppState {
             },
             quota_bytes: settings.terrain_quota_mb << 20,
         };
-        let terrains = Arc::new(terrains::Terrains::new(
-            Arc::new(terrains::memory::Memory::default()),
-            upload,
-        ));
+        let keep_ms = settings.job_ttl_s.saturating_mul(1000);
+        let terrains = Arc::new(terrains::Terrains::new(terrain_store, upload, keep_ms));
+        let jobs = Jobs::new(settings, store, listen, Arc::new(Metrics::default()));
+        jobs.set_terrains(terrains.clone());
         Self {
             terrains,
-            jobs: Jobs::new(
-                settings,
-                Arc::new(MemoryStore::default()),
-                Arc::new(Metrics::default()),
-            ),
+            jobs,
             limiter,
             keys,
         }
@@ -347,19 +373,7 @@ pub async fn serve(
         let router = admin_app(state.clone());
         tokio::spawn(async move { axum::serve(l, router).await })
     });
-    let evictor = {
-        let jobs = jobs.clone();
-        tokio::spawn(async move {
-            let every = Duration::from_secs(jobs.settings().job_ttl_s.clamp(1, 60));
-            loop {
-                tokio::time::sleep(every).await;
-                let n = jobs.evict();
-                if n > 0 {
-                    tracing::info!(evicted = n, "evicted finished jobs");
-                }
-            }
-        })
-    };
+    let tasks = jobs.start();
     let (drained_tx, drained_rx) = tokio::sync::oneshot::channel::<()>();
     let grace = Duration::from_secs_f64(jobs.settings().shutdown_grace_s);
     let j2 = jobs.clone();
@@ -379,7 +393,9 @@ pub async fn serve(
         r = server => r,
         _ = async { let _ = drained_rx.await; tokio::time::sleep(Duration::from_secs(10)).await } => Ok(()),
     };
-    evictor.abort();
+    for t in tasks {
+        t.abort();
+    }
     if let Some(a) = admin {
         a.abort();
     }

@@ -9,3 +9,5 @@ mod exports;
 mod helpers;
 mod jobs;
 mod planning;
+mod replicas;
+mod scaleout;

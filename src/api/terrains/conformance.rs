@@ -69,7 +69,7 @@ fn another_tenant_sees_nothing_of_a_terrain() {
         assert_eq!(s.meta("b", "t1").unwrap(), None, "{name}");
         assert_eq!(s.file("b", "t1").unwrap(), None, "{name}");
         assert!(s.list("b").unwrap().is_empty(), "{name}");
-        assert!(!s.delete("b", "t1").unwrap(), "{name}");
+        assert!(!s.delete("b", "t1", 0).unwrap(), "{name}");
         assert_eq!(s.owner_bytes("b").unwrap(), 0, "{name}");
         assert!(s.meta("a", "t1").unwrap().is_some(), "{name}");
     });
@@ -97,10 +97,43 @@ fn the_list_is_in_upload_order_and_bytes_add_up() {
 fn a_deleted_terrain_is_gone_and_frees_its_bytes() {
     each(|name, s| {
         s.insert("a", "t1", &json!({}), b"abcd").unwrap();
-        assert!(s.delete("a", "t1").unwrap(), "{name}");
-        assert!(!s.delete("a", "t1").unwrap(), "{name}");
+        assert!(s.delete("a", "t1", 60_000).unwrap(), "{name}");
+        assert!(!s.delete("a", "t1", 60_000).unwrap(), "{name}");
         assert_eq!(s.meta("a", "t1").unwrap(), None, "{name}");
+        assert!(s.list("a").unwrap().is_empty(), "{name}");
         assert_eq!(s.owner_bytes("a").unwrap(), 0, "{name}");
+    });
+}
+
+#[test]
+fn a_deleted_terrain_stays_readable_for_accepted_jobs_until_it_is_purged() {
+    each(|name, s| {
+        s.insert("a", "t1", &json!({"k": 1}), b"abcd").unwrap();
+        s.delete("a", "t1", 60_000).unwrap();
+        assert_eq!(
+            s.file_any("t1").unwrap(),
+            Some((json!({"k": 1}), b"abcd".to_vec())),
+            "{name}"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(5));
+        // Another deletion with a shorter keep purges it.
+        s.insert("a", "t2", &json!({}), b"x").unwrap();
+        s.delete("a", "t2", 1).unwrap();
+        assert_eq!(s.file_any("t1").unwrap(), None, "{name}");
+    });
+}
+
+#[test]
+fn a_terrain_uploaded_again_after_deletion_is_live_again() {
+    each(|name, s| {
+        s.insert("a", "t1", &json!({}), b"abcd").unwrap();
+        s.delete("a", "t1", 60_000).unwrap();
+        assert!(
+            s.insert("a", "t1", &json!({"v": 2}), b"abcd").unwrap(),
+            "{name}"
+        );
+        assert_eq!(s.meta("a", "t1").unwrap(), Some(json!({"v": 2})), "{name}");
+        assert_eq!(s.owner_bytes("a").unwrap(), 4, "{name}");
     });
 }
 

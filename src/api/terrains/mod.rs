@@ -38,8 +38,14 @@ pub trait TerrainStore: Send + Sync {
     fn file(&self, owner: &str, id: &str) -> Result<Option<Vec<u8>>, StoreError>;
     /// The metadata of all of `owner`'s terrains, oldest first.
     fn list(&self, owner: &str) -> Result<Vec<Value>, StoreError>;
-    /// Deletes `owner`'s terrain `id`; false when there was none.
-    fn delete(&self, owner: &str, id: &str) -> Result<bool, StoreError>;
+    /// Deletes `owner`'s terrain `id` for the tenant (false when there was none): it leaves `meta`,
+    /// `list`, `owner_bytes` and new plans at once, but its file stays readable through
+    /// [`TerrainStore::file_any`] for `keep_ms`, so that jobs planned over it stay readable until
+    /// they expire. Files deleted longer ago than that are purged.
+    fn delete(&self, owner: &str, id: &str, keep_ms: u64) -> Result<bool, StoreError>;
+    /// The metadata and file of terrain `id` of any tenant, deleted or not (ids are content
+    /// hashes, so every copy is the same file): how accepted jobs find their terrain again.
+    fn file_any(&self, id: &str) -> Result<Option<(Value, Vec<u8>)>, StoreError>;
     /// Bytes of all of `owner`'s files (for the quota).
     fn owner_bytes(&self, owner: &str) -> Result<u64, StoreError>;
 }
@@ -70,6 +76,13 @@ pub enum TerrainError {
     Store(#[from] StoreError),
 }
 
+/// Milliseconds since the Unix epoch.
+pub(crate) fn now_ms() -> u64 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_millis() as u64)
+}
+
 /// Rasters parsed at most, kept in memory.
 const CACHE_ENTRIES: usize = 4;
 
@@ -77,6 +90,8 @@ const CACHE_ENTRIES: usize = 4;
 pub struct Terrains {
     store: Arc<dyn TerrainStore>,
     limits: UploadLimits,
+    /// How long a deleted terrain's file stays readable for the jobs over it (`job_ttl_s`).
+    keep_deleted_ms: u64,
     cache: Mutex<VecDeque<(String, String, u64, Arc<Raster>)>>,
 }
 
@@ -101,10 +116,11 @@ pub fn terrain_id(file: &[u8], crs: Option<&str>) -> String {
 
 impl Terrains {
     /// The service over `store`.
-    pub fn new(store: Arc<dyn TerrainStore>, limits: UploadLimits) -> Self {
+    pub fn new(store: Arc<dyn TerrainStore>, limits: UploadLimits, keep_deleted_ms: u64) -> Self {
         Self {
             store,
             limits,
+            keep_deleted_ms,
             cache: Mutex::new(VecDeque::new()),
         }
     }
@@ -155,7 +171,7 @@ impl Terrains {
     pub fn delete(&self, owner: &str, id: &str) -> Result<bool, StoreError> {
         self.lock_cache()
             .retain(|(o, i, _, _)| !(o == owner && i == id));
-        self.store.delete(owner, id)
+        self.store.delete(owner, id, self.keep_deleted_ms)
     }
 
     /// `owner`'s terrain `id` as a raster under the box ceiling `ceiling_m` (None:
@@ -163,18 +179,22 @@ impl Terrains {
     /// when there is no such terrain.
     pub fn raster(
         &self,
-        owner: &str,
+        owner: Option<&str>,
         id: &str,
         ceiling_m: Option<f64>,
     ) -> Result<Option<Arc<Raster>>, TerrainError> {
         let key = ceiling_m.map_or(u64::MAX, f64::to_bits);
-        if let Some(r) = self.cached(owner, id, key) {
+        if let Some(r) = self.cached(owner.unwrap_or("*"), id, key) {
             return Ok(Some(r));
         }
-        let (Some(meta), Some(file)) = (self.store.meta(owner, id)?, self.store.file(owner, id)?)
-        else {
+        let found = match owner {
+            Some(o) => self.store.meta(o, id)?.zip(self.store.file(o, id)?),
+            None => self.store.file_any(id)?,
+        };
+        let Some((meta, file)) = found else {
             return Ok(None);
         };
+        let owner = owner.unwrap_or("*");
         let top = meta["height_range_m"][1].as_f64().unwrap_or(0.0);
         let ceiling_m = ceiling_m.unwrap_or(top + DEFAULT_HEADROOM_M);
         let crs = meta
@@ -211,12 +231,14 @@ impl Terrains {
     }
 }
 
-/// The stored terrains of one tenant, as the request parser looks them up (blocking).
+/// The stored terrains of one tenant (`owner`, "" with auth off), as the request parser looks them
+/// up (blocking). `owner: None` finds a terrain of any tenant, deleted or not: for jobs already
+/// accepted, whose terrain was checked at submit.
 pub struct TenantTerrains<'a> {
     /// The service.
     pub terrains: &'a Terrains,
-    /// The tenant ("" with auth off).
-    pub owner: &'a str,
+    /// The tenant, or None for accepted jobs.
+    pub owner: Option<&'a str>,
 }
 
 impl crate::scenario::TerrainLookup for TenantTerrains<'_> {

@@ -9,7 +9,8 @@ use std::path::Path;
 use std::sync::Mutex;
 
 /// Migrations, in order; `user_version` is the number applied.
-const MIGRATIONS: &[&str] = &["CREATE TABLE terrains (
+const MIGRATIONS: &[&str] = &[
+    "CREATE TABLE terrains (
         owner TEXT NOT NULL,
         id TEXT NOT NULL,
         meta TEXT NOT NULL,
@@ -17,7 +18,10 @@ const MIGRATIONS: &[&str] = &["CREATE TABLE terrains (
         bytes INTEGER NOT NULL,
         created_at_ms INTEGER NOT NULL,
         PRIMARY KEY (owner, id)
-    );"];
+    );",
+    // 2: deletion keeps the file for the jobs over it until they expire.
+    "ALTER TABLE terrains ADD COLUMN deleted_at_ms INTEGER;",
+];
 
 /// The SQLite backend.
 pub struct Sqlite {
@@ -56,9 +60,7 @@ impl Sqlite {
 }
 
 fn now_ms() -> i64 {
-    std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| d.as_millis() as i64)
+    super::now_ms() as i64
 }
 
 fn parse(text: String) -> rusqlite::Result<Value> {
@@ -69,7 +71,9 @@ impl TerrainStore for Sqlite {
     fn insert(&self, owner: &str, id: &str, meta: &Value, file: &[u8]) -> Result<bool, StoreError> {
         let n = self.with(|c| {
             c.execute(
-                "INSERT OR IGNORE INTO terrains (owner, id, meta, file, bytes, created_at_ms) VALUES (?1, ?2, ?3, ?4, ?5, ?6)",
+                "INSERT INTO terrains (owner, id, meta, file, bytes, created_at_ms) VALUES (?1, ?2, ?3, ?4, ?5, ?6)
+                 ON CONFLICT (owner, id) DO UPDATE SET meta = ?3, file = ?4, bytes = ?5, created_at_ms = ?6,
+                 deleted_at_ms = NULL WHERE deleted_at_ms IS NOT NULL",
                 params![owner, id, meta.to_string(), file, file.len() as i64, now_ms()],
             )
         })?;
@@ -79,7 +83,7 @@ impl TerrainStore for Sqlite {
     fn meta(&self, owner: &str, id: &str) -> Result<Option<Value>, StoreError> {
         let text: Option<String> = self.with(|c| {
             c.query_row(
-                "SELECT meta FROM terrains WHERE owner = ?1 AND id = ?2",
+                "SELECT meta FROM terrains WHERE owner = ?1 AND id = ?2 AND deleted_at_ms IS NULL",
                 params![owner, id],
                 |r| r.get(0),
             )
@@ -92,7 +96,7 @@ impl TerrainStore for Sqlite {
     fn file(&self, owner: &str, id: &str) -> Result<Option<Vec<u8>>, StoreError> {
         self.with(|c| {
             c.query_row(
-                "SELECT file FROM terrains WHERE owner = ?1 AND id = ?2",
+                "SELECT file FROM terrains WHERE owner = ?1 AND id = ?2 AND deleted_at_ms IS NULL",
                 params![owner, id],
                 |r| r.get(0),
             )
@@ -103,27 +107,45 @@ impl TerrainStore for Sqlite {
     fn list(&self, owner: &str) -> Result<Vec<Value>, StoreError> {
         self.with(|c| {
             let mut q = c.prepare(
-                "SELECT meta FROM terrains WHERE owner = ?1 ORDER BY created_at_ms, rowid",
+                "SELECT meta FROM terrains WHERE owner = ?1 AND deleted_at_ms IS NULL ORDER BY created_at_ms, rowid",
             )?;
             let rows = q.query_map(params![owner], |r| parse(r.get(0)?))?;
             rows.collect()
         })
     }
 
-    fn delete(&self, owner: &str, id: &str) -> Result<bool, StoreError> {
+    fn delete(&self, owner: &str, id: &str, keep_ms: u64) -> Result<bool, StoreError> {
+        let now = now_ms();
         let n = self.with(|c| {
             c.execute(
-                "DELETE FROM terrains WHERE owner = ?1 AND id = ?2",
-                params![owner, id],
+                "DELETE FROM terrains WHERE deleted_at_ms < ?1",
+                params![now - keep_ms as i64],
+            )?;
+            c.execute(
+                "UPDATE terrains SET deleted_at_ms = ?3 WHERE owner = ?1 AND id = ?2 AND deleted_at_ms IS NULL",
+                params![owner, id, now],
             )
         })?;
         Ok(n == 1)
     }
 
+    fn file_any(&self, id: &str) -> Result<Option<(Value, Vec<u8>)>, StoreError> {
+        let row: Option<(String, Vec<u8>)> = self.with(|c| {
+            c.query_row(
+                "SELECT meta, file FROM terrains WHERE id = ?1 LIMIT 1",
+                params![id],
+                |r| Ok((r.get(0)?, r.get(1)?)),
+            )
+            .optional()
+        })?;
+        row.map(|(m, f)| Ok((serde_json::from_str(&m).map_err(err)?, f)))
+            .transpose()
+    }
+
     fn owner_bytes(&self, owner: &str) -> Result<u64, StoreError> {
         let n: i64 = self.with(|c| {
             c.query_row(
-                "SELECT coalesce(sum(bytes), 0) FROM terrains WHERE owner = ?1",
+                "SELECT coalesce(sum(bytes), 0) FROM terrains WHERE owner = ?1 AND deleted_at_ms IS NULL",
                 params![owner],
                 |r| r.get(0),
             )
