@@ -193,6 +193,7 @@ pub fn wpl(m: &MissionPath) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geo::Origin;
 
     const O: Origin = Origin {
         lat: 48.1,

@@ -191,6 +191,7 @@ pub fn kml(origin: &dyn Georef, pts: &[P3], name: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geo::Origin;
     use crate::terrain::{Extent, Peak, Peaks};
 
     fn setup() -> (Peaks, Mission, Vec<P3>) {

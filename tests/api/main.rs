@@ -11,3 +11,4 @@ mod jobs;
 mod planning;
 mod replicas;
 mod scaleout;
+mod terrains;

@@ -1,0 +1,349 @@
+//! Stored terrains on the real app: upload a DEM, plan over it with lat/lon mission points, and
+//! check the returned path against the raster with a ground model written here (pixel-centre
+//! bilinear on the uploaded heights), not the service's.
+
+use crate::helpers::*;
+use serde_json::{json, Value};
+use std::time::Duration;
+
+/// A 60 × 60 Esri ASCII grid at 10 m in UTM 32N (EPSG:32632) near 8.5 E, 47 N: a hill in the middle
+/// and, with `nodata_column`, a column of nodata on the east edge.
+fn ascii_grid(nodata_column: bool) -> (String, Vec<Vec<f64>>) {
+    let n = 60;
+    let mut rows = Vec::new();
+    for r in 0..n {
+        let mut row = Vec::new();
+        for c in 0..n {
+            let (x, y) = (c as f64 - 30.0, (n - 1 - r) as f64 - 30.0);
+            let h = 400.0 + 80.0 * (-(x * x + y * y) / 120.0).exp() + 0.3 * c as f64;
+            row.push(if nodata_column && c == n - 1 {
+                -9999.0
+            } else {
+                (h * 100.0).round() / 100.0
+            });
+        }
+        rows.push(row);
+    }
+    let mut text = format!(
+        "ncols {n}\nnrows {n}\nxllcorner 462000\nyllcorner 5205000\ncellsize 10\nNODATA_value -9999\n"
+    );
+    for row in &rows {
+        let line: Vec<String> = row.iter().map(|h| format!("{h}")).collect();
+        text.push_str(&line.join(" "));
+        text.push('\n');
+    }
+    (text, rows)
+}
+
+async fn upload(app: &TestApp, body: &str, query: &str) -> (u16, Option<String>, Value) {
+    let r = app
+        .client
+        .post(app.url(&format!("/v1/terrains{query}")))
+        .header("Content-Type", "text/plain")
+        .body(body.to_string())
+        .send()
+        .await
+        .expect("upload");
+    let status = r.status().as_u16();
+    let loc = r
+        .headers()
+        .get("location")
+        .map(|v| v.to_str().unwrap().to_string());
+    (status, loc, r.json().await.unwrap_or(Value::Null))
+}
+
+/// Ground at easting/northing `(e, n)` by pixel-centre bilinear over `rows` (row 0 north), written
+/// here independently of the service.
+fn ground(rows: &[Vec<f64>], e: f64, n: f64) -> f64 {
+    let (x0, y_top) = (462000.0 + 5.0, 5205000.0 + 600.0 - 5.0);
+    let u = (e - x0) / 10.0;
+    let v = (y_top - n) / 10.0;
+    let (c, r) = (
+        u.floor().clamp(0.0, 58.0) as usize,
+        v.floor().clamp(0.0, 58.0) as usize,
+    );
+    let (fu, fv) = (u - c as f64, v - r as f64);
+    let h = |r: usize, c: usize| rows[r][c];
+    (1.0 - fv) * ((1.0 - fu) * h(r, c) + fu * h(r, c + 1))
+        + fv * ((1.0 - fu) * h(r + 1, c) + fu * h(r + 1, c + 1))
+}
+
+fn geo(meta: &Value, fx: f64, fy: f64, agl: f64) -> Value {
+    let b = &meta["bounds_wgs84"];
+    let (w, s, e, n) = (
+        b[0].as_f64().unwrap(),
+        b[1].as_f64().unwrap(),
+        b[2].as_f64().unwrap(),
+        b[3].as_f64().unwrap(),
+    );
+    json!({"lon": w + fx * (e - w), "lat": s + fy * (n - s), "agl_m": agl})
+}
+
+#[tokio::test]
+async fn an_uploaded_grid_is_described_and_the_same_file_gives_the_same_id() {
+    let app = spawn().await;
+    let (text, _) = ascii_grid(true);
+    let (s, loc, meta) = upload(&app, &text, "?crs=EPSG:32632").await;
+    assert_eq!(s, 201, "{meta}");
+    let id = meta["id"].as_str().unwrap().to_string();
+    assert_eq!(loc.as_deref(), Some(format!("/v1/terrains/{id}").as_str()));
+    assert_eq!(
+        (meta["rows"].clone(), meta["cols"].clone()),
+        (json!(60), json!(60))
+    );
+    assert_eq!(meta["crs"], "EPSG:32632");
+    assert_eq!(meta["format"], "esri_ascii");
+    assert_eq!(meta["nodata_cells"], 60);
+    let b = meta["bounds_wgs84"].as_array().unwrap();
+    assert!(
+        (8.4..8.6).contains(&b[0].as_f64().unwrap())
+            && (46.9..47.1).contains(&b[1].as_f64().unwrap()),
+        "{meta}"
+    );
+    let (again, _, m2) = upload(&app, &text, "?crs=EPSG:32632").await;
+    assert_eq!((again, m2["id"].as_str()), (200, Some(id.as_str())));
+    let (local, _, m3) = upload(&app, &text, "").await;
+    assert_eq!(
+        local, 201,
+        "the same bytes without a CRS are another terrain"
+    );
+    assert_ne!(m3["id"], meta["id"]);
+    let (g, got) = app.get_json(&format!("/v1/terrains/{id}")).await;
+    assert_eq!((g, got["id"].clone()), (200, json!(id)));
+    let (_, list) = app.get_json("/v1/terrains").await;
+    assert_eq!(list["terrains"].as_array().unwrap().len(), 2);
+}
+
+#[tokio::test]
+async fn a_plan_from_lat_lon_points_over_a_stored_terrain_clears_the_raster_everywhere() {
+    let app = spawn().await;
+    let (text, rows) = ascii_grid(false);
+    let (_, _, meta) = upload(&app, &text, "?crs=EPSG:32632").await;
+    let clearance = 15.0;
+    let body = json!({
+        "terrain": {"kind": "stored", "id": meta["id"]},
+        "mission": {"start": geo(&meta, 0.1, 0.1, 20.0), "goal": geo(&meta, 0.9, 0.85, 25.0),
+                    "min_clearance_m": clearance},
+        "planner": {"iterations": 60, "population": 20}
+    });
+    let r = app.submit(&body).await;
+    assert_eq!(r.status(), 202, "{}", r.text().await.unwrap());
+    let id = r.json::<Value>().await.unwrap()["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let job = app.wait_done(&id, Duration::from_secs(60)).await;
+    let res = &job["result"];
+    assert_eq!(job["status"], "succeeded", "{job}");
+    assert_eq!(res["feasible"], true, "{res}");
+    let wps = res["waypoints"].as_array().unwrap();
+    let wgs = res["waypoints_wgs84"].as_array().expect("waypoints_wgs84");
+    assert_eq!(wgs.len(), wps.len());
+    let origin = &res["frame"]["origin"];
+    let (oe, on) = (origin[0].as_f64().unwrap(), origin[1].as_f64().unwrap());
+    // The start is 20 m above the ground at its point, as asked.
+    let p0: Vec<f64> = serde_json::from_value(wps[0].clone()).unwrap();
+    assert!(
+        (p0[2] - ground(&rows, oe + p0[0], on + p0[1]) - 20.0).abs() < 1e-6,
+        "{p0:?}"
+    );
+    // Densified, every point of the polyline keeps the clearance over this test's own ground model.
+    let pts: Vec<Vec<f64>> = wps
+        .iter()
+        .map(|w| serde_json::from_value(w.clone()).unwrap())
+        .collect();
+    for w in pts.windows(2) {
+        for k in 0..=20 {
+            let t = k as f64 / 20.0;
+            let p: Vec<f64> = (0..3).map(|i| w[0][i] + t * (w[1][i] - w[0][i])).collect();
+            let g = ground(&rows, oe + p[0], on + p[1]);
+            assert!(
+                p[2] - g >= clearance - 0.05,
+                "{:.3} m above ground at {p:?}",
+                p[2] - g
+            );
+        }
+    }
+    // The geo-referenced exports need no mission.origin.
+    let (s, _) = app.get_json(&format!("/v1/plans/{id}/path.geojson")).await;
+    assert_eq!(s, 200);
+    let r = app
+        .client
+        .get(app.url(&format!("/v1/plans/{id}/mission.waypoints")))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 200);
+}
+
+#[tokio::test]
+async fn bad_terrain_files_and_points_are_clear_4xx() {
+    let app = spawn_with(|s| s.max_terrain_bytes = 100_000).await;
+    let (text, _) = ascii_grid(true);
+    let (s, _, p) = upload(&app, "II*\0garbage", "").await;
+    assert_eq!(s, 422, "{p}");
+    assert!(p["detail"].as_str().unwrap().contains("GeoTIFF"), "{p}");
+    let (s, _, p) = upload(&app, &text, "?crs=EPSG:27700").await;
+    assert_eq!(s, 400, "{p}");
+    assert!(p["detail"].as_str().unwrap().contains("EPSG:27700"), "{p}");
+    let (s, _, p) = upload(&app, &"1 ".repeat(60_000), "").await;
+    assert_eq!(s, 413, "{p}");
+    assert!(
+        p["detail"]
+            .as_str()
+            .unwrap()
+            .contains("max_terrain_bytes = 100000"),
+        "{p}"
+    );
+    let (_, _, meta) = upload(&app, &text, "?crs=EPSG:32632").await;
+    // A start over the nodata column (east edge) is refused, naming the point.
+    // (0.982 of the way east lies between the last two columns of pixel centres, the last one nodata.)
+    let mut start = geo(&meta, 0.982, 0.5, 0.0);
+    start.as_object_mut().unwrap().remove("agl_m");
+    start["alt_m"] = json!(600.0);
+    let body = json!({"terrain": {"kind": "stored", "id": meta["id"]},
+                      "mission": {"start": start, "goal": geo(&meta, 0.3, 0.3, 20.0)}});
+    let (s, p) = status_json(app.client.post(app.url("/v1/plans")).json(&body)).await;
+    assert_eq!(s, 422, "{p}");
+    assert!(
+        p["errors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|e| e["pointer"] == "#/mission/start"),
+        "{p}"
+    );
+    // Geo points over a terrain without a geo-reference, and an unknown id.
+    let mut local = scenario("paper-s1");
+    local["mission"]["start"] = json!({"lon": 8.5, "lat": 47.0, "agl_m": 10});
+    let (s, p) = status_json(app.client.post(app.url("/v1/plans")).json(&local)).await;
+    assert_eq!(
+        (s, p["errors"][0]["pointer"].as_str()),
+        (422, Some("#/mission/start")),
+        "{p}"
+    );
+    let body = json!({"terrain": {"kind": "stored", "id": "no-such"}, "mission": {"start": [0, 0, 1], "goal": [1, 1, 1]}});
+    let (s, p) = status_json(app.client.post(app.url("/v1/plans")).json(&body)).await;
+    assert_eq!(
+        (s, p["errors"][0]["pointer"].as_str()),
+        (422, Some("#/terrain/id")),
+        "{p}"
+    );
+}
+
+#[tokio::test]
+async fn a_deleted_terrain_is_gone_for_new_plans_but_its_jobs_stay_readable() {
+    let app = spawn().await;
+    let (text, _) = ascii_grid(false);
+    let (_, _, meta) = upload(&app, &text, "?crs=EPSG:32632").await;
+    let id = meta["id"].as_str().unwrap();
+    let body = json!({"terrain": {"kind": "stored", "id": id},
+                      "mission": {"start": geo(&meta, 0.2, 0.2, 20.0), "goal": geo(&meta, 0.8, 0.8, 20.0)},
+                      "planner": {"iterations": 10, "population": 10}});
+    let (s, v) = status_json(app.client.post(app.url("/v1/plans?wait=30")).json(&body)).await;
+    assert_eq!(s, 200, "{v}");
+    let job = v["id"].as_str().unwrap();
+    let r = app
+        .client
+        .delete(app.url(&format!("/v1/terrains/{id}")))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 204);
+    let (s, _) = app.get_json(&format!("/v1/terrains/{id}")).await;
+    assert_eq!(s, 404);
+    let (s, p) = status_json(app.client.post(app.url("/v1/plans")).json(&body)).await;
+    assert_eq!(s, 422, "{p}");
+    let (s, v) = app.get_json(&format!("/v1/plans/{job}")).await;
+    assert_eq!((s, v["status"].as_str()), (200, Some("succeeded")), "{v}");
+}
+
+#[tokio::test]
+async fn another_tenant_cannot_see_use_or_delete_a_terrain() {
+    use uavplan::api::auth::{digest_hex, ApiKeyEntry};
+    let app = spawn_with(|s| {
+        s.auth = "api_key".into();
+        s.api_keys = ["a", "b"]
+            .iter()
+            .map(|t| ApiKeyEntry {
+                tenant: format!("farm-{t}"),
+                sha256: digest_hex(&format!("uvp_terrain_key_{t}_0123456789")),
+            })
+            .collect();
+    })
+    .await;
+    let key = |t: &str| format!("Bearer uvp_terrain_key_{t}_0123456789");
+    let (text, _) = ascii_grid(false);
+    let r = app
+        .client
+        .post(app.url("/v1/terrains?crs=EPSG:32632"))
+        .header("Authorization", key("a"))
+        .body(text)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 201);
+    let meta: Value = r.json().await.unwrap();
+    let id = meta["id"].as_str().unwrap();
+    let as_b = |req: reqwest::RequestBuilder| req.header("Authorization", key("b"));
+    let (s, _) = status_json(as_b(app.client.get(app.url(&format!("/v1/terrains/{id}"))))).await;
+    assert_eq!(s, 404);
+    let (_, list) = status_json(as_b(app.client.get(app.url("/v1/terrains")))).await;
+    assert_eq!(list["terrains"], json!([]));
+    let body = json!({"terrain": {"kind": "stored", "id": id}, "mission": {"start": geo(&meta, 0.2, 0.2, 20.0), "goal": geo(&meta, 0.8, 0.8, 20.0)}});
+    let (s, p) = status_json(as_b(app.client.post(app.url("/v1/plans")).json(&body))).await;
+    assert_eq!(
+        (s, p["errors"][0]["pointer"].as_str()),
+        (422, Some("#/terrain/id")),
+        "{p}"
+    );
+    let r = as_b(app.client.delete(app.url(&format!("/v1/terrains/{id}"))))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 404);
+    let (s, _) = status_json(
+        app.client
+            .get(app.url(&format!("/v1/terrains/{id}")))
+            .header("Authorization", key("a")),
+    )
+    .await;
+    assert_eq!(s, 200);
+}
+
+#[tokio::test]
+async fn terrains_survive_a_restart_of_an_sqlite_backed_service() {
+    let dir =
+        std::env::temp_dir().join(format!("uavplan-terrain-restart-{}", uuid::Uuid::new_v4()));
+    let settings = || uavplan::api::config::Settings {
+        bind: "127.0.0.1:0".into(),
+        store: "sqlite".into(),
+        data_dir: dir.display().to_string(),
+        ..Default::default()
+    };
+    let (text, _) = ascii_grid(false);
+    let id = {
+        let st = uavplan::api::AppState::build(settings()).await.unwrap();
+        let up = st
+            .terrains
+            .upload("", text.as_bytes(), Some("EPSG:32632"))
+            .unwrap();
+        assert!(up.created);
+        up.meta["id"].as_str().unwrap().to_string()
+    };
+    let st = uavplan::api::AppState::build(settings()).await.unwrap();
+    let meta = st
+        .terrains
+        .store()
+        .meta("", &id)
+        .unwrap()
+        .expect("kept across the restart");
+    assert_eq!(meta["rows"], 60);
+    assert!(
+        !st.terrains
+            .upload("", text.as_bytes(), Some("EPSG:32632"))
+            .unwrap()
+            .created
+    );
+    let _ = std::fs::remove_dir_all(dir);
+}
