@@ -38,17 +38,8 @@ openapi-python-client generate --path openapi/openapi.json --meta none --overwri
   --config tests/clients/openapi-python-client.yaml --output-path "$OUT/uavplan_client" \
   --fail-on-warning
 
-[[ -x target/release/uavplan ]] || cargo build --release --locked --bin uavplan
-PORT=$(python -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])')
-BASE="http://127.0.0.1:$PORT"
-UAVPLAN_STORE=memory UAVPLAN_LOG_FILTER=warn \
-  target/release/uavplan serve --bind "127.0.0.1:$PORT" 2>"$OUT/server.log" &
-SERVER=$!
-trap 'kill $SERVER 2>/dev/null || true' EXIT
-for _ in $(seq 100); do
-  curl -fs "$BASE/livez" >/dev/null && break
-  sleep 0.1
-done
+source tests/lib/serve.sh
+start_server "$OUT"
 
 echo "-- the generated client against $BASE"
 UAVPLAN_BASE="$BASE" UAVPLAN_CLIENT_DIR="$OUT" \

@@ -24,19 +24,8 @@ for pin in "${PINS[@]}"; do
     python3 -m pip install --quiet --disable-pip-version-check "$pin"
   fi
 done
-[[ -x target/release/uavplan ]] || cargo build --release --locked --bin uavplan
-
-PORT=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])')
-BASE="http://127.0.0.1:$PORT"
-mkdir -p "$OUT"
-UAVPLAN_STORE=memory UAVPLAN_LOG_FILTER=warn \
-  target/release/uavplan serve --bind "127.0.0.1:$PORT" 2>"$OUT/server.log" &
-SERVER=$!
-trap 'kill $SERVER 2>/dev/null || true' EXIT
-for _ in $(seq 100); do
-  curl -fs "$BASE/livez" >/dev/null && break
-  sleep 0.1
-done
+source tests/lib/serve.sh
+start_server "$OUT"
 
 python3 tests/clients/mission_files.py "$BASE" examples/scenarios/farm-grid.json "$OUT"
 kill -0 $SERVER

@@ -97,7 +97,7 @@ fn not_found(id: &str) -> ApiError {
 /// ASCII grid. The format is detected from the bytes, so any `Content-Type` is accepted (e.g.
 /// `image/tiff`, `application/octet-stream`, `text/plain`). The id is the SHA-256 of the file (and of
 /// `crs`): uploading the same file again answers `200` with the same record instead of `201`.
-#[utoipa::path(post, path = "/v1/terrains", tag = "terrains", params(UploadQuery),
+#[utoipa::path(post, path = "/v1/terrains", tag = "terrains", operation_id = "upload_terrain", params(UploadQuery),
     request_body(content = Vec<u8>, description = "The DEM file", content_type = "application/octet-stream"),
     responses(
         (status = 201, description = "Stored; `Location: /v1/terrains/{id}`", body = Object),
@@ -134,7 +134,7 @@ pub async fn upload(
 }
 
 /// A stored terrain's metadata.
-#[utoipa::path(get, path = "/v1/terrains/{id}", tag = "terrains", params(("id" = String, Path, description = "Terrain id")),
+#[utoipa::path(get, path = "/v1/terrains/{id}", tag = "terrains", operation_id = "get_terrain", params(("id" = String, Path, description = "Terrain id")),
     responses(
         (status = 200, description = "Metadata: id, format, crs, rows, cols, pixel_size, cell_size_m, bounds_wgs84, height_range_m, nodata_cells, bytes, frame, extent_m", body = Object),
         (status = 404, description = "No such terrain for this tenant", body = Problem, content_type = "application/problem+json"),
@@ -154,7 +154,7 @@ pub async fn get(
 }
 
 /// The caller's stored terrains, oldest first.
-#[utoipa::path(get, path = "/v1/terrains", tag = "terrains",
+#[utoipa::path(get, path = "/v1/terrains", tag = "terrains", operation_id = "list_terrains",
     responses((status = 200, description = "`{\"terrains\": [metadata, …]}`", body = Object)))]
 pub async fn list(State(st): State<AppState>, caller: Caller) -> Result<Json<Value>, ApiError> {
     let terrains = st.terrains.clone();
@@ -166,7 +166,7 @@ pub async fn list(State(st): State<AppState>, caller: Caller) -> Result<Json<Val
 }
 
 /// Delete a stored terrain (jobs already planned over it keep their results).
-#[utoipa::path(delete, path = "/v1/terrains/{id}", tag = "terrains", params(("id" = String, Path, description = "Terrain id")),
+#[utoipa::path(delete, path = "/v1/terrains/{id}", tag = "terrains", operation_id = "delete_terrain", params(("id" = String, Path, description = "Terrain id")),
     responses(
         (status = 204, description = "Deleted"),
         (status = 404, description = "No such terrain for this tenant", body = Problem, content_type = "application/problem+json"),
