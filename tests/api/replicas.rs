@@ -125,7 +125,8 @@ async fn a_job_submitted_to_one_replica_is_read_from_a_second_and_streamed_from_
         replica(&db, 1, &[]).await,
         replica(&db, 1, &[]).await,
     );
-    let (code, job) = post(&a.base, &s4(1500, 5), None).await;
+    // Long enough (seconds even on a fast core) for several progress rows at ≤ 2 Hz.
+    let (code, job) = post(&a.base, &s4(8000, 5), None).await;
     assert_eq!(code, 202, "{job}");
     let id = job["id"].as_str().unwrap().to_string();
     let seen = get(&b.base, &id).await;
@@ -137,7 +138,8 @@ async fn a_job_submitted_to_one_replica_is_read_from_a_second_and_streamed_from_
     let progress = evs.iter().filter(|e| e.name == "progress").count();
     assert!(
         progress >= 2,
-        "C streams the progress of a job running elsewhere: {evs:?}"
+        "C streams the progress of a job running elsewhere: {} events",
+        evs.len()
     );
     let done = get(&b.base, &id).await;
     assert_eq!(done["status"], "succeeded");
