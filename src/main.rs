@@ -32,26 +32,7 @@ enum Command {
         command: TerrainCommand,
     },
     /// Run the HTTP service.
-    Serve {
-        /// Listen address (overrides config and UAVPLAN_BIND).
-        #[arg(long)]
-        bind: Option<String>,
-        /// TOML settings file (see config/default.toml); also UAVPLAN_CONFIG.
-        #[arg(long, env = "UAVPLAN_CONFIG")]
-        config: Option<std::path::PathBuf>,
-        /// Jobs running at once (overrides config).
-        #[arg(long)]
-        workers: Option<usize>,
-        /// Directory of the job store (overrides config and UAVPLAN_DATA_DIR).
-        #[arg(long)]
-        data_dir: Option<String>,
-        /// Job store: sqlite, memory or postgres (overrides config and UAVPLAN_STORE).
-        #[arg(long)]
-        store: Option<String>,
-        /// PostgreSQL URL for --store postgres (overrides config and UAVPLAN_DATABASE_URL).
-        #[arg(long)]
-        database_url: Option<String>,
-    },
+    Serve(ServeFlags),
     /// Print the OpenAPI document (what openapi/openapi.json holds).
     Openapi,
     /// Make a new API key for a tenant: prints the key (give it to the client) and the config entry
@@ -93,12 +74,25 @@ enum TerrainCommand {
 }
 
 /// Command-line overrides of `serve`.
+#[derive(clap::Args)]
 struct ServeFlags {
+    /// Listen address (overrides config and UAVPLAN_BIND).
+    #[arg(long)]
     bind: Option<String>,
+    /// TOML settings file (see config/default.toml); also UAVPLAN_CONFIG.
+    #[arg(long, env = "UAVPLAN_CONFIG")]
     config: Option<std::path::PathBuf>,
+    /// Jobs running at once (overrides config).
+    #[arg(long)]
     workers: Option<usize>,
+    /// Directory of the job store (overrides config and UAVPLAN_DATA_DIR).
+    #[arg(long)]
     data_dir: Option<String>,
+    /// Job store: sqlite, memory or postgres (overrides config and UAVPLAN_STORE).
+    #[arg(long)]
     store: Option<String>,
+    /// PostgreSQL URL for --store postgres (overrides config and UAVPLAN_DATABASE_URL).
+    #[arg(long)]
     database_url: Option<String>,
 }
 
@@ -183,23 +177,7 @@ fn run(command: Command) -> Result<i32, Failure> {
             .map_err(Failure::Error),
         Command::Keygen { tenant } => keygen(&tenant),
         Command::Openapi => emit(&uavplan::api::openapi::document()).map(|()| 0),
-        Command::Serve {
-            bind,
-            config,
-            workers,
-            data_dir,
-            store,
-            database_url,
-        } => serve(ServeFlags {
-            bind,
-            config,
-            workers,
-            data_dir,
-            store,
-            database_url,
-        })
-        .map(|()| 0)
-        .map_err(Failure::Error),
+        Command::Serve(flags) => serve(flags).map(|()| 0).map_err(Failure::Error),
         Command::Healthcheck { addr } => healthcheck(&addr).map(|()| 0).map_err(Failure::Error),
     }
 }
