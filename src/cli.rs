@@ -139,10 +139,7 @@ impl crate::scenario::TerrainLookup for FileTerrain {
 pub fn terrain_info(path: &std::path::Path, crs: Option<&str>) -> Result<i32, Failure> {
     let t = FileTerrain::read(path, crs)?;
     let raster = crate::scenario::TerrainLookup::raster(&t, "", None)?;
-    let mut meta = raster.metadata().clone();
-    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    meta.id = crate::api::terrains::terrain_id(&bytes, crs);
-    let text = serde_json::to_string_pretty(&meta).map_err(|e| e.to_string())?;
+    let text = serde_json::to_string_pretty(raster.metadata()).map_err(|e| e.to_string())?;
     emit(&format!("{text}\n"))?;
     Ok(0)
 }

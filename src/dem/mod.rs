@@ -187,10 +187,16 @@ pub fn read_dem(bytes: &[u8], opts: &ReadOptions) -> Result<Dem, DemError> {
         }
         Format::EsriAscii => ascii::read(bytes, limits, opts.crs.unwrap_or(Crs::Local))?,
     };
-    finish(raw, format, bytes)
+    finish(raw, format, bytes, opts.crs)
 }
 
-fn finish(mut raw: RawDem, format: Format, bytes: &[u8]) -> Result<Dem, DemError> {
+/// The common checks; `crs_option` is the CRS given for an ASCII grid (part of the id).
+fn finish(
+    mut raw: RawDem,
+    format: Format,
+    bytes: &[u8],
+    crs_option: Option<Crs>,
+) -> Result<Dem, DemError> {
     if raw.rows < 2 || raw.cols < 2 {
         return Err(DemError::Raster(format!(
             "{} × {} nodes: at least 2 × 2 are needed to interpolate",
@@ -226,12 +232,19 @@ fn finish(mut raw: RawDem, format: Format, bytes: &[u8]) -> Result<Dem, DemError
         nodata_value: raw.nodata_value,
         nodata_cells,
         bytes: bytes.len(),
-        id: hex(&Sha256::digest(bytes)),
+        id: content_id(bytes, crs_option),
     })
 }
 
-fn hex(b: &[u8]) -> String {
-    b.iter().map(|x| format!("{x:02x}")).collect()
+/// The id of a DEM: hex SHA-256 of the file and, for an ASCII grid read with a CRS option, of that
+/// CRS's EPSG code — the same bytes read the same way give the same id.
+pub fn content_id(bytes: &[u8], crs: Option<Crs>) -> String {
+    let mut h = Sha256::new();
+    h.update(bytes);
+    if let Some(code) = crs.and_then(|c| c.epsg()) {
+        h.update(format!("\0crs=EPSG:{code}").as_bytes());
+    }
+    h.finalize().iter().map(|x| format!("{x:02x}")).collect()
 }
 
 impl Dem {

@@ -16,10 +16,8 @@ pub mod memory;
 pub mod sqlite;
 
 use crate::dem::{read_dem, Crs, DemError, ReadOptions};
-use crate::terrain::raster::Metadata;
 use crate::terrain::Raster;
 use serde_json::Value;
-use sha2::{Digest, Sha256};
 use std::collections::VecDeque;
 use std::sync::{Arc, Mutex};
 
@@ -103,17 +101,6 @@ pub struct Upload {
     pub created: bool,
 }
 
-/// The id of a file with the `crs` it was uploaded with: hex SHA-256.
-pub fn terrain_id(file: &[u8], crs: Option<&str>) -> String {
-    let mut h = Sha256::new();
-    h.update(file);
-    if let Some(c) = crs {
-        h.update(b"\0crs=");
-        h.update(c.as_bytes());
-    }
-    h.finalize().iter().map(|b| format!("{b:02x}")).collect()
-}
-
 impl Terrains {
     /// The service over `store`.
     pub fn new(store: Arc<dyn TerrainStore>, limits: UploadLimits, keep_deleted_ms: u64) -> Self {
@@ -141,14 +128,14 @@ impl Terrains {
             .map(Crs::parse)
             .transpose()
             .map_err(TerrainError::BadCrs)?;
-        let id = terrain_id(file, crs);
+        let id = crate::dem::content_id(file, parsed_crs);
         if let Some(meta) = self.store.meta(owner, &id)? {
             return Ok(Upload {
                 meta,
                 created: false,
             });
         }
-        let meta = describe(file, parsed_crs, &id, &self.limits.dem)?;
+        let meta = describe(file, parsed_crs, &self.limits.dem)?;
         let used = self.store.owner_bytes(owner)?;
         let quota = self.limits.quota_bytes;
         if quota > 0 && used + file.len() as u64 > quota {
@@ -253,11 +240,10 @@ impl crate::scenario::TerrainLookup for TenantTerrains<'_> {
     }
 }
 
-/// Reads `file` and describes it (the record's metadata, under the upload's `id`).
+/// Reads `file` and describes it (the record's metadata; its `id` is the upload's).
 fn describe(
     file: &[u8],
     crs: Option<Crs>,
-    id: &str,
     limits: &crate::dem::Limits,
 ) -> Result<Value, TerrainError> {
     let opts = ReadOptions {
@@ -267,9 +253,8 @@ fn describe(
     let dem = read_dem(file, &opts)?;
     let ceiling = dem.height_range()[1] + DEFAULT_HEADROOM_M;
     let raster = Raster::new(dem, ceiling)?;
-    let mut meta: Metadata = raster.metadata().clone();
-    meta.id = id.to_string();
-    serde_json::to_value(&meta).map_err(|e| TerrainError::Store(StoreError(e.to_string())))
+    serde_json::to_value(raster.metadata())
+        .map_err(|e| TerrainError::Store(StoreError(e.to_string())))
 }
 
 /// Default box ceiling over a stored terrain: this much above its highest point (m), unless the
