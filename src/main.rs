@@ -142,23 +142,39 @@ fn serve(f: ServeFlags) -> Result<(), String> {
     })
 }
 
+/// GET /livez at `addr` over hyper's HTTP/1.1 client (the one the integration tests use), 3 s at most.
 fn healthcheck(addr: &str) -> Result<(), String> {
-    use std::io::{Read, Write};
-    let mut c = std::net::TcpStream::connect(addr).map_err(|e| e.to_string())?;
-    c.set_read_timeout(Some(std::time::Duration::from_secs(3)))
+    let rt = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
         .map_err(|e| e.to_string())?;
-    c.write_all(b"GET /livez HTTP/1.0\r\nHost: localhost\r\n\r\n")
-        .map_err(|e| e.to_string())?;
-    let mut buf = String::new();
-    let _ = c.read_to_string(&mut buf);
-    if buf.starts_with("HTTP/1.0 200") || buf.starts_with("HTTP/1.1 200") {
+    let status = rt
+        .block_on(async {
+            tokio::time::timeout(std::time::Duration::from_secs(3), livez_status(addr)).await
+        })
+        .map_err(|_| format!("unhealthy: no answer from {addr} within 3 s"))??;
+    if status == hyper::StatusCode::OK {
         Ok(())
     } else {
-        Err(format!(
-            "unhealthy: {}",
-            buf.lines().next().unwrap_or("no answer")
-        ))
+        Err(format!("unhealthy: /livez answered {status}"))
     }
+}
+
+async fn livez_status(addr: &str) -> Result<hyper::StatusCode, String> {
+    let stream = tokio::net::TcpStream::connect(addr)
+        .await
+        .map_err(|e| format!("cannot connect to {addr}: {e}"))?;
+    let io = hyper_util::rt::TokioIo::new(stream);
+    let (mut sender, conn) = hyper::client::conn::http1::handshake(io)
+        .await
+        .map_err(|e| e.to_string())?;
+    tokio::spawn(conn);
+    let req = hyper::Request::get("/livez")
+        .header(hyper::header::HOST, addr)
+        .body(http_body_util::Empty::<hyper::body::Bytes>::new())
+        .map_err(|e| e.to_string())?;
+    let resp = sender.send_request(req).await.map_err(|e| e.to_string())?;
+    Ok(resp.status())
 }
 
 /// Runs one subcommand; `Ok` holds the exit code.

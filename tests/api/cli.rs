@@ -1,4 +1,5 @@
-//! The CLI on the real binary: a reader that closes the pipe early ends a command quietly.
+//! The CLI on the real binary: a reader that closes the pipe early ends a command quietly;
+//! `healthcheck` tells a live service from a dead or failing one.
 
 use std::io::Read;
 use std::process::{Command, Stdio};
@@ -81,4 +82,52 @@ fn a_missing_scenario_file_is_an_error_naming_it() {
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("no-such-file.json"), "{err}");
+}
+
+/// `uavplan healthcheck ADDR` run to its end (off the runtime's threads): exit code and stderr.
+async fn healthcheck(addr: &str) -> (Option<i32>, String) {
+    let addr = addr.to_string();
+    let out = tokio::task::spawn_blocking(move || {
+        Command::new(env!("CARGO_BIN_EXE_uavplan"))
+            .args(["healthcheck", &addr])
+            .output()
+    })
+    .await
+    .expect("join")
+    .expect("run uavplan healthcheck");
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+#[tokio::test]
+async fn healthcheck_exits_zero_against_a_live_service_and_fails_when_nothing_listens() {
+    let app = crate::helpers::spawn().await;
+    let addr = app.base.trim_start_matches("http://").to_string();
+    assert_eq!(healthcheck(&addr).await, (Some(0), String::new()));
+    app.shutdown().await.unwrap();
+    let (code, stderr) = healthcheck(&addr).await;
+    assert_ne!(code, Some(0), "nothing listens on {addr} any more");
+    assert!(stderr.contains("cannot connect"), "{stderr}");
+}
+
+#[tokio::test]
+async fn healthcheck_fails_naming_the_status_when_livez_is_not_200() {
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+    // A server that answers every request with 503, written by hand so the check sees a real
+    // HTTP/1.1 response that is not the service's.
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let addr = listener.local_addr().unwrap().to_string();
+    tokio::spawn(async move {
+        let (mut s, _) = listener.accept().await.unwrap();
+        let mut buf = [0u8; 1024];
+        let _ = s.read(&mut buf).await;
+        let _ = s
+            .write_all(b"HTTP/1.1 503 Service Unavailable\r\ncontent-length: 0\r\n\r\n")
+            .await;
+    });
+    let (code, stderr) = healthcheck(&addr).await;
+    assert_ne!(code, Some(0));
+    assert!(stderr.contains("503"), "{stderr}");
 }
