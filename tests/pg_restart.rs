@@ -6,6 +6,9 @@
 //! (e.g. `15/main`, as `pg_lsclusters` names it) and `UAVPLAN_TEST_DATABASE_URL`; it is its own test
 //! binary, so no other test shares the outage. Otherwise it says it was skipped and why.
 
+#[path = "common/http_client.rs"]
+mod http_client;
+
 use serde_json::Value;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -73,7 +76,7 @@ async fn replica(db: &str) -> Replica {
     r
 }
 
-async fn code(req: reqwest::RequestBuilder) -> u16 {
+async fn code(req: http_client::RequestBuilder) -> u16 {
     match tokio::time::timeout(Duration::from_secs(10), req.send()).await {
         Ok(Ok(r)) => r.status().as_u16(),
         _ => 0,
@@ -81,7 +84,7 @@ async fn code(req: reqwest::RequestBuilder) -> u16 {
 }
 
 async fn wait_ready(base: &str, limit: Duration) {
-    let (c, t) = (reqwest::Client::new(), Instant::now());
+    let (c, t) = (http_client::Client::new(), Instant::now());
     while code(c.get(format!("{base}/readyz"))).await != 200 {
         assert!(t.elapsed() < limit, "{base} not ready after {limit:?}");
         tokio::time::sleep(Duration::from_millis(100)).await;
@@ -96,8 +99,8 @@ fn job(seed: u64) -> Value {
     b
 }
 
-async fn submit(base: &str, seed: u64) -> reqwest::Response {
-    reqwest::Client::new()
+async fn submit(base: &str, seed: u64) -> http_client::Response {
+    http_client::Client::new()
         .post(format!("{base}/v1/plans"))
         .json(&job(seed))
         .send()
@@ -149,7 +152,7 @@ async fn a_database_restart_under_load_gives_503s_then_recovers_without_losing_a
             "{p}"
         );
         assert_eq!(
-            code(reqwest::Client::new().get(format!("{}/readyz", r.base))).await,
+            code(http_client::Client::new().get(format!("{}/readyz", r.base))).await,
             503
         );
     }
@@ -170,7 +173,7 @@ async fn a_database_restart_under_load_gives_503s_then_recovers_without_losing_a
     let t = Instant::now();
     for id in &ids {
         loop {
-            let v: Value = reqwest::get(format!("{}/v1/plans/{id}", a.base))
+            let v: Value = http_client::get(format!("{}/v1/plans/{id}", a.base))
                 .await
                 .unwrap()
                 .json()

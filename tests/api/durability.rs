@@ -3,6 +3,7 @@
 //! locked store give 503 and failing readiness, then recover; tenants stay isolated across restarts.
 
 use crate::helpers::*;
+use crate::http_client;
 use serde_json::Value;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -52,7 +53,7 @@ async fn start_with(dir: &std::path::Path, port: u16, env: &[(&str, &str)]) -> S
         .spawn()
         .expect("start the binary");
     let base = format!("http://127.0.0.1:{port}");
-    let client = reqwest::Client::new();
+    let client = http_client::Client::new();
     let t = Instant::now();
     while client.get(format!("{base}/livez")).send().await.is_err() {
         assert!(
@@ -70,7 +71,7 @@ fn slow_job(seed: u64) -> Value {
     b
 }
 
-async fn wait_all(client: &reqwest::Client, base: &str, ids: &[String]) -> Vec<Value> {
+async fn wait_all(client: &http_client::Client, base: &str, ids: &[String]) -> Vec<Value> {
     let t = Instant::now();
     let mut out = Vec::new();
     for id in ids {
@@ -97,7 +98,7 @@ async fn wait_all(client: &reqwest::Client, base: &str, ids: &[String]) -> Vec<V
     out
 }
 
-async fn submit_all(client: &reqwest::Client, base: &str, bodies: &[Value]) -> Vec<String> {
+async fn submit_all(client: &http_client::Client, base: &str, bodies: &[Value]) -> Vec<String> {
     let mut ids = Vec::new();
     for b in bodies {
         let r = client
@@ -139,7 +140,7 @@ async fn after_sigkill_and_restart_every_accepted_job_succeeds_with_the_clean_re
     let dir = std::env::temp_dir().join(format!("uavplan-kill-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let port = free_port();
-    let client = reqwest::Client::new();
+    let client = http_client::Client::new();
     let mut s = start(&dir, port).await;
     // one finished job, then one running and two queued
     let done = submit_all(&client, &s.base, &[quick_s1(10)]).await;
@@ -206,7 +207,7 @@ async fn sigterm_during_load_loses_no_accepted_job_and_exits_zero() {
     let dir = std::env::temp_dir().join(format!("uavplan-term-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let port = free_port();
-    let client = reqwest::Client::new();
+    let client = http_client::Client::new();
     let mut s = start(&dir, port).await;
     let ids = submit_all(&client, &s.base, &[slow_job(4), slow_job(5), quick_s1(5)]).await;
     tokio::time::sleep(Duration::from_millis(300)).await;
@@ -244,7 +245,7 @@ async fn a_full_store_answers_503_fails_readiness_and_recovers_after_eviction() 
     let dir = std::env::temp_dir().join(format!("uavplan-full-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let port = free_port();
-    let client = reqwest::Client::new();
+    let client = http_client::Client::new();
     let env = [("UAVPLAN_STORE_MAX_MB", "2"), ("UAVPLAN_JOB_TTL_S", "3")];
     let s = start_with(&dir, port, &env).await;
     let mut accepted = Vec::new();
@@ -341,7 +342,7 @@ async fn a_store_locked_by_another_process_answers_503_then_recovers() {
     let dir = std::env::temp_dir().join(format!("uavplan-lock-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let port = free_port();
-    let client = reqwest::Client::new();
+    let client = http_client::Client::new();
     let s = start(&dir, port).await;
     let post = || {
         client
@@ -383,7 +384,7 @@ async fn tenants_and_their_idempotency_keys_survive_a_restart() {
     let dir = std::env::temp_dir().join(format!("uavplan-tenant-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let port = free_port();
-    let client = reqwest::Client::new();
+    let client = http_client::Client::new();
     let (ka, kb) = ("key-of-farm-a-0123456789", "key-of-farm-b-0123456789");
     let env = [
         ("UAVPLAN_AUTH", "api_key"),

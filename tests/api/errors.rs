@@ -1,9 +1,10 @@
 //! Every error class with its status and problem body.
 
 use crate::helpers::*;
+use crate::http_client;
 use serde_json::Value;
 
-async fn problem(r: reqwest::Response) -> (u16, Value) {
+async fn problem(r: http_client::Response) -> (u16, Value) {
     let s = r.status().as_u16();
     assert_eq!(
         r.headers()
@@ -250,7 +251,7 @@ async fn submits_beyond_the_per_client_rate_get_429_with_retry_after() {
 async fn a_compressed_problem_is_still_a_valid_problem_with_its_request_id() {
     let app = spawn().await;
     // A client that does not decompress, to see what goes over the wire.
-    let raw = reqwest::Client::builder().no_gzip().build().unwrap();
+    let raw = http_client::Client::builder().no_gzip().build().unwrap();
     let url = app.url("/v1/plans/no-such-job/path.geojson");
     let r = raw
         .get(&url)

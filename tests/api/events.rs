@@ -2,6 +2,7 @@
 //! terminal event, `Last-Event-ID` resumes without a duplicate.
 
 use crate::helpers::*;
+use crate::http_client;
 use serde_json::Value;
 use std::time::{Duration, Instant};
 
@@ -15,14 +16,14 @@ pub struct Ev {
 
 /// An event stream read incrementally.
 pub struct SseReader {
-    resp: reqwest::Response,
+    resp: http_client::Response,
     buf: String,
 }
 
 impl SseReader {
     /// Opens `base/v1/plans/{id}/events`: the status code, and the reader when it is 200.
     pub async fn open(base: &str, id: &str, last: Option<u64>) -> (u16, Option<Self>) {
-        let mut req = reqwest::Client::new().get(format!("{base}/v1/plans/{id}/events"));
+        let mut req = http_client::Client::new().get(format!("{base}/v1/plans/{id}/events"));
         if let Some(n) = last {
             req = req.header("Last-Event-ID", n.to_string());
         }

@@ -1,5 +1,6 @@
 //! `TestApp`: the real router served on 127.0.0.1:0 with test settings.
 
+use crate::http_client;
 use serde_json::Value;
 use std::time::Duration;
 use uavplan::api::config::Settings;
@@ -9,7 +10,7 @@ pub struct TestApp {
     pub base: String,
     /// The admin bind's base URL, when the settings asked for one (`admin_bind = "127.0.0.1:0"`).
     pub admin: Option<String>,
-    pub client: reqwest::Client,
+    pub client: http_client::Client,
     pub stop: Option<tokio::sync::oneshot::Sender<()>>,
     pub server: tokio::task::JoinHandle<std::io::Result<()>>,
 }
@@ -66,14 +67,14 @@ pub async fn spawn_with(f: impl FnOnce(&mut Settings)) -> TestApp {
     TestApp {
         base,
         admin: admin_base,
-        client: reqwest::Client::new(),
+        client: http_client::Client::new(),
         stop: Some(tx),
         server,
     }
 }
 
 /// Sends `req`: its status and JSON body (Null when the body is not JSON).
-pub async fn status_json(req: reqwest::RequestBuilder) -> (u16, Value) {
+pub async fn status_json(req: http_client::RequestBuilder) -> (u16, Value) {
     let r = req.send().await.expect("request");
     let s = r.status().as_u16();
     (s, r.json().await.unwrap_or(Value::Null))
@@ -87,7 +88,7 @@ impl TestApp {
     pub fn url(&self, p: &str) -> String {
         format!("{}{}", self.base, p)
     }
-    pub async fn submit(&self, body: &Value) -> reqwest::Response {
+    pub async fn submit(&self, body: &Value) -> http_client::Response {
         self.client
             .post(self.url("/v1/plans"))
             .json(body)

@@ -7,6 +7,8 @@ mod errors;
 mod events;
 mod exports;
 mod helpers;
+#[path = "../common/http_client.rs"]
+mod http_client;
 mod jobs;
 mod planning;
 mod replicas;

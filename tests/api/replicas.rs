@@ -5,6 +5,7 @@
 
 use crate::events::{assert_well_formed, SseReader};
 use crate::helpers::*;
+use crate::http_client;
 use serde_json::Value;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -63,7 +64,7 @@ pub async fn replica(db: &str, workers: usize, env: &[(&str, &str)]) -> Replica 
         child,
         base: format!("http://127.0.0.1:{port}"),
     };
-    let client = reqwest::Client::new();
+    let client = http_client::Client::new();
     let t = Instant::now();
     loop {
         if let Ok(x) = client.get(format!("{}/readyz", r.base)).send().await {
@@ -86,7 +87,7 @@ pub fn s4(iterations: u64, seed: u64) -> Value {
 }
 
 pub async fn post(base: &str, body: &Value, key: Option<&str>) -> (u16, Value) {
-    let mut r = reqwest::Client::new()
+    let mut r = http_client::Client::new()
         .post(format!("{base}/v1/plans"))
         .json(body);
     if let Some(k) = key {
@@ -96,7 +97,7 @@ pub async fn post(base: &str, body: &Value, key: Option<&str>) -> (u16, Value) {
 }
 
 pub async fn get(base: &str, id: &str) -> Value {
-    status_json(reqwest::Client::new().get(format!("{base}/v1/plans/{id}")))
+    status_json(http_client::Client::new().get(format!("{base}/v1/plans/{id}")))
         .await
         .1
 }
@@ -149,7 +150,7 @@ async fn a_job_submitted_to_one_replica_is_read_from_a_second_and_streamed_from_
         done["result"],
         "every replica gives the same result"
     );
-    let geo = reqwest::get(format!("{}/v1/plans/{id}/path.geojson", c.base))
+    let geo = http_client::get(format!("{}/v1/plans/{id}/path.geojson", c.base))
         .await
         .unwrap();
     assert_eq!(geo.status().as_u16(), 200, "exports from any replica");
@@ -189,7 +190,7 @@ async fn a_running_job_is_cancelled_through_another_replica_within_a_second() {
     }
     // Cancel through whichever replica is not running it: both cases are covered by trying both.
     let asked = Instant::now();
-    let r = reqwest::Client::new()
+    let r = http_client::Client::new()
         .post(format!("{}/v1/plans/{id}/cancel", b.base))
         .send()
         .await

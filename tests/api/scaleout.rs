@@ -6,6 +6,7 @@
 
 use crate::events::SseReader;
 use crate::helpers::*;
+use crate::http_client;
 use crate::replicas::{post, replica, s4, scratch_db, wait_done_at};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -147,7 +148,7 @@ async fn sse_delay(db: &str, samples: u64) -> Vec<f64> {
         out.push(t0.elapsed().as_secs_f64() * 1e3);
         tokio::time::sleep(Duration::from_millis(20)).await;
     }
-    let _ = reqwest::Client::new()
+    let _ = http_client::Client::new()
         .post(format!("{}/v1/plans/{busy_id}/cancel", b.base))
         .send()
         .await;

@@ -3,6 +3,7 @@
 //! bilinear on the uploaded heights), not the service's.
 
 use crate::helpers::*;
+use crate::http_client;
 use serde_json::{json, Value};
 use std::time::Duration;
 
@@ -285,7 +286,7 @@ async fn another_tenant_cannot_see_use_or_delete_a_terrain() {
     assert_eq!(r.status(), 201);
     let meta: Value = r.json().await.unwrap();
     let id = meta["id"].as_str().unwrap();
-    let as_b = |req: reqwest::RequestBuilder| req.header("Authorization", key("b"));
+    let as_b = |req: http_client::RequestBuilder| req.header("Authorization", key("b"));
     let (s, _) = status_json(as_b(app.client.get(app.url(&format!("/v1/terrains/{id}"))))).await;
     assert_eq!(s, 404);
     let (_, list) = status_json(as_b(app.client.get(app.url("/v1/terrains")))).await;
