@@ -56,12 +56,14 @@ impl AppState {
     pub async fn build(settings: Settings) -> Result<Self, String> {
         use jobs::store::{postgres::Postgres, sqlite::Sqlite, JobStore};
         settings.validate()?;
+        let mut shared = None;
         let (store, listen): (Arc<dyn JobStore>, _) = match settings.store.as_str() {
             "postgres" => {
                 let pg =
                     Postgres::connect(&settings.database_url, settings.database_pool_size).await?;
                 let c = pg.config().clone();
-                tracing::info!("job store: PostgreSQL");
+                tracing::info!("job store, terrains and rate limits: PostgreSQL");
+                shared = Some(pg.pool());
                 (Arc::new(pg) as Arc<dyn JobStore>, Some(c))
             }
             "sqlite" => {
@@ -73,26 +75,48 @@ impl AppState {
             }
             _ => (Arc::new(Sqlite::memory()) as Arc<dyn JobStore>, None),
         };
-        // Terrains: an SQLite file in data_dir, except with the memory store. (Not yet in PostgreSQL:
-        // with several replicas each keeps its own; see docs/deploy.md.)
-        let terrain_store: Arc<dyn terrains::TerrainStore> = if settings.store == "memory" {
-            Arc::new(terrains::memory::Memory::default())
-        } else {
-            let dir = std::path::PathBuf::from(&settings.data_dir);
-            Arc::new(terrains::sqlite::Sqlite::open(&dir).map_err(|e| e.to_string())?)
+        // Terrains live beside the jobs: in the shared database, in an SQLite file in data_dir, or
+        // in memory.
+        let terrain_store: Arc<dyn terrains::TerrainStore> =
+            match (&shared, settings.store.as_str()) {
+                (Some(pool), _) => Arc::new(terrains::postgres::Postgres::new(
+                    pool.clone(),
+                    tokio::runtime::Handle::current(),
+                )),
+                (None, "memory") => Arc::new(terrains::memory::Memory::default()),
+                (None, _) => {
+                    let dir = std::path::PathBuf::from(&settings.data_dir);
+                    Arc::new(terrains::sqlite::Sqlite::open(&dir).map_err(|e| e.to_string())?)
+                }
+            };
+        let limiter = match shared {
+            Some(pool) => ratelimit::RateLimiter::shared(
+                settings.rate_limit_per_minute,
+                settings.rate_limit_burst,
+                pool,
+            ),
+            None => local_limiter(&settings),
         };
-        Ok(Self::with_store(settings, store, listen, terrain_store))
+        Ok(Self::with_store(
+            settings,
+            store,
+            listen,
+            terrain_store,
+            limiter,
+        ))
     }
 
     /// State with an in-memory store. Panics on API-key settings that fail [`Settings::validate`]
     /// (which [`AppState::build`] runs first).
     pub fn new(settings: Settings) -> Self {
         let store = Arc::new(jobs::store::sqlite::Sqlite::memory());
+        let limiter = local_limiter(&settings);
         Self::with_store(
             settings,
             store,
             None,
             Arc::new(terrains::memory::Memory::default()),
+            limiter,
         )
     }
 
@@ -101,16 +125,14 @@ impl AppState {
         store: Arc<dyn jobs::JobStore>,
         listen: Option<tokio_postgres::Config>,
         terrain_store: Arc<dyn terrains::TerrainStore>,
+        limiter: ratelimit::RateLimiter,
     ) -> Self {
         let keys = Arc::new(
             settings
                 .api_keys()
                 .unwrap_or_else(|e| panic!("invalid api key settings: {e}")),
         );
-        let limiter = Arc::new(ratelimit::RateLimiter::new(
-            settings.rate_limit_per_minute,
-            settings.rate_limit_burst,
-        ));
+        let limiter = Arc::new(limiter);
         let upload = terrains::UploadLimits {
             dem: crate::dem::Limits {
                 max_terrain_bytes: settings.max_terrain_bytes,
@@ -129,6 +151,10 @@ impl AppState {
             keys,
         }
     }
+}
+
+fn local_limiter(s: &Settings) -> ratelimit::RateLimiter {
+    ratelimit::RateLimiter::new(s.rate_limit_per_minute, s.rate_limit_burst)
 }
 
 /// Adds `request_id` to every problem+json body and counts the response.
@@ -185,7 +211,7 @@ async fn rate_limit(State(st): State<AppState>, req: Request, next: Next) -> Res
         (None, None) => None,
     };
     if let Some(who) = who {
-        if let Err(retry_after_s) = st.limiter.check(&who) {
+        if let Err(retry_after_s) = st.limiter.check(&who).await {
             st.jobs.metrics.rejected("rate");
             let per = st.jobs.settings().rate_limit_per_minute;
             return error::ApiError::RateLimited {

@@ -9,6 +9,7 @@ mod exports;
 mod helpers;
 mod jobs;
 mod planning;
+mod replica_terrains;
 mod replicas;
 mod scaleout;
 mod terrains;

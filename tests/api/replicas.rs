@@ -172,11 +172,12 @@ async fn a_job_submitted_to_one_replica_is_read_from_a_second_and_streamed_from_
 #[tokio::test]
 async fn a_running_job_is_cancelled_through_another_replica_within_a_second() {
     let Some(db) = scratch_db().await else { return };
-    let (a, b) = (replica(&db, 1, &[]).await, replica(&db, 1, &[]).await);
+    // A is the only replica when the job is submitted, so A's worker runs it; B comes up after.
+    let a = replica(&db, 1, &[]).await;
     let (_, job) = post(&a.base, &s4(20000, 1), None).await;
     let id = job["id"].as_str().unwrap().to_string();
     let t = Instant::now();
-    while get(&b.base, &id).await["progress"]["iteration"]
+    while get(&a.base, &id).await["progress"]["iteration"]
         .as_u64()
         .unwrap_or(0)
         < 2
@@ -187,7 +188,8 @@ async fn a_running_job_is_cancelled_through_another_replica_within_a_second() {
         );
         tokio::time::sleep(Duration::from_millis(50)).await;
     }
-    // Cancel through whichever replica is not running it: both cases are covered by trying both.
+    let b = replica(&db, 1, &[]).await;
+    assert_eq!(get(&b.base, &id).await["status"], "running");
     let asked = Instant::now();
     let r = reqwest::Client::new()
         .post(format!("{}/v1/plans/{id}/cancel", b.base))
@@ -195,11 +197,14 @@ async fn a_running_job_is_cancelled_through_another_replica_within_a_second() {
         .await
         .unwrap();
     assert_eq!(r.status().as_u16(), 202);
-    let done = wait_done_at(&a.base, &id, Duration::from_secs(10)).await;
+    let done = wait_done_at(&b.base, &id, Duration::from_secs(10)).await;
     let took = asked.elapsed();
     assert_eq!(done["status"], "cancelled", "{done}");
     assert_eq!(done["result"]["stop_reason"], "cancelled");
-    assert!(took < Duration::from_millis(1500), "cancel took {took:?}");
+    // From the cancel on B to the cancelled result read back on B: A's worker saw the flag, stopped
+    // and wrote its result within this.
+    eprintln!("cross-replica cancel: {took:?} from the request to the cancelled result");
+    assert!(took < Duration::from_secs(1), "cancel took {took:?}");
 }
 
 #[tokio::test]

@@ -8,7 +8,7 @@ use std::time::Duration;
 
 /// A 60 × 60 Esri ASCII grid at 10 m in UTM 32N (EPSG:32632) near 8.5 E, 47 N: a hill in the middle
 /// and, with `nodata_column`, a column of nodata on the east edge.
-fn ascii_grid(nodata_column: bool) -> (String, Vec<Vec<f64>>) {
+pub(crate) fn ascii_grid(nodata_column: bool) -> (String, Vec<Vec<f64>>) {
     let n = 60;
     let mut rows = Vec::new();
     for r in 0..n {
@@ -54,7 +54,7 @@ async fn upload(app: &TestApp, body: &str, query: &str) -> (u16, Option<String>,
 
 /// Ground at easting/northing `(e, n)` by pixel-centre bilinear over `rows` (row 0 north), written
 /// here independently of the service.
-fn ground(rows: &[Vec<f64>], e: f64, n: f64) -> f64 {
+pub(crate) fn ground(rows: &[Vec<f64>], e: f64, n: f64) -> f64 {
     let (x0, y_top) = (462000.0 + 5.0, 5205000.0 + 600.0 - 5.0);
     let u = (e - x0) / 10.0;
     let v = (y_top - n) / 10.0;
@@ -68,7 +68,7 @@ fn ground(rows: &[Vec<f64>], e: f64, n: f64) -> f64 {
         + fv * ((1.0 - fu) * h(r + 1, c) + fu * h(r + 1, c + 1))
 }
 
-fn geo(meta: &Value, fx: f64, fy: f64, agl: f64) -> Value {
+pub(crate) fn geo(meta: &Value, fx: f64, fy: f64, agl: f64) -> Value {
     let b = &meta["bounds_wgs84"];
     let (w, s, e, n) = (
         b[0].as_f64().unwrap(),

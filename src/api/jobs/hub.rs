@@ -5,11 +5,16 @@
 //! after it (re)connects, every subscriber is woken to re-read its row, since notifications sent
 //! while it was away are lost. Subscribers also re-read on a slow timer, which covers a connection
 //! pooler in transaction mode (PgBouncer), where LISTEN does not work.
+//!
+//! Cancels: the hub also holds the cancel flags of the attempts running on this replica. A cancel
+//! sent to another replica NOTIFYs `id:seq:cancel`; the listener here sets the running attempt's
+//! flag at once (milliseconds), and the attempt's next heartbeat (≤ 0.5 s, [`super::runner::HEARTBEAT`])
+//! reads `cancel_requested` from the row anyway, which covers a lost notification and PgBouncer.
 
 use super::store::postgres::{JOB_CHANNEL, QUEUE_CHANNEL};
 use futures_util::StreamExt;
 use std::collections::HashMap;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 use tokio::sync::{mpsc, watch, Notify};
@@ -24,6 +29,8 @@ pub struct Hub {
     ticks: AtomicU64,
     /// Notifications received from other replicas (for metrics and tests).
     pub received: AtomicU64,
+    /// Cancel flags of the attempts running on this replica, by job id.
+    running: Mutex<HashMap<String, Arc<AtomicBool>>>,
 }
 
 impl Hub {
@@ -66,12 +73,22 @@ impl Hub {
         self.queue.notify_waiters();
     }
 
+    /// The cancel flags of the attempts running here (job id → flag the planner polls).
+    pub fn local(&self) -> std::sync::MutexGuard<'_, HashMap<String, Arc<AtomicBool>>> {
+        self.running.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
     fn dispatch(&self, channel: &str, payload: &str) {
         self.received.fetch_add(1, Ordering::Relaxed);
         if channel == QUEUE_CHANNEL {
             self.queue_changed();
         } else if channel == JOB_CHANNEL {
-            if let Some((id, _seq)) = payload.split_once(':') {
+            if let Some((id, rest)) = payload.split_once(':') {
+                if rest.ends_with(":cancel") {
+                    if let Some(flag) = self.local().get(id) {
+                        flag.store(true, Ordering::SeqCst);
+                    }
+                }
                 self.changed(id);
             }
         }
@@ -156,5 +173,21 @@ mod tests {
         drop((a, b));
         hub.changed("a");
         assert!(!hub.jobs.lock().unwrap().contains_key("a"));
+    }
+
+    #[test]
+    fn a_cancel_notification_sets_the_flag_of_the_attempt_running_here_only() {
+        let hub = Hub::default();
+        let (mine, other) = (
+            Arc::new(AtomicBool::new(false)),
+            Arc::new(AtomicBool::new(false)),
+        );
+        hub.local().insert("a".into(), mine.clone());
+        hub.local().insert("b".into(), other.clone());
+        hub.dispatch(JOB_CHANNEL, "a:9");
+        assert!(!mine.load(Ordering::SeqCst), "a plain change is no cancel");
+        hub.dispatch(JOB_CHANNEL, "a:9:cancel");
+        assert!(mine.load(Ordering::SeqCst));
+        assert!(!other.load(Ordering::SeqCst));
     }
 }

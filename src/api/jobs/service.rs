@@ -31,8 +31,6 @@ pub struct Jobs {
     specs: Mutex<HashMap<String, Arc<PlanSpec>>>,
     /// Stored terrains, for requests over `terrain.kind = "stored"`.
     terrains: std::sync::OnceLock<Arc<crate::api::terrains::Terrains>>,
-    /// Cancel flags of the attempts running here.
-    local: Mutex<HashMap<String, Arc<AtomicBool>>>,
     worker_count: usize,
     draining: AtomicBool,
     shutdown: watch::Sender<bool>,
@@ -76,7 +74,6 @@ impl Jobs {
             listen,
             specs: Mutex::default(),
             terrains: std::sync::OnceLock::new(),
-            local: Mutex::default(),
             draining: AtomicBool::new(false),
             shutdown,
             store_ok: AtomicBool::new(true),
@@ -112,7 +109,7 @@ impl Jobs {
     }
     /// Jobs planning on this replica now.
     pub fn running(&self) -> usize {
-        self.local.lock().expect("local lock").len()
+        self.hub.local().len()
     }
     /// Worker slots of this replica.
     pub fn worker_count(&self) -> usize {
@@ -202,8 +199,9 @@ impl Jobs {
         m.insert(id.to_string(), spec);
     }
 
-    /// The validated problem of a stored request (cached).
-    pub(super) fn spec_from_request(
+    /// The validated problem of a stored request (cached). Parsed on the blocking pool: a stored
+    /// terrain's file may have to be read from its store and parsed first.
+    pub(super) async fn spec_from_request(
         &self,
         id: &str,
         request: &str,
@@ -211,19 +209,11 @@ impl Jobs {
         if let Some(s) = self.specs.lock().expect("spec cache lock").get(id) {
             return Ok(s.clone());
         }
-        let req = crate::scenario::parse_request(request).map_err(|e| e.to_string())?;
-        let mut spec = match self.terrains.get() {
-            // The terrain was checked against the tenant at submit; any copy of its id is the same file.
-            Some(t) => req.into_spec_with(
-                &self.settings.limits,
-                &crate::api::terrains::TenantTerrains {
-                    terrains: t,
-                    owner: None,
-                },
-            ),
-            None => req.into_spec(&self.settings.limits),
-        }
-        .map_err(|r| format!("{:?}", r.errors))?;
+        let (terrains, limits) = (self.terrains.get().cloned(), self.settings.limits);
+        let request = request.to_string();
+        let mut spec = tokio::task::spawn_blocking(move || build_spec(terrains, &limits, &request))
+            .await
+            .map_err(|e| e.to_string())??;
         self.clamp_budget(&mut spec);
         let spec = Arc::new(spec);
         self.cache_spec(id, spec.clone());
@@ -237,9 +227,12 @@ impl Jobs {
         let Some(req) = self.store.request(id).await.map_err(|_| store_down())? else {
             return Ok(None);
         };
-        self.spec_from_request(id, &req).map(Some).map_err(|e| {
-            ApiError::Internal(format!("job {id}: stored request no longer valid: {e}"))
-        })
+        self.spec_from_request(id, &req)
+            .await
+            .map(Some)
+            .map_err(|e| {
+                ApiError::Internal(format!("job {id}: stored request no longer valid: {e}"))
+            })
     }
 
     /// Queues a validated job for `owner` (with an optional `Idempotency-Key` and the request's
@@ -333,7 +326,7 @@ impl Jobs {
         if self.get(id, caller).await?.is_none() {
             return Ok(None);
         }
-        if let Some(flag) = self.local.lock().expect("local lock").get(id) {
+        if let Some(flag) = self.hub.local().get(id) {
             flag.store(true, Ordering::SeqCst);
         }
         let rec = self.store.cancel(id).await.map_err(|e| {
@@ -370,14 +363,11 @@ impl Jobs {
     }
 
     pub(super) fn local_started(&self, id: &str, cancel: Arc<AtomicBool>) {
-        self.local
-            .lock()
-            .expect("local lock")
-            .insert(id.to_string(), cancel);
+        self.hub.local().insert(id.to_string(), cancel);
     }
 
     pub(super) fn local_finished(&self, id: &str) {
-        self.local.lock().expect("local lock").remove(id);
+        self.hub.local().remove(id);
     }
 
     /// Removes finished jobs older than the configured time to live.
@@ -410,7 +400,7 @@ impl Jobs {
         while self.running() > 0 && std::time::Instant::now() < deadline {
             tokio::time::sleep(Duration::from_millis(20)).await;
         }
-        for flag in self.local.lock().expect("local lock").values() {
+        for flag in self.hub.local().values() {
             flag.store(true, Ordering::SeqCst);
         }
         let hard = std::time::Instant::now() + Duration::from_secs(5);
@@ -432,4 +422,25 @@ pub fn status_name(i: usize) -> &'static str {
         JobStatus::Cancelled,
     ][i]
         .as_str()
+}
+
+/// Parses a stored request (blocking: over a stored terrain it may read and parse the DEM).
+fn build_spec(
+    terrains: Option<Arc<crate::api::terrains::Terrains>>,
+    limits: &crate::scenario::Limits,
+    request: &str,
+) -> Result<PlanSpec, String> {
+    let req = crate::scenario::parse_request(request).map_err(|e| e.to_string())?;
+    match terrains {
+        // The terrain was checked against the tenant at submit; any copy of its id is the same file.
+        Some(t) => req.into_spec_with(
+            limits,
+            &crate::api::terrains::TenantTerrains {
+                terrains: &t,
+                owner: None,
+            },
+        ),
+        None => req.into_spec(limits),
+    }
+    .map_err(|r| format!("{:?}", r.errors))
 }

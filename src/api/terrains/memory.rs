@@ -1,6 +1,6 @@
 //! Terrains in memory (`store = "memory"`): gone with the process.
 
-use super::{StoreError, TerrainStore};
+use super::{Inserted, StoreError, TerrainStore};
 use serde_json::Value;
 use std::collections::BTreeMap;
 use std::sync::{Arc, Mutex};
@@ -33,15 +33,26 @@ fn key(owner: &str, id: &str) -> (String, String) {
 }
 
 impl TerrainStore for Memory {
-    fn insert(&self, owner: &str, id: &str, meta: &Value, file: &[u8]) -> Result<bool, StoreError> {
+    fn insert(
+        &self,
+        owner: &str,
+        id: &str,
+        meta: &Value,
+        file: &[u8],
+        quota_bytes: u64,
+    ) -> Result<Inserted, StoreError> {
         Ok(self.with(|(seq, m)| {
             if live(m, owner, id).is_some() {
-                return false;
+                return Inserted::Exists;
+            }
+            let used = live_bytes(m, owner);
+            if quota_bytes > 0 && used + file.len() as u64 > quota_bytes {
+                return Inserted::OverQuota { used };
             }
             *seq += 1;
             let r = (*seq, meta.clone(), Arc::new(file.to_vec()), None);
             m.insert(key(owner, id), r);
-            true
+            Inserted::Created
         }))
     }
 
@@ -88,11 +99,13 @@ impl TerrainStore for Memory {
     }
 
     fn owner_bytes(&self, owner: &str) -> Result<u64, StoreError> {
-        Ok(self.with(|(_, m)| {
-            m.iter()
-                .filter(|((o, _), r)| o == owner && r.3.is_none())
-                .map(|(_, r)| r.2.len() as u64)
-                .sum()
-        }))
+        Ok(self.with(|(_, m)| live_bytes(m, owner)))
     }
+}
+
+fn live_bytes(m: &BTreeMap<(String, String), Record>, owner: &str) -> u64 {
+    m.iter()
+        .filter(|((o, _), r)| o == owner && r.3.is_none())
+        .map(|(_, r)| r.2.len() as u64)
+        .sum()
 }

@@ -3,9 +3,16 @@
 //! A terrain is the uploaded file itself plus its metadata (see [`crate::terrain::raster::Metadata`]).
 //! The id is the SHA-256 of the file (and of the `crs` given for an ASCII grid), so the same upload
 //! gives the same id. Records belong to the tenant that uploaded them, exactly like jobs: another
-//! tenant's terrain is a 404. Backends implement [`TerrainStore`] — [`memory::Memory`] and
-//! [`sqlite::Sqlite`] (`<data_dir>/terrains.sqlite`, beside the job file) — and every backend runs the
-//! one conformance suite in `conformance.rs`.
+//! tenant's terrain is a 404. Backends implement [`TerrainStore`] — [`memory::Memory`],
+//! [`sqlite::Sqlite`] (`<data_dir>/terrains.sqlite`, beside the job file) and [`postgres::Postgres`]
+//! (the job database, shared by every replica: chosen whenever `store = "postgres"`) — and every
+//! backend runs the one conformance suite in `conformance.rs`.
+//!
+//! The trait is synchronous on purpose: every call is made from the blocking pool, next to the
+//! hashing and parsing of a DEM file, which must stay off the async workers anyway; the PostgreSQL
+//! backend bridges to its async client there. The quota is checked by the store inside the insert
+//! (atomically, under one lock per tenant), so replicas sharing one database cannot together
+//! exceed it.
 //!
 //! Parsed rasters are kept in a small cache ([`Terrains::raster`]), so planning over a stored
 //! terrain does not parse its file again for every job.
@@ -13,6 +20,7 @@
 #[cfg(test)]
 mod conformance;
 pub mod memory;
+pub mod postgres;
 pub mod sqlite;
 
 use crate::dem::{read_dem, Crs, DemError, ReadOptions};
@@ -26,10 +34,34 @@ use std::sync::{Arc, Mutex};
 #[error("terrain store: {0}")]
 pub struct StoreError(pub String);
 
+/// What an insert did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Inserted {
+    /// A new record.
+    Created,
+    /// `owner` already has this id (nothing written).
+    Exists,
+    /// The file would take `owner` past the quota (nothing written); `used` bytes are kept now.
+    OverQuota {
+        /// Bytes of `owner`'s live terrains.
+        used: u64,
+    },
+}
+
 /// Where terrain files and their metadata are kept. `owner` is the tenant ("" with auth off).
+/// Blocking: call from a blocking thread (`spawn_blocking`), never from an async task.
 pub trait TerrainStore: Send + Sync {
-    /// Keeps a new record; false (and nothing written) when `owner` already has `id`.
-    fn insert(&self, owner: &str, id: &str, meta: &Value, file: &[u8]) -> Result<bool, StoreError>;
+    /// Keeps a new record unless `owner` already has `id`, or unless the bytes of `owner`'s live
+    /// terrains plus this file would pass `quota_bytes` (0 = no limit). Check and write are one
+    /// atomic step for every writer of the store (other replicas included).
+    fn insert(
+        &self,
+        owner: &str,
+        id: &str,
+        meta: &Value,
+        file: &[u8],
+        quota_bytes: u64,
+    ) -> Result<Inserted, StoreError>;
     /// The metadata of `owner`'s terrain `id`.
     fn meta(&self, owner: &str, id: &str) -> Result<Option<Value>, StoreError>;
     /// The file of `owner`'s terrain `id`.
@@ -44,7 +76,7 @@ pub trait TerrainStore: Send + Sync {
     /// The metadata and file of terrain `id` of any tenant, deleted or not (ids are content
     /// hashes, so every copy is the same file): how accepted jobs find their terrain again.
     fn file_any(&self, id: &str) -> Result<Option<(Value, Vec<u8>)>, StoreError>;
-    /// Bytes of all of `owner`'s files (for the quota).
+    /// Bytes of all of `owner`'s live files (what the quota counts).
     fn owner_bytes(&self, owner: &str) -> Result<u64, StoreError>;
 }
 
@@ -84,13 +116,16 @@ pub(crate) fn now_ms() -> u64 {
 /// Rasters parsed at most, kept in memory.
 const CACHE_ENTRIES: usize = 4;
 
+/// A parsed raster: terrain id (a content hash: every copy is the same file), ceiling bits, raster.
+type CacheEntry = (String, u64, Arc<Raster>);
+
 /// The terrain service: a store, upload limits and the raster cache.
 pub struct Terrains {
     store: Arc<dyn TerrainStore>,
     limits: UploadLimits,
     /// How long a deleted terrain's file stays readable for the jobs over it (`job_ttl_s`).
     keep_deleted_ms: u64,
-    cache: Mutex<VecDeque<(String, String, u64, Arc<Raster>)>>,
+    cache: Mutex<VecDeque<CacheEntry>>,
 }
 
 /// The outcome of an upload: the record, and whether it was new.
@@ -136,17 +171,22 @@ impl Terrains {
             });
         }
         let meta = describe(file, parsed_crs, &self.limits.dem)?;
-        let used = self.store.owner_bytes(owner)?;
         let quota = self.limits.quota_bytes;
-        if quota > 0 && used + file.len() as u64 > quota {
-            return Err(TerrainError::Quota(format!(
+        match self.store.insert(owner, &id, &meta, file, quota)? {
+            Inserted::Created => Ok(Upload {
+                meta,
+                created: true,
+            }),
+            Inserted::Exists => Ok(Upload {
+                meta: self.store.meta(owner, &id)?.unwrap_or(meta),
+                created: false,
+            }),
+            Inserted::OverQuota { used } => Err(TerrainError::Quota(format!(
                 "this tenant keeps {used} bytes of terrains; {} more would exceed terrain_quota_mb = {} (delete terrains to make room)",
                 file.len(),
                 quota >> 20
-            )));
+            ))),
         }
-        let created = self.store.insert(owner, &id, &meta, file)?;
-        Ok(Upload { meta, created })
     }
 
     /// The store.
@@ -156,14 +196,14 @@ impl Terrains {
 
     /// Deletes a terrain and drops it from the cache.
     pub fn delete(&self, owner: &str, id: &str) -> Result<bool, StoreError> {
-        self.lock_cache()
-            .retain(|(o, i, _, _)| !(o == owner && i == id));
+        self.lock_cache().retain(|(i, _, _)| i != id);
         self.store.delete(owner, id, self.keep_deleted_ms)
     }
 
     /// `owner`'s terrain `id` as a raster under the box ceiling `ceiling_m` (None:
     /// [`DEFAULT_HEADROOM_M`] above its highest point), parsed once and then cached (blocking). None
-    /// when there is no such terrain.
+    /// when there is no such terrain. With an owner the store is asked every time whether the
+    /// record is still live (another replica may have deleted it); only the parse is cached.
     pub fn raster(
         &self,
         owner: Option<&str>,
@@ -171,17 +211,23 @@ impl Terrains {
         ceiling_m: Option<f64>,
     ) -> Result<Option<Arc<Raster>>, TerrainError> {
         let key = ceiling_m.map_or(u64::MAX, f64::to_bits);
-        if let Some(r) = self.cached(owner.unwrap_or("*"), id, key) {
+        let live = match owner {
+            Some(o) => match self.store.meta(o, id)? {
+                Some(meta) => Some(meta),
+                None => return Ok(None),
+            },
+            None => None,
+        };
+        if let Some(r) = self.cached(id, key) {
             return Ok(Some(r));
         }
-        let found = match owner {
-            Some(o) => self.store.meta(o, id)?.zip(self.store.file(o, id)?),
-            None => self.store.file_any(id)?,
+        let found = match (owner, live) {
+            (Some(o), Some(meta)) => self.store.file(o, id)?.map(|f| (meta, f)),
+            _ => self.store.file_any(id)?,
         };
         let Some((meta, file)) = found else {
             return Ok(None);
         };
-        let owner = owner.unwrap_or("*");
         let top = meta["height_range_m"][1].as_f64().unwrap_or(0.0);
         let ceiling_m = ceiling_m.unwrap_or(top + DEFAULT_HEADROOM_M);
         let crs = meta
@@ -199,21 +245,19 @@ impl Terrains {
         if cache.len() >= CACHE_ENTRIES {
             cache.pop_front();
         }
-        cache.push_back((owner.into(), id.into(), key, raster.clone()));
+        cache.push_back((id.into(), key, raster.clone()));
         Ok(Some(raster))
     }
 
-    fn cached(&self, owner: &str, id: &str, key: u64) -> Option<Arc<Raster>> {
+    fn cached(&self, id: &str, key: u64) -> Option<Arc<Raster>> {
         let cache = self.lock_cache();
         cache
             .iter()
-            .find(|(o, i, k, _)| o == owner && i == id && *k == key)
-            .map(|(_, _, _, r)| r.clone())
+            .find(|(i, k, _)| i == id && *k == key)
+            .map(|(_, _, r)| r.clone())
     }
 
-    fn lock_cache(
-        &self,
-    ) -> std::sync::MutexGuard<'_, VecDeque<(String, String, u64, Arc<Raster>)>> {
+    fn lock_cache(&self) -> std::sync::MutexGuard<'_, VecDeque<CacheEntry>> {
         self.cache.lock().unwrap_or_else(|p| p.into_inner())
     }
 }

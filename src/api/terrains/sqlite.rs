@@ -2,8 +2,8 @@
 //! same backup rules): one connection behind a mutex, WAL mode, schema versioned by
 //! `PRAGMA user_version`. Files are kept as BLOBs.
 
-use super::{StoreError, TerrainStore};
-use rusqlite::{params, Connection, OptionalExtension};
+use super::{Inserted, StoreError, TerrainStore};
+use rusqlite::{params, Connection, OptionalExtension, Transaction, TransactionBehavior};
 use serde_json::Value;
 use std::path::Path;
 use std::sync::Mutex;
@@ -68,16 +68,40 @@ fn parse(text: String) -> rusqlite::Result<Value> {
 }
 
 impl TerrainStore for Sqlite {
-    fn insert(&self, owner: &str, id: &str, meta: &Value, file: &[u8]) -> Result<bool, StoreError> {
-        let n = self.with(|c| {
-            c.execute(
+    fn insert(
+        &self,
+        owner: &str,
+        id: &str,
+        meta: &Value,
+        file: &[u8],
+        quota_bytes: u64,
+    ) -> Result<Inserted, StoreError> {
+        self.with(|c| {
+            // IMMEDIATE: the write lock is taken before the quota is counted, so another process
+            // on the same file cannot slip an upload in between.
+            let tx = Transaction::new_unchecked(c, TransactionBehavior::Immediate)?;
+            let (live, used): (i64, i64) = tx.query_row(
+                "SELECT count(*) FILTER (WHERE id = ?2), coalesce(sum(bytes), 0) FROM terrains
+                 WHERE owner = ?1 AND deleted_at_ms IS NULL",
+                params![owner, id],
+                |r| Ok((r.get(0)?, r.get(1)?)),
+            )?;
+            if live > 0 {
+                return Ok(Inserted::Exists);
+            }
+            let used = used as u64;
+            if quota_bytes > 0 && used + file.len() as u64 > quota_bytes {
+                return Ok(Inserted::OverQuota { used });
+            }
+            tx.execute(
                 "INSERT INTO terrains (owner, id, meta, file, bytes, created_at_ms) VALUES (?1, ?2, ?3, ?4, ?5, ?6)
                  ON CONFLICT (owner, id) DO UPDATE SET meta = ?3, file = ?4, bytes = ?5, created_at_ms = ?6,
-                 deleted_at_ms = NULL WHERE deleted_at_ms IS NOT NULL",
+                 deleted_at_ms = NULL",
                 params![owner, id, meta.to_string(), file, file.len() as i64, now_ms()],
-            )
-        })?;
-        Ok(n == 1)
+            )?;
+            tx.commit()?;
+            Ok(Inserted::Created)
+        })
     }
 
     fn meta(&self, owner: &str, id: &str) -> Result<Option<Value>, StoreError> {

@@ -219,17 +219,20 @@ pub(crate) fn progress_from(s: Option<&str>) -> Progress {
 pub(crate) const LOST_TOO_OFTEN: &str =
     "the job's worker stopped (lease expired) max_attempts times; not retried again";
 
-/// Says once per process, on the terminal (past the test harness's capture), that the PostgreSQL
-/// tests are skipped and why.
+/// Says once per process and suite, on the terminal (past the test harness's capture), that the
+/// PostgreSQL tests of `what` are skipped and why.
 pub fn say_postgres_skipped(what: &str) {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        use std::io::Write;
-        let _ = writeln!(
-            std::io::stderr(),
-            "SKIPPED: {what}: UAVPLAN_TEST_DATABASE_URL is not set (a PostgreSQL URL such as postgres://postgres@127.0.0.1:5432/postgres; .ci/run sets it)"
-        );
-    });
+    static SAID: std::sync::Mutex<Vec<String>> = std::sync::Mutex::new(Vec::new());
+    let mut said = SAID.lock().unwrap_or_else(|p| p.into_inner());
+    if said.iter().any(|w| w == what) {
+        return;
+    }
+    said.push(what.to_string());
+    use std::io::Write;
+    let _ = writeln!(
+        std::io::stderr(),
+        "SKIPPED: {what}: UAVPLAN_TEST_DATABASE_URL is not set (a PostgreSQL URL such as postgres://postgres@127.0.0.1:5432/postgres; .ci/run sets it)"
+    );
 }
 
 #[cfg(test)]

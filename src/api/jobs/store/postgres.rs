@@ -22,16 +22,27 @@ use std::time::Duration;
 use tokio_postgres::{NoTls, Row};
 
 /// Migrations in the repository (`migrations/postgres/`), in order: (version, name, SQL).
-const MIGRATIONS: &[(i32, &str, &str)] = &[(
-    1,
-    "0001_jobs",
-    include_str!("../../../../migrations/postgres/0001_jobs.sql"),
-)];
+const MIGRATIONS: &[(i32, &str, &str)] = &[
+    (
+        1,
+        "0001_jobs",
+        include_str!("../../../../migrations/postgres/0001_jobs.sql"),
+    ),
+    (
+        2,
+        "0002_terrains",
+        include_str!("../../../../migrations/postgres/0002_terrains.sql"),
+    ),
+];
 
 /// Key of the advisory lock under which migrations run (any replica may start first).
 const MIGRATION_LOCK: i64 = 0x7561_7670_6c61_6e01; // "uavplan" + 1
 
-/// Channel of job changes (payload `id:seq`).
+/// Key of the advisory lock that serializes inserts, so that replicas inserting at once cannot
+/// together queue more than `queue_capacity` jobs (claims do not take it).
+const QUEUE_LOCK: i64 = 0x7561_7670_6c61_6e02;
+
+/// Channel of job changes (payload `id:seq`, `id:seq:cancel` when a cancel was asked).
 pub const JOB_CHANNEL: &str = "uavplan_job";
 /// Channel of queue changes (payload `q`).
 pub const QUEUE_CHANNEL: &str = "uavplan_queue";
@@ -130,6 +141,11 @@ impl Postgres {
             .await
             .map_err(|e| format!("database {url}: {e}"))?;
         Ok(s)
+    }
+
+    /// The connection pool (the terrain store and the rate limiter share it).
+    pub fn pool(&self) -> Pool {
+        self.pool.clone()
     }
 
     /// The connection settings (the LISTEN connection uses them).
@@ -240,9 +256,15 @@ impl JobStore for Postgres {
         );
         let key = j.key.as_ref().map(|k| k.0.clone());
         let fp = j.key.as_ref().map(|k| k.1 as i64);
-        let row = self
+        let mut c = self.client().await?;
+        let tx = c.transaction().await.map_err(pe)?;
+        tx.execute("SELECT pg_advisory_xact_lock($1)", &[&QUEUE_LOCK])
+            .await
+            .map_err(pe)?;
+        let st = tx.prepare_cached(&sql).await.map_err(pe)?;
+        let row = tx
             .query_opt(
-                &sql,
+                &st,
                 &[
                     &j.id,
                     &j.owner,
@@ -254,7 +276,10 @@ impl JobStore for Postgres {
                     &(queue_cap as i64),
                 ],
             )
-            .await?;
+            .await
+            .map_err(pe)?;
+        tx.commit().await.map_err(pe)?;
+        drop(c);
         if let Some(r) = owner_key(row)? {
             return Ok(Inserted::New(r));
         }
@@ -381,7 +406,8 @@ impl JobStore for Postgres {
                 finished_at_ms = CASE WHEN status = 'queued' THEN $2 ELSE finished_at_ms END,
                 seq = CASE WHEN status = 'queued' THEN seq + 1 ELSE seq END,
                 status_seq = CASE WHEN status = 'queued' THEN seq + 1 ELSE status_seq END
-             WHERE id = $1 RETURNING {}, pg_notify('{JOB_CHANNEL}', id || ':' || seq)::text",
+             WHERE id = $1 RETURNING {}, pg_notify('{JOB_CHANNEL}', id || ':' || seq
+                || CASE WHEN cancel_requested THEN ':cancel' ELSE '' END)::text",
             cols("")
         );
         self.query_opt(&sql, &[&id, &now_ms()])

@@ -1,0 +1,300 @@
+//! Stored terrains, quotas and rate limits across replicas of the real binary on one PostgreSQL
+//! database: a DEM uploaded on one replica is planned over on a second and read, listed and deleted
+//! on a third, for its tenant only; two replicas together keep a tenant within its terrain quota,
+//! the queue within `queue_capacity` and a key within its submit rate. Every replica has its own
+//! data directory, so nothing can pass between them through a local file. Skipped (and said so)
+//! without `UAVPLAN_TEST_DATABASE_URL`.
+
+use crate::helpers::*;
+use crate::replicas::{replica, s4, scratch_db, Replica};
+use crate::terrains::{ascii_grid, geo, ground};
+use serde_json::{json, Value};
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+const KEYS: &str = "farm-a:uvp_replica_key_a_0123456789,farm-b:uvp_replica_key_b_0123456789";
+
+/// A client that sends `tenant`'s API key (`a` or `b`).
+fn as_tenant(tenant: &str) -> reqwest::Client {
+    let mut h = reqwest::header::HeaderMap::new();
+    let key = format!("Bearer uvp_replica_key_{tenant}_0123456789");
+    h.insert("authorization", key.parse().unwrap());
+    reqwest::Client::builder()
+        .default_headers(h)
+        .build()
+        .unwrap()
+}
+
+/// A data directory of its own for one replica (removed when dropped).
+struct DataDir(PathBuf);
+
+impl DataDir {
+    fn new() -> Self {
+        let d = std::env::temp_dir().join(format!("uavplan-replica-{}", uuid::Uuid::new_v4()));
+        std::fs::create_dir_all(&d).unwrap();
+        Self(d)
+    }
+}
+
+impl Drop for DataDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// A replica with API keys, its own data directory and `extra` settings.
+async fn keyed_replica(db: &str, dir: &DataDir, extra: &[(&str, &str)]) -> Replica {
+    let mut env = vec![
+        ("UAVPLAN_AUTH", "api_key"),
+        ("UAVPLAN_API_KEYS", KEYS),
+        ("UAVPLAN_DATA_DIR", dir.0.to_str().unwrap()),
+    ];
+    env.extend_from_slice(extra);
+    replica(db, 1, &env).await
+}
+
+/// Two keyed replicas with `extra` settings, each with its own data directory.
+async fn two_replicas(db: &str, extra: &[(&str, &str)]) -> ([DataDir; 2], Replica, Replica) {
+    let dirs = [DataDir::new(), DataDir::new()];
+    let a = keyed_replica(db, &dirs[0], extra).await;
+    let b = keyed_replica(db, &dirs[1], extra).await;
+    (dirs, a, b)
+}
+
+async fn upload(c: &reqwest::Client, base: &str, body: String) -> (u16, Value) {
+    let r = c
+        .post(format!("{base}/v1/terrains?crs=EPSG:32632"))
+        .header("Content-Type", "text/plain")
+        .body(body);
+    status_json(r).await
+}
+
+async fn wait_done(c: &reqwest::Client, base: &str, id: &str) -> Value {
+    let t = Instant::now();
+    loop {
+        let (_, v) = status_json(c.get(format!("{base}/v1/plans/{id}"))).await;
+        if v["done"] == true {
+            return v;
+        }
+        assert!(t.elapsed() < Duration::from_secs(60), "job {id}: {v}");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+}
+
+#[tokio::test]
+async fn a_terrain_uploaded_on_one_replica_is_planned_on_a_second_and_read_listed_deleted_on_a_third(
+) {
+    let Some(db) = scratch_db().await else { return };
+    let dirs = [DataDir::new(), DataDir::new(), DataDir::new()];
+    let a = keyed_replica(&db, &dirs[0], &[]).await;
+    let b = keyed_replica(&db, &dirs[1], &[]).await;
+    let c = keyed_replica(&db, &dirs[2], &[]).await;
+    let (fa, fb) = (as_tenant("a"), as_tenant("b"));
+    let (text, rows) = ascii_grid(false);
+    let (s, meta) = upload(&fa, &a.base, text.clone()).await;
+    assert_eq!(s, 201, "{meta}");
+    let id = meta["id"].as_str().unwrap().to_string();
+    let (s, again) = upload(&fa, &b.base, text.clone()).await;
+    assert_eq!(
+        (s, &again["id"]),
+        (200, &meta["id"]),
+        "the same file on another replica"
+    );
+
+    let body = json!({
+        "terrain": {"kind": "stored", "id": id},
+        "mission": {"start": geo(&meta, 0.15, 0.15, 20.0), "goal": geo(&meta, 0.85, 0.8, 20.0),
+                    "min_clearance_m": 10.0},
+        "planner": {"iterations": 30, "population": 20, "seed": 3}
+    });
+    let (s, job) = status_json(fa.post(format!("{}/v1/plans", b.base)).json(&body)).await;
+    assert_eq!(s, 202, "{job}");
+    let job_id = job["id"].as_str().unwrap().to_string();
+    let done = wait_done(&fa, &c.base, &job_id).await;
+    assert_eq!(done["status"], "succeeded", "{done}");
+    assert_eq!(done["result"]["feasible"], true, "{done}");
+    // The path is over the uploaded ground: its start is 20 m above this test's own ground model.
+    let res = &done["result"];
+    let o = &res["frame"]["origin"];
+    let p0: Vec<f64> = serde_json::from_value(res["waypoints"][0].clone()).unwrap();
+    let g = ground(
+        &rows,
+        o[0].as_f64().unwrap() + p0[0],
+        o[1].as_f64().unwrap() + p0[1],
+    );
+    assert!((p0[2] - g - 20.0).abs() < 1e-6, "{p0:?} over {g}");
+
+    let (s, got) = status_json(fa.get(format!("{}/v1/terrains/{id}", c.base))).await;
+    assert_eq!((s, &got), (200, &meta));
+    let (_, list) = status_json(fa.get(format!("{}/v1/terrains", c.base))).await;
+    assert_eq!(list["terrains"], json!([meta]));
+
+    // Another tenant, on any replica, sees nothing of it and cannot use or delete it.
+    let (s, _) = status_json(fb.get(format!("{}/v1/terrains/{id}", c.base))).await;
+    assert_eq!(s, 404);
+    let (_, list) = status_json(fb.get(format!("{}/v1/terrains", a.base))).await;
+    assert_eq!(list["terrains"], json!([]));
+    let (s, p) = status_json(fb.post(format!("{}/v1/plans", a.base)).json(&body)).await;
+    assert_eq!(
+        (s, p["errors"][0]["pointer"].as_str()),
+        (422, Some("#/terrain/id")),
+        "{p}"
+    );
+    let r = fb
+        .delete(format!("{}/v1/terrains/{id}", b.base))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 404);
+
+    let r = fa
+        .delete(format!("{}/v1/terrains/{id}", c.base))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 204);
+    let (s, _) = status_json(fa.get(format!("{}/v1/terrains/{id}", a.base))).await;
+    assert_eq!(s, 404, "deleted for every replica");
+    let (s, _) = status_json(fa.post(format!("{}/v1/plans", b.base)).json(&body)).await;
+    assert_eq!(s, 422, "no new plans over a deleted terrain");
+    let (s, v) = status_json(fa.get(format!("{}/v1/plans/{job_id}", a.base))).await;
+    assert_eq!((s, v["status"].as_str()), (200, Some("succeeded")), "{v}");
+    for d in &dirs {
+        assert!(
+            !d.0.join("terrains.sqlite").exists(),
+            "a replica kept terrains in its own file {}",
+            d.0.display()
+        );
+    }
+}
+
+/// An ASCII grid of about 0.6 MiB whose heights depend on `k` (so each `k` is another file).
+fn big_grid(k: u32) -> String {
+    let n = 300;
+    let mut t = format!(
+        "ncols {n}\nnrows {n}\nxllcorner 462000\nyllcorner 5205000\ncellsize 10\nNODATA_value -9999\n"
+    );
+    for r in 0..n {
+        let row: Vec<String> = (0..n)
+            .map(|c| format!("{:.2}", 400.0 + k as f64 + 0.01 * (r * n + c) as f64 % 97.0))
+            .collect();
+        t.push_str(&row.join(" "));
+        t.push('\n');
+    }
+    assert!((500_000..900_000).contains(&t.len()), "{} bytes", t.len());
+    t
+}
+
+#[tokio::test]
+async fn two_replicas_together_keep_a_tenant_within_its_terrain_quota() {
+    let Some(db) = scratch_db().await else { return };
+    let (_dirs, a, b) = two_replicas(&db, &[("UAVPLAN_TERRAIN_QUOTA_MB", "1")]).await;
+    let fa = as_tenant("a");
+    // Each round: two files that do not fit together, uploaded at once, one to each replica.
+    for round in 0..6 {
+        let (x, y) = (big_grid(2 * round), big_grid(2 * round + 1));
+        let ((sx, mx), (sy, my)) = tokio::join!(upload(&fa, &a.base, x), upload(&fa, &b.base, y));
+        let mut codes = [sx, sy];
+        codes.sort();
+        assert_eq!(codes, [201, 422], "round {round}: {mx} {my}");
+        let (winner, loser) = if sx == 201 { (&mx, &my) } else { (&my, &mx) };
+        assert_eq!(loser["code"], "limit_exceeded", "{loser}");
+        let (_, list) = status_json(fa.get(format!("{}/v1/terrains", a.base))).await;
+        let kept: u64 = list["terrains"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|t| t["bytes"].as_u64().unwrap())
+            .sum();
+        assert!(kept <= 1 << 20, "{kept} bytes kept, over 1 MiB");
+        let id = winner["id"].as_str().unwrap();
+        let r = fa
+            .delete(format!("{}/v1/terrains/{id}", b.base))
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(r.status().as_u16(), 204);
+    }
+    // Another tenant's quota is its own.
+    let (s, _) = upload(&as_tenant("b"), &b.base, big_grid(99)).await;
+    assert_eq!(s, 201);
+}
+
+#[tokio::test]
+async fn the_submit_rate_limit_of_a_key_holds_across_replicas() {
+    let Some(db) = scratch_db().await else { return };
+    let rate = [
+        ("UAVPLAN_RATE_LIMIT_PER_MINUTE", "6"),
+        ("UAVPLAN_RATE_LIMIT_BURST", "2"),
+    ];
+    let (_dirs, a, b) = two_replicas(&db, &rate).await;
+    let fa = as_tenant("a");
+    let submit =
+        |c: &reqwest::Client, base: &str| c.post(format!("{base}/v1/plans")).json(&quick_s1(5));
+    // The burst of 2 is spent across both replicas: a per-replica bucket would let A take a second.
+    assert_eq!(
+        submit(&fa, &a.base).send().await.unwrap().status().as_u16(),
+        202
+    );
+    assert_eq!(
+        submit(&fa, &b.base).send().await.unwrap().status().as_u16(),
+        202
+    );
+    for base in [&a.base, &b.base] {
+        let r = submit(&fa, base).send().await.unwrap();
+        assert_eq!(r.status().as_u16(), 429, "{base}");
+        let retry: u64 = r.headers()["retry-after"]
+            .to_str()
+            .unwrap()
+            .parse()
+            .unwrap();
+        assert!((1..=10).contains(&retry), "Retry-After {retry}");
+    }
+    let fb = as_tenant("b");
+    assert_eq!(
+        submit(&fb, &a.base).send().await.unwrap().status().as_u16(),
+        202,
+        "other keys are unaffected"
+    );
+}
+
+#[tokio::test]
+async fn two_replicas_together_never_queue_more_than_queue_capacity() {
+    let Some(db) = scratch_db().await else { return };
+    let (_dirs, a, b) = two_replicas(&db, &[("UAVPLAN_QUEUE_CAPACITY", "3")]).await;
+    let fa = as_tenant("a");
+    // Both workers busy with long jobs, so nothing leaves the queue while it fills.
+    let mut long = vec![];
+    for (i, base) in [&a.base, &b.base].into_iter().enumerate() {
+        let (s, j) = status_json(
+            fa.post(format!("{base}/v1/plans"))
+                .json(&s4(20_000, i as u64)),
+        )
+        .await;
+        assert_eq!(s, 202, "{j}");
+        long.push(j["id"].as_str().unwrap().to_string());
+    }
+    let t = Instant::now();
+    for id in &long {
+        loop {
+            let (_, v) = status_json(fa.get(format!("{}/v1/plans/{id}", a.base))).await;
+            if v["status"] == "running" {
+                break;
+            }
+            assert!(t.elapsed() < Duration::from_secs(20), "{v}");
+            tokio::time::sleep(Duration::from_millis(50)).await;
+        }
+    }
+    let sends = (0..12).map(|i| {
+        let base = if i % 2 == 0 { &a.base } else { &b.base };
+        status_json(fa.post(format!("{base}/v1/plans")).json(&quick_s1(5 + i)))
+    });
+    let codes: Vec<u16> = futures_util::future::join_all(sends)
+        .await
+        .into_iter()
+        .map(|(s, _)| s)
+        .collect();
+    let accepted = codes.iter().filter(|&&s| s == 202).count();
+    assert_eq!(accepted, 3, "{codes:?}");
+    assert!(codes.iter().all(|&s| s == 202 || s == 503), "{codes:?}");
+}
