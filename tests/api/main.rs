@@ -11,6 +11,7 @@ mod helpers;
 mod http_client;
 mod jobs;
 mod planning;
+mod replica_terrains;
 mod replicas;
 mod scaleout;
 mod terrains;
