@@ -6,6 +6,7 @@
 //! without `UAVPLAN_TEST_DATABASE_URL`.
 
 use crate::helpers::*;
+use crate::http_client;
 use crate::replicas::{replica, s4, scratch_db, Replica};
 use crate::terrains::{ascii_grid, geo, ground};
 use serde_json::{json, Value};
@@ -15,11 +16,11 @@ use std::time::{Duration, Instant};
 const KEYS: &str = "farm-a:uvp_replica_key_a_0123456789,farm-b:uvp_replica_key_b_0123456789";
 
 /// A client that sends `tenant`'s API key (`a` or `b`).
-fn as_tenant(tenant: &str) -> reqwest::Client {
-    let mut h = reqwest::header::HeaderMap::new();
+fn as_tenant(tenant: &str) -> http_client::Client {
+    let mut h = http_client::HeaderMap::new();
     let key = format!("Bearer uvp_replica_key_{tenant}_0123456789");
     h.insert("authorization", key.parse().unwrap());
-    reqwest::Client::builder()
+    http_client::Client::builder()
         .default_headers(h)
         .build()
         .unwrap()
@@ -61,7 +62,7 @@ async fn two_replicas(db: &str, extra: &[(&str, &str)]) -> ([DataDir; 2], Replic
     (dirs, a, b)
 }
 
-async fn upload(c: &reqwest::Client, base: &str, body: String) -> (u16, Value) {
+async fn upload(c: &http_client::Client, base: &str, body: String) -> (u16, Value) {
     let r = c
         .post(format!("{base}/v1/terrains?crs=EPSG:32632"))
         .header("Content-Type", "text/plain")
@@ -69,7 +70,7 @@ async fn upload(c: &reqwest::Client, base: &str, body: String) -> (u16, Value) {
     status_json(r).await
 }
 
-async fn wait_done(c: &reqwest::Client, base: &str, id: &str) -> Value {
+async fn wait_done(c: &http_client::Client, base: &str, id: &str) -> Value {
     let t = Instant::now();
     loop {
         let (_, v) = status_json(c.get(format!("{base}/v1/plans/{id}"))).await;
@@ -230,7 +231,7 @@ async fn the_submit_rate_limit_of_a_key_holds_across_replicas() {
     let (_dirs, a, b) = two_replicas(&db, &rate).await;
     let fa = as_tenant("a");
     let submit =
-        |c: &reqwest::Client, base: &str| c.post(format!("{base}/v1/plans")).json(&quick_s1(5));
+        |c: &http_client::Client, base: &str| c.post(format!("{base}/v1/plans")).json(&quick_s1(5));
     // The burst of 2 is spent across both replicas: a per-replica bucket would let A take a second.
     assert_eq!(
         submit(&fa, &a.base).send().await.unwrap().status().as_u16(),

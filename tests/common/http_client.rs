@@ -11,7 +11,8 @@
 
 use http_body_util::{BodyExt, Full};
 use hyper::body::{Bytes, Incoming};
-use hyper::header::{self, HeaderMap, HeaderName, HeaderValue};
+pub use hyper::header::HeaderMap;
+use hyper::header::{self, HeaderName, HeaderValue};
 use hyper::{Method, Request, StatusCode, Uri};
 use hyper_util::rt::TokioIo;
 use std::io::Write;
@@ -40,20 +41,30 @@ pub async fn get(url: impl AsRef<str>) -> Result<Response, Error> {
 #[derive(Clone, Debug)]
 pub struct Client {
     gzip: bool,
+    headers: HeaderMap,
 }
 
 pub struct ClientBuilder {
     gzip: bool,
+    headers: HeaderMap,
 }
 
 impl ClientBuilder {
+    /// Headers sent with every request of the client (a request's own header of a name replaces them).
+    pub fn default_headers(mut self, headers: HeaderMap) -> Self {
+        self.headers = headers;
+        self
+    }
     /// Neither asks for nor decodes gzip: the test sees the bytes on the wire.
     pub fn no_gzip(mut self) -> Self {
         self.gzip = false;
         self
     }
     pub fn build(self) -> Result<Client, Error> {
-        Ok(Client { gzip: self.gzip })
+        Ok(Client {
+            gzip: self.gzip,
+            headers: self.headers,
+        })
     }
 }
 
@@ -65,16 +76,20 @@ impl Default for Client {
 
 impl Client {
     pub fn new() -> Self {
-        Self { gzip: true }
+        Self::builder().build().expect("a client without settings")
     }
     pub fn builder() -> ClientBuilder {
-        ClientBuilder { gzip: true }
+        ClientBuilder {
+            gzip: true,
+            headers: HeaderMap::new(),
+        }
     }
     pub fn request(&self, method: Method, url: impl AsRef<str>) -> RequestBuilder {
         RequestBuilder {
             gzip: self.gzip,
             method,
             url: url.as_ref().to_string(),
+            defaults: self.headers.clone(),
             headers: HeaderMap::new(),
             body: Bytes::new(),
             invalid: None,
@@ -99,6 +114,7 @@ pub struct RequestBuilder {
     gzip: bool,
     method: Method,
     url: String,
+    defaults: HeaderMap,
     headers: HeaderMap,
     body: Bytes,
     invalid: Option<Error>,
@@ -165,6 +181,9 @@ impl RequestBuilder {
             .map_err(|e| err("request", e))?;
         let h = req.headers_mut();
         *h = self.headers;
+        for (name, value) in &self.defaults {
+            h.entry(name).or_insert_with(|| value.clone());
+        }
         let host = HeaderValue::from_str(authority.as_str()).map_err(|e| err("host", e))?;
         h.insert(header::HOST, host);
         h.entry(header::ACCEPT)
