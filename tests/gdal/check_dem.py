@@ -26,20 +26,11 @@ import rasterio.shutil
 from rasterio.transform import Affine, from_origin
 from rasterio.warp import Resampling, reproject, transform_bounds
 
+from tally import check, finish
+
 PROBE = sys.argv[1]
 RNG = np.random.default_rng(20261216)
 TMP = tempfile.mkdtemp(prefix="uavplan-gdal-")
-PASSED = 0
-FAILED = 0
-
-
-def check(name, ok, detail=""):
-    global PASSED, FAILED
-    if ok:
-        PASSED += 1
-    else:
-        FAILED += 1
-        print(f"FAIL {name}: {detail}")
 
 
 def probe(path, points=None, extra=()):
@@ -304,8 +295,7 @@ def main():
     lzw_partial_tiles()
     check_refusals()
     bench()
-    print(f"{PASSED} passed, {FAILED} failed")
-    sys.exit(1 if FAILED else 0)
+    finish()
 
 
 if __name__ == "__main__":
