@@ -55,7 +55,7 @@ pub async fn worker_loop(jobs: Arc<Jobs>) {
 /// Runs one claimed attempt to its end and records it (fenced by the lease).
 async fn run_attempt(jobs: &Arc<Jobs>, lease: Lease, request: &str, cancel_requested: bool) {
     let started = Instant::now();
-    let spec = match jobs.spec_from_request(&lease.id, request) {
+    let spec = match jobs.spec_from_request(&lease.id, request).await {
         Ok(s) => s,
         Err(e) => {
             let why = format!("the stored request is no longer valid: {e}");

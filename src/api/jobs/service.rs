@@ -51,6 +51,36 @@ fn unavailable(detail: impl Into<String>, retry_after_s: u64) -> ApiError {
     }
 }
 
+/// Caps the planner's wall-clock budget at `job_timeout_s`.
+fn clamp_budget(job_timeout_s: f64, spec: &mut PlanSpec) {
+    let limit = Duration::from_secs_f64(job_timeout_s);
+    spec.planner.max_duration = Some(spec.planner.max_duration.map_or(limit, |d| d.min(limit)));
+}
+
+/// Parses a stored request into its problem again (blocking: it may read a stored DEM).
+fn parse_stored(
+    request: &str,
+    limits: &crate::scenario::Limits,
+    terrains: Option<&crate::api::terrains::Terrains>,
+    job_timeout_s: f64,
+) -> Result<PlanSpec, String> {
+    let req = crate::scenario::parse_request(request).map_err(|e| e.to_string())?;
+    let mut spec = match terrains {
+        // The terrain was checked against the tenant at submit; any copy of its id is the same file.
+        Some(terrains) => req.into_spec_with(
+            limits,
+            &crate::api::terrains::TenantTerrains {
+                terrains,
+                owner: None,
+            },
+        ),
+        None => req.into_spec(limits),
+    }
+    .map_err(|r| format!("{:?}", r.errors))?;
+    clamp_budget(job_timeout_s, &mut spec);
+    Ok(spec)
+}
+
 fn store_down() -> ApiError {
     unavailable(
         "the job store is unavailable (database unreachable, disk full or locked); retry later",
@@ -190,8 +220,7 @@ impl Jobs {
     }
 
     fn clamp_budget(&self, spec: &mut PlanSpec) {
-        let limit = Duration::from_secs_f64(self.settings.job_timeout_s);
-        spec.planner.max_duration = Some(spec.planner.max_duration.map_or(limit, |d| d.min(limit)));
+        clamp_budget(self.settings.job_timeout_s, spec);
     }
 
     fn cache_spec(&self, id: &str, spec: Arc<PlanSpec>) {
@@ -202,8 +231,10 @@ impl Jobs {
         m.insert(id.to_string(), spec);
     }
 
-    /// The validated problem of a stored request (cached).
-    pub(super) fn spec_from_request(
+    /// The validated problem of a stored request (cached). On a miss the request is parsed again on
+    /// the blocking pool: over a stored terrain that reads and parses the DEM file (up to
+    /// `max_terrain_bytes`), and a `grid` request carries up to 8 MiB of heights.
+    pub(super) async fn spec_from_request(
         &self,
         id: &str,
         request: &str,
@@ -211,20 +242,14 @@ impl Jobs {
         if let Some(s) = self.specs.lock().expect("spec cache lock").get(id) {
             return Ok(s.clone());
         }
-        let req = crate::scenario::parse_request(request).map_err(|e| e.to_string())?;
-        let mut spec = match self.terrains.get() {
-            // The terrain was checked against the tenant at submit; any copy of its id is the same file.
-            Some(t) => req.into_spec_with(
-                &self.settings.limits,
-                &crate::api::terrains::TenantTerrains {
-                    terrains: t,
-                    owner: None,
-                },
-            ),
-            None => req.into_spec(&self.settings.limits),
-        }
-        .map_err(|r| format!("{:?}", r.errors))?;
-        self.clamp_budget(&mut spec);
+        let (limits, timeout_s) = (self.settings.limits, self.settings.job_timeout_s);
+        let terrains = self.terrains.get().cloned();
+        let request = request.to_string();
+        let spec = tokio::task::spawn_blocking(move || {
+            parse_stored(&request, &limits, terrains.as_deref(), timeout_s)
+        })
+        .await
+        .map_err(|e| format!("the request parser failed: {e}"))??;
         let spec = Arc::new(spec);
         self.cache_spec(id, spec.clone());
         Ok(spec)
@@ -237,9 +262,12 @@ impl Jobs {
         let Some(req) = self.store.request(id).await.map_err(|_| store_down())? else {
             return Ok(None);
         };
-        self.spec_from_request(id, &req).map(Some).map_err(|e| {
-            ApiError::Internal(format!("job {id}: stored request no longer valid: {e}"))
-        })
+        self.spec_from_request(id, &req)
+            .await
+            .map(Some)
+            .map_err(|e| {
+                ApiError::Internal(format!("job {id}: stored request no longer valid: {e}"))
+            })
     }
 
     /// Queues a validated job for `owner` (with an optional `Idempotency-Key` and the request's
