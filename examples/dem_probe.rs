@@ -19,21 +19,6 @@ fn arg(args: &[String], name: &str) -> Option<String> {
         .and_then(|i| args.get(i + 1).cloned())
 }
 
-/// CPU time of this thread so far (ms), from /proc (Linux; 10 ms ticks), or NaN elsewhere.
-fn cpu_ms() -> f64 {
-    let stat = std::fs::read_to_string("/proc/thread-self/stat").unwrap_or_default();
-    // fields after the parenthesised command name: state is field 3, utime 14, stime 15
-    let rest = stat.rsplit(')').next().unwrap_or("");
-    let f: Vec<&str> = rest.split_whitespace().collect();
-    match (
-        f.get(11).and_then(|v| v.parse::<f64>().ok()),
-        f.get(12).and_then(|v| v.parse::<f64>().ok()),
-    ) {
-        (Some(u), Some(s)) => (u + s) * 10.0,
-        _ => f64::NAN,
-    }
-}
-
 /// Wall time of the pieces of a GeoTIFF parse: TIFF decoding alone and hashing alone (ms).
 fn pieces(bytes: &[u8]) -> Value {
     use sha2::Digest;
@@ -72,14 +57,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let repeat: usize = arg(&args, "--repeat").map_or(Ok(1), |r| r.parse())?;
     let mut times = Vec::new();
     let mut dem = None;
-    let cpu0 = cpu_ms();
+    let cpu0 = uavplan::bench::thread_cpu_ms();
     for _ in 0..repeat.max(1) {
         let t = Instant::now();
         let d = read_dem(&bytes, &opts);
         times.push(t.elapsed().as_secs_f64() * 1e3);
         dem = Some(d);
     }
-    let cpu_mean = (cpu_ms() - cpu0) / times.len() as f64;
+    let cpu_mean = (uavplan::bench::thread_cpu_ms() - cpu0) / times.len() as f64;
     times.sort_by(f64::total_cmp);
     let dem = match dem.unwrap() {
         Ok(d) => d,

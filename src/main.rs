@@ -52,6 +52,12 @@ enum Command {
         /// Only the speed table.
         #[arg(long)]
         speed_only: bool,
+        /// Instead: the real-terrain benchmarks on this DEM file (upload + parse, a plan over it).
+        #[arg(long)]
+        dem: Option<std::path::PathBuf>,
+        /// Repetitions of each `--dem` measurement.
+        #[arg(long, default_value_t = 5, requires = "dem")]
+        runs: usize,
     },
     /// Exit 0 when the service at ADDR answers /livez (for container health checks).
     Healthcheck {
@@ -169,9 +175,14 @@ fn run(command: Command) -> Result<i32, Failure> {
         Command::Terrain {
             command: TerrainCommand::Info { file, crs },
         } => uavplan::cli::terrain_info(&file, crs.as_deref()),
-        Command::Bench { seeds, speed_only } => {
-            emit(&uavplan::bench::run(seeds, speed_only)).map(|()| 0)
-        }
+        Command::Bench {
+            dem: Some(file),
+            runs,
+            ..
+        } => emit(&uavplan::bench::dem::run(&file, runs)?).map(|()| 0),
+        Command::Bench {
+            seeds, speed_only, ..
+        } => emit(&uavplan::bench::run(seeds, speed_only)).map(|()| 0),
         Command::Experiment(a) => uavplan::experiment::run(&a)
             .map(|()| 0)
             .map_err(Failure::Error),

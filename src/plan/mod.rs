@@ -27,7 +27,6 @@ use crate::verify::{verify_polyline, Verification};
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::AtomicBool;
-use std::sync::Arc;
 use std::time::Instant;
 use utoipa::ToSchema;
 
@@ -182,7 +181,7 @@ fn field_error(spec: &PlanSpec, field: &crate::terrain::Grid) -> f64 {
 pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> PlanResult {
     let t0 = Instant::now();
     let cfg = &spec.planner;
-    let field = spec.terrain.fast_field();
+    let field = spec.terrain.shared_fast_field();
     // The field's error sets the margins of seeding and polish; the paper pipeline needs neither.
     let err = if cfg.stages.route_seed || cfg.stages.polish {
         field_error(spec, &field)
@@ -194,7 +193,7 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         .unwrap_or_else(|| auto_samples(&spec.terrain, &spec.mission));
     let problem = PathProblem::new(
         &spec.terrain,
-        Arc::new(field),
+        field,
         spec.mission,
         spec.vehicle,
         spec.weights,

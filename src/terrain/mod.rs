@@ -73,6 +73,16 @@ pub enum TerrainModel {
     Raster(Arc<Raster>),
 }
 
+impl TerrainModel {
+    /// [`Terrain::fast_field`], shared: a raster's field is built once and not copied per plan.
+    pub fn shared_fast_field(&self) -> Arc<Grid> {
+        match self {
+            Self::Raster(t) => t.shared_fast_field(),
+            _ => Arc::new(self.fast_field()),
+        }
+    }
+}
+
 impl Terrain for TerrainModel {
     fn extent(&self) -> Extent {
         match self {

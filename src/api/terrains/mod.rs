@@ -135,7 +135,7 @@ impl Terrains {
                 created: false,
             });
         }
-        let meta = describe(file, parsed_crs, &self.limits.dem)?;
+        let (meta, raster) = describe(file, parsed_crs, &self.limits.dem)?;
         let used = self.store.owner_bytes(owner)?;
         let quota = self.limits.quota_bytes;
         if quota > 0 && used + file.len() as u64 > quota {
@@ -146,6 +146,10 @@ impl Terrains {
             )));
         }
         let created = self.store.insert(owner, &id, &meta, file)?;
+        // The raster just parsed is the one the first plan over it would parse again (same file,
+        // the default ceiling): keep it.
+        self.remember(owner, &id, u64::MAX, raster.clone());
+        self.remember("*", &id, u64::MAX, raster);
         Ok(Upload { meta, created })
     }
 
@@ -195,12 +199,17 @@ impl Terrains {
             crs,
         };
         let raster = Arc::new(Raster::new(read_dem(&file, &opts)?, ceiling_m)?);
+        self.remember(owner, id, key, raster.clone());
+        Ok(Some(raster))
+    }
+
+    fn remember(&self, owner: &str, id: &str, key: u64, raster: Arc<Raster>) {
         let mut cache = self.lock_cache();
+        cache.retain(|(o, i, k, _)| !(o == owner && i == id && *k == key));
         if cache.len() >= CACHE_ENTRIES {
             cache.pop_front();
         }
-        cache.push_back((owner.into(), id.into(), key, raster.clone()));
-        Ok(Some(raster))
+        cache.push_back((owner.into(), id.into(), key, raster));
     }
 
     fn cached(&self, owner: &str, id: &str, key: u64) -> Option<Arc<Raster>> {
@@ -240,12 +249,13 @@ impl crate::scenario::TerrainLookup for TenantTerrains<'_> {
     }
 }
 
-/// Reads `file` and describes it (the record's metadata; its `id` is the upload's).
+/// Reads `file` and describes it (the record's metadata; its `id` is the upload's), with its raster
+/// under the default ceiling.
 fn describe(
     file: &[u8],
     crs: Option<Crs>,
     limits: &crate::dem::Limits,
-) -> Result<Value, TerrainError> {
+) -> Result<(Value, Arc<Raster>), TerrainError> {
     let opts = ReadOptions {
         limits: *limits,
         crs,
@@ -253,10 +263,45 @@ fn describe(
     let dem = read_dem(file, &opts)?;
     let ceiling = dem.height_range()[1] + DEFAULT_HEADROOM_M;
     let raster = Raster::new(dem, ceiling)?;
-    serde_json::to_value(raster.metadata())
-        .map_err(|e| TerrainError::Store(StoreError(e.to_string())))
+    let meta = serde_json::to_value(raster.metadata())
+        .map_err(|e| TerrainError::Store(StoreError(e.to_string())))?;
+    Ok((meta, Arc::new(raster)))
 }
 
 /// Default box ceiling over a stored terrain: this much above its highest point (m), unless the
 /// request's `terrain.max_altitude_m` says otherwise.
 pub const DEFAULT_HEADROOM_M: f64 = 1000.0;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn service() -> Terrains {
+        let limits = UploadLimits {
+            dem: crate::dem::Limits::default(),
+            quota_bytes: 0,
+        };
+        Terrains::new(Arc::new(memory::Memory::default()), limits, 0)
+    }
+
+    const GRID: &str =
+        "ncols 3\nnrows 3\nxllcorner 0\nyllcorner 0\ncellsize 10\n1 2 3\n4 5 6\n7 8 9\n";
+
+    #[test]
+    fn the_first_plan_after_an_upload_uses_the_raster_the_upload_parsed() {
+        let t = service();
+        let up = t.upload("a", GRID.as_bytes(), None).unwrap();
+        let id = up.meta["id"].as_str().unwrap().to_string();
+        let first = t.raster(Some("a"), &id, None).unwrap().unwrap();
+        let again = t.raster(Some("a"), &id, None).unwrap().unwrap();
+        let worker = t.raster(None, &id, None).unwrap().unwrap();
+        assert!(Arc::ptr_eq(&first, &again) && Arc::ptr_eq(&first, &worker));
+        // another ceiling is another raster, parsed from the stored file
+        let other = t.raster(Some("a"), &id, Some(500.0)).unwrap().unwrap();
+        assert!(!Arc::ptr_eq(&first, &other));
+        assert_eq!(
+            first.metadata().height_range_m,
+            other.metadata().height_range_m
+        );
+    }
+}

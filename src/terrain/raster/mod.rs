@@ -21,7 +21,7 @@ mod place;
 #[cfg(test)]
 mod tests;
 
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
 
 use super::{Extent, Grid, Terrain};
 use crate::dem::{Dem, DemError, Frame, Projector};
@@ -52,7 +52,8 @@ pub struct Raster {
     /// Per Jacobian tile: max |∂u/∂x|, |∂u/∂y|, |∂v/∂x|, |∂v/∂y| (lat/lon rasters).
     jacobian: Vec<[f64; 4]>,
     metadata: Metadata,
-    fast: OnceLock<Grid>,
+    /// The fast field, built on first use and shared by every plan over this raster.
+    fast: OnceLock<Arc<Grid>>,
 }
 
 impl Raster {
@@ -234,6 +235,13 @@ impl Raster {
         m
     }
 
+    /// The fast field, shared (it is as large as the raster: no copy per plan).
+    pub fn shared_fast_field(&self) -> Arc<Grid> {
+        self.fast
+            .get_or_init(|| Arc::new(self.build_fast_field()))
+            .clone()
+    }
+
     fn build_fast_field(&self) -> Grid {
         let [sx, sy] = self.metadata.cell_size_m;
         if self.affine && sx == sy {
@@ -314,7 +322,7 @@ impl Terrain for Raster {
     }
 
     fn fast_field(&self) -> Grid {
-        self.fast.get_or_init(|| self.build_fast_field()).clone()
+        Grid::clone(&self.shared_fast_field())
     }
 
     fn feature_scale(&self) -> f64 {
