@@ -250,6 +250,7 @@ pub fn app(state: AppState) -> Router {
             "/v1/terrains/{id}",
             get(routes::terrains::get).delete(routes::terrains::delete),
         )
+        .route("/v1/terrains/{id}/plot.svg", get(routes::terrains::plot))
         .route("/v1/examples", get(routes::meta::examples))
         .route("/v1/algorithms", get(routes::meta::algorithms))
         .route("/v1/limits", get(routes::meta::limits));

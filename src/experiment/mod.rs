@@ -650,7 +650,7 @@ pub fn run(args: &ExperimentArgs) -> Result<(), String> {
                     &spec.terrain,
                     &best_paths,
                     spec.mission.min_clearance_m(),
-                    spec.origin.map(|o| o.alt_m),
+                    spec.profile_datum(),
                 )?;
                 write_figure(dir, &format!("{suite}_{pn}_profile.svg"), &svg)?;
             }

@@ -15,7 +15,7 @@ mod tests;
 use crate::plan::PlanResult;
 use frame::{clip_cap, err, header, span, tick, Entry, Swatch};
 use plotters::prelude::*;
-pub use terrain::{profile, top_view};
+pub use terrain::{profile, top_view, Datum};
 
 type Res = Result<String, String>;
 

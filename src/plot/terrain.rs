@@ -6,24 +6,83 @@ use crate::geom::dist;
 use crate::terrain::Terrain;
 use plotters::prelude::*;
 
-/// Contour segments of `terrain` at `levels` heights by marching squares on an `n × n` sampling.
-fn contours(terrain: &dyn Terrain, n: usize, levels: usize) -> Vec<(f64, [(f64, f64); 2])> {
-    let e = terrain.extent();
-    let (dx, dy) = (e.x / (n - 1) as f64, e.y / (n - 1) as f64);
-    let h: Vec<f64> = (0..n * n)
-        .map(|k| terrain.height((k % n) as f64 * dx, (k / n) as f64 * dy))
-        .collect();
-    let hmax = h.iter().copied().fold(0.0, f64::max);
+/// Heights of `terrain` on an `n × n` sampling of its extent, with None where there is no data.
+struct Sampling {
+    n: usize,
+    step: (f64, f64),
+    h: Vec<Option<f64>>,
+}
+
+impl Sampling {
+    fn of(terrain: &dyn Terrain, n: usize) -> Self {
+        let e = terrain.extent();
+        let step = (e.x / (n - 1) as f64, e.y / (n - 1) as f64);
+        let h = (0..n * n)
+            .map(|k| {
+                let p = [(k % n) as f64 * step.0, (k / n) as f64 * step.1];
+                terrain
+                    .nodata_along(p, p)
+                    .is_none()
+                    .then(|| terrain.height(p[0], p[1]))
+            })
+            .collect();
+        Self { n, step, h }
+    }
+
+    /// Lowest and highest sampled height with data.
+    fn range(&self) -> Option<(f64, f64)> {
+        let v = self.h.iter().flatten();
+        let lo = v.clone().copied().fold(f64::INFINITY, f64::min);
+        let hi = v.copied().fold(f64::NEG_INFINITY, f64::max);
+        (lo <= hi).then_some((lo, hi))
+    }
+
+    /// The sampling cells one of whose corners has no data, as rectangles.
+    fn nodata_cells(&self) -> Vec<[(f64, f64); 2]> {
+        let (n, (dx, dy)) = (self.n, self.step);
+        let mut out = Vec::new();
+        for r in 0..n - 1 {
+            for c in 0..n - 1 {
+                let idx = [
+                    r * n + c,
+                    r * n + c + 1,
+                    (r + 1) * n + c,
+                    (r + 1) * n + c + 1,
+                ];
+                if idx.iter().any(|&k| self.h[k].is_none()) {
+                    let (x, y) = (c as f64 * dx, r as f64 * dy);
+                    out.push([(x, y), (x + dx, y + dy)]);
+                }
+            }
+        }
+        out
+    }
+}
+
+/// Contour segments at `levels` heights evenly between the lowest and highest sampled ground, by
+/// marching squares (cells without data are skipped); with the levels' range and spacing.
+fn contours(s: &Sampling, levels: usize) -> (Vec<(f64, [(f64, f64); 2])>, Option<(f64, f64, f64)>) {
+    let Some((lo, hi)) = s.range().filter(|(lo, hi)| hi > lo) else {
+        return (Vec::new(), None);
+    };
+    let (n, (dx, dy)) = (s.n, s.step);
+    let every = (hi - lo) / (levels + 1) as f64;
     let mut out = Vec::new();
     for l in 1..=levels {
-        let lv = hmax * l as f64 / (levels + 1) as f64;
+        let lv = lo + every * l as f64;
         for r in 0..n - 1 {
             for c in 0..n - 1 {
                 let corners = [(c, r), (c + 1, r), (c + 1, r + 1), (c, r + 1)];
-                let val = |k: usize| h[corners[k].1 * n + corners[k].0];
+                let Some(val) = corners
+                    .iter()
+                    .map(|&(x, y)| s.h[y * n + x])
+                    .collect::<Option<Vec<f64>>>()
+                else {
+                    continue;
+                };
                 let mut pts = Vec::with_capacity(4);
                 for k in 0..4 {
-                    let (a, b) = (val(k), val((k + 1) % 4));
+                    let (a, b) = (val[k], val[(k + 1) % 4]);
                     if (a < lv) != (b < lv) {
                         let t = (lv - a) / (b - a);
                         let (p, q) = (corners[k], corners[(k + 1) % 4]);
@@ -41,6 +100,36 @@ fn contours(terrain: &dyn Terrain, n: usize, levels: usize) -> Vec<(f64, [(f64, 
             }
         }
     }
+    (out, Some((lo + every, hi - every, every)))
+}
+
+/// Legend entries of the terrain: the contour levels (first, last, spacing) and, when there is
+/// any, nodata in `nodata_fill`.
+fn terrain_legend(
+    levels: Option<(f64, f64, f64)>,
+    nodata: bool,
+    nodata_fill: RGBColor,
+) -> Vec<Entry> {
+    let label = match levels {
+        Some((a, b, every)) => {
+            // one significant digit of the spacing after the point at most
+            let d = (1.0 - every.log10().floor()).clamp(0.0, 6.0) as usize;
+            format!("terrain contours {a:.d$} to {b:.d$} m, every {every:.d$} m (darker = higher)")
+        }
+        None => "terrain contours (flat: none)".to_string(),
+    };
+    let mut out = vec![Entry::new(
+        label,
+        RGBColor(120, 120, 120).to_rgba(),
+        Swatch::Line,
+    )];
+    if nodata {
+        out.push(Entry::new(
+            "no data (not flyable)",
+            nodata_fill.to_rgba(),
+            Swatch::Band,
+        ));
+    }
     out
 }
 
@@ -51,13 +140,15 @@ pub fn top_view(title: &str, terrain: &dyn Terrain, paths: &[(String, Vec<[f64; 
     let mut legend: Vec<Entry> = (paths.iter().enumerate())
         .map(|(i, (n, _))| Entry::new(n.clone(), colour(i), Swatch::Line))
         .collect();
-    legend.push(Entry::new("start", BLACK.to_rgba(), Swatch::Dot));
-    legend.push(Entry::new("goal", BLACK.to_rgba(), Swatch::Square));
-    legend.push(Entry::new(
-        "terrain contours (darker = higher)",
-        RGBColor(120, 120, 120).to_rgba(),
-        Swatch::Line,
-    ));
+    if !paths.is_empty() {
+        legend.push(Entry::new("start", BLACK.to_rgba(), Swatch::Dot));
+        legend.push(Entry::new("goal", BLACK.to_rgba(), Swatch::Square));
+    }
+    let sampling = Sampling::of(terrain, 80);
+    let (segs, levels) = contours(&sampling, 8);
+    let nodata = sampling.nodata_cells();
+    let nodata_fill = RGBColor(235, 190, 190);
+    legend.extend(terrain_legend(levels, !nodata.is_empty(), nodata_fill));
     let mut s = String::new();
     {
         let root = SVGBackend::with_string(&mut s, (760, 760)).into_drawing_area();
@@ -78,11 +169,17 @@ pub fn top_view(title: &str, terrain: &dyn Terrain, paths: &[(String, Vec<[f64; 
             .disable_mesh()
             .draw()
             .map_err(err)?;
-        let segs = contours(terrain, 80, 8);
-        let hmax = segs.iter().map(|s| s.0).fold(1e-9, f64::max);
+        chart
+            .draw_series(
+                nodata
+                    .iter()
+                    .map(|r| Rectangle::new(*r, nodata_fill.filled())),
+            )
+            .map_err(err)?;
+        let (lo, hi) = levels.map_or((0.0, 1.0), |(a, b, _)| (a, b.max(a + 1e-9)));
         chart
             .draw_series(segs.iter().map(|(lv, [a, b])| {
-                let g = (200.0 - 150.0 * lv / hmax) as u8;
+                let g = (200.0 - 150.0 * (lv - lo) / (hi - lo)) as u8;
                 PathElement::new(vec![*a, *b], RGBColor(g, g, g).stroke_width(1))
             }))
             .map_err(err)?;
@@ -130,18 +227,31 @@ fn along(terrain: &dyn Terrain, p: &[[f64; 3]]) -> Vec<(f64, f64, f64)> {
         .collect()
 }
 
+/// What the heights of a profile are; the y axis says which.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Datum {
+    /// The local z (an analytic or JSON grid terrain without `mission.origin`).
+    Local,
+    /// AMSL: local z + `mission.origin.alt_m` (this value), the datum of every export.
+    Origin(f64),
+    /// A DEM's own heights: its vertical datum (AMSL for usual DEMs), as in `waypoints_wgs84`.
+    Dem,
+}
+
 /// Vertical profile: altitude along each path against the distance flown, the terrain under it
-/// shaded in the same colour and, when `clearance > 0`, terrain + clearance dashed. With
-/// `origin_alt_m` (the mission origin's altitude) heights are AMSL, `z + origin_alt_m`, the datum of
-/// every export; without it they are the local z, and the axis says which.
+/// shaded in the same colour and, when `clearance > 0`, terrain + clearance dashed, in the heights
+/// `datum` names.
 pub fn profile(
     title: &str,
     terrain: &dyn Terrain,
     paths: &[(String, Vec<[f64; 3]>)],
     clearance: f64,
-    origin_alt_m: Option<f64>,
+    datum: Datum,
 ) -> Res {
-    let base = origin_alt_m.unwrap_or(0.0);
+    let base = match datum {
+        Datum::Origin(a) => a,
+        _ => 0.0,
+    };
     let prof: Vec<Vec<(f64, f64, f64)>> = (paths.iter())
         .map(|(_, p)| {
             along(terrain, p)
@@ -169,23 +279,36 @@ pub fn profile(
         let name = format!("terrain + min clearance {clearance} m{each}");
         legend.push(Entry::new(name, c0.mix(0.6), Swatch::Dashed));
     }
-    let (ylabel, note) = match origin_alt_m {
-        Some(a) => (
+    let (ylabel, note) = match datum {
+        Datum::Origin(a) => (
             "altitude AMSL (m)",
             format!("altitude AMSL = local z + mission.origin.alt_m ({a} m), as in every export"),
         ),
-        None => (
+        Datum::Local => (
             "local z (m)",
             "heights are the local z (m above the terrain datum): the mission has no origin"
                 .to_string(),
         ),
+        Datum::Dem => (
+            "altitude (m, DEM vertical datum)",
+            "heights in the DEM's vertical datum (AMSL for usual DEMs), as in waypoints_wgs84 and every export"
+                .to_string(),
+        ),
+    };
+    // A DEM's heights sit far above 0: the axis starts a little under the lowest ground instead.
+    let floor = match datum {
+        Datum::Dem => {
+            let (lo, hi) = span(prof.iter().flatten().flat_map(|q| [q.1, q.2]));
+            lo - 0.05 * (hi - lo).max(1.0)
+        }
+        _ => base,
     };
     let mut s = String::new();
     {
         let root = SVGBackend::with_string(&mut s, (900, 520)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         let body = header(&root, title, &legend, &[note])?;
-        draw_profile(&body, &prof, clearance, base, ylabel)?;
+        draw_profile(&body, &prof, clearance, floor, ylabel)?;
         root.present().map_err(err)?;
     }
     Ok(s)

@@ -135,7 +135,7 @@ fn assert_no_point_in(svg: &str, b: [f64; 4]) {
 
 #[test]
 fn the_profile_legend_covers_no_point_of_the_path() {
-    let svg = profile("t", &hill(), &zigzag(), 10.0, None).unwrap();
+    let svg = profile("t", &hill(), &zigzag(), 10.0, Datum::Local).unwrap();
     assert_no_point_in(&svg, box_around(&svg, "pso (1000.0 m)"));
 }
 
@@ -147,7 +147,7 @@ fn the_top_view_legend_covers_no_point_of_the_path() {
 
 #[test]
 fn a_profile_with_an_origin_is_labelled_amsl_and_shifted_by_its_altitude() {
-    let svg = profile("t", &hill(), &crossing(), 10.0, Some(812.0)).unwrap();
+    let svg = profile("t", &hill(), &crossing(), 10.0, Datum::Origin(812.0)).unwrap();
     let labels: Vec<String> = texts(&svg).into_iter().map(|t| t.1).collect();
     assert!(
         labels.iter().any(|l| l == "altitude AMSL (m)"),
@@ -179,7 +179,7 @@ fn a_profile_with_an_origin_is_labelled_amsl_and_shifted_by_its_altitude() {
 
 #[test]
 fn a_profile_without_an_origin_says_local_z_and_never_amsl() {
-    let svg = profile("t", &hill(), &crossing(), 10.0, None).unwrap();
+    let svg = profile("t", &hill(), &crossing(), 10.0, Datum::Local).unwrap();
     assert!(texts(&svg).iter().any(|t| t.1 == "local z (m)"));
     assert!(!svg.contains("AMSL"));
 }

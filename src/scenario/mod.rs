@@ -91,6 +91,16 @@ pub struct Rejection {
 }
 
 impl PlanSpec {
+    /// The heights a profile plot shows: a stored terrain's own (its vertical datum), else AMSL
+    /// through `mission.origin`, else the local z.
+    pub fn profile_datum(&self) -> crate::plot::Datum {
+        match (&self.terrain, self.origin) {
+            (TerrainModel::Raster(_), _) => crate::plot::Datum::Dem,
+            (_, Some(o)) => crate::plot::Datum::Origin(o.alt_m),
+            (_, None) => crate::plot::Datum::Local,
+        }
+    }
+
     /// How the local frame lies on WGS 84: a geo-referenced stored terrain's own frame, else
     /// `mission.origin`; None when neither is given.
     pub fn georef(&self) -> Option<&dyn crate::geo::Georef> {

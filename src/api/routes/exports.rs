@@ -292,7 +292,7 @@ pub async fn plot(
             &job.spec.terrain,
             &path,
             job.spec.mission.min_clearance_m(),
-            job.spec.origin.map(|o| o.alt_m),
+            job.spec.profile_datum(),
         )
         .map_err(ApiError::Internal),
         "convergence" => crate::plot::plan_convergence(&format!("{name}: convergence"), &r)

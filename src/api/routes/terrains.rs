@@ -187,3 +187,31 @@ pub async fn delete(
         Err(not_found(&id))
     }
 }
+
+/// A top view of a stored terrain: height contours (and its nodata cells) in the planning frame,
+/// the same figure a plan's `plot.svg?view=top` draws its path on.
+#[utoipa::path(get, path = "/v1/terrains/{id}/plot.svg", tag = "terrains", operation_id = "plot_terrain", params(("id" = String, Path, description = "Terrain id")),
+    responses(
+        (status = 200, description = "SVG image", content_type = "image/svg+xml", body = String),
+        (status = 404, description = "No such terrain for this tenant", body = Problem, content_type = "application/problem+json"),
+    ))]
+pub async fn plot(
+    State(st): State<AppState>,
+    caller: Caller,
+    ApiPath(id): ApiPath<String>,
+) -> Result<Response, ApiError> {
+    let terrains = st.terrains.clone();
+    let (who, key) = (owner(&caller), id.clone());
+    let svg = blocking(move || {
+        let raster = terrains.raster(Some(&who), &key, None).map_err(map_error)?;
+        let Some(r) = raster else { return Ok(None) };
+        let short: String = key.chars().take(12).collect();
+        let title = format!("terrain {short}…: top view");
+        crate::plot::top_view(&title, r.as_ref(), &[])
+            .map(Some)
+            .map_err(ApiError::Internal)
+    })
+    .await??
+    .ok_or_else(|| not_found(&id))?;
+    Ok(([(header::CONTENT_TYPE, "image/svg+xml")], svg).into_response())
+}
