@@ -5,7 +5,12 @@
 # 2. `/?example=paper-s4&autorun=1` runs that example: the run finishes, the convergence chart has
 #    x and y tick labels (distinct) and the returned-path mark, the top view and profile rendered;
 #    saves a screenshot;
-# 3. the same with API keys on (the key in the URL fragment, plots fetched with the header, the event
+# 3. a DEM: the page uploads an Esri ASCII grid (UTM 32N, a nodata column) given as
+#    `?dem=data:…&crs=EPSG:32632`, through the same function as its file input (POST /v1/terrains),
+#    shows its contours, writes a `kind: "stored"` request with lat/lon points and plans over it;
+#    the path is drawn on the DEM's contours (checked in the top view the page shows) and the
+#    profile is in the DEM's vertical datum;
+# 4. the same as 2 with API keys on (the key in the URL fragment, plots fetched with the header, the event
 #    stream with ?access_token=).
 # Usage: tests/browser/viewer.sh [OUT_DIR] (default target/browser).
 set -euo pipefail
@@ -59,6 +64,51 @@ done
 chrome --screenshot="$out/viewer.png" "$url"
 [ -s "$out/viewer.png" ] || fail "no screenshot"
 echo "viewer test passed: autorun paper-s4, chart with $points points, ticks and mark, plots rendered; screenshot $out/viewer.png"
+
+python3 - > "$out/dem.asc" <<'EOF'
+n = 40
+print(f"ncols {n}\nnrows {n}\nxllcorner 462000\nyllcorner 5205000\ncellsize 10\nNODATA_value -9999")
+for r in range(n):
+    y = (n - 1 - r) - 20
+    print(" ".join("-9999" if c == n - 1 else f"{620 + 70 * 2.718281828 ** (-((c - 20) ** 2 + y * y) / 50) + 0.2 * c:.1f}" for c in range(n)))
+EOF
+dem_url=$(python3 -c 'import base64, sys, urllib.parse; print(urllib.parse.quote("data:text/plain;base64," + base64.b64encode(open(sys.argv[1], "rb").read()).decode(), safe=""))' "$out/dem.asc")
+url="http://127.0.0.1:$port/?dem=$dem_url&dem_name=dem.asc&crs=EPSG:32632&autorun=1"
+chrome --dump-dom "$url" > "$out/viewer-dem.html"
+page="$out/viewer-dem.html"
+grep -q 'data-state="done"' "$page" || fail "the DEM run did not finish (state: $(grep -o 'data-state="[a-z]*"' "$page"), status: $(grep -o '<div id="status">[^<]*' "$page"))"
+grep -q 'succeeded: verified feasible' "$page" || fail "the plan over the uploaded DEM is not verified feasible"
+terrain=$(grep -o 'data-terrain="[0-9a-f]*"' "$page" | sed 's/.*="//; s/"$//')
+[ -n "$terrain" ] || fail "the page did not record an uploaded terrain"
+# the page uploaded the file: uploading the same bytes again answers 200 with the page's id
+again=$(curl -s -w ' %{http_code}' -H 'Content-Type: text/plain' --data-binary @"$out/dem.asc" "http://127.0.0.1:$port/v1/terrains?crs=EPSG:32632")
+[ "${again##* }" = 200 ] || fail "the grid was not stored by the page (re-upload answered ${again##* })"
+echo "$again" | grep -q "\"id\":\"$terrain\"" || fail "the page's terrain id is not the file's"
+grep -q '40 × 40 nodes, EPSG:32632' "$page" || fail "the page does not show the DEM's metadata"
+grep -Eq '<img id="terrain"[^>]*data-loaded="[1-9][0-9]*"' "$page" || fail "the DEM's contour view did not render"
+grep -q "src=\"/v1/terrains/$terrain/plot.svg\"" "$page" || fail "the contour view is not the uploaded terrain's"
+job=$(grep -o 'data-job="[0-9a-f-]*"' "$page" | sed 's/.*="//; s/"$//')
+grep -q "data-plan-terrain=\"stored:$terrain\"" "$page" || fail "the page did not plan over the stored terrain"
+grep -q 'data-plan-start="geo"' "$page" || fail "the page's request did not give a lat/lon start"
+curl -s "http://127.0.0.1:$port/v1/plans/$job" > "$out/dem-job.json"
+python3 - "$out/dem-job.json" <<'EOF' || fail "the job over the DEM has no geo-referenced feasible result"
+import json, sys
+res = json.load(open(sys.argv[1]))["result"]
+assert res["feasible"] and len(res["waypoints_wgs84"]) == len(res["waypoints"]) > 2, res.keys()
+assert res["frame"]["crs"] == {"kind": "utm", "zone": 32, "south": False}, res["frame"]
+EOF
+for view in top profile; do
+  img=$(grep -o "<img id=\"$view\"[^>]*>" "$page")
+  echo "$img" | grep -q "src=\"/v1/plans/$job/plot.svg?view=$view\"" || fail "the $view view is not the DEM plan's"
+  echo "$img" | grep -Eq 'data-loaded="[1-9]' || fail "the $view view of the DEM plan did not render"
+done
+curl -s "http://127.0.0.1:$port/v1/plans/$job/plot.svg?view=top" > "$out/dem-top.svg"
+grep -q 'terrain contours 6[0-9][0-9]' "$out/dem-top.svg" || fail "the top view's contours are not at the DEM's heights"
+grep -q 'no data (not flyable)' "$out/dem-top.svg" || fail "the top view does not show the nodata column"
+[ "$(grep -c '<polyline[^>]*stroke-width="2"' "$out/dem-top.svg")" -ge 1 ] || fail "no path drawn on the DEM's top view"
+curl -s "http://127.0.0.1:$port/v1/plans/$job/plot.svg?view=profile" | grep -q 'DEM vertical datum' || fail "the profile is not in the DEM's datum"
+chrome --screenshot="$out/viewer-dem.png" "$url"
+echo "viewer test passed: DEM uploaded by the page ($terrain), contours shown, planned over (job $job) with the path on the contours; screenshot $out/viewer-dem.png"
 
 kill $pid; wait $pid 2>/dev/null || true
 key=viewer-test-key-0123456789
