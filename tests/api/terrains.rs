@@ -174,6 +174,108 @@ async fn a_plan_from_lat_lon_points_over_a_stored_terrain_clears_the_raster_ever
         .await
         .unwrap();
     assert_eq!(r.status(), 200);
+    // The profile's heights are the DEM's (its vertical datum), and its axis says so.
+    let profile = svg(&app, &format!("/v1/plans/{id}/plot.svg?view=profile")).await;
+    assert!(profile.contains("DEM vertical datum"), "{profile:.300}");
+    assert!(!profile.contains("local z"));
+}
+
+/// The text of an SVG the app serves at `p` (asserting 200 and the SVG content type).
+async fn svg(app: &TestApp, p: &str) -> String {
+    let r = app.client.get(app.url(p)).send().await.unwrap();
+    assert_eq!(r.status(), 200, "{p}");
+    assert_eq!(r.headers()["content-type"], "image/svg+xml");
+    r.text().await.unwrap()
+}
+
+#[tokio::test]
+async fn a_stored_terrain_is_drawn_with_contours_over_its_own_heights_and_its_nodata() {
+    let app = spawn().await;
+    let (text, _) = ascii_grid(true);
+    let (_, _, meta) = upload(&app, &text, "?crs=EPSG:32632").await;
+    let id = meta["id"].as_str().unwrap();
+    let top = svg(&app, &format!("/v1/terrains/{id}/plot.svg")).await;
+    // levels between the lowest and highest ground (≈ 400–498 m here), not from 0
+    let label = top
+        .split("terrain contours ")
+        .nth(1)
+        .and_then(|t| t.split(" m,").next())
+        .expect("a contour legend");
+    let first: f64 = label.split(" to ").next().unwrap().parse().unwrap();
+    assert!((400.0..500.0).contains(&first), "{label}");
+    assert!(top.contains("no data (not flyable)"));
+    assert!(
+        top.matches("<polyline").count() > 50,
+        "too few contour segments"
+    );
+    let (s, _) = app.get_json("/v1/terrains/0123/plot.svg").await;
+    assert_eq!(s, 404);
+}
+
+#[tokio::test]
+async fn a_tiled_lzw_geotiff_with_cut_edge_tiles_is_a_422_that_names_the_limitation_and_the_way_out(
+) {
+    // tests/api/fixtures/README.md: written by GDAL; tiff 0.11 cannot decode its edge tiles
+    let file = include_bytes!("fixtures/lzw-cut-tiles-int32.tif");
+    let app = spawn().await;
+    let r = app
+        .client
+        .post(app.url("/v1/terrains"))
+        .header("Content-Type", "image/tiff")
+        .body(file.to_vec())
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 422);
+    assert_eq!(r.headers()["content-type"], "application/problem+json");
+    let p: Value = r.json().await.unwrap();
+    let detail = p["detail"].as_str().unwrap();
+    assert!(detail.contains("image-rs/image-tiff#395"), "{p}");
+    assert!(
+        detail.contains("re-save with DEFLATE, or with strips"),
+        "{p}"
+    );
+    let (_, list) = app.get_json("/v1/terrains").await;
+    assert_eq!(list["terrains"], json!([]), "nothing was stored");
+}
+
+/// A local ASCII grid of `n` × `n` heights written with 6 decimals (≈ 11 bytes a node), `k` making
+/// files of the same size different.
+fn big_grid(n: usize, k: usize) -> String {
+    let mut text = format!("ncols {n}\nnrows {n}\nxllcorner 0\nyllcorner 0\ncellsize 10\n");
+    for r in 0..n {
+        let row: Vec<String> = (0..n)
+            .map(|c| format!("{:.6}", 400.0 + (r * n + c + k) as f64 * 1e-6))
+            .collect();
+        text.push_str(&row.join(" "));
+        text.push('\n');
+    }
+    text
+}
+
+#[tokio::test]
+async fn terrains_count_toward_the_tenant_quota_and_a_deletion_frees_it() {
+    let app = spawn_with(|s| s.terrain_quota_mb = 1).await;
+    let (a, b) = (big_grid(250, 0), big_grid(250, 1));
+    assert!(a.len() > 600_000 && a.len() < 1 << 20, "{}", a.len());
+    let (s, _, first) = upload(&app, &a, "").await;
+    assert_eq!(s, 201, "{first}");
+    let (s, _, p) = upload(&app, &b, "").await;
+    assert_eq!(s, 422, "{p}");
+    let detail = p["detail"].as_str().unwrap();
+    assert!(detail.contains("terrain_quota_mb = 1"), "{p}");
+    // the same file again is no new byte: still 200
+    let (s, _, _) = upload(&app, &a, "").await;
+    assert_eq!(s, 200);
+    let r = app
+        .client
+        .delete(app.url(&format!("/v1/terrains/{}", first["id"].as_str().unwrap())))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 204);
+    let (s, _, p) = upload(&app, &b, "").await;
+    assert_eq!(s, 201, "{p}");
 }
 
 #[tokio::test]
