@@ -1,4 +1,5 @@
-//! The CLI on the real binary: a reader that closes the pipe early ends a command quietly.
+//! The CLI on the real binary: a reader that closes the pipe early ends a command quietly; DEM
+//! files through `terrain info` and `plan --terrain`.
 
 use std::io::Read;
 use std::process::{Command, Stdio};
@@ -81,4 +82,78 @@ fn a_missing_scenario_file_is_an_error_naming_it() {
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("no-such-file.json"), "{err}");
+}
+
+/// A 30 × 30 Esri ASCII grid at 10 m (a hill), for `--crs EPSG:32632`, written to a fresh file.
+fn dem_file() -> std::path::PathBuf {
+    let n = 30;
+    let mut text =
+        format!("ncols {n}\nnrows {n}\nxllcorner 462000\nyllcorner 5205000\ncellsize 10\n");
+    for r in 0..n {
+        let row: Vec<String> = (0..n)
+            .map(|c| {
+                let (x, y) = (c as f64 - 15.0, r as f64 - 15.0);
+                format!("{:.2}", 500.0 + 60.0 * (-(x * x + y * y) / 40.0).exp())
+            })
+            .collect();
+        text.push_str(&row.join(" "));
+        text.push('\n');
+    }
+    let dir = std::env::temp_dir().join(format!("uavplan-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("hill.asc");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+/// Runs `uavplan ARGS`, asserts success, and parses its stdout as JSON.
+fn json_of(args: &[&std::ffi::OsStr]) -> serde_json::Value {
+    let out = Command::new(env!("CARGO_BIN_EXE_uavplan"))
+        .args(args)
+        .output()
+        .expect("run uavplan");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    serde_json::from_slice(&out.stdout).expect("JSON on stdout")
+}
+
+#[test]
+fn terrain_info_describes_a_dem_file_and_plan_terrain_plans_lat_lon_points_over_it() {
+    let dem = dem_file();
+    let meta = json_of(&[
+        "terrain".as_ref(),
+        "info".as_ref(),
+        dem.as_os_str(),
+        "--crs".as_ref(),
+        "EPSG:32632".as_ref(),
+    ]);
+    assert_eq!(
+        (meta["rows"].as_u64(), meta["cols"].as_u64()),
+        (Some(30), Some(30))
+    );
+    assert_eq!(meta["crs"], "EPSG:32632");
+    assert_eq!(meta["id"].as_str().map(str::len), Some(64));
+    let b: Vec<f64> = serde_json::from_value(meta["bounds_wgs84"].clone()).unwrap();
+    let at = |fx: f64, fy: f64, agl: f64| serde_json::json!({"lon": b[0] + fx * (b[2] - b[0]), "lat": b[1] + fy * (b[3] - b[1]), "agl_m": agl});
+    let req = serde_json::json!({"terrain": {"kind": "stored", "id": "the file given with --terrain"},
+        "mission": {"start": at(0.25, 0.25, 20.0), "goal": at(0.75, 0.7, 25.0), "min_clearance_m": 10},
+        "planner": {"iterations": 40, "population": 16}});
+    let scenario = dem.with_file_name("plan.json");
+    std::fs::write(&scenario, req.to_string()).unwrap();
+    let r = json_of(&[
+        "plan".as_ref(),
+        scenario.as_os_str(),
+        "--terrain".as_ref(),
+        dem.as_os_str(),
+        "--crs".as_ref(),
+        "EPSG:32632".as_ref(),
+        "--json".as_ref(),
+    ]);
+    assert_eq!(r["feasible"], true, "{r}");
+    let wgs = r["waypoints_wgs84"].as_array().unwrap();
+    assert_eq!(wgs.len(), r["waypoints"].as_array().unwrap().len());
+    assert_eq!(r["frame"]["crs"]["zone"], 32);
+    // the start is 20 m above the hill's ground, which is at least 500 m
+    assert!(wgs[0][2].as_f64().unwrap() > 520.0, "{}", wgs[0]);
+    std::fs::remove_dir_all(dem.parent().unwrap()).ok();
 }

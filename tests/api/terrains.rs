@@ -254,6 +254,22 @@ fn big_grid(n: usize, k: usize) -> String {
 }
 
 #[tokio::test]
+async fn a_raster_over_max_terrain_nodes_is_a_422_naming_the_limit() {
+    let app = spawn_with(|s| s.max_terrain_nodes = 3000).await;
+    let (text, _) = ascii_grid(false);
+    let (s, _, p) = upload(&app, &text, "?crs=EPSG:32632").await;
+    assert_eq!(s, 422, "{p}");
+    assert_eq!(p["code"], "limit_exceeded", "{p}");
+    assert!(
+        p["detail"]
+            .as_str()
+            .unwrap()
+            .contains("max_terrain_nodes = 3000"),
+        "{p}"
+    );
+}
+
+#[tokio::test]
 async fn terrains_count_toward_the_tenant_quota_and_a_deletion_frees_it() {
     let app = spawn_with(|s| s.terrain_quota_mb = 1).await;
     let (a, b) = (big_grid(250, 0), big_grid(250, 1));

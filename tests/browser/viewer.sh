@@ -106,7 +106,8 @@ curl -s "http://127.0.0.1:$port/v1/plans/$job/plot.svg?view=top" > "$out/dem-top
 grep -q 'terrain contours 6[0-9][0-9]' "$out/dem-top.svg" || fail "the top view's contours are not at the DEM's heights"
 grep -q 'no data (not flyable)' "$out/dem-top.svg" || fail "the top view does not show the nodata column"
 [ "$(grep -c '<polyline[^>]*stroke-width="2"' "$out/dem-top.svg")" -ge 1 ] || fail "no path drawn on the DEM's top view"
-curl -s "http://127.0.0.1:$port/v1/plans/$job/plot.svg?view=profile" | grep -q 'DEM vertical datum' || fail "the profile is not in the DEM's datum"
+curl -s "http://127.0.0.1:$port/v1/plans/$job/plot.svg?view=profile" > "$out/dem-profile.svg"
+grep -q 'DEM vertical datum' "$out/dem-profile.svg" || fail "the profile is not in the DEM's datum"
 chrome --screenshot="$out/viewer-dem.png" "$url"
 echo "viewer test passed: DEM uploaded by the page ($terrain), contours shown, planned over (job $job) with the path on the contours; screenshot $out/viewer-dem.png"
 
