@@ -1,6 +1,8 @@
 //! `uavplan bench`: speed and quality measurements on the bundled paper scenarios, written as
 //! Markdown (docs/benchmarks.md is this command's output). Timings are single-threaded wall clock.
 
+pub mod dem;
+
 use crate::cost::{auto_samples, PathProblem};
 use crate::optim::{Algorithm, NoObserver, Objective};
 use crate::plan::plan;
@@ -26,7 +28,23 @@ fn spec(scenario: usize, dto: PlannerDto) -> PlanSpec {
         .expect("bundled scenario is valid")
 }
 
-fn median(v: &mut [f64]) -> f64 {
+/// CPU time of the calling thread so far (ms), from /proc (Linux; 10 ms ticks), or NaN elsewhere.
+pub fn thread_cpu_ms() -> f64 {
+    let stat = std::fs::read_to_string("/proc/thread-self/stat").unwrap_or_default();
+    // fields after the parenthesised command name: state is field 3, utime 14, stime 15
+    let rest = stat.rsplit(')').next().unwrap_or("");
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    match (
+        f.get(11).and_then(|v| v.parse::<f64>().ok()),
+        f.get(12).and_then(|v| v.parse::<f64>().ok()),
+    ) {
+        (Some(u), Some(s)) => (u + s) * 10.0,
+        _ => f64::NAN,
+    }
+}
+
+/// The median of `v` (sorted in place, so `v[0]` is then the minimum); NaN when empty.
+pub(crate) fn median(v: &mut [f64]) -> f64 {
     v.sort_by(f64::total_cmp);
     if v.is_empty() {
         f64::NAN
