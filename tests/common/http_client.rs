@@ -165,8 +165,10 @@ impl RequestBuilder {
             .map_err(|e| err("request", e))?;
         let h = req.headers_mut();
         *h = self.headers;
-        let host = HeaderValue::from_str(authority.as_str()).map_err(|e| err("host", e))?;
-        h.insert(header::HOST, host);
+        if !h.contains_key(header::HOST) {
+            let host = HeaderValue::from_str(authority.as_str()).map_err(|e| err("host", e))?;
+            h.insert(header::HOST, host);
+        }
         h.entry(header::ACCEPT)
             .or_insert(HeaderValue::from_static("*/*"));
         if self.gzip {
