@@ -184,8 +184,10 @@ impl RequestBuilder {
         for (name, value) in &self.defaults {
             h.entry(name).or_insert_with(|| value.clone());
         }
-        let host = HeaderValue::from_str(authority.as_str()).map_err(|e| err("host", e))?;
-        h.insert(header::HOST, host);
+        if !h.contains_key(header::HOST) {
+            let host = HeaderValue::from_str(authority.as_str()).map_err(|e| err("host", e))?;
+            h.insert(header::HOST, host);
+        }
         h.entry(header::ACCEPT)
             .or_insert(HeaderValue::from_static("*/*"));
         if self.gzip {
