@@ -13,6 +13,7 @@
 //! (decision vector), *control point* (spline vertex), *waypoint* (vertex of the returned polyline).
 #![warn(missing_docs)]
 
+pub mod airspace;
 pub mod api;
 pub mod bench;
 pub mod cli;
