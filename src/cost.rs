@@ -12,12 +12,15 @@
 //!   population updates never see `inf − inf`.
 //! - `Dc` (Eq. 20): the same for samples outside the box (zero for any candidate within the bounds,
 //!   by the convex-hull property of B-splines; kept for completeness).
+//! - `Zc`: no-fly zones ([`crate::airspace`]), priced like `Tc`: a sample violates when it is inside a
+//!   zone grown by the zone margin; its depth is the shortest way out (sideways, over or under).
 //! - `E`: the energy estimate of [`crate::energy`] (weight 0 by default, so a feasible cost is the
 //!   length, as the paper reports).
 //!
 //! Samples are taken on the terrain's fast field ([`crate::terrain::Terrain::fast_field`]); the
 //! returned path is judged separately on the exact terrain by [`crate::verify`].
 
+use crate::airspace::Airspace;
 use crate::energy::Vehicle;
 use crate::geom::dist;
 use crate::mission::Mission;
@@ -25,6 +28,7 @@ use crate::optim::{Bounds, Objective};
 use crate::path::bspline::SplineBasis;
 use crate::path::{PathCodec, Polygon, MAX_CONTROL_POINTS};
 use crate::terrain::{Extent, Grid, Terrain, TerrainModel};
+use crate::via::Joints;
 use std::sync::Arc;
 
 /// Cost of one violating sample in graded mode.
@@ -75,6 +79,12 @@ pub struct CostTerms {
     pub terrain: f64,
     /// Dc: boundary penalty.
     pub boundary: f64,
+    /// Zc: no-fly zone penalty.
+    #[serde(default)]
+    pub zones: f64,
+    /// Via-point joint penalty (a leg leaving or arriving too far from the joint direction).
+    #[serde(default)]
+    pub joints: f64,
     /// Energy term `w_E · E` as added to the total.
     pub energy: f64,
     /// Energy estimate E of the sampled curve (J), whatever its weight.
@@ -99,6 +109,9 @@ pub struct PathProblem {
     bounds: Bounds,
     margin: f64,
     vertical_j: f64,
+    airspace: Arc<Airspace>,
+    zone_margin: f64,
+    joints: Joints,
 }
 
 /// The default number of curve samples: about four per narrowest terrain feature along the straight line.
@@ -138,7 +151,45 @@ impl PathProblem {
             bounds: Bounds::new(lo, hi),
             margin: 0.0,
             vertical_j,
+            airspace: Arc::default(),
+            zone_margin: 0.0,
+            joints: Joints::default(),
         }
+    }
+
+    /// The same problem as one leg of a via mission: its end directions are priced (degrees beyond
+    /// [`crate::via::LEG_COST_DEG`], like terrain depth).
+    pub fn with_joints(mut self, joints: Joints) -> Self {
+        self.joints = joints;
+        self
+    }
+
+    /// The same problem keeping out of `airspace`'s zones by `zone_margin` metres (plus the polish
+    /// margin) at every sample.
+    pub fn with_airspace(mut self, airspace: Arc<Airspace>, zone_margin: f64) -> Self {
+        self.airspace = airspace;
+        self.zone_margin = zone_margin;
+        self
+    }
+
+    /// The zone margin (without the polish margin).
+    pub fn zone_margin(&self) -> f64 {
+        self.zone_margin
+    }
+
+    /// Count and total depth of the zone violations of sample `q`.
+    #[inline]
+    fn zone_depth(&self, q: [f64; 3]) -> (u32, f64) {
+        let m = self.zone_margin + self.margin;
+        let (mut n, mut depth) = (0, 0.0);
+        for z in &self.airspace.zones {
+            let d = z.depth(q, m);
+            if d > 0.0 {
+                n += 1;
+                depth += d;
+            }
+        }
+        (n, depth)
     }
 
     /// Requires `margin` extra metres of clearance (used by the polish stage).
@@ -183,6 +234,7 @@ impl PathProblem {
         let inside = self.bounds.contains(x);
         let (mut length, mut climb) = (0.0, 0.0);
         let (mut t_count, mut t_depth, mut b_count, mut b_depth) = (0u32, 0.0, 0u32, 0.0);
+        let (mut z_count, mut z_depth) = (0u32, 0.0);
         let mut prev = cps[0];
         for q in self.basis.interior_points(cps) {
             length += dist(&prev, &q);
@@ -200,6 +252,11 @@ impl PathProblem {
                     t_count += 1;
                     t_depth += above;
                 }
+            }
+            if !self.airspace.is_empty() {
+                let (n, d) = self.zone_depth(q);
+                z_count += n;
+                z_depth += d;
             }
             // Convex hull property: a polygon inside the box gives a curve inside the box, so the
             // boundary term is only computed for candidates that leave the bounds.
@@ -223,6 +280,13 @@ impl PathProblem {
         };
         let terrain = price(t_count, t_depth);
         let boundary = price(b_count, b_depth);
+        let zones = price(z_count, z_depth);
+        let joints = if self.joints.is_free() {
+            0.0
+        } else {
+            let e = self.joints.excess_deg(cps, crate::via::LEG_COST_DEG);
+            price((e > 0.0) as u32, e)
+        };
         let energy_j = self.vehicle.cruise_power_w() * length / self.vehicle.speed_mps
             + self.vertical_j
             + self.vehicle.weight_n() * climb;
@@ -231,10 +295,12 @@ impl PathProblem {
             length,
             terrain,
             boundary,
+            zones,
+            joints,
             energy,
             energy_j,
-            violations: t_count + b_count,
-            total: length + terrain + boundary + energy,
+            violations: t_count + b_count + z_count + (joints > 0.0) as u32,
+            total: length + terrain + boundary + zones + joints + energy,
         }
     }
 }
@@ -313,6 +379,38 @@ mod tests {
         assert!(t.violations > 10);
         assert!(t.terrain > t.violations as f64 * VIOLATION);
         assert!((t.total - (t.length + t.terrain)).abs() < 1e-6);
+    }
+
+    #[test]
+    fn samples_inside_a_zone_are_priced_like_terrain_and_vanish_over_its_ceiling() {
+        use crate::airspace::{Shape, Zone};
+        let zone = |ceiling| {
+            Arc::new(Airspace {
+                zones: vec![Zone {
+                    name: None,
+                    shape: Shape::Disc {
+                        center: [50.0, 50.0],
+                        radius: 10.0,
+                    },
+                    buffer: 0.0,
+                    floor: f64::NEG_INFINITY,
+                    ceiling,
+                }],
+            })
+        };
+        let p = problem(vec![], [0.0, 50.0, 10.0], [100.0, 50.0, 10.0], 3);
+        let x = p
+            .codec()
+            .encode(&[[25.0, 50.0, 10.0], [50.0, 50.0, 10.0], [75.0, 50.0, 10.0]]);
+        let free = p.terms(&x);
+        let t = p.clone().with_airspace(zone(f64::INFINITY), 1.0).terms(&x);
+        // samples within 11 m of the centre (radius + margin) violate, by up to 11 m
+        assert!(t.violations > 10 && t.terrain == 0.0, "{t:?}");
+        let n = t.violations as f64;
+        assert!(t.zones > n * VIOLATION && t.zones < n * (VIOLATION + DEPTH_WEIGHT * 11.0));
+        assert_eq!(t.total, free.total + t.zones);
+        let over = p.with_airspace(zone(8.0), 1.0).terms(&x);
+        assert_eq!((over.zones, over.violations), (0.0, 0));
     }
 
     #[test]

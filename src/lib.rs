@@ -34,3 +34,4 @@ pub mod plot;
 pub mod scenario;
 pub mod terrain;
 pub mod verify;
+pub mod via;

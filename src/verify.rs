@@ -14,11 +14,14 @@
 //!    evaluated value is a violation. An interval that cannot be certified within the check budget
 //!    counts as a violation (conservative).
 //!
-//! 3. no segment passes over ground without data ([`Terrain::nodata_along`]: nodata cells of a DEM).
+//! 3. no segment passes over ground without data ([`Terrain::nodata_along`]: nodata cells of a DEM);
+//! 4. with no-fly zones ([`verify_path`]), no segment enters one: an analytic segment–zone test
+//!    ([`crate::airspace`]), not sampling; the first violation names the zone.
 //!
 //! So `feasible = true` is a proof (up to `TOLERANCE_M`, 1 µm) that the flown polyline clears the exact
 //! terrain everywhere, not only at its vertices.
 
+use crate::airspace::Airspace;
 use crate::geom::lerp;
 use crate::mission::Mission;
 use crate::terrain::Terrain;
@@ -28,8 +31,23 @@ pub const TOLERANCE_M: f64 = 1e-6;
 /// Most terrain evaluations one verification may spend.
 pub const CHECK_BUDGET: u64 = 4_000_000;
 
+/// The first point of the polyline found inside a no-fly zone.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize, utoipa::ToSchema)]
+pub struct ZoneViolation {
+    /// Index of the zone (`airspace.no_fly` first, then the GeoJSON zones in order).
+    pub zone: usize,
+    /// The zone's name, if it has one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// Index of the waypoint segment (from waypoint `segment` to `segment + 1`).
+    pub segment: usize,
+    /// A point of that segment inside the zone.
+    #[schema(value_type = Vec<f64>)]
+    pub position: [f64; 3],
+}
+
 /// The verdict on a polyline.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize, utoipa::ToSchema)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize, utoipa::ToSchema)]
 pub struct Verification {
     /// Proven inside the box and clear of terrain + clearance (and under the ceiling) everywhere.
     pub feasible: bool,
@@ -44,6 +62,9 @@ pub struct Verification {
     /// The first point found in violation, if any.
     #[schema(value_type = Option<Vec<f64>>)]
     pub first_violation: Option<[f64; 3]>,
+    /// The first no-fly zone the polyline enters, if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub zone_violation: Option<ZoneViolation>,
 }
 
 struct Probe<'a> {
@@ -151,7 +172,29 @@ pub fn verify_polyline(terrain: &dyn Terrain, mission: &Mission, pts: &[[f64; 3]
         max_agl_m: probe.max_agl,
         checks: probe.checks,
         first_violation,
+        zone_violation: None,
     }
+}
+
+/// [`verify_polyline`], and no segment inside any zone of `airspace` (checked analytically).
+pub fn verify_path(
+    terrain: &dyn Terrain,
+    mission: &Mission,
+    airspace: &Airspace,
+    pts: &[[f64; 3]],
+) -> Verification {
+    let mut v = verify_polyline(terrain, mission, pts);
+    if let Some(h) = airspace.first_violation(pts) {
+        v.feasible = false;
+        v.first_violation.get_or_insert(h.position);
+        v.zone_violation = Some(ZoneViolation {
+            zone: h.zone,
+            name: airspace.zones[h.zone].name.clone(),
+            segment: h.segment,
+            position: h.position,
+        });
+    }
+    v
 }
 
 #[cfg(test)]
@@ -225,6 +268,38 @@ mod tests {
         assert!(verify_polyline(&g, &m, &[m.start(), m.goal()]).feasible);
         let v = verify_polyline(&g, &m, &[m.start(), [50.0, 50.0, 150.0], m.goal()]);
         assert!(!v.feasible);
+    }
+
+    #[test]
+    fn a_path_clear_of_terrain_through_a_zone_is_infeasible_and_names_the_zone() {
+        use crate::airspace::{Shape, Zone};
+        let t = hill();
+        let m = Mission::new(&t, [10.0, 20.0, 150.0], [90.0, 20.0, 150.0], 0.0, None).unwrap();
+        let zone = |ceiling| Zone {
+            name: Some("mast".into()),
+            shape: Shape::Disc {
+                center: [50.0, 22.0],
+                radius: 5.0,
+            },
+            buffer: 0.0,
+            floor: f64::NEG_INFINITY,
+            ceiling,
+        };
+        let pts = [m.start(), [30.0, 20.0, 150.0], m.goal()];
+        let a = Airspace {
+            zones: vec![zone(100.0), zone(f64::INFINITY)],
+        };
+        let v = verify_path(&t, &m, &a, &pts);
+        assert!(!v.feasible);
+        let z = v.zone_violation.unwrap();
+        assert_eq!((z.zone, z.name.as_deref(), z.segment), (1, Some("mast"), 1));
+        assert!((z.position[0] - 50.0).abs() < 5.0, "{z:?}");
+        assert_eq!(v.first_violation, Some(z.position));
+        // under the ceiling of the first zone only: feasible
+        let low = Airspace {
+            zones: vec![zone(100.0)],
+        };
+        assert!(verify_path(&t, &m, &low, &pts).feasible);
     }
 
     #[test]

@@ -235,6 +235,11 @@ pub fn app(state: AppState) -> Router {
         )
         .route("/v1/plans/{id}/cancel", post(routes::plans::cancel))
         .route(
+            "/v1/plans/{id}/replan",
+            post(routes::plans::replan)
+                .route_layer(middleware::from_fn_with_state(state.clone(), rate_limit)),
+        )
+        .route(
             "/v1/plans/{id}/mission.plan",
             get(routes::exports::qgc_plan),
         )

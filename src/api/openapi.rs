@@ -10,9 +10,10 @@ use crate::energy::{Energy, Vehicle};
 use crate::geo::Origin;
 use crate::invalid::FieldError;
 use crate::plan::{PlanResult, StageReport};
+use crate::scenario::airspace::LonLat;
 use crate::scenario::{
-    CostDto, GeoPoint, Limits, MissionDto, MissionPoint, PeakDto, PipelineDto, PlanRequest,
-    PlannerDto, TerrainDto,
+    AirspaceDto, CostDto, GeoPoint, Limits, MissionDto, MissionPoint, PeakDto, PipelineDto,
+    PlanRequest, PlanePoint, PlannerDto, TerrainDto, ZoneDto, ZoneKind,
 };
 use crate::verify::Verification;
 use axum::Json;
@@ -138,8 +139,8 @@ impl Modify for Links {
 #[derive(OpenApi)]
 #[openapi(
     info(title = "uavplan", description = "3D path planning for agricultural UAVs over terrain: submit a mission, watch the optimizer converge, fetch a verified waypoint polyline with its cost and energy.", license(name = "MIT OR Apache-2.0")),
-    paths(plans::submit, plans::get, plans::cancel, plans::delete, events::events, exports::qgc_plan, exports::waypoints, exports::geojson, exports::kml, exports::plot, terrains::upload, terrains::list, terrains::get, terrains::delete, meta::viewer, meta::examples, meta::algorithms, meta::limits, meta::livez, meta::readyz, meta::metrics),
-    components(schemas(Origin, PlanRequest, TerrainDto, PeakDto, MissionDto, MissionPoint, GeoPoint, PlannerDto, PipelineDto, CostDto, PenaltyMode, Vehicle, JobView, JobStatus, JobLinks, Progress, PlanResult, StageReport, CostTerms, Energy, Verification, Problem, FieldError, Limits, meta::AlgorithmInfo, meta::LimitsView)),
+    paths(plans::submit, plans::get, plans::cancel, plans::replan, plans::delete, events::events, exports::qgc_plan, exports::waypoints, exports::geojson, exports::kml, exports::plot, terrains::upload, terrains::list, terrains::get, terrains::delete, meta::viewer, meta::examples, meta::algorithms, meta::limits, meta::livez, meta::readyz, meta::metrics),
+    components(schemas(Origin, PlanRequest, TerrainDto, PeakDto, MissionDto, MissionPoint, GeoPoint, AirspaceDto, ZoneDto, ZoneKind, PlanePoint, LonLat, crate::scenario::replan::ReplanRequest, crate::verify::ZoneViolation, PlannerDto, PipelineDto, CostDto, PenaltyMode, Vehicle, JobView, JobStatus, JobLinks, Progress, PlanResult, StageReport, CostTerms, Energy, Verification, Problem, FieldError, Limits, meta::AlgorithmInfo, meta::LimitsView)),
     modifiers(&Security, &Links),
     tags((name = "plans", description = "Planning jobs"), (name = "exports", description = "Ground-station missions, GeoJSON/KML and plots of a finished plan"), (name = "terrains", description = "Stored DEM files (GeoTIFF, Esri ASCII) to plan over"), (name = "meta", description = "Discovery and operations"))
 )]

@@ -7,11 +7,12 @@
 //! `altitudeMode absolute`; GeoJSON's third coordinate with `properties.altitude_reference` naming the
 //! datum (RFC 7946 prescribes ellipsoidal heights; we state ours instead of converting with a geoid).
 
+use crate::airspace::Airspace;
 use crate::geo::Georef;
 use crate::geom::{dist, lerp, P3};
 use crate::mission::Mission;
 use crate::terrain::Terrain;
-use crate::verify::{verify_polyline, Verification};
+use crate::verify::{verify_path, Verification};
 use serde_json::{json, Value};
 
 pub mod mission;
@@ -69,7 +70,7 @@ pub struct Simplified {
     pub verification: Verification,
 }
 
-/// Simplifies `pts` for `mission` without losing feasibility:
+/// Simplifies `pts` for `mission` (and clear of `airspace`) without losing feasibility:
 /// - with `tolerance_m`, Douglas–Peucker at that tolerance, halved until the result verifies
 ///   (down to 1 cm, then the original);
 /// - with `max_waypoints`, the smallest tolerance (doubling from 1 cm) that reaches at most that many
@@ -80,19 +81,20 @@ pub struct Simplified {
 pub fn simplify(
     terrain: &dyn Terrain,
     mission: &Mission,
+    airspace: &Airspace,
     pts: &[P3],
     tolerance_m: Option<f64>,
     max_waypoints: Option<usize>,
 ) -> Result<Simplified, String> {
     let check = |p: Vec<P3>, t: f64| {
-        let v = verify_polyline(terrain, mission, &p);
+        let v = verify_path(terrain, mission, airspace, &p);
         Simplified {
             points: p,
             tolerance_m: t,
             verification: v,
         }
     };
-    let original_ok = verify_polyline(terrain, mission, pts).feasible;
+    let original_ok = verify_path(terrain, mission, airspace, pts).feasible;
     if let Some(n) = max_waypoints {
         if pts.len() <= n {
             return Ok(check(pts.to_vec(), 0.0));
@@ -240,16 +242,16 @@ mod tests {
     #[test]
     fn simplification_never_returns_an_unverified_path_when_the_original_is_verified() {
         let (t, m, pts) = setup();
-        assert!(verify_polyline(&t, &m, &pts).feasible);
+        assert!(crate::verify::verify_polyline(&t, &m, &pts).feasible);
         for tol in [0.1, 1.0, 5.0, 20.0, 60.0] {
-            let s = simplify(&t, &m, &pts, Some(tol), None).unwrap();
+            let s = simplify(&t, &m, &Airspace::default(), &pts, Some(tol), None).unwrap();
             assert!(s.verification.feasible, "tolerance {tol}");
             assert!(s.tolerance_m <= tol);
         }
-        let s = simplify(&t, &m, &pts, None, Some(12)).unwrap();
+        let s = simplify(&t, &m, &Airspace::default(), &pts, None, Some(12)).unwrap();
         assert!(s.points.len() <= 12 && s.verification.feasible);
         assert!(
-            simplify(&t, &m, &pts, None, Some(2)).is_err(),
+            simplify(&t, &m, &Airspace::default(), &pts, None, Some(2)).is_err(),
             "two waypoints would cut through the hill"
         );
     }

@@ -13,6 +13,8 @@
 
 pub mod polish;
 pub mod route;
+pub mod via;
+mod zones;
 
 use crate::cost::{auto_samples, CostTerms, PathProblem};
 use crate::energy::Energy;
@@ -23,7 +25,7 @@ use crate::path::bspline::sample_by_spacing;
 use crate::path::PathCodec;
 use crate::scenario::PlanSpec;
 use crate::terrain::Terrain;
-use crate::verify::{verify_polyline, Verification};
+use crate::verify::{verify_path, Verification};
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::AtomicBool;
@@ -91,7 +93,8 @@ pub struct PlanResult {
     /// Why the optimizer stopped: `max_iters`, `max_evals`, `timeout` or `cancelled`.
     #[schema(value_type = String)]
     pub stop_reason: StopReason,
-    /// Which candidate was returned: `polish`, `optimize` or `route_seed`.
+    /// Which candidate was returned: `polish`, `optimize` or `route_seed` (per leg, comma-separated,
+    /// for a mission with via points).
     pub chosen: String,
     /// Per-stage report.
     pub stages: Vec<StageReport>,
@@ -107,6 +110,14 @@ pub struct PlanResult {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(value_type = Option<Object>)]
     pub frame: Option<crate::dem::Frame>,
+    /// Why the path is not feasible (absent when it is): the first violation the verifier found, or
+    /// that the no-fly zones provably wall the goal off (then no search is run).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub infeasible_reason: Option<String>,
+    /// With `mission.via`: the turn of the polyline at each via point (degrees; at most
+    /// `MAX_VIA_TURN_DEG` = 45 when feasible).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub via_turn_deg: Vec<f64>,
 }
 
 /// `waypoints_wgs84` and `frame` of a plan over a stored terrain (None, None otherwise).
@@ -148,7 +159,8 @@ fn ms(t: Instant) -> f64 {
 fn candidate(spec: &PlanSpec, codec: &PathCodec, stage: &'static str, x: Vec<f64>) -> Candidate {
     let max = crate::scenario::Limits::default().max_waypoints as usize;
     let waypoints = sample_by_spacing(&codec.polygon(&x), spec.planner.waypoint_spacing_m, max);
-    let verification = verify_polyline(&spec.terrain, &spec.mission, &waypoints);
+    let mut verification = verify_path(&spec.terrain, &spec.mission, &spec.airspace, &waypoints);
+    verification.feasible &= spec.joints.polyline_ok(&waypoints);
     let length = polyline_length(&waypoints);
     Candidate {
         stage,
@@ -177,9 +189,19 @@ fn field_error(spec: &PlanSpec, field: &crate::terrain::Grid) -> f64 {
     worst
 }
 
-/// Runs the pipeline. `obs` sees the optimizer's iterations; `cancel` stops the optimizer within one
-/// iteration (the best path so far is still polished, verified and returned).
+/// Runs the pipeline (once per leg for a mission with via points, [`via::plan`]). `obs` sees the
+/// optimizer's iterations; `cancel` stops the optimizer within one iteration (the best path so far
+/// is still polished, verified and returned).
 pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> PlanResult {
+    if spec.via.is_empty() {
+        plan_leg(spec, obs, cancel)
+    } else {
+        via::plan(spec, obs, cancel)
+    }
+}
+
+/// The pipeline for one leg (start to goal).
+fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> PlanResult {
     let t0 = Instant::now();
     let cfg = &spec.planner;
     let field = spec.terrain.fast_field();
@@ -200,15 +222,21 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         spec.weights,
         cfg.control_points,
         samples,
-    );
+    )
+    .with_airspace(
+        Arc::new(spec.airspace.clone()),
+        zones::margin(spec, samples),
+    )
+    .with_joints(spec.joints);
     let codec = *problem.codec();
+    let walled = zones::walled(spec);
     let mut stages = Vec::new();
     let mut candidates = Vec::new();
     let mut initial = Vec::new();
     let mut evaluations = 0;
 
     // (a) route seeding
-    if cfg.stages.route_seed {
+    if cfg.stages.route_seed && !walled {
         let t = Instant::now();
         let e = spec.terrain.extent();
         if let Some(poly) = route::route(
@@ -217,6 +245,7 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
             spec.mission.min_clearance_m() + err,
             spec.mission.start(),
             spec.mission.goal(),
+            (&spec.airspace, problem.zone_margin()),
         ) {
             let b = problem.bounds();
             let mut x = codec.encode(&route::resample(&poly, cfg.control_points));
@@ -258,7 +287,7 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     let run_cfg = RunConfig {
         population: cfg.population,
         budget: Budget {
-            max_iters: cfg.iterations,
+            max_iters: if walled { 0 } else { cfg.iterations },
             max_evals: cfg.max_evaluations,
             max_time: cfg.max_duration,
         },
@@ -278,7 +307,7 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
 
     // (c) polish: a short run from the optimizer's best and from the route seed, then the rest of the
     // budget on the shortest verified of them (each result verified on its own)
-    if cfg.stages.polish {
+    if cfg.stages.polish && !walled {
         let t = Instant::now();
         let mut starts = vec![best.x.clone()];
         if let Some(seed) = candidates.first() {
@@ -346,6 +375,8 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     );
     let (waypoints_wgs84, frame) = geo_fields(spec, &c.waypoints);
     PlanResult {
+        infeasible_reason: zones::reason(spec, &c.verification, walled),
+        via_turn_deg: Vec::new(),
         waypoints_wgs84,
         frame,
         cost: problem.terms(&c.x),

@@ -7,17 +7,19 @@
 //! clearance on the fast field; edges are checked lazily when a node is expanded, by sampling the
 //! segment every quarter cell. Start and goal connect to the lattice through checked segments.
 
+use crate::airspace::Airspace;
 use crate::geom::{dist, lerp, polyline_length};
 use crate::terrain::{Extent, Grid, Terrain};
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-/// Free-space test of a segment on the fast field.
+/// Free-space test of a segment on the fast field (and outside no-fly zones grown by a margin).
 pub struct FreeSpace<'a> {
     field: &'a Grid,
     extent: Extent,
     clearance: f64,
     step: f64,
+    zones: Option<(&'a Airspace, f64)>,
 }
 
 impl<'a> FreeSpace<'a> {
@@ -28,11 +30,21 @@ impl<'a> FreeSpace<'a> {
             extent,
             clearance,
             step,
+            zones: None,
         }
     }
-    /// True when the point is inside the box and `clearance` above the field.
+    /// The same free space, also `margin` metres clear of every zone of `airspace`.
+    pub fn with_zones(mut self, airspace: &'a Airspace, margin: f64) -> Self {
+        self.zones = (!airspace.is_empty()).then_some((airspace, margin));
+        self
+    }
+    /// True when the point is inside the box, `clearance` above the field and clear of the zones.
     pub fn point(&self, p: [f64; 3]) -> bool {
-        self.extent.contains(p) && p[2] >= self.field.height(p[0], p[1]) + self.clearance
+        self.extent.contains(p)
+            && p[2] >= self.field.height(p[0], p[1]) + self.clearance
+            && self
+                .zones
+                .map_or(true, |(a, m)| a.zones.iter().all(|z| z.depth(p, m) <= 0.0))
     }
     /// True when every sample of the segment is free.
     pub fn segment(&self, a: [f64; 3], b: [f64; 3]) -> bool {
@@ -55,13 +67,15 @@ impl Ord for Open {
     }
 }
 
-/// A short free polyline from `start` to `goal`, or `None` when the lattice finds none.
+/// A short free polyline from `start` to `goal` (clear of `zones.0` by `zones.1` metres), or `None`
+/// when the lattice finds none.
 pub fn route(
     field: &Grid,
     extent: Extent,
     clearance: f64,
     start: [f64; 3],
     goal: [f64; 3],
+    zones: (&Airspace, f64),
 ) -> Option<Vec<[f64; 3]>> {
     let cells = 32usize;
     let h = extent.x.max(extent.y) / cells as f64;
@@ -73,7 +87,8 @@ pub fn route(
     let ztop = (top + 0.15 * top.max(1.0)).min(extent.z);
     let dz = ztop / (nz - 1) as f64;
     let margin = 0.25 * dz.min(h);
-    let free = FreeSpace::new(field, extent, clearance + margin, 0.25 * dx.min(dy).min(dz));
+    let free = FreeSpace::new(field, extent, clearance + margin, 0.25 * dx.min(dy).min(dz))
+        .with_zones(zones.0, zones.1 + margin);
     let pos = |i: usize| -> [f64; 3] {
         let (x, rest) = (i % nx, i / nx);
         let (y, z) = (rest % ny, rest / ny);
@@ -234,10 +249,37 @@ mod tests {
         );
         let f = t.fast_field();
         let (s, g) = ([10.0, 50.0, 20.0], [90.0, 50.0, 20.0]);
-        let r = route(&f, e, 0.0, s, g).expect("a route exists");
+        let r = route(&f, e, 0.0, s, g, (&Airspace::default(), 0.0)).expect("a route exists");
         assert_eq!((r[0], *r.last().unwrap()), (s, g));
         let free = FreeSpace::new(&f, e, 0.0, 0.1);
         assert!(r.windows(2).all(|w| free.segment(w[0], w[1])));
+    }
+
+    #[test]
+    fn the_route_goes_around_a_full_height_zone_on_the_straight_line() {
+        use crate::airspace::{Shape, Zone};
+        let e = Extent {
+            x: 100.0,
+            y: 100.0,
+            z: 100.0,
+        };
+        let f = Peaks::new(e, vec![]).fast_field();
+        let a = Airspace {
+            zones: vec![Zone {
+                name: None,
+                shape: Shape::Disc {
+                    center: [50.0, 50.0],
+                    radius: 15.0,
+                },
+                buffer: 0.0,
+                floor: f64::NEG_INFINITY,
+                ceiling: f64::INFINITY,
+            }],
+        };
+        let (s, g) = ([10.0, 50.0, 20.0], [90.0, 50.0, 20.0]);
+        let r = route(&f, e, 0.0, s, g, (&a, 1.0)).expect("a route exists");
+        assert!(a.first_violation(&r).is_none(), "{r:?}");
+        assert!(polyline_length(&r) > 80.0);
     }
 
     #[test]

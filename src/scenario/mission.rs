@@ -91,18 +91,7 @@ impl MissionPoint {
             MissionPoint::Local(p) => return Some(*p),
             MissionPoint::Geo(g) => g,
         };
-        let projector = match terrain {
-            TerrainModel::Raster(r) if r.projector().frame().crs.epsg().is_some() => r.projector(),
-            _ => {
-                errs.push(ptr, "a {lon, lat} point needs a geo-referenced terrain (terrain.kind = \"stored\" with a CRS); give [x, y, z] instead");
-                return None;
-            }
-        };
-        let lon_ok = errs.finite_in(&format!("{ptr}/lon"), g.lon, -180.0, 180.0, "lon");
-        let lat_ok = errs.finite_in(&format!("{ptr}/lat"), g.lat, -89.0, 89.0, "lat");
-        let [x, y] = projector
-            .wgs84_to_local(g.lat, g.lon)
-            .filter(|_| lon_ok && lat_ok)?;
+        let [x, y] = geo_to_local(ptr, g.lon, g.lat, terrain, errs)?;
         let height = match (g.alt_m, g.agl_m) {
             (Some(h), None) => errs
                 .finite_in(&format!("{ptr}/alt_m"), h, -1e4, 1e5, "alt_m")
@@ -119,6 +108,35 @@ impl MissionPoint {
     }
 }
 
+/// The DEM's projector when `terrain` is a geo-referenced stored terrain.
+pub(crate) fn projector(terrain: &TerrainModel) -> Option<&crate::dem::crs::Projector> {
+    match terrain {
+        TerrainModel::Raster(r) if r.projector().frame().crs.epsg().is_some() => {
+            Some(r.projector())
+        }
+        _ => None,
+    }
+}
+
+/// WGS 84 `lon`, `lat` as local `[x, y]` over `terrain`, or None with the problem recorded at `ptr`.
+pub(crate) fn geo_to_local(
+    ptr: &str,
+    lon: f64,
+    lat: f64,
+    terrain: &TerrainModel,
+    errs: &mut Errors,
+) -> Option<[f64; 2]> {
+    let Some(projector) = projector(terrain) else {
+        errs.push(ptr, "a {lon, lat} point needs a geo-referenced terrain (terrain.kind = \"stored\" with a CRS); give local coordinates instead");
+        return None;
+    };
+    let lon_ok = errs.finite_in(&format!("{ptr}/lon"), lon, -180.0, 180.0, "lon");
+    let lat_ok = errs.finite_in(&format!("{ptr}/lat"), lat, -89.0, 89.0, "lat");
+    projector
+        .wgs84_to_local(lat, lon)
+        .filter(|_| lon_ok && lat_ok)
+}
+
 /// Start, goal and the safety envelope.
 #[derive(Clone, Debug, Deserialize, Serialize, ToSchema)]
 #[serde(deny_unknown_fields)]
@@ -128,6 +146,11 @@ pub struct MissionDto {
     pub start: MissionPoint,
     /// Goal, in the same forms as `start`.
     pub goal: MissionPoint,
+    /// Points to pass through in order between start and goal, in the same forms: each is a vertex
+    /// of the returned polyline; each leg is its own B-spline, and the turn at a via point is at most
+    /// `MAX_VIA_TURN_DEG` (45°) when the path is feasible.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub via: Vec<MissionPoint>,
     /// Required clearance above terrain along the whole flown polyline (m). Default **0**, as in the
     /// paper: a real operator should set a margin (e.g. 10–30 m).
     #[serde(default)]
@@ -154,6 +177,53 @@ impl MissionDto {
                 None
             }
         }
+    }
+
+    /// The validated via points over `terrain` for `mission` (inside the box, clear of the terrain
+    /// by the clearance, under the ceiling, none equal to its predecessor); None with the problems
+    /// recorded.
+    pub(crate) fn parse_via(
+        &self,
+        terrain: &TerrainModel,
+        mission: &Mission,
+        errs: &mut Errors,
+    ) -> Option<Vec<[f64; 3]>> {
+        let n = errs.len();
+        let mut out = Vec::with_capacity(self.via.len());
+        let mut prev = mission.start();
+        for (i, v) in self.via.iter().enumerate() {
+            let ptr = format!("#/mission/via/{i}");
+            let Some(p) = v.local(&ptr, terrain, errs) else {
+                continue;
+            };
+            // the same checks as a start point, reported under this via point's pointer
+            let (c, a) = (mission.min_clearance_m(), mission.max_agl_m());
+            if let Err(es) = Mission::new(terrain, p, mission.goal(), c, a) {
+                for e in es
+                    .into_iter()
+                    .filter(|e| e.pointer.starts_with("#/mission/start"))
+                {
+                    let tail = &e.pointer["#/mission/start".len()..];
+                    let detail = e.detail.replacen("start", &format!("via point {i}"), 1);
+                    errs.push(format!("{ptr}{tail}"), detail);
+                }
+            }
+            if crate::geom::dist(&p, &prev) < 1e-6 {
+                errs.push(
+                    ptr.clone(),
+                    format!("via point {i} equals the point before it"),
+                );
+            }
+            prev = p;
+            out.push(p);
+        }
+        if crate::geom::dist(&prev, &mission.goal()) < 1e-6 && !self.via.is_empty() {
+            errs.push(
+                format!("#/mission/via/{}", self.via.len() - 1),
+                "the last via point equals the goal",
+            );
+        }
+        (errs.len() == n).then_some(out)
     }
 
     /// Checks the origin's coordinates, when there is one.

@@ -6,14 +6,17 @@
 //! envelope), [`planner`] (planner, vehicle and cost settings), [`limits`]; `checks` is the error
 //! accumulator they share.
 
+pub mod airspace;
 mod checks;
 pub mod limits;
 pub mod mission;
 pub mod planner;
+pub mod replan;
 pub mod terrain;
 #[cfg(test)]
 mod tests;
 
+pub use airspace::{AirspaceDto, PlanePoint, ZoneDto, ZoneKind};
 pub use limits::Limits;
 pub use mission::{GeoPoint, MissionDto, MissionPoint};
 pub use planner::{
@@ -59,6 +62,9 @@ pub struct PlanRequest {
     /// Cost weighting.
     #[serde(default)]
     pub cost: Option<CostDto>,
+    /// No-fly zones the path must keep out of.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub airspace: Option<AirspaceDto>,
 }
 
 /// A fully validated planning problem.
@@ -79,6 +85,12 @@ pub struct PlanSpec {
     pub weights: CostWeights,
     /// Planner.
     pub planner: PlannerConfig,
+    /// No-fly zones (empty without `airspace`).
+    pub airspace: crate::airspace::Airspace,
+    /// Via points between start and goal (`mission.via`), in order.
+    pub via: Vec<[f64; 3]>,
+    /// Tangent constraints at the ends when this spec is one leg of a via mission (none otherwise).
+    pub joints: crate::via::Joints,
 }
 
 /// Why a request was refused.
@@ -130,16 +142,41 @@ impl PlanRequest {
         let mission = terrain
             .as_ref()
             .and_then(|t| self.mission.parse(t, &mut errs));
-        match (terrain, mission, planner) {
-            (Some(terrain), Some(mission), Some(planner)) if errs.list.is_empty() => Ok(PlanSpec {
-                name: self.name.clone(),
-                terrain,
-                mission,
-                origin: self.mission.origin,
-                vehicle,
-                weights,
-                planner,
-            }),
+        let zones = terrain.as_ref().and_then(|t| {
+            let dto = self.airspace.clone().unwrap_or_default();
+            dto.parse(t, &mut errs)
+        });
+        let via = match (&terrain, &mission) {
+            (Some(t), Some(m)) => self.mission.parse_via(t, m, &mut errs),
+            _ => None,
+        };
+        if let (Some(m), Some(z), Some(via)) = (&mission, &zones, &via) {
+            let mut named = vec![("#/mission/start".to_string(), m.start())];
+            named.extend(
+                via.iter()
+                    .enumerate()
+                    .map(|(i, p)| (format!("#/mission/via/{i}"), *p)),
+            );
+            named.push(("#/mission/goal".to_string(), m.goal()));
+            z.check_points(&named, &mut errs);
+        }
+        match (terrain, mission, planner, zones, via) {
+            (Some(terrain), Some(mission), Some(planner), Some(zones), Some(via))
+                if errs.list.is_empty() =>
+            {
+                Ok(PlanSpec {
+                    via,
+                    joints: Default::default(),
+                    airspace: zones.airspace,
+                    name: self.name.clone(),
+                    terrain,
+                    mission,
+                    origin: self.mission.origin,
+                    vehicle,
+                    weights,
+                    planner,
+                })
+            }
             _ => Err(Rejection {
                 limit_exceeded: errs.limit_exceeded,
                 errors: errs.list,

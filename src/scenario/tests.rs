@@ -127,10 +127,11 @@ mod properties {
                 name: None,
                 description: None,
                 terrain: TerrainDto::Peaks { size, peaks: vec![PeakDto { center: peak.0, height: peak.1, spread: peak.2 }] },
-                mission: MissionDto { start: start.into(), goal: goal.into(), min_clearance_m: clearance, max_agl_m: agl, origin: None },
+                mission: MissionDto { start: start.into(), goal: goal.into(), min_clearance_m: clearance, max_agl_m: agl, origin: None, via: vec![] },
                 planner: Some(PlannerDto { population, iterations, control_points, max_duration_s: duration, waypoint_spacing_m: spacing, ..Default::default() }),
                 vehicle: Some(Vehicle { speed_mps: speed, ..Vehicle::default() }),
                 cost: Some(CostDto { energy_weight: energy, penalty: None }),
+                airspace: None,
             };
             match req.into_spec(&Limits::default()) {
                 Ok(spec) => {
@@ -153,10 +154,11 @@ mod properties {
                 name: None,
                 description: None,
                 terrain: TerrainDto::Grid { cell_size_m: cell, max_altitude_m: top, heights: rows },
-                mission: MissionDto { start: [0.0, 0.0, 1.0].into(), goal: [1.0, 1.0, 1.0].into(), min_clearance_m: None, max_agl_m: None, origin: None },
+                mission: MissionDto { start: [0.0, 0.0, 1.0].into(), goal: [1.0, 1.0, 1.0].into(), min_clearance_m: None, max_agl_m: None, origin: None, via: vec![] },
                 planner: None,
                 vehicle: None,
                 cost: None,
+                airspace: None,
             };
             if let Err(r) = req.into_spec(&Limits::default()) {
                 prop_assert!(r.errors.iter().all(|e| e.pointer.starts_with("#/")));

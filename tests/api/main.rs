@@ -1,5 +1,6 @@
 //! One integration-test binary: starts the real app on 127.0.0.1:0 and talks HTTP to it.
 
+mod airspace;
 mod auth;
 mod cli;
 mod durability;

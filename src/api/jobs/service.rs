@@ -230,6 +230,11 @@ impl Jobs {
         Ok(spec)
     }
 
+    /// The canonical request JSON a job was submitted with (None: no such job in the store).
+    pub async fn request_of(&self, id: &str) -> Result<Option<String>, ApiError> {
+        self.store.request(id).await.map_err(|_| store_down())
+    }
+
     async fn spec_of(&self, id: &str) -> Result<Option<Arc<PlanSpec>>, ApiError> {
         if let Some(s) = self.specs.lock().expect("spec cache lock").get(id) {
             return Ok(Some(s.clone()));

@@ -100,6 +100,7 @@ fn simplified(
     export::simplify(
         &job.spec.terrain,
         &job.spec.mission,
+        &job.spec.airspace,
         &r.waypoints,
         tolerance_m,
         max_waypoints,

@@ -104,7 +104,23 @@ pub async fn submit(
     ApiJson(req): ApiJson<PlanRequest>,
 ) -> Result<Response, ApiError> {
     let wait = wait_from(&q, &headers, st.jobs.settings().max_wait_s)?;
-    let spec = parse(&st, &req, &caller).await?.map_err(|r| {
+    enqueue(&st, caller, &headers, req, wait, |p| p.to_string()).await
+}
+
+/// Validates `req` (problems' pointers mapped by `pointer`), queues it under the caller's tenant with
+/// the `Idempotency-Key` of `headers`, waits up to `wait`: what submit and replan share.
+async fn enqueue(
+    st: &AppState,
+    caller: Caller,
+    headers: &HeaderMap,
+    req: PlanRequest,
+    wait: Option<Duration>,
+    pointer: impl Fn(&str) -> String,
+) -> Result<Response, ApiError> {
+    let spec = parse(st, &req, &caller).await?.map_err(|mut r| {
+        for e in &mut r.errors {
+            e.pointer = pointer(&e.pointer);
+        }
         st.jobs
             .metrics
             .rejected(if r.limit_exceeded { "limit" } else { "invalid" });
@@ -115,7 +131,7 @@ pub async fn submit(
         }
     })?;
     let canonical = serde_json::to_string(&req).map_err(|e| ApiError::Internal(e.to_string()))?;
-    let key = idempotency_key(&headers, &canonical)?;
+    let key = idempotency_key(headers, &canonical)?;
     let (job, existing) = st
         .jobs
         .submit_idempotent(key, spec, canonical, caller.0)
@@ -202,4 +218,51 @@ pub async fn delete(
     id: ApiPath<String>,
 ) -> Result<(StatusCode, Json<JobView>), ApiError> {
     cancel(st, caller, id).await
+}
+
+/// Replan from the vehicle's current position.
+///
+/// A new job (202 + `Location`) from `from` to the job's goal through its via points not yet passed
+/// (those before the point of the finished path nearest to `from`), over the same terrain with the
+/// same planner, vehicle and cost, keeping out of the job's zones and the new ones in `airspace`
+/// (one `buffer_m` for all: the larger). The same rules as a submit: the caller's tenant only,
+/// `Idempotency-Key`, limits; problems in `from` or the new zones point into this body.
+#[utoipa::path(post, path = "/v1/plans/{id}/replan", tag = "plans", request_body = crate::scenario::replan::ReplanRequest,
+    params(("id" = String, Path, description = "Job id of the path being flown"), ("Idempotency-Key" = Option<String>, Header, description = "Retry-safe replans")),
+    responses(
+        (status = 202, description = "Queued", body = JobView),
+        (status = 200, description = "The same Idempotency-Key and request again: the existing job", body = JobView),
+        (status = 404, description = "No such job (or another tenant's)", body = Problem, content_type = "application/problem+json"),
+        (status = 409, description = "The job has no finished path to replan from", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "Invalid `from` or zones, or a limit exceeded, with `errors`", body = Problem, content_type = "application/problem+json"),
+        (status = 503, description = "Queue full or shutting down (see Retry-After)", body = Problem, content_type = "application/problem+json"),
+    ))]
+pub async fn replan(
+    State(st): State<AppState>,
+    caller: Caller,
+    ApiPath(id): ApiPath<String>,
+    headers: HeaderMap,
+    ApiJson(body): ApiJson<crate::scenario::replan::ReplanRequest>,
+) -> Result<Response, ApiError> {
+    use crate::scenario::replan::{body_pointer, replanned};
+    let job = super::find(&st, &id, &caller).await?;
+    let result = job.view().result.ok_or_else(|| {
+        ApiError::Conflict(format!("job {id} has no finished path yet to replan from"))
+    })?;
+    let text = st
+        .jobs
+        .request_of(&id)
+        .await?
+        .ok_or_else(|| ApiError::NotFound(format!("no job {id}")))?;
+    let old = crate::scenario::parse_request(&text).map_err(ApiError::Internal)?;
+    let old_zones = job.spec.airspace.zones.len();
+    let map = move |p: &str| body_pointer(p, old_zones);
+    // where `from` is in the local frame: parse once with every via point, then drop the passed ones
+    let all = replanned(&old, &body, 0);
+    let passed = match parse(&st, &all, &caller).await? {
+        Ok(spec) => crate::via::passed(&result.waypoints, &job.spec.via, spec.mission.start()),
+        Err(_) => 0, // enqueue reports the problems
+    };
+    let req = replanned(&old, &body, passed);
+    enqueue(&st, caller, &headers, req, None, map).await
 }

@@ -1,0 +1,229 @@
+//! Missions with via points: one pipeline run per leg (start → via 1 → … → goal), each leg its own
+//! B-spline through its two end points with the joint directions of [`crate::via`], then one result.
+//!
+//! Guarantees: every via point is a vertex of the returned polyline, in order; `feasible` is true
+//! only when the whole polyline verifies (terrain, box, zones) **and** the turn at every via point
+//! is at most [`MAX_VIA_TURN_DEG`]. Each leg gets the request's full budget and seed + leg index.
+
+use super::{plan_leg, PlanResult, StageReport};
+use crate::cost::CostTerms;
+use crate::geom::{dist, polyline_length};
+use crate::mission::Mission;
+use crate::optim::{Observer, StopReason};
+use crate::scenario::PlanSpec;
+use crate::terrain::Terrain;
+use crate::verify::verify_path;
+use crate::via::{leg_joints, turn_deg, MAX_VIA_TURN_DEG};
+use std::sync::atomic::AtomicBool;
+use std::time::Instant;
+
+/// The points start, via…, goal.
+fn sequence(spec: &PlanSpec) -> Vec<[f64; 3]> {
+    let m = &spec.mission;
+    let mut pts = vec![m.start()];
+    pts.extend_from_slice(&spec.via);
+    pts.push(m.goal());
+    pts
+}
+
+/// One leg of `spec` as a spec of its own.
+fn leg(spec: &PlanSpec, pts: &[[f64; 3]], k: usize) -> PlanSpec {
+    let m = &spec.mission;
+    let mission = Mission::new(
+        &spec.terrain,
+        pts[k],
+        pts[k + 1],
+        m.min_clearance_m(),
+        m.max_agl_m(),
+    )
+    .expect("via points were validated like start and goal");
+    let mut s = spec.clone();
+    s.mission = mission;
+    s.via.clear();
+    s.joints = leg_joints(pts, k);
+    s.planner.seed = spec.planner.seed.wrapping_add(k as u64);
+    s
+}
+
+fn add(a: &mut CostTerms, b: &CostTerms) {
+    a.length += b.length;
+    a.terrain += b.terrain;
+    a.boundary += b.boundary;
+    a.zones += b.zones;
+    a.joints += b.joints;
+    a.energy += b.energy;
+    a.energy_j += b.energy_j;
+    a.violations += b.violations;
+    a.total += b.total;
+}
+
+/// Plans every leg and joins them.
+pub(super) fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> PlanResult {
+    let t0 = Instant::now();
+    let pts = sequence(spec);
+    let legs: Vec<PlanResult> = (0..pts.len() - 1)
+        .map(|k| plan_leg(&leg(spec, &pts, k), obs, cancel))
+        .collect();
+    join(spec, &pts, legs, t0)
+}
+
+/// One result from the legs' results.
+fn join(spec: &PlanSpec, pts: &[[f64; 3]], legs: Vec<PlanResult>, t0: Instant) -> PlanResult {
+    let mut waypoints: Vec<[f64; 3]> = Vec::new();
+    let mut joints = Vec::new();
+    for l in &legs {
+        if !waypoints.is_empty() {
+            joints.push(waypoints.len() - 1);
+        }
+        let skip = usize::from(!waypoints.is_empty());
+        waypoints.extend_from_slice(&l.waypoints[skip..]);
+    }
+    let via_turn_deg: Vec<f64> = joints
+        .iter()
+        .map(|&i| turn_deg(waypoints[i - 1], waypoints[i], waypoints[i + 1]))
+        .collect();
+    let turns_ok = via_turn_deg.iter().all(|t| *t <= MAX_VIA_TURN_DEG);
+    let mut verification = verify_path(&spec.terrain, &spec.mission, &spec.airspace, &waypoints);
+    verification.feasible &= turns_ok;
+    let walled = legs.iter().any(|l| {
+        l.infeasible_reason
+            .as_deref()
+            .is_some_and(|r| r.contains("wall the goal off"))
+    });
+    let mut reason = super::zones::reason(spec, &verification, false);
+    if walled {
+        reason = legs.iter().find_map(|l| l.infeasible_reason.clone());
+    } else if !turns_ok && verification.first_violation.is_none() {
+        reason = Some(format!(
+            "the path turns by more than {MAX_VIA_TURN_DEG}° at a via point (turns: {via_turn_deg:.1?})"
+        ));
+    }
+    let length = polyline_length(&waypoints);
+    let climb: f64 = waypoints
+        .windows(2)
+        .map(|w| (w[1][2] - w[0][2]).max(0.0))
+        .sum();
+    let (s, g) = (spec.mission.start(), spec.mission.goal());
+    let energy = spec.vehicle.estimate(
+        length,
+        climb,
+        s[2] - spec.terrain.height(s[0], s[1]),
+        g[2] - spec.terrain.height(g[0], g[1]),
+    );
+    let mut cost = legs[0].cost;
+    legs[1..].iter().for_each(|l| add(&mut cost, &l.cost));
+    let len = legs.iter().map(|l| l.convergence.len()).max().unwrap_or(0);
+    let convergence = (0..len)
+        .map(|i| {
+            legs.iter()
+                .map(|l| {
+                    l.convergence
+                        .get(i)
+                        .or(l.convergence.last())
+                        .copied()
+                        .unwrap_or(0.0)
+                })
+                .sum()
+        })
+        .collect();
+    let stop_reason = legs
+        .iter()
+        .map(|l| l.stop_reason)
+        .find(|r| *r != StopReason::MaxIters)
+        .unwrap_or(StopReason::MaxIters);
+    let stages: Vec<StageReport> = legs.iter().flat_map(|l| l.stages.clone()).collect();
+    let chosen: Vec<&str> = legs.iter().map(|l| l.chosen.as_str()).collect();
+    let (waypoints_wgs84, frame) = super::geo_fields(spec, &waypoints);
+    let first = &legs[0];
+    PlanResult {
+        control_points: legs.iter().flat_map(|l| l.control_points.clone()).collect(),
+        length_m: length,
+        straight_line_m: pts.windows(2).map(|w| dist(&w[0], &w[1])).sum(),
+        min_clearance_m: verification.min_clearance_m,
+        feasible: verification.feasible,
+        verification,
+        cost,
+        energy,
+        convergence,
+        algorithm: first.algorithm.clone(),
+        params: first.params.clone(),
+        seed: spec.planner.seed,
+        population: first.population,
+        control_point_count: first.control_point_count,
+        samples: first.samples,
+        iterations: legs.iter().map(|l| l.iterations).sum(),
+        evaluations: legs.iter().map(|l| l.evaluations).sum(),
+        stop_reason,
+        chosen: chosen.join(","),
+        stages,
+        elapsed_ms: t0.elapsed().as_secs_f64() * 1e3,
+        waypoints_wgs84,
+        frame,
+        infeasible_reason: reason,
+        via_turn_deg,
+        waypoints,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::scenario::{parse_request, Limits, PAPER_SCENARIOS};
+    use crate::via::MAX_VIA_TURN_DEG;
+    use std::sync::atomic::AtomicBool;
+
+    #[test]
+    fn a_via_mission_passes_each_via_point_exactly_in_order_and_turns_at_most_the_limit() {
+        let mut v: serde_json::Value = serde_json::from_str(PAPER_SCENARIOS[0].1).unwrap();
+        // start [10, 10, 80], goal [80, 90, 200]: a detour west of the peaks
+        v["mission"]["via"] = serde_json::json!([[20, 60, 150], [55, 85, 200]]);
+        let spec = parse_request(&v.to_string())
+            .unwrap()
+            .into_spec(&Limits::default())
+            .unwrap();
+        let r = super::super::plan(
+            &spec,
+            &mut crate::optim::NoObserver,
+            &AtomicBool::new(false),
+        );
+        assert!(r.feasible, "{:?} {:?}", r.infeasible_reason, r.via_turn_deg);
+        let at: Vec<usize> = spec
+            .via
+            .iter()
+            .map(|p| r.waypoints.iter().position(|w| w == p).expect("a vertex"))
+            .collect();
+        assert!(
+            at[0] > 0 && at[0] < at[1] && at[1] < r.waypoints.len() - 1,
+            "{at:?}"
+        );
+        assert_eq!(r.via_turn_deg.len(), 2);
+        assert!(r.via_turn_deg.iter().all(|t| *t <= MAX_VIA_TURN_DEG));
+        assert_eq!(r.waypoints[0], spec.mission.start());
+        assert_eq!(*r.waypoints.last().unwrap(), spec.mission.goal());
+    }
+
+    #[test]
+    fn a_via_point_below_the_terrain_or_inside_a_zone_is_refused_under_its_pointer() {
+        let mut v: serde_json::Value = serde_json::from_str(PAPER_SCENARIOS[0].1).unwrap();
+        v["mission"]["via"] = serde_json::json!([[50, 50, 1], [30, 70, 150]]);
+        v["airspace"] = serde_json::json!({"no_fly": [
+            {"kind": "cylinder", "center": [30, 70], "radius_m": 4, "name": "tree"}]});
+        let e = parse_request(&v.to_string())
+            .unwrap()
+            .into_spec(&Limits::default())
+            .unwrap_err();
+        let ptrs: Vec<&str> = e.errors.iter().map(|e| e.pointer.as_str()).collect();
+        assert_eq!(ptrs, vec!["#/mission/via/0/2"], "{:?}", e.errors);
+        assert!(
+            e.errors[0].detail.starts_with("via point 0 is"),
+            "{:?}",
+            e.errors
+        );
+        v["mission"]["via"] = serde_json::json!([[30, 70, 150]]);
+        let e = parse_request(&v.to_string())
+            .unwrap()
+            .into_spec(&Limits::default())
+            .unwrap_err();
+        assert_eq!(e.errors[0].pointer, "#/mission/via/0");
+        assert!(e.errors[0].detail.contains("\"tree\""), "{:?}", e.errors);
+    }
+}
