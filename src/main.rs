@@ -46,12 +46,25 @@ enum Command {
     Experiment(uavplan::experiment::ExperimentArgs),
     /// Measure speed and quality on the bundled scenarios; prints docs/benchmarks.md.
     Bench {
-        /// Seeds per scenario and algorithm.
-        #[arg(long, default_value_t = 20)]
-        seeds: u64,
+        /// Seeds per scenario and algorithm (default 20 for `paper`, 3 for `robust`).
+        #[arg(long)]
+        seeds: Option<u64>,
         /// Only the speed table.
         #[arg(long)]
         speed_only: bool,
+        /// `paper`: the bundled paper scenarios (docs/benchmarks.md's main tables); `robust`: the
+        /// generated family against its stored references.
+        #[arg(long, value_parser = ["paper", "robust"], default_value = "paper")]
+        suite: String,
+        /// With `--suite robust`: compute the missing references (resumable) instead of measuring.
+        #[arg(long)]
+        reference: bool,
+        /// With `--suite robust`: the references file.
+        #[arg(long, default_value = "docs/results-robust/reference.jsonl")]
+        references: std::path::PathBuf,
+        /// With `--suite robust`: which halves to measure (or, with `--reference`, to compute).
+        #[arg(long, value_enum, default_value_t = uavplan::bench::robust::Halves::Both)]
+        half: uavplan::bench::robust::Halves,
     },
     /// Exit 0 when the service at ADDR answers /livez (for container health checks).
     Healthcheck {
@@ -162,6 +175,30 @@ fn healthcheck(addr: &str) -> Result<(), String> {
 }
 
 /// Runs one subcommand; `Ok` holds the exit code.
+/// `uavplan bench`: the paper suite, the robust suite, or the robust suite's references.
+fn bench(
+    suite: &str,
+    seeds: Option<u64>,
+    speed_only: bool,
+    reference: bool,
+    references: &std::path::Path,
+    half: uavplan::bench::robust::Halves,
+) -> Result<i32, Failure> {
+    use uavplan::bench::robust;
+    match (suite, reference) {
+        ("robust", true) => {
+            let n = robust::extend_references(references, robust::FAMILY, half)?;
+            emit(&format!(
+                "{n} references computed into {}\n",
+                references.display()
+            ))?;
+        }
+        ("robust", false) => emit(&robust::run(references, seeds.unwrap_or(3), half)?)?,
+        _ => emit(&uavplan::bench::run(seeds.unwrap_or(20), speed_only))?,
+    }
+    Ok(0)
+}
+
 fn run(command: Command) -> Result<i32, Failure> {
     match command {
         Command::Plan(a) => uavplan::cli::plan_command(&a),
@@ -169,9 +206,14 @@ fn run(command: Command) -> Result<i32, Failure> {
         Command::Terrain {
             command: TerrainCommand::Info { file, crs },
         } => uavplan::cli::terrain_info(&file, crs.as_deref()),
-        Command::Bench { seeds, speed_only } => {
-            emit(&uavplan::bench::run(seeds, speed_only)).map(|()| 0)
-        }
+        Command::Bench {
+            seeds,
+            speed_only,
+            suite,
+            reference,
+            references,
+            half,
+        } => bench(&suite, seeds, speed_only, reference, &references, half),
         Command::Experiment(a) => uavplan::experiment::run(&a)
             .map(|()| 0)
             .map_err(Failure::Error),

@@ -7,6 +7,7 @@
 //! accumulator they share.
 
 mod checks;
+pub mod generate;
 pub mod limits;
 pub mod mission;
 pub mod planner;

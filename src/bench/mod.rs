@@ -1,5 +1,8 @@
 //! `uavplan bench`: speed and quality measurements on the bundled paper scenarios, written as
 //! Markdown (docs/benchmarks.md is this command's output). Timings are single-threaded wall clock.
+//! [`robust`] is the generated family (`--suite robust`).
+
+pub mod robust;
 
 use crate::cost::{auto_samples, PathProblem};
 use crate::optim::{Algorithm, NoObserver, Objective};
