@@ -8,6 +8,7 @@
 
 pub mod airspace;
 mod checks;
+pub mod generate;
 pub mod limits;
 pub mod mission;
 pub mod planner;
