@@ -17,6 +17,7 @@ pub mod api;
 pub mod bench;
 pub mod cli;
 pub mod cost;
+pub mod coverage;
 pub mod dem;
 pub mod energy;
 pub mod experiment;

@@ -1,0 +1,1 @@
+//! Terrain following (next step).
