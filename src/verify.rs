@@ -71,12 +71,31 @@ impl Probe<'_> {
 
 /// Verifies the polyline `pts` for `mission` over `terrain`.
 pub fn verify_polyline(terrain: &dyn Terrain, mission: &Mission, pts: &[[f64; 3]]) -> Verification {
+    verify_band(
+        terrain,
+        pts,
+        mission.min_clearance_m(),
+        mission.max_agl_m(),
+        CHECK_BUDGET,
+    )
+}
+
+/// Verifies that `pts` stays at least `clearance` and (when given) at most `ceiling` metres above the
+/// exact terrain everywhere, spending at most `budget` terrain evaluations (the same certificate as
+/// [`verify_polyline`]; coverage uses it for the spray band `agl_m ± agl_tolerance_m`).
+pub fn verify_band(
+    terrain: &dyn Terrain,
+    pts: &[[f64; 3]],
+    clearance: f64,
+    ceiling: Option<f64>,
+    budget: u64,
+) -> Verification {
     let e = terrain.extent();
     let inside_box = pts.iter().all(|p| e.contains(*p));
     let mut probe = Probe {
         terrain,
-        clearance: mission.min_clearance_m(),
-        ceiling: mission.max_agl_m(),
+        clearance,
+        ceiling,
         checks: 0,
         min_agl: f64::INFINITY,
         max_agl: f64::NEG_INFINITY,
@@ -126,7 +145,7 @@ pub fn verify_polyline(terrain: &dyn Terrain, mission: &Mission, pts: &[[f64; 3]
             if lb_clear >= -TOLERANCE_M && lb_ceil >= -TOLERANCE_M {
                 continue;
             }
-            if probe.checks >= CHECK_BUDGET || width < 1e-12 {
+            if probe.checks >= budget || width < 1e-12 {
                 feasible = false;
                 first_violation.get_or_insert(lerp(&a, &b, (s0 + s1) / 2.0));
                 continue;
