@@ -22,6 +22,29 @@ impl Mission {
         min_clearance_m: f64,
         max_agl_m: Option<f64>,
     ) -> Result<Self, Vec<FieldError>> {
+        Self::checked(terrain, start, goal, min_clearance_m, max_agl_m, false)
+    }
+
+    /// [`Mission::new`] for a mission that may end where it started (a coverage round trip: the
+    /// path goes through the field in between).
+    pub fn round_trip(
+        terrain: &dyn Terrain,
+        start: [f64; 3],
+        goal: [f64; 3],
+        min_clearance_m: f64,
+        max_agl_m: Option<f64>,
+    ) -> Result<Self, Vec<FieldError>> {
+        Self::checked(terrain, start, goal, min_clearance_m, max_agl_m, true)
+    }
+
+    fn checked(
+        terrain: &dyn Terrain,
+        start: [f64; 3],
+        goal: [f64; 3],
+        min_clearance_m: f64,
+        max_agl_m: Option<f64>,
+        may_return: bool,
+    ) -> Result<Self, Vec<FieldError>> {
         let mut errs = Vec::new();
         let e = terrain.extent();
         if !(min_clearance_m.is_finite() && (0.0..=e.z).contains(&min_clearance_m)) {
@@ -94,7 +117,7 @@ impl Mission {
                 + (goal[1] - start[1]).powi(2)
                 + (goal[2] - start[2]).powi(2))
             .sqrt();
-            if d < 1e-6 {
+            if d < 1e-6 && !may_return {
                 errs.push(FieldError::new(
                     "#/mission/goal",
                     "goal equals start: nothing to plan",

@@ -11,6 +11,7 @@
 //! verified on the exact terrain ([`crate::verify`]); the shortest verified-feasible one is returned.
 //! With the `paper` pipeline only the optimizer's best is a candidate, so its verdict is reported as it is.
 
+pub mod coverage;
 pub mod polish;
 pub mod route;
 
@@ -107,6 +108,12 @@ pub struct PlanResult {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(value_type = Option<Object>)]
     pub frame: Option<crate::dem::Frame>,
+    /// Coverage missions: what each waypoint range is (`transit`, `approach`, `spray`, `turn`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub segments: Option<Vec<coverage::Segment>>,
+    /// Coverage missions: the measured coverage and AGL band.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coverage: Option<coverage::CoverageReport>,
 }
 
 /// `waypoints_wgs84` and `frame` of a plan over a stored terrain (None, None otherwise).
@@ -180,6 +187,9 @@ fn field_error(spec: &PlanSpec, field: &crate::terrain::Grid) -> f64 {
 /// Runs the pipeline. `obs` sees the optimizer's iterations; `cancel` stops the optimizer within one
 /// iteration (the best path so far is still polished, verified and returned).
 pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> PlanResult {
+    if let Some(c) = &spec.coverage {
+        return coverage::plan_coverage(spec, c, obs, cancel);
+    }
     let t0 = Instant::now();
     let cfg = &spec.planner;
     let field = spec.terrain.fast_field();
@@ -348,6 +358,8 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     PlanResult {
         waypoints_wgs84,
         frame,
+        segments: None,
+        coverage: None,
         cost: problem.terms(&c.x),
         control_points: codec.polygon(&c.x),
         straight_line_m: dist(&s, &g),

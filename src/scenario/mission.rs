@@ -126,8 +126,15 @@ pub struct MissionDto {
     /// Start: `[x, y, z]` (m, local frame: x east, y north, z up), or `{"lon", "lat", "alt_m" | "agl_m"}`
     /// over a geo-referenced terrain.
     pub start: MissionPoint,
-    /// Goal, in the same forms as `start`.
-    pub goal: MissionPoint,
+    /// Goal, in the same forms as `start`; required unless `coverage` is given.
+    #[serde(default)]
+    pub goal: Option<MissionPoint>,
+    /// With `coverage`: where the mission ends (default: `goal`, else back at `start`).
+    #[serde(default)]
+    pub end: Option<MissionPoint>,
+    /// A field to spray between `start` and the end ([`super::coverage::CoverageDto`]).
+    #[serde(default)]
+    pub coverage: Option<super::coverage::CoverageDto>,
     /// Required clearance above terrain along the whole flown polyline (m). Default **0**, as in the
     /// paper: a real operator should set a margin (e.g. 10–30 m).
     #[serde(default)]
@@ -146,8 +153,33 @@ impl MissionDto {
     pub(crate) fn parse(&self, terrain: &TerrainModel, errs: &mut Errors) -> Option<Mission> {
         let clearance = self.min_clearance_m.unwrap_or(0.0);
         let start = self.start.local("#/mission/start", terrain, errs);
-        let goal = self.goal.local("#/mission/goal", terrain, errs);
-        match Mission::new(terrain, start?, goal?, clearance, self.max_agl_m) {
+        let coverage = self.coverage.is_some();
+        let (ptr, goal) = match (coverage, self.end, self.goal) {
+            (true, Some(end), _) => ("#/mission/end", Some(end)),
+            (true, None, g) => ("#/mission/goal", g.or(Some(self.start))),
+            (false, Some(_), _) => {
+                errs.push(
+                    "#/mission/end",
+                    "end is only for coverage missions (mission.coverage); use goal",
+                );
+                return None;
+            }
+            (false, None, g) => ("#/mission/goal", g),
+        };
+        let Some(goal) = goal else {
+            errs.push(
+                "#/mission/goal",
+                "goal is required unless mission.coverage is given",
+            );
+            return None;
+        };
+        let goal = goal.local(ptr, terrain, errs);
+        let built = if coverage {
+            Mission::round_trip(terrain, start?, goal?, clearance, self.max_agl_m)
+        } else {
+            Mission::new(terrain, start?, goal?, clearance, self.max_agl_m)
+        };
+        match built {
             Ok(m) => Some(m),
             Err(es) => {
                 errs.list.extend(es);

@@ -7,6 +7,7 @@
 //! accumulator they share.
 
 mod checks;
+pub mod coverage;
 pub mod limits;
 pub mod mission;
 pub mod planner;
@@ -79,6 +80,8 @@ pub struct PlanSpec {
     pub weights: CostWeights,
     /// Planner.
     pub planner: PlannerConfig,
+    /// A field to cover between start and goal (`mission.coverage`).
+    pub coverage: Option<coverage::CoverageSpec>,
 }
 
 /// Why a request was refused.
@@ -130,6 +133,10 @@ impl PlanRequest {
         let mission = terrain
             .as_ref()
             .and_then(|t| self.mission.parse(t, &mut errs));
+        let coverage = match (&terrain, &self.mission.coverage) {
+            (Some(t), Some(c)) => c.parse(t, &mut errs),
+            _ => None,
+        };
         match (terrain, mission, planner) {
             (Some(terrain), Some(mission), Some(planner)) if errs.list.is_empty() => Ok(PlanSpec {
                 name: self.name.clone(),
@@ -139,6 +146,7 @@ impl PlanRequest {
                 vehicle,
                 weights,
                 planner,
+                coverage,
             }),
             _ => Err(Rejection {
                 limit_exceeded: errs.limit_exceeded,

@@ -127,7 +127,7 @@ mod properties {
                 name: None,
                 description: None,
                 terrain: TerrainDto::Peaks { size, peaks: vec![PeakDto { center: peak.0, height: peak.1, spread: peak.2 }] },
-                mission: MissionDto { start: start.into(), goal: goal.into(), min_clearance_m: clearance, max_agl_m: agl, origin: None },
+                mission: MissionDto { start: start.into(), goal: Some(goal.into()), end: None, coverage: None, min_clearance_m: clearance, max_agl_m: agl, origin: None },
                 planner: Some(PlannerDto { population, iterations, control_points, max_duration_s: duration, waypoint_spacing_m: spacing, ..Default::default() }),
                 vehicle: Some(Vehicle { speed_mps: speed, ..Vehicle::default() }),
                 cost: Some(CostDto { energy_weight: energy, penalty: None }),
@@ -153,7 +153,7 @@ mod properties {
                 name: None,
                 description: None,
                 terrain: TerrainDto::Grid { cell_size_m: cell, max_altitude_m: top, heights: rows },
-                mission: MissionDto { start: [0.0, 0.0, 1.0].into(), goal: [1.0, 1.0, 1.0].into(), min_clearance_m: None, max_agl_m: None, origin: None },
+                mission: MissionDto { start: [0.0, 0.0, 1.0].into(), goal: Some([1.0, 1.0, 1.0].into()), end: None, coverage: None, min_clearance_m: None, max_agl_m: None, origin: None },
                 planner: None,
                 vehicle: None,
                 cost: None,
@@ -162,5 +162,88 @@ mod properties {
                 prop_assert!(r.errors.iter().all(|e| e.pointer.starts_with("#/")));
             }
         }
+    }
+}
+
+mod coverage {
+    use super::super::*;
+
+    fn ridge() -> PlanRequest {
+        parse_request(include_str!("../../examples/scenarios/coverage-ridge.json")).unwrap()
+    }
+
+    fn pointers(r: &PlanRequest) -> Vec<String> {
+        r.into_spec(&Limits::default())
+            .unwrap_err()
+            .errors
+            .into_iter()
+            .map(|e| e.pointer)
+            .collect()
+    }
+
+    #[test]
+    fn the_coverage_example_parses_into_a_round_trip_with_a_field_and_an_exclusion() {
+        let spec = ridge().into_spec(&Limits::default()).unwrap();
+        assert_eq!(spec.mission.start(), spec.mission.goal());
+        let c = spec.coverage.unwrap();
+        assert_eq!(c.region.holes().len(), 1);
+        assert_eq!(c.region.area(), 78_400.0 - 1_600.0);
+        assert_eq!((c.band.agl_m, c.band.tolerance_m), (3.0, 0.5));
+    }
+
+    #[test]
+    fn a_self_crossing_field_and_an_exclusion_outside_it_are_named_by_pointer() {
+        let mut r = ridge();
+        let c = r.mission.coverage.as_mut().unwrap();
+        c.field = coverage::PolygonDto::Local(vec![
+            [200.0, 200.0],
+            [500.0, 500.0],
+            [500.0, 200.0],
+            [200.0, 500.0],
+        ]);
+        let p = pointers(&r);
+        assert_eq!(p.len(), 1);
+        assert!(p[0].starts_with("#/mission/coverage/field/"), "{p:?}");
+        let mut r = ridge();
+        let c = r.mission.coverage.as_mut().unwrap();
+        c.exclusions = vec![coverage::PolygonDto::Local(vec![
+            [10.0, 10.0],
+            [20.0, 10.0],
+            [20.0, 20.0],
+        ])];
+        assert_eq!(pointers(&r), vec!["#/mission/coverage/exclusions/0/0"]);
+    }
+
+    #[test]
+    fn bad_numbers_and_vertices_outside_the_terrain_name_each_field() {
+        let mut r = ridge();
+        let c = r.mission.coverage.as_mut().unwrap();
+        c.swath_width_m = 0.0;
+        c.agl_tolerance_m = Some(5.0);
+        c.overlap = Some(1.0);
+        c.field = coverage::PolygonDto::Local(vec![[200.0, 200.0], [700.0, 230.0], [540.0, 520.0]]);
+        let p = pointers(&r);
+        for want in ["swath_width_m", "agl_tolerance_m", "overlap", "field/1"] {
+            assert!(
+                p.contains(&format!("#/mission/coverage/{want}")),
+                "{want}: {p:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_geographic_field_needs_a_georeferenced_terrain_and_a_goal_is_needed_without_coverage() {
+        let mut r = ridge();
+        r.mission.coverage.as_mut().unwrap().field = coverage::PolygonDto::Geo(vec![
+                coverage::LonLat {
+                    lon: 5.0,
+                    lat: 52.0
+                };
+                3
+            ]);
+        assert_eq!(pointers(&r), vec!["#/mission/coverage/field/0"]);
+        let mut r = ridge();
+        r.mission.coverage = None;
+        assert_eq!(pointers(&r), vec!["#/mission/goal"]);
     }
 }
