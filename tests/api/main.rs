@@ -2,6 +2,7 @@
 
 mod auth;
 mod cli;
+mod coverage;
 mod durability;
 mod errors;
 mod events;
