@@ -240,6 +240,7 @@ fn run(command: Command) -> Result<i32, Failure> {
             reference,
             references,
             half,
+            ..
         } => bench(&suite, seeds, speed_only, reference, &references, half),
         Command::Experiment(a) => uavplan::experiment::run(&a)
             .map(|()| 0)

@@ -11,6 +11,7 @@
 //! verified on the exact terrain ([`crate::verify`]); the shortest verified-feasible one is returned.
 //! With the `paper` pipeline only the optimizer's best is a candidate, so its verdict is reported as it is.
 
+pub mod coverage;
 pub mod polish;
 pub mod route;
 pub mod via;
@@ -118,6 +119,12 @@ pub struct PlanResult {
     /// `MAX_VIA_TURN_DEG` = 45 when feasible).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub via_turn_deg: Vec<f64>,
+    /// Coverage missions: what each waypoint range is (`transit`, `approach`, `spray`, `turn`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub segments: Option<Vec<coverage::Segment>>,
+    /// Coverage missions: the measured coverage and AGL band.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coverage: Option<coverage::CoverageReport>,
 }
 
 /// `waypoints_wgs84` and `frame` of a plan over a stored terrain (None, None otherwise).
@@ -193,6 +200,9 @@ fn field_error(spec: &PlanSpec, field: &crate::terrain::Grid) -> f64 {
 /// optimizer's iterations; `cancel` stops the optimizer within one iteration (the best path so far
 /// is still polished, verified and returned).
 pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> PlanResult {
+    if let Some(c) = &spec.coverage {
+        return coverage::plan_coverage(spec, c, obs, cancel);
+    }
     if spec.via.is_empty() {
         plan_leg(spec, obs, cancel)
     } else {
@@ -379,6 +389,8 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         via_turn_deg: Vec::new(),
         waypoints_wgs84,
         frame,
+        segments: None,
+        coverage: None,
         cost: problem.terms(&c.x),
         control_points: codec.polygon(&c.x),
         straight_line_m: dist(&s, &g),

@@ -161,6 +161,8 @@ fn join(spec: &PlanSpec, pts: &[[f64; 3]], legs: Vec<PlanResult>, t0: Instant) -
         frame,
         infeasible_reason: reason,
         via_turn_deg,
+        segments: None,
+        coverage: None,
         waypoints,
     }
 }

@@ -141,6 +141,11 @@ pub(crate) struct Parsed {
 }
 
 impl AirspaceDto {
+    /// Whether it names no zone at all.
+    pub fn is_empty(&self) -> bool {
+        self.no_fly.is_empty() && self.geojson.is_none()
+    }
+
     /// The validated zones over `terrain`, or None with the problems in `errs`.
     pub(crate) fn parse(&self, terrain: &TerrainModel, errs: &mut Errors) -> Option<Parsed> {
         let before = errs.len();

@@ -98,6 +98,10 @@ impl Generated {
                 vehicle: Default::default(),
                 weights: Default::default(),
                 planner,
+                airspace: Default::default(),
+                via: Vec::new(),
+                joints: Default::default(),
+                coverage: None,
             }),
             _ => Err(Rejection {
                 limit_exceeded: errs.limit_exceeded,

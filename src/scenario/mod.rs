@@ -8,6 +8,7 @@
 
 pub mod airspace;
 mod checks;
+pub mod coverage;
 pub mod generate;
 pub mod limits;
 pub mod mission;
@@ -92,6 +93,8 @@ pub struct PlanSpec {
     pub via: Vec<[f64; 3]>,
     /// Tangent constraints at the ends when this spec is one leg of a via mission (none otherwise).
     pub joints: crate::via::Joints,
+    /// A field to cover between start and goal (`mission.coverage`).
+    pub coverage: Option<coverage::CoverageSpec>,
 }
 
 /// Why a request was refused.
@@ -171,6 +174,26 @@ impl PlanRequest {
             named.push(("#/mission/goal".to_string(), m.goal()));
             z.check_points(&named, &mut errs);
         }
+        let coverage = match (&terrain, &self.mission.coverage) {
+            (Some(t), Some(c)) => c.parse(t, &mut errs),
+            _ => None,
+        };
+        if self.mission.coverage.is_some() {
+            // The coverage legs are not checked against zones yet: refuse rather than return a
+            // `feasible: true` that was never proven against them.
+            if self.airspace.as_ref().is_some_and(|a| !a.is_empty()) {
+                errs.push(
+                    "#/airspace",
+                    "no-fly zones are not supported with mission.coverage yet (plan the transit legs as separate requests)",
+                );
+            }
+            if !self.mission.via.is_empty() {
+                errs.push(
+                    "#/mission/via",
+                    "via points cannot be combined with mission.coverage",
+                );
+            }
+        }
         match (terrain, mission, planner, zones, via) {
             (Some(terrain), Some(mission), Some(planner), Some(zones), Some(via))
                 if errs.list.is_empty() =>
@@ -186,6 +209,7 @@ impl PlanRequest {
                     vehicle,
                     weights,
                     planner,
+                    coverage,
                 })
             }
             _ => Err(Rejection {

@@ -3,6 +3,7 @@
 mod airspace;
 mod auth;
 mod cli;
+mod coverage;
 mod durability;
 mod errors;
 mod events;
