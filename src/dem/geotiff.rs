@@ -50,21 +50,22 @@ pub(crate) fn read(bytes: &[u8], limits: &Limits) -> Result<RawDem, DemError> {
     let point = key(&keys, GT_RASTER_TYPE) == Some(RASTER_PIXEL_IS_POINT);
     let (first_centre, step) = georef(&mut d, point)?;
     let mut nodata_value = nodata(&mut d)?;
-    let image = d.read_image().map_err(|e| {
-        let tiled = matches!(d.get_chunk_type(), tiff::decoder::ChunkType::Tile);
-        match e.to_string() {
-            m if tiled && m.contains("lzw end code") => DemError::Tiff(format!(
-                "{m}: LZW tiles cut by the raster's edge are not decoded by the tiff crate 0.11 \
-                 (image-rs/image-tiff#395); re-save with DEFLATE, or with strips"
-            )),
-            _ => tiff_err(e),
-        }
-    })?;
-    if matches!(image, DecodingResult::F32(_)) {
+    let (f32_samples, heights) = match d.read_image() {
+        Ok(image) => (matches!(image, DecodingResult::F32(_)), samples(image)),
+        Err(e) if lzw_refused(&mut d, &e) => (
+            d.find_tag_unsigned::<u16>(Tag::SampleFormat).ok().flatten() == Some(3)
+                && d.find_tag_unsigned::<u16>(Tag::BitsPerSample)
+                    .ok()
+                    .flatten()
+                    == Some(32),
+            super::lzw_tiles::read(bytes, limits.max_terrain_nodes)?,
+        ),
+        Err(e) => return Err(tiff_err(e)),
+    };
+    if f32_samples {
         // GDAL compares nodata in the band's type: the f32 nearest to the tag's decimal text.
         nodata_value = nodata_value.map(|v| v as f32 as f64);
     }
-    let heights = samples(image);
     let (rows, cols) = (h as usize, w as usize);
     if heights.len() != rows * cols {
         return Err(DemError::Tiff(format!(
@@ -81,6 +82,14 @@ pub(crate) fn read(bytes: &[u8], limits: &Limits) -> Result<RawDem, DemError> {
         heights,
         nodata_value,
     })
+}
+
+/// Whether the tiff crate refused LZW tiles it cannot decode (image-rs/image-tiff#395), which
+/// [`super::lzw_tiles`] reads instead.
+fn lzw_refused(d: &mut Dec, e: &tiff::TiffError) -> bool {
+    let lzw = d.find_tag_unsigned::<u16>(Tag::Compression).ok().flatten() == Some(5);
+    let tiled = matches!(d.get_chunk_type(), tiff::decoder::ChunkType::Tile);
+    lzw && tiled && e.to_string().contains("lzw end code")
 }
 
 /// The GeoKey directory as `(key, value)` pairs of the keys stored inline (all the ones read here).

@@ -16,6 +16,7 @@
 pub mod ascii;
 pub mod crs;
 pub mod geotiff;
+mod lzw_tiles;
 
 use serde::Serialize;
 use sha2::{Digest, Sha256};

@@ -349,3 +349,19 @@ proptest! {
         any_result(&b);
     }
 }
+
+#[test]
+fn gdal_lzw_tiles_cut_by_the_raster_edge_read_exactly_as_gdal_reads_them() {
+    // tests/api/fixtures/README.md: GDAL-written, 53 × 37 Int32, LZW + horizontal predictor,
+    // 16 × 16 tiles; tiff 0.11 refuses its edge tiles (image-rs/image-tiff#395), lzw_tiles reads
+    // them. Expected values read by rasterio 1.4.4 (GDAL 3.10).
+    let d = read(include_bytes!(
+        "../../tests/api/fixtures/lzw-cut-tiles-int32.tif"
+    ))
+    .unwrap();
+    assert_eq!((d.rows, d.cols), (37, 53));
+    assert_eq!(d.node(0, 0), Some(800.0));
+    assert_eq!(d.node(36, 52), Some(821.0));
+    assert_eq!(d.node(20, 50), Some(783.0));
+    assert_eq!(d.heights.iter().sum::<f64>(), 1_569_573.0);
+}

@@ -214,9 +214,9 @@ async fn a_stored_terrain_is_drawn_with_contours_over_its_own_heights_and_its_no
 }
 
 #[tokio::test]
-async fn a_tiled_lzw_geotiff_with_cut_edge_tiles_is_a_422_that_names_the_limitation_and_the_way_out(
-) {
-    // tests/api/fixtures/README.md: written by GDAL; tiff 0.11 cannot decode its edge tiles
+async fn a_tiled_lzw_geotiff_with_cut_edge_tiles_uploads_with_gdals_heights() {
+    // tests/api/fixtures/README.md: written by GDAL; tiff 0.11 refuses its edge tiles
+    // (image-rs/image-tiff#395), which src/dem/lzw_tiles.rs decodes instead
     let file = include_bytes!("fixtures/lzw-cut-tiles-int32.tif");
     let app = spawn().await;
     let r = app
@@ -227,17 +227,15 @@ async fn a_tiled_lzw_geotiff_with_cut_edge_tiles_is_a_422_that_names_the_limitat
         .send()
         .await
         .unwrap();
-    assert_eq!(r.status(), 422);
-    assert_eq!(r.headers()["content-type"], "application/problem+json");
-    let p: Value = r.json().await.unwrap();
-    let detail = p["detail"].as_str().unwrap();
-    assert!(detail.contains("image-rs/image-tiff#395"), "{p}");
-    assert!(
-        detail.contains("re-save with DEFLATE, or with strips"),
-        "{p}"
+    assert_eq!(r.status(), 201);
+    let m: Value = r.json().await.unwrap();
+    assert_eq!(
+        (m["rows"].as_u64(), m["cols"].as_u64()),
+        (Some(37), Some(53))
     );
-    let (_, list) = app.get_json("/v1/terrains").await;
-    assert_eq!(list["terrains"], json!([]), "nothing was stored");
+    // rasterio reads min 754, max 843
+    assert_eq!(m["height_range_m"], json!([754.0, 843.0]), "{m}");
+    assert_eq!(m["crs"], "EPSG:32632");
 }
 
 /// A local ASCII grid of `n` × `n` heights written with 6 decimals (≈ 11 bytes a node), `k` making

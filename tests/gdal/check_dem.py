@@ -73,6 +73,8 @@ def write(path, c):
         profile.update(tiled=True, blockxsize=b, blockysize=b)
     if c.get("bigtiff"):
         profile["BIGTIFF"] = "YES"
+    if c.get("endianness"):
+        profile["ENDIANNESS"] = c["endianness"]
     with rasterio.open(path, "w", **profile) as dst:
         if c.get("point"):
             dst.update_tags(AREA_OR_POINT="Point")
@@ -204,9 +206,6 @@ def cases():
             for pred in preds:
                 k += 1
                 c = dict(UTM, dtype=dtype, compress=compress, predictor=pred, tiled=k % 2 == 1)
-                if c["tiled"] and compress == "lzw":
-                    # whole tiles only: see lzw_partial_tiles
-                    c.update(rows=48, cols=64)
                 yield f"{dtype}-{compress or 'none'}-pred{pred or 1}-{'tiled' if k % 2 else 'strips'}", c
     yield "bigtiff-float32-deflate-tiled", dict(UTM, dtype="float32", compress="deflate", predictor=3,
                                                 tiled=True, bigtiff=True)
@@ -233,18 +232,18 @@ def check_ascii(base_path, name):
 
 
 def lzw_partial_tiles():
-    """Known limitation of tiff 0.11 (image-rs/image-tiff#395): LZW tiles cut by the raster edge.
-    Passes when the file reads exactly or is refused with the error that names the limitation."""
-    for dtype in ("uint16", "int32", "float32"):
-        path = os.path.join(TMP, f"lzw-partial-{dtype}.tif")
-        write(path, dict(UTM, dtype=dtype, compress="lzw", predictor=2, tiled=True))
-        out = subprocess.run([PROBE, path], capture_output=True, text=True)
-        if out.returncode == 0:
-            check_file(f"lzw-partial-tiles-{dtype}", path)
-        else:
-            print(f"known limitation: {dtype} LZW partial tiles: {out.stdout.strip()}")
-            check(f"lzw-partial-tiles-{dtype}: refused naming the limitation",
-                  out.returncode == 2 and "image-tiff#395" in out.stdout, out.stdout + out.stderr)
+    """LZW tiles cut by the raster edge, which tiff 0.11 refuses (image-rs/image-tiff#395) and
+    src/dem/lzw_tiles.rs decodes instead: every sample type and predictor, both byte orders, must
+    read exactly as GDAL reads them."""
+    for dtype in ("int16", "uint16", "int32", "float32", "float64"):
+        preds = (1, 2, 3) if dtype.startswith("float") else (1, 2)
+        for pred in preds:
+            for order in ("LITTLE", "BIG"):
+                name = f"lzw-partial-tiles-{dtype}-pred{pred}-{order.lower()}"
+                path = os.path.join(TMP, name + ".tif")
+                write(path, dict(UTM, dtype=dtype, compress="lzw", predictor=pred, tiled=True,
+                                 endianness=order))
+                check_file(name, path)
 
 
 def check_refusals():

@@ -234,7 +234,10 @@ pub async fn delete(
         (status = 200, description = "The same Idempotency-Key and request again: the existing job", body = JobView),
         (status = 404, description = "No such job (or another tenant's)", body = Problem, content_type = "application/problem+json"),
         (status = 409, description = "The job has no finished path to replan from", body = Problem, content_type = "application/problem+json"),
+        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
+        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
         (status = 422, description = "Invalid `from` or zones, or a limit exceeded, with `errors`", body = Problem, content_type = "application/problem+json"),
+        (status = 429, description = "Submit rate per client exceeded (see Retry-After)", body = Problem, content_type = "application/problem+json"),
         (status = 503, description = "Queue full or shutting down (see Retry-After)", body = Problem, content_type = "application/problem+json"),
     ))]
 pub async fn replan(
