@@ -164,7 +164,9 @@ async fn event_ids_of_a_long_job_strictly_increase_and_nothing_follows_the_resul
 #[tokio::test]
 async fn a_reconnect_mid_run_gets_only_later_events_and_the_terminal_one() {
     let app = spawn().await;
-    let id = submit_id(&app, &s4(3000)).await;
+    // Long enough to be still running after three progress events (≥ 1 s at 2 Hz) and the pause
+    // below on a fast quiet core: 3000 iterations (1.4 s there) ended before the reconnect.
+    let id = submit_id(&app, &s4(10000)).await;
     let (_, r) = SseReader::open(&app.base, &id, None).await;
     let mut r = r.unwrap();
     let mut first = Vec::new();
