@@ -194,6 +194,22 @@ mod coverage {
     }
 
     #[test]
+    fn coverage_with_no_fly_zones_or_via_points_is_refused_until_its_legs_are_checked_against_zones(
+    ) {
+        let text = include_str!("../../examples/scenarios/coverage-ridge.json");
+        let mut v: serde_json::Value = serde_json::from_str(text).unwrap();
+        v["airspace"] = serde_json::json!({"no_fly": [
+            {"kind": "cylinder", "center": [100, 100], "radius_m": 5}]});
+        v["mission"]["via"] = serde_json::json!([[60, 60, 40]]);
+        let r = parse_request(&v.to_string()).unwrap();
+        let p = pointers(&r);
+        assert!(p.contains(&"#/airspace".to_string()), "{p:?}");
+        assert!(p.contains(&"#/mission/via".to_string()), "{p:?}");
+        // without them the same request plans
+        assert!(ridge().into_spec(&Limits::default()).is_ok());
+    }
+
+    #[test]
     fn a_self_crossing_field_and_an_exclusion_outside_it_are_named_by_pointer() {
         let mut r = ridge();
         let c = r.mission.coverage.as_mut().unwrap();
