@@ -81,11 +81,17 @@ fn cross(a: P2, b: P2) -> f64 {
     a[0] * b[1] - a[1] * b[0]
 }
 fn norm(a: P2) -> f64 {
-    a[0].hypot(a[1])
+    // not `hypot`: a libm call 5× the cost, for overflow safety metres do not need
+    dot(a, a).sqrt()
 }
 
 /// Distance from `p` to the segment `a–b`.
 pub fn dist_to_segment(p: P2, a: P2, b: P2) -> f64 {
+    dist2_to_segment(p, a, b).sqrt()
+}
+
+/// Squared distance from `p` to the segment `a–b`.
+fn dist2_to_segment(p: P2, a: P2, b: P2) -> f64 {
     let (d, w) = (sub(b, a), sub(p, a));
     let l2 = dot(d, d);
     let t = if l2 > 0.0 {
@@ -93,7 +99,8 @@ pub fn dist_to_segment(p: P2, a: P2, b: P2) -> f64 {
     } else {
         0.0
     };
-    norm(sub(p, [a[0] + t * d[0], a[1] + t * d[1]]))
+    let e = sub(p, [a[0] + t * d[0], a[1] + t * d[1]]);
+    dot(e, e)
 }
 
 /// The edges `(v[i], v[i+1])` of a closed polygon.
@@ -118,8 +125,9 @@ fn crossing_inside(p: P2, v: &[P2]) -> bool {
 /// Signed distance to a polygon's boundary: negative inside, positive outside, 0 on it.
 pub fn polygon_signed_distance(p: P2, v: &[P2]) -> f64 {
     let d = edges(v)
-        .map(|(a, b)| dist_to_segment(p, a, b))
-        .fold(f64::INFINITY, f64::min);
+        .map(|(a, b)| dist2_to_segment(p, a, b))
+        .fold(f64::INFINITY, f64::min)
+        .sqrt();
     if d > 0.0 && crossing_inside(p, v) {
         -d
     } else {
@@ -149,10 +157,32 @@ impl Zone {
 
     /// How deep `p` is inside the zone grown by `margin` in every direction (> 0: inside), as the
     /// smallest of the horizontal and the two vertical depths: the cheapest way out. Used by the cost.
+    ///
+    /// The hot path of the cost (every curve sample × every zone): the height band is tested first
+    /// (a sample over the ceiling or under the floor needs no horizontal distance), then a
+    /// polygon's bounding box (a sample beyond it grown by buffer + margin is outside); only a
+    /// sample near the zone pays for the distance. Outside, the value is negative but not always
+    /// minus the distance.
     pub fn depth(&self, p: [f64; 3], margin: f64) -> f64 {
-        (self.depth_xy([p[0], p[1]]) + margin)
-            .min(p[2] - self.floor + margin)
-            .min(self.ceiling - p[2] + margin)
+        let vertical = (p[2] - self.floor).min(self.ceiling - p[2]) + margin;
+        if vertical <= 0.0 {
+            return vertical;
+        }
+        if let Shape::Polygon { vertices } = &self.shape {
+            // beyond the vertices' box grown by buffer + margin the polygon is farther than that
+            let mut gap = [f64::INFINITY; 4];
+            for v in vertices {
+                gap[0] = gap[0].min(v[0] - p[0]);
+                gap[1] = gap[1].min(p[0] - v[0]);
+                gap[2] = gap[2].min(v[1] - p[1]);
+                gap[3] = gap[3].min(p[1] - v[1]);
+            }
+            let out = gap.iter().fold(f64::NEG_INFINITY, |a, &g| a.max(g)) - self.buffer - margin;
+            if out > 0.0 {
+                return -out;
+            }
+        }
+        (self.depth_xy([p[0], p[1]]) + margin).min(vertical)
     }
 
     /// True when the zone spans every height of a box `[0, top]`: then nothing can fly over or under it.
