@@ -15,6 +15,7 @@ pub mod coverage;
 pub mod polish;
 pub mod route;
 pub mod via;
+mod warm;
 mod zones;
 
 use crate::cost::{auto_samples, CostTerms, PathProblem};
@@ -291,6 +292,14 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         }
     }
 
+    // (a') the warm start, first in the population and a polish start
+    let warm = (cfg.stages.route_seed && !walled)
+        .then(|| warm::seed(spec, &codec, problem.bounds()))
+        .flatten();
+    if let Some(x) = &warm {
+        initial.insert(0, x.clone());
+    }
+
     // (b) the algorithm
     let t = Instant::now();
     let mut opt = cfg.algorithm.build();
@@ -323,6 +332,7 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         if let Some(seed) = candidates.first() {
             starts.push(seed.x.clone());
         }
+        starts.extend(warm);
         let mut spent = 0u64;
         let mut polish_problem = problem.clone();
         let mut polished: Vec<Candidate> = Vec::new();

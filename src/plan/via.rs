@@ -42,6 +42,8 @@ fn leg(spec: &PlanSpec, pts: &[[f64; 3]], k: usize) -> PlanSpec {
     s.via.clear();
     s.joints = leg_joints(pts, k);
     s.planner.seed = spec.planner.seed.wrapping_add(k as u64);
+    s.planner.warm_start =
+        (spec.planner.warm_start.as_deref()).map(|w| super::warm::slice(w, pts[k], pts[k + 1]));
     s
 }
 

@@ -66,6 +66,13 @@ pub struct PlannerDto {
     pub samples: Option<u64>,
     /// Spacing of the returned waypoints along the curve (m, default 2).
     pub waypoint_spacing_m: Option<f64>,
+    /// A polyline from start to goal to start the search from (local `[x, y, z]`, 2 to
+    /// `max_waypoints` points; e.g. the rest of a previous path): with route seeding on (the default
+    /// pipeline) it joins the initial population and is a polish start. A replan fills it in with the rest of the old
+    /// path from `from`. It is only a seed: the result is verified like any other.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(value_type = Option<Vec<Vec<f64>>>)]
+    pub warm_start: Option<Vec<[f64; 3]>>,
 }
 
 /// Cost weighting.
@@ -110,6 +117,8 @@ pub struct PlannerConfig {
     pub stages: Stages,
     /// Waypoint spacing (m).
     pub waypoint_spacing_m: f64,
+    /// A polyline to seed the search with (`planner.warm_start`).
+    pub warm_start: Option<Vec<[f64; 3]>>,
 }
 
 impl PlannerDto {
@@ -158,6 +167,7 @@ impl PlannerDto {
         let spacing = self.waypoint_spacing_m.unwrap_or(DEFAULT_SPACING_M);
         let ptr = "#/planner/waypoint_spacing_m";
         errs.finite_in(ptr, spacing, 0.01, 1e6, "waypoint_spacing_m");
+        self.check_warm_start(limits, errs);
         let on = pipeline == PipelineDto::Default;
         (errs.len() == before).then_some(PlannerConfig {
             algorithm: algorithm?,
@@ -173,7 +183,25 @@ impl PlannerDto {
                 polish: self.polish.unwrap_or(on),
             },
             waypoint_spacing_m: spacing,
+            warm_start: self.warm_start.clone(),
         })
+    }
+
+    fn check_warm_start(&self, limits: &Limits, errs: &mut Errors) {
+        let Some(w) = &self.warm_start else { return };
+        let ptr = "#/planner/warm_start";
+        if w.len() < 2 {
+            errs.push(ptr, "warm_start needs at least 2 points");
+        } else if w.len() as u64 > limits.max_waypoints {
+            errs.limit(
+                ptr,
+                format!(
+                    "warm_start has {} points; max_waypoints = {}",
+                    w.len(),
+                    limits.max_waypoints
+                ),
+            );
+        }
     }
 
     fn algorithm_spec(&self, errs: &mut Errors) -> Option<AlgorithmSpec> {
