@@ -92,9 +92,8 @@ impl Joints {
     }
 }
 
-/// How many of the via points (vertices of `waypoints`, in order) lie before the point of the
-/// polyline nearest to `from`: the via points a vehicle at `from` has passed.
-pub fn passed(waypoints: &[[f64; 3]], via: &[[f64; 3]], from: [f64; 3]) -> usize {
+/// Where the point of the polyline nearest to `from` is, as segment index + fraction.
+fn position_along(waypoints: &[[f64; 3]], from: [f64; 3]) -> f64 {
     let near = |p: [f64; 3], a: [f64; 3], b: [f64; 3]| {
         let (d, w) = (sub(b, a), sub(p, a));
         let l2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
@@ -106,14 +105,31 @@ pub fn passed(waypoints: &[[f64; 3]], via: &[[f64; 3]], from: [f64; 3]) -> usize
         let q = [a[0] + t * d[0], a[1] + t * d[1], a[2] + t * d[2]];
         (crate::geom::dist(&p, &q), t)
     };
-    // position along the polyline as (segment index + fraction)
-    let at = (0..waypoints.len().saturating_sub(1))
+    (0..waypoints.len().saturating_sub(1))
         .map(|i| {
             let (d, t) = near(from, waypoints[i], waypoints[i + 1]);
             (d, i as f64 + t)
         })
         .min_by(|a, b| a.0.total_cmp(&b.0))
-        .map_or(0.0, |x| x.1);
+        .map_or(0.0, |x| x.1)
+}
+
+/// What is left of the polyline for a vehicle at `from`: `from`, then the vertices after the point
+/// nearest to it (a replan's warm start).
+pub fn rest(waypoints: &[[f64; 3]], from: [f64; 3]) -> Vec<[f64; 3]> {
+    let seg = position_along(waypoints, from).floor() as usize;
+    let mut out = vec![from];
+    out.extend(waypoints.iter().skip(seg + 1));
+    if out.len() < 2 {
+        out.extend(waypoints.last());
+    }
+    out
+}
+
+/// How many of the via points (vertices of `waypoints`, in order) lie before the point of the
+/// polyline nearest to `from`: the via points a vehicle at `from` has passed.
+pub fn passed(waypoints: &[[f64; 3]], via: &[[f64; 3]], from: [f64; 3]) -> usize {
+    let at = position_along(waypoints, from);
     via.iter()
         .filter(|v| {
             waypoints
@@ -153,5 +169,19 @@ mod tests {
         assert_eq!(passed(&w, &via, [5.0, 1.0, 0.0]), 0);
         assert_eq!(passed(&w, &via, [12.0, -1.0, 0.0]), 1);
         assert_eq!(passed(&w, &via, [29.0, 0.0, 3.0]), 2);
+    }
+
+    #[test]
+    fn the_rest_of_a_path_starts_at_the_vehicle_and_keeps_the_vertices_ahead() {
+        let w = [[0.0, 0.0, 0.0], [10.0, 0.0, 0.0], [20.0, 0.0, 0.0]];
+        assert_eq!(
+            rest(&w, [12.0, 1.0, 0.0]),
+            vec![[12.0, 1.0, 0.0], [20.0, 0.0, 0.0]]
+        );
+        assert_eq!(rest(&w, [-3.0, 0.0, 0.0]), {
+            let mut v = vec![[-3.0, 0.0, 0.0]];
+            v.extend_from_slice(&w[1..]);
+            v
+        });
     }
 }

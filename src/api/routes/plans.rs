@@ -117,7 +117,20 @@ async fn enqueue(
     wait: Option<Duration>,
     pointer: impl Fn(&str) -> String,
 ) -> Result<Response, ApiError> {
-    let spec = parse(st, &req, &caller).await?.map_err(|mut r| {
+    let checked = parse(st, &req, &caller).await?.map(|spec| (req, spec));
+    queue(st, caller, headers, checked, wait, pointer).await
+}
+
+/// Queues a validated request (or answers its problems, pointers mapped by `pointer`).
+async fn queue(
+    st: &AppState,
+    caller: Caller,
+    headers: &HeaderMap,
+    checked: Result<(PlanRequest, crate::scenario::PlanSpec), crate::scenario::Rejection>,
+    wait: Option<Duration>,
+    pointer: impl Fn(&str) -> String,
+) -> Result<Response, ApiError> {
+    let (req, spec) = checked.map_err(|mut r| {
         for e in &mut r.errors {
             e.pointer = pointer(&e.pointer);
         }
@@ -247,7 +260,7 @@ pub async fn replan(
     headers: HeaderMap,
     ApiJson(body): ApiJson<crate::scenario::replan::ReplanRequest>,
 ) -> Result<Response, ApiError> {
-    use crate::scenario::replan::{body_pointer, replanned};
+    use crate::scenario::replan::{body_pointer, finish, replanned};
     let job = super::find(&st, &id, &caller).await?;
     let result = job.view().result.ok_or_else(|| {
         ApiError::Conflict(format!("job {id} has no finished path yet to replan from"))
@@ -258,14 +271,12 @@ pub async fn replan(
         .await?
         .ok_or_else(|| ApiError::NotFound(format!("no job {id}")))?;
     let old = crate::scenario::parse_request(&text).map_err(ApiError::Internal)?;
+    let all = replanned(&old, &body);
+    let parsed = parse(&st, &all, &caller).await?;
     let old_zones = job.spec.airspace.zones.len();
-    let map = move |p: &str| body_pointer(p, old_zones);
-    // where `from` is in the local frame: parse once with every via point, then drop the passed ones
-    let all = replanned(&old, &body, 0);
-    let passed = match parse(&st, &all, &caller).await? {
-        Ok(spec) => crate::via::passed(&result.waypoints, &job.spec.via, spec.mission.start()),
-        Err(_) => 0, // enqueue reports the problems
-    };
-    let req = replanned(&old, &body, passed);
-    enqueue(&st, caller, &headers, req, None, map).await
+    let checked = finish(all, parsed, &result.waypoints, &job.spec.via);
+    queue(&st, caller, &headers, checked, None, |p| {
+        body_pointer(p, old_zones)
+    })
+    .await
 }
