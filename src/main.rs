@@ -59,15 +59,18 @@ enum Command {
         #[arg(long, default_value_t = 5, requires = "dem")]
         runs: usize,
         /// `paper`: the bundled paper scenarios (docs/benchmarks.md's main tables); `robust`: the
-        /// generated family against its stored references.
-        #[arg(long, value_parser = ["paper", "robust"], default_value = "paper")]
+        /// generated family against its stored references; `airspace`: a no-fly zone across the
+        /// best route of each paper scenario against its stored reference, and replan latency.
+        #[arg(long, value_parser = ["paper", "robust", "airspace"], default_value = "paper")]
         suite: String,
-        /// With `--suite robust`: compute the missing references (resumable) instead of measuring.
+        /// With `--suite robust` or `airspace`: compute the missing references (resumable) instead
+        /// of measuring.
         #[arg(long)]
         reference: bool,
-        /// With `--suite robust`: the references file.
-        #[arg(long, default_value = "docs/results-robust/reference.jsonl")]
-        references: std::path::PathBuf,
+        /// With `--suite robust` or `airspace`: the references file (default
+        /// docs/results-robust/reference.jsonl, docs/results-airspace/reference.jsonl).
+        #[arg(long)]
+        references: Option<std::path::PathBuf>,
         /// With `--suite robust`: which halves to measure (or, with `--reference`, to compute).
         #[arg(long, value_enum, default_value_t = uavplan::bench::robust::Halves::Both)]
         half: uavplan::bench::robust::Halves,
@@ -202,11 +205,23 @@ fn bench(
     seeds: Option<u64>,
     speed_only: bool,
     reference: bool,
-    references: &std::path::Path,
+    references: Option<&std::path::Path>,
     half: uavplan::bench::robust::Halves,
 ) -> Result<i32, Failure> {
-    use uavplan::bench::robust;
+    use uavplan::bench::{airspace, robust};
+    let references = references.unwrap_or(std::path::Path::new(match suite {
+        "airspace" => "docs/results-airspace/reference.jsonl",
+        _ => "docs/results-robust/reference.jsonl",
+    }));
     match (suite, reference) {
+        ("airspace", true) => {
+            let n = airspace::extend_references(references)?;
+            emit(&format!(
+                "{n} references computed into {}\n",
+                references.display()
+            ))?;
+        }
+        ("airspace", false) => emit(&airspace::run(references, seeds.unwrap_or(20))?)?,
         ("robust", true) => {
             let n = robust::extend_references(references, robust::FAMILY, half)?;
             emit(&format!(
@@ -241,7 +256,14 @@ fn run(command: Command) -> Result<i32, Failure> {
             references,
             half,
             ..
-        } => bench(&suite, seeds, speed_only, reference, &references, half),
+        } => bench(
+            &suite,
+            seeds,
+            speed_only,
+            reference,
+            references.as_deref(),
+            half,
+        ),
         Command::Experiment(a) => uavplan::experiment::run(&a)
             .map(|()| 0)
             .map_err(Failure::Error),

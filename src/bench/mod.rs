@@ -1,7 +1,9 @@
 //! `uavplan bench`: speed and quality measurements on the bundled paper scenarios, written as
 //! Markdown (docs/benchmarks.md is this command's output). Timings are single-threaded wall clock.
-//! [`robust`] is the generated family (`--suite robust`).
+//! [`robust`] is the generated family (`--suite robust`), [`airspace`] the no-fly-zone suite
+//! (`--suite airspace`).
 
+pub mod airspace;
 pub mod robust;
 
 pub mod dem;

@@ -56,7 +56,7 @@ pub struct Reference {
 }
 
 /// The runs of the reference search: label and planner settings.
-fn reference_runs() -> Vec<(String, PlannerDto)> {
+pub(crate) fn reference_runs() -> Vec<(String, PlannerDto)> {
     let long = |a: Algorithm, seed: u64, n: Option<u64>| PlannerDto {
         algorithm: Some(a.name().into()),
         iterations: Some(REFERENCE_ITERATIONS),
@@ -82,25 +82,50 @@ fn reference_runs() -> Vec<(String, PlannerDto)> {
     runs
 }
 
-fn compute_reference(g: &Generated) -> Reference {
-    let t = Instant::now();
-    let (mut best, mut best_run, mut runs, mut ok) = (None::<f64>, String::new(), 0, 0);
-    let mut straight = 0.0;
+/// What a reference search found.
+pub(crate) struct Search {
+    /// Shortest verified-feasible length (m).
+    pub best: Option<f64>,
+    /// The run that found it.
+    pub best_run: String,
+    /// Runs, and how many verified feasible.
+    pub runs: u32,
+    /// Feasible runs.
+    pub feasible: u32,
+    /// Straight start–goal distance (m).
+    pub straight: f64,
+}
+
+/// Runs every [`reference_runs`] entry on the spec `spec_of` makes from its settings.
+pub(crate) fn search(spec_of: &dyn Fn(&PlannerDto) -> crate::scenario::PlanSpec) -> Search {
+    let mut s = Search {
+        best: None,
+        best_run: String::new(),
+        runs: 0,
+        feasible: 0,
+        straight: 0.0,
+    };
     for (label, dto) in reference_runs() {
-        let spec = g
-            .spec(&dto, &Limits::default())
-            .expect("reference settings are valid");
-        let r = plan(&spec, &mut NoObserver, &AtomicBool::new(false));
-        straight = r.straight_line_m;
-        runs += 1;
+        let r = plan(&spec_of(&dto), &mut NoObserver, &AtomicBool::new(false));
+        s.straight = r.straight_line_m;
+        s.runs += 1;
         if r.feasible {
-            ok += 1;
-            if best.is_none_or(|b| r.length_m < b) {
-                best = Some(r.length_m);
-                best_run = label;
+            s.feasible += 1;
+            if s.best.is_none_or(|b| r.length_m < b) {
+                s.best = Some(r.length_m);
+                s.best_run = label;
             }
         }
     }
+    s
+}
+
+fn compute_reference(g: &Generated) -> Reference {
+    let t = Instant::now();
+    let s = search(&|dto| {
+        g.spec(dto, &Limits::default())
+            .expect("reference settings are valid")
+    });
     Reference {
         name: g.name(),
         seed: g.seed,
@@ -108,11 +133,11 @@ fn compute_reference(g: &Generated) -> Reference {
         kind: g.kind.into(),
         fingerprint: g.fingerprint(),
         summary: g.summary.clone(),
-        reference_m: best,
-        straight_m: straight,
-        best_run,
-        runs,
-        feasible_runs: ok,
+        reference_m: s.best,
+        straight_m: s.straight,
+        best_run: s.best_run,
+        runs: s.runs,
+        feasible_runs: s.feasible,
         seconds: t.elapsed().as_secs_f64(),
     }
 }
