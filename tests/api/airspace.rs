@@ -277,3 +277,88 @@ async fn a_bad_replan_names_the_field_of_its_own_body() {
     .await;
     assert_eq!(s, 404);
 }
+
+/// The turn (degrees) of the polyline at vertex `i`, from the waypoints themselves.
+fn turn_at(w: &[[f64; 3]], i: usize) -> f64 {
+    let (u, v) = (
+        [0, 1, 2].map(|k| w[i][k] - w[i - 1][k]),
+        [0, 1, 2].map(|k| w[i + 1][k] - w[i][k]),
+    );
+    let dot: f64 = (0..3).map(|k| u[k] * v[k]).sum();
+    let n = |a: [f64; 3]| a.iter().map(|x| x * x).sum::<f64>().sqrt();
+    (dot / (n(u) * n(v))).clamp(-1.0, 1.0).acos().to_degrees()
+}
+
+/// Indices of `via` among the vertices of `w` (each must be one, exactly).
+fn via_vertices(w: &[[f64; 3]], via: &[[f64; 3]]) -> Vec<usize> {
+    via.iter()
+        .map(|p| {
+            w.iter()
+                .position(|q| q == p)
+                .unwrap_or_else(|| panic!("via point {p:?} is not a vertex"))
+        })
+        .collect()
+}
+
+/// The job `r` queued (202): its id and its finished result, which must be feasible.
+async fn feasible(app: &TestApp, r: crate::http_client::Response) -> (String, Value) {
+    assert_eq!(r.status().as_u16(), 202);
+    let id = r.json::<Value>().await.unwrap()["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let done = app.wait_done(&id, Duration::from_secs(120)).await;
+    let res = done["result"].clone();
+    assert_eq!(res["feasible"], true, "{}", res["infeasible_reason"]);
+    (id, res)
+}
+
+fn points(v: &Value) -> Vec<[f64; 3]> {
+    v.as_array().unwrap().iter().map(xyz).collect()
+}
+
+#[tokio::test]
+async fn a_via_mission_passes_every_via_point_exactly_in_order_within_the_turn_guarantee() {
+    let app = spawn().await;
+    let mut body = scenario("paper-s1");
+    let via = [[20.0, 60.0, 150.0], [55.0, 85.0, 200.0]];
+    body["mission"]["via"] = json!(via);
+    let (id, res) = feasible(&app, app.submit(&body).await).await;
+    let w = points(&res["waypoints"]);
+    assert_eq!(w[0], xyz(&body["mission"]["start"]));
+    assert_eq!(*w.last().unwrap(), xyz(&body["mission"]["goal"]));
+    let at = via_vertices(&w, &via);
+    assert!(0 < at[0] && at[0] < at[1] && at[1] < w.len() - 1, "{at:?}");
+    let reported: Vec<f64> = res["via_turn_deg"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t.as_f64().unwrap())
+        .collect();
+    assert_eq!(reported.len(), 2);
+    for (k, &i) in at.iter().enumerate() {
+        let turn = turn_at(&w, i);
+        assert!(turn <= 45.0, "turn {turn}° at via point {k}");
+        assert!(
+            (turn - reported[k]).abs() < 1e-6,
+            "{turn} vs {}",
+            reported[k]
+        );
+    }
+    // a replan from one third along keeps the via points still ahead, exactly and in order
+    let from = w[w.len() / 3];
+    let ahead: Vec<[f64; 3]> = via
+        .iter()
+        .zip(&at)
+        .filter(|(_, &i)| i > w.len() / 3)
+        .map(|(p, _)| *p)
+        .collect();
+    let url = app.url(&format!("/v1/plans/{id}/replan"));
+    let r = app.client.post(&url).json(&json!({"from": from})).send();
+    let (_, res) = feasible(&app, r.await.unwrap()).await;
+    let w2 = points(&res["waypoints"]);
+    assert_eq!(w2[0], from);
+    let at2 = via_vertices(&w2, &ahead);
+    assert!(at2.windows(2).all(|p| p[0] < p[1]), "{at2:?}");
+    assert!(at2.iter().all(|&i| turn_at(&w2, i) <= 45.0));
+}
