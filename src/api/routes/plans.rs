@@ -107,8 +107,7 @@ pub async fn submit(
     enqueue(&st, caller, &headers, req, wait, |p| p.to_string()).await
 }
 
-/// Validates `req` (problems' pointers mapped by `pointer`), queues it under the caller's tenant with
-/// the `Idempotency-Key` of `headers`, waits up to `wait`: what submit and replan share.
+/// Validates `req` and [`queue`]s it (a submit; a replan validates its own request first).
 async fn enqueue(
     st: &AppState,
     caller: Caller,
@@ -121,7 +120,9 @@ async fn enqueue(
     queue(st, caller, headers, checked, wait, pointer).await
 }
 
-/// Queues a validated request (or answers its problems, pointers mapped by `pointer`).
+/// Queues a validated request under the caller's tenant with the `Idempotency-Key` of `headers` and
+/// waits up to `wait` (or answers its problems, pointers mapped by `pointer`): what submit and
+/// replan share.
 async fn queue(
     st: &AppState,
     caller: Caller,
