@@ -43,7 +43,7 @@ pub struct Region {
 }
 
 /// Twice the signed area of a ring (positive when counter-clockwise).
-fn signed_area2(r: &[P2]) -> f64 {
+pub(crate) fn signed_area2(r: &[P2]) -> f64 {
     (0..r.len())
         .map(|i| {
             let (a, b) = (r[i], r[(i + 1) % r.len()]);

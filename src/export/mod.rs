@@ -16,16 +16,28 @@ use crate::verify::{verify_path, Verification};
 use serde_json::{json, Value};
 
 pub mod mission;
+pub mod scene;
+pub mod zones;
 
 /// Douglas–Peucker in 3D: the vertices whose removal moves the polyline by at most `tol` metres.
 pub fn douglas_peucker(pts: &[P3], tol: f64) -> Vec<P3> {
+    kept(pts, tol, &[]).into_iter().map(|i| pts[i]).collect()
+}
+
+/// The indices Douglas–Peucker keeps at `tol`, the end points and every index in `pins` included
+/// (each stretch between two kept pins is simplified on its own).
+fn kept(pts: &[P3], tol: f64, pins: &[usize]) -> Vec<usize> {
     if pts.len() <= 2 {
-        return pts.to_vec();
+        return (0..pts.len()).collect();
     }
     let mut keep = vec![false; pts.len()];
     keep[0] = true;
     keep[pts.len() - 1] = true;
-    let mut stack = vec![(0usize, pts.len() - 1)];
+    for &p in pins.iter().filter(|&&p| p < pts.len()) {
+        keep[p] = true;
+    }
+    let anchors: Vec<usize> = (0..pts.len()).filter(|&i| keep[i]).collect();
+    let mut stack: Vec<(usize, usize)> = anchors.windows(2).map(|w| (w[0], w[1])).collect();
     while let Some((a, b)) = stack.pop() {
         let (mut worst, mut at) = (0.0, a);
         for i in a + 1..b {
@@ -41,10 +53,7 @@ pub fn douglas_peucker(pts: &[P3], tol: f64) -> Vec<P3> {
             stack.push((at, b));
         }
     }
-    pts.iter()
-        .zip(keep)
-        .filter_map(|(p, k)| k.then_some(*p))
-        .collect()
+    (0..pts.len()).filter(|&i| keep[i]).collect()
 }
 
 fn point_segment(p: &P3, a: &P3, b: &P3) -> f64 {
@@ -64,18 +73,22 @@ fn point_segment(p: &P3, a: &P3, b: &P3) -> f64 {
 pub struct Simplified {
     /// The waypoints.
     pub points: Vec<P3>,
+    /// The index in the original polyline of each of them.
+    pub kept: Vec<usize>,
     /// The tolerance that produced them (0 = unchanged).
     pub tolerance_m: f64,
     /// The verifier's verdict on them.
     pub verification: Verification,
 }
 
-/// Simplifies `pts` for `mission` (and clear of `airspace`) without losing feasibility:
+/// Simplifies `pts` for `mission` (and clear of `airspace`) without losing feasibility, keeping
+/// every vertex in `pins` (a coverage mission's segment ends):
 /// - with `tolerance_m`, Douglas–Peucker at that tolerance, halved until the result verifies
 ///   (down to 1 cm, then the original);
 /// - with `max_waypoints`, the smallest tolerance (doubling from 1 cm) that reaches at most that many
 ///   waypoints; where that cuts into the clearance, the interior waypoints are lifted by the deficit
-///   (up to four times) and verified again; refused (`Err`) when it still does not verify.
+///   (up to four times) and verified again; refused (`Err`) when it still does not verify, or when
+///   the pins alone are more waypoints than that.
 ///
 /// The original is returned unchanged when neither is given.
 pub fn simplify(
@@ -83,49 +96,44 @@ pub fn simplify(
     mission: &Mission,
     airspace: &Airspace,
     pts: &[P3],
+    pins: &[usize],
     tolerance_m: Option<f64>,
     max_waypoints: Option<usize>,
 ) -> Result<Simplified, String> {
-    let check = |p: Vec<P3>, t: f64| {
+    let check = |kept: Vec<usize>, lift: f64, t: f64| {
+        let last = kept.len().saturating_sub(1);
+        let p: Vec<P3> = (kept.iter().enumerate())
+            .map(|(k, &i)| {
+                let mut q = pts[i];
+                if k > 0 && k < last {
+                    q[2] = (q[2] + lift).min(terrain.extent().z);
+                }
+                q
+            })
+            .collect();
         let v = verify_path(terrain, mission, airspace, &p);
         Simplified {
             points: p,
+            kept,
             tolerance_m: t,
             verification: v,
         }
     };
+    let all: Vec<usize> = (0..pts.len()).collect();
     let original_ok = verify_path(terrain, mission, airspace, pts).feasible;
     if let Some(n) = max_waypoints {
         if pts.len() <= n {
-            return Ok(check(pts.to_vec(), 0.0));
+            return Ok(check(all, 0.0, 0.0));
+        }
+        let anchors = kept(pts, f64::INFINITY, pins).len();
+        if anchors > n.max(2) {
+            return Err(format!("this mission keeps its {anchors} segment ends (where spraying starts or stops and the legs meet): ask for at least {anchors} waypoints"));
         }
         let mut t = 0.01;
         loop {
-            let s = douglas_peucker(pts, t);
+            let s = kept(pts, t, pins);
             if s.len() <= n.max(2) {
-                let mut r = check(s, t);
-                // Dropping vertices cuts corners: lift the interior vertices by the clearance deficit
-                // (plus 0.5 m) and verify again, a few times, staying under the box ceiling.
-                for _ in 0..4 {
-                    if r.verification.feasible || !original_ok {
-                        return Ok(r);
-                    }
-                    let deficit = mission.min_clearance_m() - r.verification.min_clearance_m + 0.5;
-                    let top = terrain.extent().z;
-                    let mut lifted = r.points.clone();
-                    let last = lifted.len() - 1;
-                    for p in &mut lifted[1..last] {
-                        p[2] = (p[2] + deficit.max(0.5)).min(top);
-                    }
-                    r = check(lifted, t);
-                }
-                if r.verification.feasible || !original_ok {
-                    return Ok(r);
-                }
-                return Err(format!(
-                    "no simplification to at most {n} waypoints keeps the path clear of the terrain: at tolerance {t:.2} m it has {} waypoints and is not verified; ask for more waypoints",
-                    r.points.len()
-                ));
+                return lifted_until_verified(s, t, n, original_ok, mission, &check);
             }
             t *= 2.0;
         }
@@ -133,14 +141,42 @@ pub fn simplify(
     if let Some(tol) = tolerance_m {
         let mut t = tol;
         while t >= 0.01 {
-            let r = check(douglas_peucker(pts, t), t);
+            let r = check(kept(pts, t, pins), 0.0, t);
             if r.verification.feasible || !original_ok {
                 return Ok(r);
             }
             t /= 2.0;
         }
     }
-    Ok(check(pts.to_vec(), 0.0))
+    Ok(check(all, 0.0, 0.0))
+}
+
+/// Dropping vertices cuts corners: lifts the interior vertices by the clearance deficit (plus 0.5 m)
+/// and verifies again, a few times, staying under the box ceiling.
+fn lifted_until_verified(
+    s: Vec<usize>,
+    t: f64,
+    n: usize,
+    original_ok: bool,
+    mission: &Mission,
+    check: &dyn Fn(Vec<usize>, f64, f64) -> Simplified,
+) -> Result<Simplified, String> {
+    let mut lift = 0.0;
+    let mut r = check(s.clone(), lift, t);
+    for _ in 0..4 {
+        if r.verification.feasible || !original_ok {
+            return Ok(r);
+        }
+        lift += (mission.min_clearance_m() - r.verification.min_clearance_m + 0.5).max(0.5);
+        r = check(s.clone(), lift, t);
+    }
+    if r.verification.feasible || !original_ok {
+        return Ok(r);
+    }
+    Err(format!(
+        "no simplification to at most {n} waypoints keeps the path clear of the terrain: at tolerance {t:.2} m it has {} waypoints and is not verified; ask for more waypoints",
+        r.points.len()
+    ))
 }
 
 /// Geodetic waypoints `(lat, lon, alt_m)`.
@@ -174,20 +210,16 @@ pub fn geojson(origin: Option<&dyn Georef>, pts: &[P3], properties: Value) -> Va
     json!({"type": "Feature", "geometry": {"type": "LineString", "coordinates": coords}, "properties": props})
 }
 
-/// KML document with a LineString in `altitudeMode absolute`.
+/// KML document with a LineString in `altitudeMode absolute` (and nothing beside it).
 pub fn kml(origin: &dyn Georef, pts: &[P3], name: &str) -> String {
-    let coords: Vec<String> = geodetic(origin, pts)
-        .iter()
-        .map(|(lat, lon, alt)| format!("{lon:.9},{lat:.9},{alt:.3}"))
-        .collect();
-    let esc = name
-        .replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;");
-    format!(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\"><Document><name>{esc}</name><Placemark><name>{esc}</name>\n<LineString><altitudeMode>absolute</altitudeMode><coordinates>{}</coordinates></LineString></Placemark></Document></kml>\n",
-        coords.join(" ")
-    )
+    let scene = scene::Scene {
+        airspace: &Airspace::default(),
+        via: &[],
+        segments: &[],
+        field: None,
+        top: 0.0,
+    };
+    scene::kml_scene(origin, pts, name, &scene)
 }
 
 #[cfg(test)]
@@ -244,16 +276,35 @@ mod tests {
         let (t, m, pts) = setup();
         assert!(crate::verify::verify_polyline(&t, &m, &pts).feasible);
         for tol in [0.1, 1.0, 5.0, 20.0, 60.0] {
-            let s = simplify(&t, &m, &Airspace::default(), &pts, Some(tol), None).unwrap();
+            let s = simplify(&t, &m, &Airspace::default(), &pts, &[], Some(tol), None).unwrap();
             assert!(s.verification.feasible, "tolerance {tol}");
             assert!(s.tolerance_m <= tol);
         }
-        let s = simplify(&t, &m, &Airspace::default(), &pts, None, Some(12)).unwrap();
+        let s = simplify(&t, &m, &Airspace::default(), &pts, &[], None, Some(12)).unwrap();
         assert!(s.points.len() <= 12 && s.verification.feasible);
         assert!(
-            simplify(&t, &m, &Airspace::default(), &pts, None, Some(2)).is_err(),
+            simplify(&t, &m, &Airspace::default(), &pts, &[], None, Some(2)).is_err(),
             "two waypoints would cut through the hill"
         );
+    }
+
+    #[test]
+    fn pinned_vertices_survive_every_simplification() {
+        let (t, m, pts) = setup();
+        let s = simplify(&t, &m, &Airspace::default(), &pts, &[17, 60], None, Some(8)).unwrap();
+        assert!(s.kept.contains(&17) && s.kept.contains(&60) && s.points.len() <= 8);
+        assert_eq!(s.points.len(), s.kept.len());
+        assert!(simplify(
+            &t,
+            &m,
+            &Airspace::default(),
+            &pts,
+            &[5, 6, 7],
+            None,
+            Some(4)
+        )
+        .is_err());
+        assert!(kept(&pts, 1e9, &[40]) == vec![0, 40, 100]);
     }
 
     #[test]

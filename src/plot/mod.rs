@@ -8,14 +8,16 @@
 //! kilometre) read best on a linear axis.
 
 mod frame;
+mod overlay;
 mod terrain;
 #[cfg(test)]
 mod tests;
 
 use crate::plan::PlanResult;
 use frame::{clip_cap, err, header, span, tick, Entry, Swatch};
+pub use overlay::{AglBand, Overlay};
 use plotters::prelude::*;
-pub use terrain::{profile, top_view, Datum};
+pub use terrain::{profile, profile_with, top_view, top_view_with, Datum};
 
 type Res = Result<String, String>;
 

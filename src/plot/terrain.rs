@@ -1,6 +1,7 @@
 //! Figures over terrain: the top view (contours and paths) and the vertical profile.
 
 use super::frame::{err, header, span, tick, Area, Entry, Swatch};
+use super::overlay::{AglBand, Overlay, SPRAY};
 use super::Res;
 use crate::geom::dist;
 use crate::terrain::Terrain;
@@ -135,6 +136,16 @@ fn terrain_legend(
 
 /// Top view: terrain contours and each named path (x east, y north), start ● and goal ■.
 pub fn top_view(title: &str, terrain: &dyn Terrain, paths: &[(String, Vec<[f64; 3]>)]) -> Res {
+    top_view_with(title, terrain, paths, &Overlay::default())
+}
+
+/// [`top_view`] with zones, via points, a field and spray lines drawn over the terrain.
+pub fn top_view_with(
+    title: &str,
+    terrain: &dyn Terrain,
+    paths: &[(String, Vec<[f64; 3]>)],
+    overlay: &Overlay,
+) -> Res {
     let e = terrain.extent();
     let colour = |i: usize| Palette99::pick(i).to_rgba();
     let mut legend: Vec<Entry> = (paths.iter().enumerate())
@@ -149,6 +160,7 @@ pub fn top_view(title: &str, terrain: &dyn Terrain, paths: &[(String, Vec<[f64; 
     let nodata = sampling.nodata_cells();
     let nodata_fill = RGBColor(235, 190, 190);
     legend.extend(terrain_legend(levels, !nodata.is_empty(), nodata_fill));
+    legend.extend(overlay.legend());
     let mut s = String::new();
     {
         let root = SVGBackend::with_string(&mut s, (760, 760)).into_drawing_area();
@@ -183,6 +195,7 @@ pub fn top_view(title: &str, terrain: &dyn Terrain, paths: &[(String, Vec<[f64; 
                 PathElement::new(vec![*a, *b], RGBColor(g, g, g).stroke_width(1))
             }))
             .map_err(err)?;
+        overlay.draw_under(&mut chart, e.x.max(e.y) / 80.0)?;
         for (i, (_, p)) in paths.iter().enumerate() {
             let line = p.iter().map(|q| (q[0], q[1])).collect::<Vec<_>>();
             chart
@@ -208,6 +221,7 @@ pub fn top_view(title: &str, terrain: &dyn Terrain, paths: &[(String, Vec<[f64; 
                     .map_err(err)?;
             }
         }
+        overlay.draw_over(&mut chart)?;
         root.present().map_err(err)?;
     }
     Ok(s)
@@ -248,6 +262,18 @@ pub fn profile(
     clearance: f64,
     datum: Datum,
 ) -> Res {
+    profile_with(title, terrain, paths, clearance, datum, None)
+}
+
+/// [`profile`] with a coverage mission's spray band shaded over its spray segments.
+pub fn profile_with(
+    title: &str,
+    terrain: &dyn Terrain,
+    paths: &[(String, Vec<[f64; 3]>)],
+    clearance: f64,
+    datum: Datum,
+    band: Option<&AglBand>,
+) -> Res {
     let base = match datum {
         Datum::Origin(a) => a,
         _ => 0.0,
@@ -279,6 +305,10 @@ pub fn profile(
         let name = format!("terrain + min clearance {clearance} m{each}");
         legend.push(Entry::new(name, c0.mix(0.6), Swatch::Dashed));
     }
+    if let Some(b) = band {
+        let name = format!("spray band {}–{} m above the ground", b.lo, b.hi);
+        legend.push(Entry::new(name, SPRAY.mix(0.35), Swatch::Band));
+    }
     let (ylabel, note) = match datum {
         Datum::Origin(a) => (
             "altitude AMSL (m)",
@@ -308,19 +338,46 @@ pub fn profile(
         let root = SVGBackend::with_string(&mut s, (900, 520)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         let body = header(&root, title, &legend, &[note])?;
-        draw_profile(&body, &prof, clearance, floor, ylabel)?;
+        let chart = draw_profile(&body, &prof, clearance, floor, ylabel)?;
+        if let (Some(b), Some(first)) = (band, prof.first()) {
+            draw_band(chart, first, b)?;
+        }
         root.present().map_err(err)?;
     }
     Ok(s)
 }
 
-fn draw_profile(
-    body: &Area,
+type ProfileChart<'a, 'b> = ChartContext<
+    'a,
+    SVGBackend<'b>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// The spray band over each of its spans of `v` (distance, altitude, ground).
+fn draw_band(mut chart: ProfileChart, v: &[(f64, f64, f64)], b: &AglBand) -> Result<(), String> {
+    for &(from, to) in &b.spans {
+        let Some(part) = v.get(from..=to) else {
+            continue;
+        };
+        let mut ring: Vec<(f64, f64)> = part.iter().map(|q| (q.0, q.2 + b.hi)).collect();
+        ring.extend(part.iter().rev().map(|q| (q.0, q.2 + b.lo)));
+        chart
+            .draw_series(std::iter::once(Polygon::new(
+                ring,
+                SPRAY.mix(0.35).filled(),
+            )))
+            .map_err(err)?;
+    }
+    Ok(())
+}
+
+fn draw_profile<'a, 'b>(
+    body: &'a Area<'b>,
     prof: &[Vec<(f64, f64, f64)>],
     clearance: f64,
     base: f64,
     ylabel: &str,
-) -> Result<(), String> {
+) -> Result<ProfileChart<'a, 'b>, String> {
     let (x0, x1) = span(prof.iter().flatten().map(|q| q.0));
     let (_, y1) = span(prof.iter().flatten().flat_map(|q| [q.1, q.2 + clearance]));
     let mut chart = ChartBuilder::on(body)
@@ -359,5 +416,5 @@ fn draw_profile(
             .draw_series(LineSeries::new(flown, c.stroke_width(2)))
             .map_err(err)?;
     }
-    Ok(())
+    Ok(chart)
 }

@@ -2,6 +2,11 @@
 
 usage: mission_files.py BASE_URL SCENARIO.json OUT_DIR
 
+Besides SCENARIO (a plain mission), it plans examples/scenarios/paper-s1-airspace.json (no-fly zones)
+and coverage-ridge.json (a field to spray), both with ORIGIN added, and checks the `.plan`'s
+`geoFence` by QGroundControl's loader rules and, with shapely, against the zones' shapes; and the
+sprayer commands around each spray segment in both files.
+
 `.waypoints` files are read by pymavlink's MAVWPLoader; `.plan` files are checked against the rules of
 QGroundControl's loader. Expected coordinates come from pyproj: the service's local frame is East/North
 in the tangent plane at `mission.origin` (PROJ `topocentric`, h_0 = 0, read back at up = 0) with altitude
@@ -16,13 +21,17 @@ import urllib.error
 import urllib.request
 
 import pyproj
+import shapely
 from pymavlink import mavutil, mavwp
+from shapely.geometry import LineString, Point, Polygon
 
 TAKEOFF, WAYPOINT, LAND, RTL = 22, 16, 21, 20
 FRAME_GLOBAL, FRAME_MISSION = 0, 2
 END_COMMAND = {"none": WAYPOINT, "land": LAND, "rtl": RTL}
 FIRMWARE_TYPE = {"px4": 12, "ardupilot": 3}
 DEG_TOL, ALT_TOL = 1e-7, 1e-3  # MISSION_ITEM_INT carries 1e-7 degrees; the file writes millimetres
+SPRAYER, SET_ACTUATOR = 216, 187  # MAV_CMD_DO_SPRAYER (ArduPilot), MAV_CMD_DO_SET_ACTUATOR (PX4)
+ORIGIN = {"lat": 47.0, "lon": 8.5, "alt_m": 400.0}
 
 
 def http(base, path, body=None):
@@ -61,6 +70,19 @@ def expected_waypoints(origin, local):
         lon, lat, _ = to_geo.transform(x, y, 0.0)
         out.append((lat, lon, origin["alt_m"] + z))
     return out
+
+
+def to_local(origin):
+    """(lat, lon) -> local (x east, y north) in the tangent plane at `origin`, by PROJ."""
+    t = pyproj.Transformer.from_pipeline(
+        "+proj=pipeline +step +proj=cart +ellps=WGS84 +step +proj=topocentric +ellps=WGS84 "
+        f"+lat_0={origin['lat']} +lon_0={origin['lon']} +h_0=0"
+    )
+
+    def f(lat, lon):
+        x, y, _ = t.transform(lon, lat, 0.0)
+        return (x, y)
+    return f
 
 
 def near(got, want, what):
@@ -189,6 +211,162 @@ def check_plan_content(plan, firmware, end, expected, speed):
     assert last["command"] == END_COMMAND[end], (end, last)
 
 
+def check_fence_loads_in_qgc(fence):
+    """GeoFenceController::load, QGCFencePolygon/QGCFenceCircle::loadFromJson (version 1),
+    QGCMapPolygon/QGCMapCircle::loadFromJson and JsonHelper::loadGeoCoordinate (altitude not
+    required: exactly [lat, lon])."""
+    validate_keys(fence, [("version", "Double", True), ("circles", "Array", True),
+                          ("polygons", "Array", True), ("breachReturn", "Array", False)], "geoFence")
+    assert fence["version"] == 2, "GeoFence supports version 2"
+
+    def coord(c, where):
+        assert isinstance(c, list) and len(c) == 2 and all(is_double(v, False) for v in c), where
+        assert -90 <= c[0] <= 90 and -180 <= c[1] <= 180, f"{where}: {c} is not [lat, lon]"
+    for i, p in enumerate(fence["polygons"]):
+        where = f"fence polygon {i}"
+        assert isinstance(p, dict), f"{where}: GeoFence polygon not stored as object"
+        validate_keys(p, [("version", "Double", True), ("inclusion", "Bool", True),
+                          ("polygon", "Array", True)], where)
+        assert p["version"] == 1, f"{where}: GeoFence Polygon only supports version 1"
+        assert len(p["polygon"]) >= 3, where
+        for c in p["polygon"]:
+            coord(c, where)
+    for i, c in enumerate(fence["circles"]):
+        where = f"fence circle {i}"
+        assert isinstance(c, dict), f"{where}: GeoFence circle not stored as object"
+        validate_keys(c, [("version", "Double", True), ("inclusion", "Bool", True),
+                          ("circle", "Object", True)], where)
+        assert c["version"] == 1, f"{where}: GeoFence Circle only supports version 1"
+        validate_keys(c["circle"], [("center", "Array", True), ("radius", "Double", True)], where)
+        coord(c["circle"]["center"], where)
+
+
+def zone_shape(z, buffer_m):
+    """The zone's horizontal shape widened by the buffer, by shapely."""
+    if z["kind"] == "cylinder":
+        return Point(z["center"]).buffer(z["radius_m"] + buffer_m, quad_segs=64)
+    return Polygon(z["vertices"]).buffer(buffer_m, quad_segs=64)
+
+
+def check_fence_shapes(fence, airspace, top, path, origin, omitted):
+    """Exclusion polygons equal the widened zones (projected back by PROJ, compared by shapely), circles
+    have the zone's centre and radius + buffer; a zone with a floor or ceiling that the path enters
+    horizontally is left out (named in the X-Uavplan-Fence-Omitted header), every other zone is in."""
+    local, b = to_local(origin), airspace.get("buffer_m", 0)
+    line = LineString([(p[0], p[1]) for p in path])
+    polygons, circles, left_out = iter(fence["polygons"]), iter(fence["circles"]), []
+    for i, z in enumerate(airspace["no_fly"]):
+        column = z.get("floor_m", 0) <= 0 and z.get("ceiling_m", top) >= top
+        entered = zone_shape(z, b - 1e-6).intersects(line)
+        if not column and entered:
+            left_out.append(i)
+            continue
+        assert column or not entered
+        if z["kind"] == "cylinder":
+            c = next(circles)
+            assert c["inclusion"] is False, f"zone {i} must be an exclusion circle"
+            x, y = local(*c["circle"]["center"])
+            assert abs(x - z["center"][0]) < 1e-3 and abs(y - z["center"][1]) < 1e-3, (i, x, y)
+            assert abs(c["circle"]["radius"] - (z["radius_m"] + b)) < 1e-9, (i, c["circle"])
+        else:
+            p = next(polygons)
+            assert p["inclusion"] is False, f"zone {i} must be an exclusion polygon"
+            got = Polygon([local(*c) for c in p["polygon"]])
+            want = zone_shape(z, b)
+            assert got.is_valid, f"zone {i}: the fence polygon is not a valid polygon"
+            diff = got.symmetric_difference(want).area / want.area
+            assert diff < 2e-3, f"zone {i}: fence and widened zone differ by {diff:.2%} of the area"
+    assert next(polygons, None) is None and next(circles, None) is None, "extra fence shapes"
+    assert omitted == left_out, f"omitted {omitted}, expected {left_out}"
+    return left_out
+
+
+def sprayer_rows(items, firmware, spray, n_wp):
+    """The (command, param1) sequence a coverage mission must have: each waypoint, then the sprayer
+    on after a spray segment's first waypoint and off after its last."""
+    cmd = SPRAYER if firmware == "ardupilot" else SET_ACTUATOR
+    on, off = (1, 0) if firmware == "ardupilot" else (1, -1)
+    want = []
+    for i in range(n_wp):
+        want.append((WAYPOINT, None))
+        want += [(cmd, on)] * sum(a == i for a, _ in spray) + [(cmd, off)] * sum(b == i for _, b in spray)
+    got = [(c, None if c == WAYPOINT else p) for c, p in items]
+    assert got == want, "sprayer commands are not right after each spray segment's end waypoints"
+
+
+def with_origin(name):
+    with open(f"examples/scenarios/{name}.json") as f:
+        s = json.load(f)
+    s["mission"]["origin"] = ORIGIN
+    return s
+
+
+def airspace_scenario():
+    """paper-s1-airspace with an origin and two more polygons off its route: a concave full-height one
+    and one with a ceiling (the fence takes either as a column unless the path enters it)."""
+    s = with_origin("paper-s1-airspace")
+    s["airspace"]["no_fly"] += [
+        {"kind": "polygon", "name": "hedge", "vertices": [[70, 5], [95, 5], [95, 30], [88, 30], [88, 14], [70, 14]]},
+        {"kind": "polygon", "name": "shed", "vertices": [[4, 62], [18, 62], [18, 76], [4, 76]],
+         "floor_m": 0, "ceiling_m": 90},
+    ]
+    return s
+
+
+def check_airspace(base, out_dir):
+    scenario = airspace_scenario()
+    job = plan_job(base, scenario)
+    status, _, raw = http(base, f"/v1/plans/{job['id']}/mission.plan")
+    assert status == 200
+    req = urllib.request.Request(base + f"/v1/plans/{job['id']}/mission.plan")
+    with urllib.request.urlopen(req) as r:
+        header = r.headers.get("X-Uavplan-Fence-Omitted")
+    omitted = [int(i) for i in header.split(",") if i] if header is not None else None
+    with open(os.path.join(out_dir, "paper-s1-airspace.plan"), "wb") as f:
+        f.write(raw)
+    plan = json.loads(raw)
+    check_plan_loads_in_qgc(plan)
+    check_fence_loads_in_qgc(plan["geoFence"])
+    top = scenario["terrain"]["size"][2]
+    left_out = check_fence_shapes(plan["geoFence"], scenario["airspace"], top,
+                                  job["result"]["waypoints"], ORIGIN, omitted)
+    fence = plan["geoFence"]
+    assert fence["polygons"] or fence["circles"], "no zone reached the fence"
+    print(f"QGC rules + shapely: geoFence of paper-s1-airspace has {len(fence['polygons'])} polygons, "
+          f"{len(fence['circles'])} circles; zones left out (overflown): {left_out}")
+
+
+def check_coverage(base, out_dir):
+    job = plan_job(base, with_origin("coverage-ridge"))
+    res, jid = job["result"], job["id"]
+    spray = [(s["from"], s["to"]) for s in res["segments"] if s["kind"] == "spray"]
+    assert spray, "the coverage mission has no spray segment"
+    expected = expected_waypoints(ORIGIN, res["waypoints"])
+    path, _ = fetch(base, f"/v1/plans/{jid}/mission.waypoints", out_dir, "coverage-ridge.waypoints")
+    loader = mavwp.MAVWPLoader()
+    n = loader.load(path)
+    items = [loader.wp(i) for i in range(n)]
+    assert items[1].command == TAKEOFF and items[-1].command == LAND
+    body = items[2:-1]
+    sprayer_rows([(w.command, w.param1) for w in body], "ardupilot", spray, len(expected))
+    wps = [w for w in body if w.command == WAYPOINT]
+    for k, (w, e) in enumerate(zip(wps, expected)):
+        near((w.x, w.y, w.z), e, f"coverage waypoint {k}")
+    for w in body:
+        if w.command == SPRAYER:
+            assert w.frame == FRAME_MISSION, w
+        check_wire(w)
+    for firmware in ("ardupilot", "px4"):
+        _, raw = fetch(base, f"/v1/plans/{jid}/mission.plan?firmware={firmware}", out_dir,
+                       f"coverage-ridge-{firmware}.plan")
+        plan = json.loads(raw)
+        check_plan_loads_in_qgc(plan)
+        its = plan["mission"]["items"][1:-1]
+        sprayer_rows([(it["command"], it["params"][0]) for it in its], firmware, spray, len(expected))
+    print(f"pymavlink + QGC rules: coverage-ridge switches the sprayer on and off around "
+          f"{len(spray)} spray segments ({n} items in the .waypoints)")
+
+
 def fetch(base, path, out_dir, name):
     status, ctype, raw = http(base, path)
     assert status == 200, (path, status, raw[:300])
@@ -234,6 +412,8 @@ def main(base, scenario_path, out_dir):
     check_bad_option(base, f"{prefix}/mission.plan?firmware=dji", "firmware")
     check_bad_option(base, f"{prefix}/mission.waypoints?firmware=px4", "firmware")
     print(f"mission files: {len(expected)} waypoints checked against pyproj in every file")
+    check_airspace(base, out_dir)
+    check_coverage(base, out_dir)
 
 
 if __name__ == "__main__":

@@ -6,18 +6,20 @@
 #     pyproj (PROJ's topocentric conversion), not by our own code;
 #   - `.plan` (QGroundControl) for `?firmware=px4|ardupilot`, checked by the rules of QGroundControl's
 #     loader (PlanMasterController / MissionController::_loadJsonMissionFileV2 / MissionItem::load /
-#     SimpleMissionItem::load), and the same takeoff/waypoints/end content.
+#     SimpleMissionItem::load), and the same takeoff/waypoints/end content;
+#   - the `.plan` `geoFence` of paper-s1-airspace (with an origin) by QGroundControl's fence loaders and,
+#     with shapely, against the widened zones; the sprayer commands of coverage-ridge in both files.
 #
 #   bash tests/clients/mission_files.sh [OUT_DIR]     # default OUT_DIR: target/clients
 #
 # The server runs from target/release/uavplan (built if missing) on a free loopback port with the
-# memory store, and plans examples/scenarios/farm-grid.json. Installs pymavlink and pyproj from PyPI
+# memory store, and plans examples/scenarios/farm-grid.json. Installs pymavlink, pyproj and shapely from PyPI
 # at the pinned versions. The downloaded files are kept in OUT_DIR.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
 OUT=${1:-target/clients}
-PINS=("pymavlink==2.4.50" "pyproj==3.7.2")
+PINS=("pymavlink==2.4.50" "pyproj==3.7.2" "shapely==2.2.0")
 for pin in "${PINS[@]}"; do
   name=${pin%%==*} version=${pin##*==}
   if ! python3 -c "import importlib.metadata as m, sys; sys.exit(m.version('$name') != '$version')" 2>/dev/null; then

@@ -7,7 +7,9 @@ use crate::api::jobs::Job;
 use crate::api::AppState;
 use crate::export;
 use crate::export::mission::{Firmware, MissionEnd, MissionPath};
+use crate::export::scene::Scene;
 use crate::invalid::FieldError;
+use crate::plan::coverage::{Segment, SegmentKind};
 use crate::plan::PlanResult;
 use axum::extract::State;
 use axum::http::{header, HeaderMap, HeaderName, HeaderValue};
@@ -97,15 +99,52 @@ fn simplified(
             "max_waypoints must be at least 2".into(),
         ));
     }
+    let pins: Vec<usize> = (r.segments.iter().flatten())
+        .flat_map(|s| [s.from, s.to])
+        .collect();
     export::simplify(
         &job.spec.terrain,
         &job.spec.mission,
         &job.spec.airspace,
         &r.waypoints,
+        &pins,
         tolerance_m,
         max_waypoints,
     )
     .map_err(|e| ApiError::Invalid(vec![FieldError::new("?max_waypoints", e)]))
+}
+
+/// The result's segments as indices into the simplified waypoints (their ends are pinned, so each
+/// is kept).
+fn segments(r: &PlanResult, s: &export::Simplified) -> Vec<Segment> {
+    let at = |i: usize| s.kept.binary_search(&i).unwrap_or_else(|k| k);
+    (r.segments.iter().flatten())
+        .map(|g| Segment {
+            kind: g.kind,
+            from: at(g.from),
+            to: at(g.to),
+        })
+        .collect()
+}
+
+/// The spray segments' `(from, to)` waypoint indices.
+fn spray(segs: &[Segment]) -> Vec<(usize, usize)> {
+    (segs.iter())
+        .filter(|g| g.kind == SegmentKind::Spray)
+        .map(|g| (g.from, g.to))
+        .collect()
+}
+
+/// What GeoJSON and KML draw beside the path.
+fn scene<'a>(job: &'a Job, segs: &'a [Segment]) -> Scene<'a> {
+    use crate::terrain::Terrain as _;
+    Scene {
+        airspace: &job.spec.airspace,
+        via: &job.spec.via,
+        segments: segs,
+        field: job.spec.coverage.as_ref().map(|c| &c.region),
+        top: job.spec.terrain.extent().z,
+    }
 }
 
 /// The simplified path as a mission: home on the terrain under the start, ending as asked.
@@ -114,6 +153,7 @@ fn mission_path<'a>(
     o: &'a dyn crate::geo::Georef,
     s: &'a export::Simplified,
     end: Option<MissionEnd>,
+    spray: &'a [(usize, usize)],
 ) -> MissionPath<'a> {
     use crate::terrain::Terrain as _;
     let start = s.points[0];
@@ -122,6 +162,7 @@ fn mission_path<'a>(
         points: &s.points,
         ground_z: job.spec.terrain.height(start[0], start[1]),
         end: end.unwrap_or_default(),
+        spray,
     }
 }
 
@@ -168,15 +209,29 @@ pub async fn qgc_plan(
     let (job, r) = finished(&st, &id, &caller).await?;
     let o = origin(&job)?;
     let s = simplified(&job, &r, q.max_waypoints, q.tolerance_m)?;
-    let m = mission_path(&job, o, &s, q.end);
+    let spray = spray(&segments(&r, &s));
+    let m = mission_path(&job, o, &s, q.end, &spray);
+    use crate::terrain::Terrain as _;
+    let top = job.spec.terrain.extent().z;
+    let (fence, omitted) = export::zones::geofence(o, &job.spec.airspace, top, &s.points);
     let plan = export::mission::qgc_plan(
         &m,
         q.firmware.unwrap_or_default(),
         job.spec.vehicle.speed_mps,
+        fence,
     );
     let body =
         serde_json::to_string_pretty(&plan).map_err(|e| ApiError::Internal(e.to_string()))?;
-    Ok(file(body, "application/json", format!("{id}.plan"), &s))
+    let mut res = file(body, "application/json", format!("{id}.plan"), &s);
+    let names: Vec<String> = omitted.iter().map(|i| i.to_string()).collect();
+    if let (false, Ok(v)) = (
+        job.spec.airspace.is_empty(),
+        HeaderValue::from_str(&names.join(",")),
+    ) {
+        res.headers_mut()
+            .insert(HeaderName::from_static("x-uavplan-fence-omitted"), v);
+    }
+    Ok(res)
 }
 
 /// Mission Planner / ArduPilot `QGC WPL 110` waypoints: row 0 = home (the ground under the start),
@@ -194,7 +249,8 @@ pub async fn waypoints(
     let (job, r) = finished(&st, &id, &caller).await?;
     let o = origin(&job)?;
     let s = simplified(&job, &r, q.max_waypoints, q.tolerance_m)?;
-    let text = export::mission::wpl(&mission_path(&job, o, &s, q.end));
+    let spray = spray(&segments(&r, &s));
+    let text = export::mission::wpl(&mission_path(&job, o, &s, q.end, &spray));
     Ok(file(
         text,
         "text/plain; charset=utf-8",
@@ -217,10 +273,11 @@ pub async fn geojson(
 ) -> Result<Response, ApiError> {
     let (job, r) = finished(&st, &id, &caller).await?;
     let s = simplified(&job, &r, q.max_waypoints, q.tolerance_m)?;
-    let props = serde_json::json!({"plan_id": id, "algorithm": r.algorithm, "seed": r.seed, "length_m": r.length_m, "feasible": s.verification.feasible,
+    let props = serde_json::json!({"feature": "path", "plan_id": id, "algorithm": r.algorithm, "seed": r.seed, "length_m": r.length_m, "feasible": s.verification.feasible,
         "min_clearance_m": s.verification.min_clearance_m, "cost": r.cost, "energy": r.energy});
-    let body = serde_json::to_string(&export::geojson(job.spec.georef(), &s.points, props))
-        .map_err(|e| ApiError::Internal(e.to_string()))?;
+    let segs = segments(&r, &s);
+    let g = export::scene::geojson_scene(job.spec.georef(), &s.points, props, &scene(&job, &segs));
+    let body = serde_json::to_string(&g).map_err(|e| ApiError::Internal(e.to_string()))?;
     Ok(file(
         body,
         "application/geo+json",
@@ -248,12 +305,45 @@ pub async fn kml(
         .name
         .clone()
         .unwrap_or_else(|| format!("uavplan {id}"));
+    let segs = segments(&r, &s);
     Ok(file(
-        export::kml(o, &s.points, &name),
+        export::scene::kml_scene(o, &s.points, &name, &scene(&job, &segs)),
         "application/vnd.google-earth.kml+xml",
         format!("{id}.kml"),
         &s,
     ))
+}
+
+/// The top view's zones, via points, field and spray lines.
+fn overlay(job: &Job, r: &PlanResult) -> crate::plot::Overlay {
+    let xy = |p: &[f64; 3]| [p[0], p[1]];
+    let spray = spray(r.segments.as_deref().unwrap_or_default());
+    crate::plot::Overlay {
+        zones: job
+            .spec
+            .airspace
+            .zones
+            .iter()
+            .map(export::zones::outline)
+            .collect(),
+        via: job.spec.via.iter().map(xy).collect(),
+        field: (job.spec.coverage.iter())
+            .flat_map(|c| c.region.rings().map(<[_]>::to_vec))
+            .collect(),
+        spray: (spray.iter())
+            .map(|&(a, b)| r.waypoints[a..=b].iter().map(xy).collect())
+            .collect(),
+    }
+}
+
+/// A coverage mission's spray band over its spray segments.
+fn agl_band(job: &Job, r: &PlanResult) -> Option<crate::plot::AglBand> {
+    let b = job.spec.coverage.as_ref()?.band;
+    Some(crate::plot::AglBand {
+        lo: b.agl_m - b.tolerance_m,
+        hi: b.agl_m + b.tolerance_m,
+        spans: spray(r.segments.as_deref().unwrap_or_default()),
+    })
 }
 
 /// Which plot.
@@ -286,14 +376,20 @@ pub async fn plot(
         r.waypoints.clone(),
     )];
     let svg = tokio::task::spawn_blocking(move || match view.as_str() {
-        "top" => crate::plot::top_view(&format!("{name}: top view"), &job.spec.terrain, &path)
-            .map_err(ApiError::Internal),
-        "profile" => crate::plot::profile(
+        "top" => crate::plot::top_view_with(
+            &format!("{name}: top view"),
+            &job.spec.terrain,
+            &path,
+            &overlay(&job, &r),
+        )
+        .map_err(ApiError::Internal),
+        "profile" => crate::plot::profile_with(
             &format!("{name}: vertical profile"),
             &job.spec.terrain,
             &path,
             job.spec.mission.min_clearance_m(),
             job.spec.profile_datum(),
+            agl_band(&job, &r).as_ref(),
         )
         .map_err(ApiError::Internal),
         "convergence" => crate::plot::plan_convergence(&format!("{name}: convergence"), &r)
