@@ -222,23 +222,21 @@ def check_fence_loads_in_qgc(fence):
     def coord(c, where):
         assert isinstance(c, list) and len(c) == 2 and all(is_double(v, False) for v in c), where
         assert -90 <= c[0] <= 90 and -180 <= c[1] <= 180, f"{where}: {c} is not [lat, lon]"
+    def shape(obj, key, kind, where):
+        """QGCFencePolygon / QGCFenceCircle: an object, version 1, `inclusion`, then its shape."""
+        assert isinstance(obj, dict), f"{where}: not stored as object"
+        validate_keys(obj, [("version", "Double", True), ("inclusion", "Bool", True),
+                            (key, kind, True)], where)
+        assert obj["version"] == 1, f"{where}: only version 1 is supported"
     for i, p in enumerate(fence["polygons"]):
-        where = f"fence polygon {i}"
-        assert isinstance(p, dict), f"{where}: GeoFence polygon not stored as object"
-        validate_keys(p, [("version", "Double", True), ("inclusion", "Bool", True),
-                          ("polygon", "Array", True)], where)
-        assert p["version"] == 1, f"{where}: GeoFence Polygon only supports version 1"
-        assert len(p["polygon"]) >= 3, where
+        shape(p, "polygon", "Array", f"fence polygon {i}")
+        assert len(p["polygon"]) >= 3, f"fence polygon {i}"
         for c in p["polygon"]:
-            coord(c, where)
+            coord(c, f"fence polygon {i}")
     for i, c in enumerate(fence["circles"]):
-        where = f"fence circle {i}"
-        assert isinstance(c, dict), f"{where}: GeoFence circle not stored as object"
-        validate_keys(c, [("version", "Double", True), ("inclusion", "Bool", True),
-                          ("circle", "Object", True)], where)
-        assert c["version"] == 1, f"{where}: GeoFence Circle only supports version 1"
-        validate_keys(c["circle"], [("center", "Array", True), ("radius", "Double", True)], where)
-        coord(c["circle"]["center"], where)
+        shape(c, "circle", "Object", f"fence circle {i}")
+        validate_keys(c["circle"], [("center", "Array", True), ("radius", "Double", True)], f"fence circle {i}")
+        coord(c["circle"]["center"], f"fence circle {i}")
 
 
 def zone_shape(z, buffer_m):

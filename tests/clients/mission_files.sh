@@ -20,12 +20,8 @@ cd "$(dirname "$0")/../.."
 
 OUT=${1:-target/clients}
 PINS=("pymavlink==2.4.50" "pyproj==3.7.2" "shapely==2.2.0")
-for pin in "${PINS[@]}"; do
-  name=${pin%%==*} version=${pin##*==}
-  if ! python3 -c "import importlib.metadata as m, sys; sys.exit(m.version('$name') != '$version')" 2>/dev/null; then
-    python3 -m pip install --quiet --disable-pip-version-check "$pin"
-  fi
-done
+source tests/lib/pins.sh
+install_pins "${PINS[@]}"
 source tests/lib/serve.sh
 start_server "$OUT"
 

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Reads the service's GeoJSON and KML exports of plans with no-fly zones, a via point and a coverage
+# field with fastkml (KML 2.2 schema validation) and shapely, and compares them with the requests
+# (tests/clients/geo_files.py says what is checked).
+#
+#   bash tests/clients/geo_files.sh [OUT_DIR]     # default OUT_DIR: target/clients
+#
+# The server runs from target/release/uavplan (built if missing) on a free loopback port with the
+# memory store. Installs fastkml, shapely and pyproj from PyPI at the pinned versions. The downloaded
+# files are kept in OUT_DIR.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+
+OUT=${1:-target/clients}
+PINS=("fastkml==1.4.0" "shapely==2.2.0" "pyproj==3.7.2" "pymavlink==2.4.50")
+source tests/lib/pins.sh
+install_pins "${PINS[@]}"
+source tests/lib/serve.sh
+start_server "$OUT"
+
+python3 tests/clients/geo_files.py "$BASE" "$OUT"
+kill -0 $SERVER
