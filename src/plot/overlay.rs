@@ -63,7 +63,8 @@ impl Overlay {
             ));
         }
         if !self.spray.is_empty() {
-            out.push(Entry::new("spray line", SPRAY.to_rgba(), Swatch::Line));
+            let name = "spray line (the path's colour: transit, approach, turn)";
+            out.push(Entry::new(name, SPRAY.to_rgba(), Swatch::Line));
         }
         out
     }

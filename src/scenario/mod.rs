@@ -241,11 +241,22 @@ pub const PAPER_SCENARIOS: [(&str, &str); 4] = [
     ),
 ];
 
-/// Further bundled examples (served by the viewer): a geo-referenced mission over a farmland grid.
-pub const EXTRA_EXAMPLES: [(&str, &str); 1] = [(
-    "farm-grid",
-    include_str!("../../examples/scenarios/farm-grid.json"),
-)];
+/// Further bundled examples (served by the viewer): a geo-referenced mission over a farmland grid,
+/// paper-s1 with no-fly zones, and a field to spray over a ridge.
+pub const EXTRA_EXAMPLES: [(&str, &str); 3] = [
+    (
+        "farm-grid",
+        include_str!("../../examples/scenarios/farm-grid.json"),
+    ),
+    (
+        "paper-s1-airspace",
+        include_str!("../../examples/scenarios/paper-s1-airspace.json"),
+    ),
+    (
+        "coverage-ridge",
+        include_str!("../../examples/scenarios/coverage-ridge.json"),
+    ),
+];
 
 /// Reads a scenario file's text into a request (used by the CLI; the service uses axum's JSON extractor).
 pub fn parse_request(text: &str) -> Result<PlanRequest, String> {

@@ -8,6 +8,7 @@ mod durability;
 mod errors;
 mod events;
 mod exports;
+mod exports_scene;
 mod helpers;
 #[path = "../common/http_client.rs"]
 mod http_client;

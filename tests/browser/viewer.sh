@@ -10,7 +10,11 @@
 #    shows its contours, writes a `kind: "stored"` request with lat/lon points and plans over it;
 #    the path is drawn on the DEM's contours (checked in the top view the page shows) and the
 #    profile is in the DEM's vertical datum;
-# 4. the same as 2 with API keys on (the key in the URL fragment, plots fetched with the header, the event
+# 4. `?example=coverage-ridge&autorun=1`: the coverage table (covered fraction, AGL band), the top view the
+#    page shows draws the field and the spray lines in their own colours over the path (transit legs
+#    in the path's colour), the profile shades the spray band; `?example=paper-s1-airspace&autorun=1`
+#    the top view draws the zones (outline and hatch);
+# 5. the same as 2 with API keys on (the key in the URL fragment, plots fetched with the header, the event
 #    stream with ?access_token=).
 # Usage: tests/browser/viewer.sh [OUT_DIR] (default target/browser).
 set -euo pipefail
@@ -110,6 +114,35 @@ curl -s "http://127.0.0.1:$port/v1/plans/$job/plot.svg?view=profile" > "$out/dem
 grep -q 'DEM vertical datum' "$out/dem-profile.svg" || fail "the profile is not in the DEM's datum"
 chrome --screenshot="$out/viewer-dem.png" "$url"
 echo "viewer test passed: DEM uploaded by the page ($terrain), contours shown, planned over (job $job) with the path on the contours; screenshot $out/viewer-dem.png"
+
+# The SVG of the <img id="$2"> in page $1, fetched from the server.
+shown_svg() { curl -s "http://127.0.0.1:$port$(grep -o "<img id=\"$2\"[^>]*src=\"[^\"]*\"" "$1" | sed 's/.*src="//; s/"$//')"; }
+page="$out/viewer-coverage.html"
+chrome --dump-dom "http://127.0.0.1:$port/?example=coverage-ridge&autorun=1" > "$page"
+grep -q 'coverage-ridge — succeeded: verified feasible' "$page" || fail "autorun did not plan coverage-ridge to a verified feasible path (status: $(grep -o '<div id="status">[^<]*' "$page"))"
+grep -q '<div id="coverage-panel">' "$page" || fail "the coverage panel is hidden after a coverage run"
+grep -q '<td>covered fraction</td><td>0\.99[0-9]*</td>' "$page" || grep -q '<td>covered fraction</td><td>1\.0000</td>' "$page" || fail "the coverage table does not show a covered fraction ≥ 0.99"
+grep -q '(band 3 ± 0.5)' "$page" || fail "the coverage table does not show the AGL band"
+for view in top profile; do
+  grep -Eq "<img id=\"$view\"[^>]*data-loaded=\"[1-9][0-9]*\"" "$page" || fail "the coverage $view plot did not render"
+done
+shown_svg "$page" top > "$out/coverage-top.svg"
+[ "$(grep -c 'stroke="#22B422"' "$out/coverage-top.svg")" -ge 20 ] || fail "the top view draws fewer than 20 spray lines in the spray colour"
+grep -q 'stroke="#E09B3C"' "$out/coverage-top.svg" || fail "the top view does not draw the field outline"
+grep -q 'spray line (the path' "$out/coverage-top.svg" || fail "the top view's legend does not name the spray lines"
+shown_svg "$page" profile > "$out/coverage-profile.svg"
+grep -q 'spray band 2.5–3.5 m above the ground' "$out/coverage-profile.svg" || fail "the profile's legend has no spray band"
+[ "$(grep -c '<polygon[^>]*fill="#22B422"' "$out/coverage-profile.svg")" -ge 20 ] || fail "the profile does not shade the spray band along the spray lines"
+chrome --screenshot="$out/viewer-coverage.png" "http://127.0.0.1:$port/?example=coverage-ridge&autorun=1"
+echo "viewer test passed: coverage-ridge planned, coverage table, field, spray lines and AGL band drawn"
+page="$out/viewer-airspace.html"
+chrome --dump-dom "http://127.0.0.1:$port/?example=paper-s1-airspace&autorun=1" > "$page"
+grep -q 'paper-s1-airspace — succeeded: verified feasible' "$page" || fail "autorun did not plan paper-s1-airspace"
+grep -q '<div id="coverage-panel" hidden' "$page" || fail "the coverage panel shows for a plan without coverage"
+shown_svg "$page" top > "$out/airspace-top.svg"
+[ "$(grep -c 'stroke="#D61C1C"' "$out/airspace-top.svg")" -ge 10 ] || fail "the top view does not draw the zones' outlines and hatch"
+grep -q 'no-fly zone (buffer included)' "$out/airspace-top.svg" || fail "the top view's legend has no zone entry"
+echo "viewer test passed: paper-s1-airspace planned, zones drawn in the top view"
 
 kill $pid; wait $pid 2>/dev/null || true
 key=viewer-test-key-0123456789
