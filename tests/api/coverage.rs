@@ -27,7 +27,7 @@ fn ring(v: &Value) -> Vec<[f64; 2]> {
         .collect()
 }
 
-fn inside(r: &[[f64; 2]], p: [f64; 2]) -> bool {
+pub(crate) fn inside(r: &[[f64; 2]], p: [f64; 2]) -> bool {
     let mut c = false;
     for i in 0..r.len() {
         let (a, b) = (r[i], r[(i + 1) % r.len()]);
@@ -41,7 +41,7 @@ fn inside(r: &[[f64; 2]], p: [f64; 2]) -> bool {
 }
 
 /// Distance from `p` to the horizontal segment `a → b`.
-fn dist_seg(p: [f64; 2], a: [f64; 3], b: [f64; 3]) -> f64 {
+pub(crate) fn dist_seg(p: [f64; 2], a: [f64; 3], b: [f64; 3]) -> f64 {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     let l2 = dx * dx + dy * dy;
     let t = if l2 == 0.0 {

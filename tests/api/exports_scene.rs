@@ -2,6 +2,7 @@
 //! commands, the GeoJSON features, the KML folders and the plots, judged against the request's
 //! shapes and the job's waypoints (positions read back through the origin's tangent plane).
 
+use crate::coverage::{dist_seg, inside};
 use crate::helpers::{scenario, spawn, TestApp};
 use serde_json::{json, Value};
 use uavplan::geo::Origin;
@@ -56,34 +57,13 @@ fn local(lat_lon: &Value) -> [f64; 2] {
     [p[0], p[1]]
 }
 
-fn dist_seg(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
-    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-    let l2 = dx * dx + dy * dy;
-    let t = if l2 == 0.0 {
-        0.0
-    } else {
-        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2).clamp(0.0, 1.0)
-    };
-    (p[0] - a[0] - t * dx).hypot(p[1] - a[1] - t * dy)
-}
-
 fn ring_dist(p: [f64; 2], r: &[[f64; 2]]) -> f64 {
     (0..r.len())
-        .map(|i| dist_seg(p, r[i], r[(i + 1) % r.len()]))
+        .map(|i| {
+            let (a, b) = (r[i], r[(i + 1) % r.len()]);
+            dist_seg(p, [a[0], a[1], 0.0], [b[0], b[1], 0.0])
+        })
         .fold(f64::INFINITY, f64::min)
-}
-
-fn inside(r: &[[f64; 2]], p: [f64; 2]) -> bool {
-    let mut c = false;
-    for i in 0..r.len() {
-        let (a, b) = (r[i], r[(i + 1) % r.len()]);
-        if (a[1] > p[1]) != (b[1] > p[1])
-            && p[0] < a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0])
-        {
-            c = !c;
-        }
-    }
-    c
 }
 
 /// paper-s1-airspace with an origin, a via point and a full-height concave polygon off the route.

@@ -195,9 +195,13 @@ fn file(body: String, ctype: &'static str, name: String, s: &export::Simplified)
 }
 
 /// QGroundControl plan: takeoff, the waypoints, then the chosen end; absolute altitudes (frame 0),
-/// home on the ground under the start. Needs `mission.origin`.
+/// home on the ground under the start; a coverage mission's sprayer on/off after each spray
+/// segment's first/last waypoint (`DO_SPRAYER` 216 for ArduPilot, `DO_SET_ACTUATOR` 187 for PX4);
+/// the no-fly zones as `geoFence` exclusion polygons and circles (`buffer_m` applied; a zone with a
+/// floor or ceiling that the path enters horizontally is left out and named, by index, in
+/// `X-Uavplan-Fence-Omitted`). Needs `mission.origin`.
 #[utoipa::path(get, path = "/v1/plans/{id}/mission.plan", tag = "exports", params(("id" = String, Path, description = "Job id"), PlanQuery),
-    responses((status = 200, description = "QGroundControl .plan JSON", content_type = "application/json", body = Object),
+    responses((status = 200, description = "QGroundControl .plan JSON; with zones, header `X-Uavplan-Fence-Omitted` lists the zones (indices) not in the fence", content_type = "application/json", body = Object),
               (status = 404, body = Problem, content_type = "application/problem+json"), (status = 409, description = "No result yet, or no origin", body = Problem, content_type = "application/problem+json"),
               (status = 422, description = "Simplification refused", body = Problem, content_type = "application/problem+json")))]
 pub async fn qgc_plan(
@@ -235,7 +239,9 @@ pub async fn qgc_plan(
 }
 
 /// Mission Planner / ArduPilot `QGC WPL 110` waypoints: row 0 = home (the ground under the start),
-/// then takeoff, the waypoints and the chosen end, all frame 0 (AMSL) but RTL. Needs `mission.origin`.
+/// then takeoff, the waypoints (a coverage mission's `DO_SPRAYER` 216 on/off after each spray
+/// segment's first/last waypoint) and the chosen end, all frame 0 (AMSL) but RTL and the sprayer
+/// (frame 2). Needs `mission.origin`.
 #[utoipa::path(get, path = "/v1/plans/{id}/mission.waypoints", tag = "exports", params(("id" = String, Path, description = "Job id"), WaypointsQuery),
     responses((status = 200, description = "QGC WPL 110 text", content_type = "text/plain", body = String),
               (status = 404, body = Problem, content_type = "application/problem+json"), (status = 409, body = Problem, content_type = "application/problem+json"),
@@ -260,9 +266,12 @@ pub async fn waypoints(
 }
 
 /// GeoJSON Feature (3D LineString, cost and energy in properties); local coordinates, clearly marked,
-/// when the mission has no origin.
+/// when the mission has no origin. A plan with no-fly zones, via points or coverage is a
+/// FeatureCollection: that Feature first, then the zones (Polygon; `name`, `floor_m`, `ceiling_m`;
+/// cylinders with 64 vertices), the via points (Point), the segments (LineString with `kind`) and
+/// the field (Polygon with its exclusions as holes); property `feature` says which.
 #[utoipa::path(get, path = "/v1/plans/{id}/path.geojson", tag = "exports", params(("id" = String, Path, description = "Job id"), SimplifyQuery),
-    responses((status = 200, description = "GeoJSON Feature", content_type = "application/geo+json", body = Object),
+    responses((status = 200, description = "GeoJSON Feature, or FeatureCollection with zones, via points, segments and field", content_type = "application/geo+json", body = Object),
               (status = 404, body = Problem, content_type = "application/problem+json"), (status = 409, body = Problem, content_type = "application/problem+json"),
               (status = 422, body = Problem, content_type = "application/problem+json")))]
 pub async fn geojson(
@@ -286,7 +295,9 @@ pub async fn geojson(
     ))
 }
 
-/// KML LineString, `altitudeMode absolute`. Needs `mission.origin`.
+/// KML LineString, `altitudeMode absolute`, with folders for the no-fly zones (extruded polygons up
+/// to `ceiling_m` or the terrain box's top, the floor as a second polygon), the via points, the spray
+/// lines (styled LineStrings) and the field. Needs `mission.origin`.
 #[utoipa::path(get, path = "/v1/plans/{id}/path.kml", tag = "exports", params(("id" = String, Path, description = "Job id"), SimplifyQuery),
     responses((status = 200, description = "KML document", content_type = "application/vnd.google-earth.kml+xml", body = String),
               (status = 404, body = Problem, content_type = "application/problem+json"), (status = 409, body = Problem, content_type = "application/problem+json"),
@@ -351,8 +362,9 @@ fn agl_band(job: &Job, r: &PlanResult) -> Option<crate::plot::AglBand> {
 #[into_params(parameter_in = Query)]
 #[serde(deny_unknown_fields)]
 pub struct PlotQuery {
-    /// `top` (terrain contours with the path), `profile` (altitude over the terrain under the path,
-    /// with the clearance band) or `convergence` (best cost per iteration).
+    /// `top` (terrain contours with the path, no-fly zones hatched, via points, a coverage field and
+    /// its spray lines), `profile` (altitude over the terrain under the path, with the clearance band
+    /// and a coverage mission's spray band) or `convergence` (best cost per iteration).
     #[param(pattern = "^(top|profile|convergence)$")]
     pub view: Option<String>,
 }
