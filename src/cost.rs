@@ -112,6 +112,10 @@ pub struct PathProblem {
     airspace: Arc<Airspace>,
     zone_margin: f64,
     joints: Joints,
+    /// The field's [`Grid::height_range`] and the rounding tolerance of the skip test of
+    /// [`PathProblem::terrain_block`].
+    height_range: [f64; 2],
+    skip_tol: f64,
 }
 
 /// The default number of curve samples: about four per narrowest terrain feature along the straight line.
@@ -140,7 +144,11 @@ impl PathProblem {
         let start_agl = s[2] - terrain.height(s[0], s[1]);
         let goal_agl = g[2] - terrain.height(g[0], g[1]);
         let vertical_j = vehicle.estimate(0.0, 0.0, start_agl, goal_agl).vertical_j;
+        let height_range = field.height_range();
+        let scale = 1.0 + height_range[0].abs() + height_range[1].abs() + extent.z.abs();
         Self {
+            height_range,
+            skip_tol: 1e-9 * (scale + mission.min_clearance_m().abs()),
             codec,
             basis: SplineBasis::new(n + 2, samples),
             field,
@@ -224,72 +232,94 @@ impl PathProblem {
         self.basis.samples()
     }
 
-    /// All terms for candidate `x`, in one pass over the samples.
+    /// All terms for candidate `x`: the curve is evaluated block by block into a stack buffer, and
+    /// each block is summed term by term (tight loops, little live state).
     pub fn terms(&self, x: &[f64]) -> CostTerms {
         let mut buf: Polygon = [[0.0; 3]; MAX_CONTROL_POINTS + 2];
         let cps = self.codec.decode(x, &mut buf);
-        let clearance = self.mission.min_clearance_m() + self.margin;
-        let ceiling = self.mission.max_agl_m();
-        let e = self.extent;
         let inside = self.bounds.contains(x);
-        let (mut length, mut climb) = (0.0, 0.0);
-        let (mut t_count, mut t_depth, mut b_count, mut b_depth) = (0u32, 0.0, 0u32, 0.0);
-        let (mut z_count, mut z_depth) = (0u32, 0.0);
-        let mut prev = cps[0];
-        for q in self.basis.interior_points(cps) {
-            length += dist(&prev, &q);
-            climb += (q[2] - prev[2]).max(0.0);
-            prev = q;
-            let h = self.field.height(q[0], q[1]);
-            let below = h + clearance - q[2];
-            if below > 0.0 {
-                t_count += 1;
-                t_depth += below;
-            }
-            if let Some(a) = ceiling {
-                let above = q[2] - h - a;
-                if above > 0.0 {
-                    t_count += 1;
-                    t_depth += above;
-                }
-            }
+        let mut t = Tally::new(cps[0]);
+        let mut block = [[0.0; 3]; BLOCK];
+        let last = self.basis.samples() - 1;
+        let mut s = 1;
+        while s < last {
+            let e = (s + BLOCK).min(last);
+            let pts = &mut block[..e - s];
+            self.basis.fill(cps, s, pts);
+            t.path(pts);
+            self.terrain_block(pts, &mut t);
             if !self.airspace.is_empty() {
-                let (n, d) = self.zone_depth(q);
-                z_count += n;
-                z_depth += d;
+                self.zone_block(pts, &mut t);
             }
             // Convex hull property: a polygon inside the box gives a curve inside the box, so the
             // boundary term is only computed for candidates that leave the bounds.
             if !inside {
-                let out = (-q[0]).max(q[0] - e.x).max(0.0)
-                    + (-q[1]).max(q[1] - e.y).max(0.0)
-                    + (-q[2]).max(q[2] - e.z).max(0.0);
-                if out > 0.0 {
-                    b_count += 1;
-                    b_depth += out;
-                }
+                self.boundary_block(pts, &mut t);
+            }
+            s = e;
+        }
+        t.path(&cps[cps.len() - 1..]);
+        self.price(cps, &t)
+    }
+
+    /// The terrain term of a block of samples. A sample above the field's highest node plus the
+    /// clearance, and below its lowest node plus the ceiling, cannot violate: its lookup is skipped
+    /// (the tolerance covers rounding), so the sum is exactly the one of looking up every sample.
+    #[inline]
+    fn terrain_block(&self, pts: &[[f64; 3]], t: &mut Tally) {
+        let clearance = self.mission.min_clearance_m() + self.margin;
+        let ceiling = self.mission.max_agl_m().unwrap_or(f64::INFINITY);
+        let [low, high] = self.height_range;
+        let clear = (
+            high + clearance + self.skip_tol,
+            low + ceiling - self.skip_tol,
+        );
+        let (n, depth) = terrain_violations(&self.field, pts, clearance, ceiling, clear);
+        t.t_count += n;
+        t.t_depth += depth;
+    }
+
+    fn zone_block(&self, pts: &[[f64; 3]], t: &mut Tally) {
+        for q in pts {
+            let (n, d) = self.zone_depth(*q);
+            t.z_count += n;
+            t.z_depth += d;
+        }
+    }
+
+    fn boundary_block(&self, pts: &[[f64; 3]], t: &mut Tally) {
+        let e = self.extent;
+        for q in pts {
+            let out = (-q[0]).max(q[0] - e.x).max(0.0)
+                + (-q[1]).max(q[1] - e.y).max(0.0)
+                + (-q[2]).max(q[2] - e.z).max(0.0);
+            if out > 0.0 {
+                t.b_count += 1;
+                t.b_depth += out;
             }
         }
-        let goal = cps[cps.len() - 1];
-        length += dist(&prev, &goal);
-        climb += (goal[2] - prev[2]).max(0.0);
+    }
+
+    /// Prices the tallied violations and adds the joint and energy terms.
+    fn price(&self, cps: &[[f64; 3]], t: &Tally) -> CostTerms {
         let price = |count: u32, depth: f64| match self.weights.penalty {
             PenaltyMode::Graded => count as f64 * VIOLATION + DEPTH_WEIGHT * depth,
             PenaltyMode::Indicator if count > 0 => INDICATOR,
             PenaltyMode::Indicator => 0.0,
         };
-        let terrain = price(t_count, t_depth);
-        let boundary = price(b_count, b_depth);
-        let zones = price(z_count, z_depth);
+        let terrain = price(t.t_count, t.t_depth);
+        let boundary = price(t.b_count, t.b_depth);
+        let zones = price(t.z_count, t.z_depth);
         let joints = if self.joints.is_free() {
             0.0
         } else {
             let e = self.joints.excess_deg(cps, crate::via::LEG_COST_DEG);
             price((e > 0.0) as u32, e)
         };
+        let length = t.length;
         let energy_j = self.vehicle.cruise_power_w() * length / self.vehicle.speed_mps
             + self.vertical_j
-            + self.vehicle.weight_n() * climb;
+            + self.vehicle.weight_n() * t.climb;
         let energy = self.weights.energy_per_j * energy_j;
         CostTerms {
             length,
@@ -299,9 +329,84 @@ impl PathProblem {
             joints,
             energy,
             energy_j,
-            violations: t_count + b_count + z_count + (joints > 0.0) as u32,
+            violations: t.t_count + t.b_count + t.z_count + (joints > 0.0) as u32,
             total: length + terrain + boundary + zones + joints + energy,
         }
+    }
+}
+
+/// Count and total depth of the clearance and ceiling violations of `pts` on `field`, skipping
+/// the lookup of samples with `clear.0 < z < clear.1` (a separate function: its loop then keeps
+/// everything in registers).
+#[inline(never)]
+fn terrain_violations(
+    field: &Grid,
+    pts: &[[f64; 3]],
+    clearance: f64,
+    ceiling: f64,
+    clear: (f64, f64),
+) -> (u32, f64) {
+    let (mut n, mut depth) = (0u32, 0.0);
+    for q in pts {
+        if q[2] > clear.0 && q[2] < clear.1 {
+            continue;
+        }
+        let h = field.height(q[0], q[1]);
+        let below = h + clearance - q[2];
+        if below > 0.0 {
+            n += 1;
+            depth += below;
+        }
+        let above = q[2] - h - ceiling;
+        if above > 0.0 {
+            n += 1;
+            depth += above;
+        }
+    }
+    (n, depth)
+}
+
+/// Curve samples evaluated per block of [`PathProblem::terms`] (a stack buffer; any count works).
+const BLOCK: usize = 64;
+
+/// The running sums of one evaluation.
+struct Tally {
+    length: f64,
+    climb: f64,
+    prev: [f64; 3],
+    t_count: u32,
+    t_depth: f64,
+    b_count: u32,
+    b_depth: f64,
+    z_count: u32,
+    z_depth: f64,
+}
+
+impl Tally {
+    fn new(start: [f64; 3]) -> Self {
+        Self {
+            length: 0.0,
+            climb: 0.0,
+            prev: start,
+            t_count: 0,
+            t_depth: 0.0,
+            b_count: 0,
+            b_depth: 0.0,
+            z_count: 0,
+            z_depth: 0.0,
+        }
+    }
+
+    /// Adds the polyline through `pts` (from the previous point) to the length and the climb.
+    #[inline(never)]
+    fn path(&mut self, pts: &[[f64; 3]]) {
+        let (mut length, mut climb, mut prev) = (self.length, self.climb, self.prev);
+        for q in pts {
+            length += dist(&prev, q);
+            climb += (q[2] - prev[2]).max(0.0);
+            prev = *q;
+        }
+        (self.length, self.climb, self.prev) = (length, climb, prev);
     }
 }
 
@@ -411,6 +516,67 @@ mod tests {
         assert_eq!(t.total, free.total + t.zones);
         let over = p.with_airspace(zone(8.0), 1.0).terms(&x);
         assert_eq!((over.zones, over.violations), (0.0, 0));
+    }
+
+    #[test]
+    fn skipping_provably_clear_samples_gives_exactly_the_terms_of_looking_up_every_sample() {
+        let peaks = (0..6)
+            .map(|i| Peak {
+                center: [15.0 + 14.0 * i as f64, 20.0 + (i * 37 % 60) as f64],
+                height: 20.0 + 12.0 * i as f64,
+                spread: [6.0 + i as f64, 9.0],
+            })
+            .collect();
+        let t = TerrainModel::Peaks(Peaks::new(
+            Extent {
+                x: 100.0,
+                y: 100.0,
+                z: 400.0,
+            },
+            peaks,
+        ));
+        let mut seed = 12345u64;
+        let mut rnd = move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut skipped, mut violating) = (0, 0);
+        for (ceiling, margin, samples) in [(None, 0.0, 101), (Some(40.0), 0.5, 700)] {
+            let m = Mission::new(&t, [0.0, 0.0, 30.0], [100.0, 90.0, 40.0], 5.0, ceiling).unwrap();
+            let field = Arc::new(t.fast_field());
+            let w = CostWeights::default();
+            let mut p = PathProblem::new(&t, field, m, Vehicle::default(), w, 4, samples);
+            p.set_margin(margin);
+            let mut every = p.clone();
+            every.height_range = [f64::NEG_INFINITY, f64::INFINITY];
+            let top = p.height_range[1] + 5.0 + margin;
+            for k in 0..400 {
+                // random control points, half of them hugging the ground within ±3 m of the floor
+                let cps: Vec<[f64; 3]> = (0..4)
+                    .map(|_| {
+                        let (x, y) = (105.0 * rnd() - 2.0, 105.0 * rnd() - 2.0);
+                        let z = if k % 2 == 0 {
+                            120.0 * rnd()
+                        } else {
+                            t.height(x, y) + 5.0 + margin + 6.0 * rnd() - 3.0
+                        };
+                        [x, y, z]
+                    })
+                    .collect();
+                let x = p.codec().encode(&cps);
+                let (fast, slow) = (p.terms(&x), every.terms(&x));
+                assert_eq!(fast, slow, "candidate {k}");
+                violating += (fast.violations > 0) as u32;
+                let mut buf = [[0.0; 3]; MAX_CONTROL_POINTS + 2];
+                let poly = p.codec().decode(&x, &mut buf);
+                let pts = (1..samples - 1).map(|s| p.basis.point(poly, s));
+                skipped += pts.filter(|q| q[2] > top + 1e-6).count();
+            }
+        }
+        // violating candidates and skipped lookups both occur, so the comparison covers both
+        assert!(violating > 100 && skipped > 10_000, "{violating} {skipped}");
     }
 
     #[test]

@@ -85,8 +85,29 @@ fn combine(cps: &[[f64; 3]], first: usize, w: &[f64]) -> [f64; 3] {
 pub struct SplineBasis {
     m: usize,
     p: usize,
-    first: Vec<usize>,
-    weights: Vec<[f64; DEGREE + 1]>,
+    taps: Vec<Tap>,
+    /// The cubic case in power form, per knot span holding samples (empty below degree 3).
+    spans: Vec<Span>,
+    /// Per sample, its parameter in its span's local coordinate `τ ∈ [−1, 1]`.
+    tau: Vec<f64>,
+}
+
+/// A knot span in power form: on it the curve is `Σ_k τ^k Σ_r mono[k][r]·P[first + r]`, for the
+/// samples `begin..end`.
+#[derive(Clone, Debug)]
+struct Span {
+    first: usize,
+    begin: usize,
+    end: usize,
+    mono: [[f64; 4]; 4],
+}
+
+/// One sample's non-zero basis weights and the index of the first control point they weigh (in one
+/// record, so the hot loop reads one table).
+#[derive(Clone, Copy, Debug)]
+struct Tap {
+    w: [f64; DEGREE + 1],
+    first: usize,
 }
 
 impl SplineBasis {
@@ -98,27 +119,69 @@ impl SplineBasis {
         );
         let p = degree_for(m);
         let t = knots(m, p);
-        let mut first = Vec::with_capacity(samples);
-        let mut weights = Vec::with_capacity(samples);
-        for s in 0..samples {
-            let u = s as f64 / (samples - 1) as f64;
-            let k = span(&t, m, p, u);
-            let mut w = [0.0; DEGREE + 1];
-            basis(&t, k, p, u, &mut w);
-            first.push(k - p);
-            weights.push(w);
-        }
-        Self {
+        let taps = (0..samples)
+            .map(|s| {
+                let u = s as f64 / (samples - 1) as f64;
+                let k = span(&t, m, p, u);
+                let mut w = [0.0; DEGREE + 1];
+                basis(&t, k, p, u, &mut w);
+                Tap { w, first: k - p }
+            })
+            .collect();
+        let mut b = Self {
             m,
             p,
-            first,
-            weights,
+            taps,
+            spans: Vec::new(),
+            tau: Vec::new(),
+        };
+        if p == DEGREE {
+            b.power_form(&t);
+        }
+        b
+    }
+
+    /// Fills `spans` and `tau`: each span's basis polynomials in the local coordinate
+    /// `τ = (u − mid) / half`, interpolated exactly (they are cubics) at four Chebyshev-like nodes.
+    fn power_form(&mut self, t: &[f64]) {
+        const NODES: [f64; 4] = [-1.0, -0.5, 0.5, 1.0];
+        let lagrange = lagrange_monomials(&NODES);
+        let n = self.taps.len();
+        let mut begin = 0;
+        while begin < n {
+            let first = self.taps[begin].first;
+            let end = (begin..n)
+                .find(|&s| self.taps[s].first != first)
+                .unwrap_or(n);
+            let k = first + DEGREE;
+            let (mid, half) = ((t[k] + t[k + 1]) / 2.0, (t[k + 1] - t[k]) / 2.0);
+            let mut mono = [[0.0; 4]; 4];
+            for (i, node) in NODES.iter().enumerate() {
+                let mut w = [0.0; DEGREE + 1];
+                basis(t, k, DEGREE, mid + half * node, &mut w);
+                for (deg, row) in mono.iter_mut().enumerate() {
+                    for r in 0..4 {
+                        row[r] += w[r] * lagrange[i][deg];
+                    }
+                }
+            }
+            self.tau.extend((begin..end).map(|s| {
+                let u = s as f64 / (n - 1) as f64;
+                (u - mid) / half
+            }));
+            self.spans.push(Span {
+                first,
+                begin,
+                end,
+                mono,
+            });
+            begin = end;
         }
     }
 
     /// Number of sample points.
     pub fn samples(&self) -> usize {
-        self.first.len()
+        self.taps.len()
     }
 
     /// Number of control points this basis was built for.
@@ -129,7 +192,7 @@ impl SplineBasis {
     /// The curve point of sample `s` for control points `cps` (`cps.len() == control_points()`).
     #[inline]
     pub fn point(&self, cps: &[[f64; 3]], s: usize) -> [f64; 3] {
-        self.combine(cps, self.first[s], &self.weights[s])
+        self.combine(cps, &self.taps[s])
     }
 
     /// The curve points of samples `1 .. samples − 1` (the end points are the first and last control
@@ -139,25 +202,84 @@ impl SplineBasis {
         &'a self,
         cps: &'a [[f64; 3]],
     ) -> impl Iterator<Item = [f64; 3]> + 'a {
-        let n = self.first.len() - 1;
-        self.first[1..n]
-            .iter()
-            .zip(&self.weights[1..n])
-            .map(move |(&f, w)| self.combine(cps, f, w))
+        let n = self.taps.len() - 1;
+        self.taps[1..n].iter().map(move |t| self.combine(cps, t))
+    }
+
+    /// Writes the curve points of samples `from .. from + out.len()` into `out`: the values of
+    /// [`Self::point`] to rounding (≈ 1e-15 relative), by Horner's rule on each span's power form,
+    /// which is the cost function's hot path (six multiply-adds per coordinate, no weight table).
+    #[inline(never)]
+    pub fn fill(&self, cps: &[[f64; 3]], from: usize, out: &mut [[f64; 3]]) {
+        let to = from + out.len();
+        if self.p < DEGREE {
+            for (q, t) in out.iter_mut().zip(&self.taps[from..to]) {
+                *q = combine(cps, t.first, &t.w[..=self.p]);
+            }
+            return;
+        }
+        for span in &self.spans {
+            let (b, e) = (span.begin.max(from), span.end.min(to));
+            if b >= e {
+                continue;
+            }
+            let c = &cps[span.first..span.first + 4];
+            let coef = span.mono.map(|row| {
+                let mut a = [0.0; 3];
+                for (k, a) in a.iter_mut().enumerate() {
+                    *a = row[0] * c[0][k] + row[1] * c[1][k] + row[2] * c[2][k] + row[3] * c[3][k];
+                }
+                a
+            });
+            for (q, &tau) in out[b - from..e - from].iter_mut().zip(&self.tau[b..e]) {
+                for k in 0..3 {
+                    q[k] = coef[0][k] + tau * (coef[1][k] + tau * (coef[2][k] + tau * coef[3][k]));
+                }
+            }
+        }
     }
 
     #[inline(always)]
-    fn combine(&self, cps: &[[f64; 3]], first: usize, w: &[f64; DEGREE + 1]) -> [f64; 3] {
-        // Cubic case, unrolled: one bounds check for the four control points.
-        if let Some(c) = cps.get(first..first + 4) {
-            let mut q = [0.0; 3];
-            for k in 0..3 {
-                q[k] = w[0] * c[0][k] + w[1] * c[1][k] + w[2] * c[2][k] + w[3] * c[3][k];
-            }
-            return q;
+    fn combine(&self, cps: &[[f64; 3]], t: &Tap) -> [f64; 3] {
+        if self.p == DEGREE {
+            return cubic(cps, t);
         }
-        combine(cps, first, &w[..=self.p])
+        combine(cps, t.first, &t.w[..=self.p])
     }
+}
+
+/// `lagrange[i][k]`: the coefficient of `τ^k` in the Lagrange polynomial of node `i` of `nodes`.
+fn lagrange_monomials(nodes: &[f64; 4]) -> [[f64; 4]; 4] {
+    let mut out = [[0.0; 4]; 4];
+    for (i, li) in out.iter_mut().enumerate() {
+        li[0] = 1.0;
+        let mut deg = 0;
+        for (j, &xj) in nodes.iter().enumerate() {
+            if j == i {
+                continue;
+            }
+            // li ← li · (τ − xj) / (x_i − xj)
+            let d = nodes[i] - xj;
+            for k in (0..=deg + 1).rev() {
+                let shifted = if k > 0 { li[k - 1] } else { 0.0 };
+                li[k] = (shifted - xj * li[k]) / d;
+            }
+            deg += 1;
+        }
+    }
+    out
+}
+
+/// The cubic case, unrolled: one bounds check for the four control points.
+#[inline(always)]
+fn cubic(cps: &[[f64; 3]], t: &Tap) -> [f64; 3] {
+    let c = &cps[t.first..t.first + 4];
+    let w = &t.w;
+    let mut q = [0.0; 3];
+    for k in 0..3 {
+        q[k] = w[0] * c[0][k] + w[1] * c[1][k] + w[2] * c[2][k] + w[3] * c[3][k];
+    }
+    q
 }
 
 /// Samples the curve as a polyline whose vertices lie on the curve about `spacing` metres apart
@@ -225,7 +347,8 @@ mod tests {
     #[test]
     fn basis_weights_sum_to_one_everywhere() {
         let b = SplineBasis::new(7, 101);
-        for w in &b.weights {
+        for t in &b.taps {
+            let w = &t.w;
             assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-12);
             assert!(w.iter().all(|&x| x >= -1e-15));
         }
@@ -266,6 +389,36 @@ mod tests {
                 (left - right).abs() < 2.0,
                 "second derivative jumps in coordinate {k}: {left} vs {right}"
             );
+        }
+    }
+
+    #[test]
+    fn the_precomputed_basis_equals_direct_evaluation_at_every_sample() {
+        for m in 2..=9 {
+            let cps: Vec<[f64; 3]> = (0..m)
+                .map(|i| {
+                    let f = i as f64;
+                    [
+                        10.0 * f,
+                        30.0 * (0.7 * f).sin(),
+                        5.0 + 20.0 * (1.3 * f).cos(),
+                    ]
+                })
+                .collect();
+            let b = SplineBasis::new(m, 53);
+            let mut filled = vec![[f64::NAN; 3]; 40];
+            b.fill(&cps, 7, &mut filled);
+            for s in 0..53 {
+                let direct = eval(&cps, s as f64 / 52.0);
+                let q = b.point(&cps, s);
+                for k in 0..3 {
+                    assert!((q[k] - direct[k]).abs() < 1e-12, "m {m} sample {s}");
+                    if (7..47).contains(&s) {
+                        let f = filled[s - 7][k];
+                        assert!((f - direct[k]).abs() < 1e-12, "fill, m {m} sample {s}: {f}");
+                    }
+                }
+            }
         }
     }
 

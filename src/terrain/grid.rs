@@ -2,6 +2,7 @@
 //! `cell` metres apart, bilinear interpolation between nodes. Also the optimizer's fast height field.
 
 use super::{Extent, Terrain};
+use std::sync::OnceLock;
 
 /// A validated heightmap (at least 2 × 2 nodes, finite heights, positive cell size).
 #[derive(Clone, Debug)]
@@ -15,6 +16,8 @@ pub struct Grid {
     gy_max: f64,
     ceiling: f64,
     heights: Vec<f64>,
+    /// [`Grid::height_range`], computed on first use (a raster's shared field computes it once).
+    range: OnceLock<[f64; 2]>,
 }
 
 impl Grid {
@@ -38,6 +41,7 @@ impl Grid {
             gy_max: (rows - 1) as f64,
             ceiling,
             heights,
+            range: OnceLock::new(),
         }
     }
 
@@ -93,6 +97,26 @@ impl Grid {
             .fold(f64::NEG_INFINITY, f64::max)
     }
 
+    /// The lowest and the highest node of the grid (computed once, on first use): every
+    /// interpolated height lies between them.
+    pub fn height_range(&self) -> [f64; 2] {
+        *self.range.get_or_init(|| {
+            // four independent lanes of `if`-comparisons (min/max instructions, vectorised): a
+            // raster's 4 M nodes take a few million instructions instead of ~100 M
+            let (mut lo, mut hi) = ([f64::INFINITY; 4], [f64::NEG_INFINITY; 4]);
+            let chunks = self.heights.chunks_exact(4);
+            let rest = chunks.remainder();
+            for c in chunks.chain(std::iter::once(rest)) {
+                for (k, &h) in c.iter().enumerate() {
+                    lo[k] = if h < lo[k] { h } else { lo[k] };
+                    hi[k] = if h > hi[k] { h } else { hi[k] };
+                }
+            }
+            let lo = lo.iter().fold(f64::INFINITY, |m, &h| m.min(h));
+            [lo, hi.iter().fold(f64::NEG_INFINITY, |m, &h| m.max(h))]
+        })
+    }
+
     #[inline]
     fn at(&self, r: usize, c: usize) -> f64 {
         self.heights[r * self.cols + c]
@@ -101,14 +125,37 @@ impl Grid {
     /// Cell indices and fractions of a point, clamped into the grid.
     #[inline(always)]
     fn locate(&self, x: f64, y: f64) -> (usize, usize, f64, f64) {
-        let gx = (x * self.inv_cell).max(0.0).min(self.gx_max);
-        let gy = (y * self.inv_cell).max(0.0).min(self.gy_max);
-        // Through i32 (one instruction each way; grids have fewer than 2^31 columns and rows), not usize,
-        // whose saturating conversion from f64 costs ~18 instructions (measured with callgrind).
-        let c = (gx as i32).min(self.cols as i32 - 2);
-        let r = (gy as i32).min(self.rows as i32 - 2);
-        (r as usize, c as usize, gx - c as f64, gy - r as f64)
+        // `if` rather than f64::max/min: one instruction each, and NaN ends at the lower edge.
+        let clamp = |g: f64, max: f64| {
+            let g = if g > 0.0 { g } else { 0.0 };
+            if g < max {
+                g
+            } else {
+                max
+            }
+        };
+        let gx = clamp(x * self.inv_cell, self.gx_max);
+        let gy = clamp(y * self.inv_cell, self.gy_max);
+        let (c, cf) = floor_index(gx, self.gx_max - 1.0);
+        let (r, rf) = floor_index(gy, self.gy_max - 1.0);
+        (r, c, gx - cf, gy - rf)
     }
+}
+
+/// 2^52: adding it to a real in `[0, 2^52)` rounds that real to an integer in the low mantissa bits.
+const TWO_52: f64 = 4_503_599_627_370_496.0;
+
+/// `min(⌊g⌋, max)` for `0 ≤ g < 2^31` (and `max` a whole number), as an index and as a real. The
+/// float-to-integer cast saturates (about ten instructions with its checks); this is five, exact.
+#[inline(always)]
+fn floor_index(g: f64, max: f64) -> (usize, f64) {
+    let r = (g + TWO_52) - TWO_52;
+    let f = if r > g { r - 1.0 } else { r };
+    let f = if f < max { f } else { max };
+    (
+        (f + TWO_52).to_bits().wrapping_sub(TWO_52.to_bits()) as usize,
+        f,
+    )
 }
 
 impl Grid {
@@ -155,8 +202,10 @@ impl Terrain for Grid {
     fn height(&self, x: f64, y: f64) -> f64 {
         let (r, c, fx, fy) = self.locate(x, y);
         let i = r * self.cols + c;
-        let h = &self.heights[i..i + self.cols + 2];
-        let (h00, h01, h10, h11) = (h[0], h[1], h[self.cols], h[self.cols + 1]);
+        let j = i + self.cols;
+        // two 2-element slices: two bounds checks instead of four
+        let (s, n) = (&self.heights[i..i + 2], &self.heights[j..j + 2]);
+        let (h00, h01, h10, h11) = (s[0], s[1], n[0], n[1]);
         let south = h00 + (h01 - h00) * fx;
         let north = h10 + (h11 - h10) * fx;
         south + (north - south) * fy
@@ -227,6 +276,55 @@ mod tests {
         let g = ramp();
         let s = g.slope_bound(0.0, 0.0, 30.0, 20.0);
         assert!((s - 13f64.sqrt()).abs() < 1e-12, "{s}");
+    }
+
+    #[test]
+    fn the_floor_of_a_cell_coordinate_is_exact_at_and_between_nodes() {
+        // the locate trick must agree with truncation for every representable kind of coordinate
+        let g = Grid::new(3, 1001, 1.0, 10.0, vec![0.0; 3003]);
+        for &x in &[
+            0.0,
+            0.49,
+            0.5,
+            0.51,
+            1.0,
+            1.5,
+            2.5,
+            2.9999999999,
+            3.0,
+            998.5,
+            998.9999,
+            999.0,
+        ] {
+            let (_, c, fx, _) = g.locate(x, 0.0);
+            assert_eq!((c, fx), (x as usize, x - (x as usize) as f64), "{x}");
+        }
+        let top = g.locate(1000.0, 2.0);
+        assert_eq!((top.0, top.1, top.2, top.3), (1, 999, 1.0, 1.0));
+        assert_eq!(g.locate(f64::NAN, -3.0), (0, 0, 0.0, 0.0));
+        assert_eq!(
+            g.locate(f64::INFINITY, f64::NEG_INFINITY),
+            (0, 999, 1.0, 0.0)
+        );
+    }
+
+    #[test]
+    fn every_interpolated_height_lies_in_the_height_range() {
+        let g = ramp();
+        assert_eq!(g.height_range(), [0.0, 2.0 * 30.0 + 3.0 * 20.0]);
+        // odd sizes exercise the remainder of the four-lane scan
+        let odd = Grid::new(
+            3,
+            3,
+            1.0,
+            9.0,
+            vec![4.0, -2.5, 7.0, 1.0, 0.0, 3.0, 2.0, 6.5, -1.0],
+        );
+        assert_eq!(odd.height_range(), [-2.5, 7.0]);
+        for i in 0..50 {
+            let h = g.height(i as f64 * 0.7 - 3.0, i as f64 * 0.45 - 1.0);
+            assert!((0.0..=120.0).contains(&h));
+        }
     }
 
     #[test]
