@@ -428,15 +428,20 @@ mod tests {
     use super::*;
     use crate::terrain::{Peak, Peaks};
 
-    fn problem(peaks: Vec<Peak>, start: [f64; 3], goal: [f64; 3], n: usize) -> PathProblem {
-        let t = TerrainModel::Peaks(Peaks::new(
+    /// Peaks on a 100 × 100 × 400 m box.
+    fn box_of(peaks: Vec<Peak>) -> TerrainModel {
+        TerrainModel::Peaks(Peaks::new(
             Extent {
                 x: 100.0,
                 y: 100.0,
                 z: 400.0,
             },
             peaks,
-        ));
+        ))
+    }
+
+    fn problem(peaks: Vec<Peak>, start: [f64; 3], goal: [f64; 3], n: usize) -> PathProblem {
+        let t = box_of(peaks);
         let m = Mission::new(&t, start, goal, 0.0, None).unwrap();
         PathProblem::new(
             &t,
@@ -527,14 +532,7 @@ mod tests {
                 spread: [6.0 + i as f64, 9.0],
             })
             .collect();
-        let t = TerrainModel::Peaks(Peaks::new(
-            Extent {
-                x: 100.0,
-                y: 100.0,
-                z: 400.0,
-            },
-            peaks,
-        ));
+        let t = box_of(peaks);
         let mut seed = 12345u64;
         let mut rnd = move || {
             seed = seed

@@ -102,7 +102,7 @@ impl Grid {
     pub fn height_range(&self) -> [f64; 2] {
         *self.range.get_or_init(|| {
             // four independent lanes of `if`-comparisons (min/max instructions, vectorised): a
-            // raster's 4 M nodes take a few million instructions instead of ~100 M
+            // raster's 4 M nodes take ≈ 20 M instructions instead of ≈ 100 M
             let (mut lo, mut hi) = ([f64::INFINITY; 4], [f64::NEG_INFINITY; 4]);
             let chunks = self.heights.chunks_exact(4);
             let rest = chunks.remainder();
