@@ -35,7 +35,15 @@ pub struct Vehicle {
     pub rotor_area_m2: f64,
     /// Vertical speed during take-off and landing (m/s).
     pub vertical_speed_mps: f64,
+    /// Usable battery capacity (Wh), optional. With it a coverage mission is split into sorties
+    /// that each use at most (1 − [`BATTERY_RESERVE`]) of it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub battery_wh: Option<f64>,
 }
+
+/// Fraction of `battery_wh` kept in reserve (never planned): 20 %, the usual landing reserve of
+/// multirotor operations (and a margin for the estimate's wind-free model).
+pub const BATTERY_RESERVE: f64 = 0.2;
 
 impl Default for Vehicle {
     fn default() -> Self {
@@ -48,6 +56,7 @@ impl Default for Vehicle {
             speed_mps: 17.0,
             rotor_area_m2: 1.2,
             vertical_speed_mps: 3.0,
+            battery_wh: None,
         }
     }
 }
@@ -75,6 +84,23 @@ pub struct Energy {
     pub vertical_time_s: f64,
     /// Total flight time (s).
     pub flight_time_s: f64,
+}
+
+impl Energy {
+    /// The energy of flying `self` and then `other` (powers are the vehicle's, taken from `self`).
+    pub fn plus(&self, other: &Energy) -> Energy {
+        Energy {
+            cruise_j: self.cruise_j + other.cruise_j,
+            vertical_j: self.vertical_j + other.vertical_j,
+            climb_j: self.climb_j + other.climb_j,
+            total_j: self.total_j + other.total_j,
+            total_wh: self.total_wh + other.total_wh,
+            cruise_time_s: self.cruise_time_s + other.cruise_time_s,
+            vertical_time_s: self.vertical_time_s + other.vertical_time_s,
+            flight_time_s: self.flight_time_s + other.flight_time_s,
+            ..*self
+        }
+    }
 }
 
 impl Vehicle {

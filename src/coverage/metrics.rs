@@ -13,6 +13,9 @@ pub struct Cover {
     pub covered: f64,
     /// Fraction of the region under two swaths or more.
     pub overlap: f64,
+    /// Area of the region as integrated here (m²; without keep-out zones, the polygon's area up to
+    /// the strip rule's error).
+    pub area_m2: f64,
 }
 
 /// Most strips one measurement uses.
@@ -102,11 +105,13 @@ pub fn measure(frame: &Frame, lines: &[Line], w: f64) -> Cover {
         return Cover {
             covered: 0.0,
             overlap: 0.0,
+            area_m2: 0.0,
         };
     }
     Cover {
         covered: once / area,
         overlap: twice / area,
+        area_m2: area,
     }
 }
 

@@ -19,8 +19,11 @@
 //! **Metrics** ([`metrics`]) are measured on the result, not assumed: covered and doubly covered
 //! fractions of the field minus exclusions, under the spray pieces widened by `w/2`.
 //!
-//! Zones (no-fly areas) do not enter here yet: the legs are straight 2D segments that the caller lifts
-//! and verifies; a zone check slots into that verification (and into the transit planner).
+//! **Zones** (no-fly areas, [`Region::with_keep_out`]) are cut out of the field like exclusions (not
+//! sprayed, not counted in `field_area_m2`), but a turn or crossing that would enter one is a
+//! [`LegKind::Detour`], priced in the search at its straight length plus [`DETOUR_COST_M`]; the
+//! planner flies it as a verified transit leg. Zones are taken as full-height over the field (the
+//! spray band is low; a conservative reading of a zone with a floor).
 
 pub mod follow;
 pub mod metrics;
@@ -33,6 +36,17 @@ pub use swath::{Leg, LegKind, Line, Pattern};
 /// Default cost of one turn in metres of flight: a multirotor stopping and re-accelerating at
 /// 1.25 m/s² from a 5 m/s spray speed loses `v/a` = 4 s, i.e. 20 m of flight.
 pub const DEFAULT_TURN_COST_M: f64 = 20.0;
+
+/// Extra cost of a detour around a zone in the angle search (m): a climb to the transit height and
+/// back down, which the straight length does not see.
+pub const DETOUR_COST_M: f64 = 100.0;
+
+/// Changes of line in `legs`: turns and the detours that replace turns.
+pub fn count_turns(legs: &[Leg]) -> usize {
+    legs.iter()
+        .filter(|l| matches!(l.kind, LegKind::Turn | LegKind::Detour { turn: true }))
+        .count()
+}
 
 /// Parameters of the layout (validated by the request parser).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -119,8 +133,12 @@ fn trial(region: &Region, p: &Params, angle: f64, start: P2, end: P2) -> Trial {
     let spacing = p.swath_width_m * (1.0 - p.overlap);
     let lines = swath::lines(&frame, p.swath_width_m, spacing, p.headland_m);
     let legs = swath::route(&frame, &lines, p.pattern, start, end);
-    let turns = legs.iter().filter(|l| l.kind == LegKind::Turn).count();
-    let flown: f64 = legs.iter().map(Leg::length).sum();
+    let turns = count_turns(&legs);
+    let detours = legs
+        .iter()
+        .filter(|l| matches!(l.kind, LegKind::Detour { .. }))
+        .count();
+    let flown: f64 = legs.iter().map(Leg::length).sum::<f64>() + detours as f64 * DETOUR_COST_M;
     let d = |a: P2, b: P2| (b[0] - a[0]).hypot(b[1] - a[1]);
     let cost = match (legs.first(), legs.last()) {
         (Some(f), Some(l)) => {
@@ -168,11 +186,15 @@ pub fn layout(region: &Region, p: &Params, start: P2, end: P2) -> Result<Layout,
     };
     Ok(Layout {
         angle_deg: best.angle,
-        turns: best.legs.iter().filter(|l| l.kind == LegKind::Turn).count(),
+        turns: count_turns(&best.legs),
         spray_length_m: len(Some(LegKind::Spray)),
         pattern_length_m: len(None),
         cost_m: best.cost,
-        field_area_m2: region.area(),
+        field_area_m2: if region.zones().is_empty() {
+            region.area()
+        } else {
+            cover.area_m2
+        },
         covered_fraction: cover.covered,
         overlap_fraction: cover.overlap,
         angles_evaluated: angles.len(),

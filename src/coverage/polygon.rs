@@ -4,6 +4,8 @@
 //! Rings are simple (no self-intersection), non-degenerate, with exclusions strictly inside the outer
 //! ring and disjoint from each other. A closing vertex equal to the first (GeoJSON) is dropped.
 
+use crate::airspace::Zone;
+
 /// A point `[x, y]` of the local frame (m).
 pub type P2 = [f64; 2];
 
@@ -40,6 +42,10 @@ fn err(ring: Ring, vertex: Option<usize>, detail: impl Into<String>) -> PolygonE
 pub struct Region {
     outer: Vec<P2>,
     holes: Vec<Vec<P2>>,
+    /// The zones as given (what a leg must not enter).
+    zones: Vec<Zone>,
+    /// The zones widened by the standoff (what the lines keep out of).
+    keep_out: Vec<Zone>,
 }
 
 /// Twice the signed area of a ring (positive when counter-clockwise).
@@ -192,7 +198,32 @@ impl Region {
         Ok(Self {
             outer,
             holes: clean,
+            zones: Vec::new(),
+            keep_out: Vec::new(),
         })
+    }
+    /// The region with no-fly zones taken out (see the module doc): lines keep `standoff_m` (≥ 0)
+    /// from each zone's widened shape. Only zones whose widened shape comes near the field matter.
+    pub fn with_keep_out(mut self, zones: &[Zone], standoff_m: f64) -> Self {
+        let near = |z: &Zone| {
+            let mut probe = z.clone();
+            probe.buffer += standoff_m;
+            box_near(&self.outer, &probe)
+        };
+        self.zones = zones.iter().filter(|z| near(z)).cloned().collect();
+        self.keep_out = self
+            .zones
+            .iter()
+            .map(|z| Zone {
+                buffer: z.buffer + standoff_m,
+                ..z.clone()
+            })
+            .collect();
+        self
+    }
+    /// The zones that cut the field (as given, without the standoff).
+    pub fn zones(&self) -> &[Zone] {
+        &self.zones
     }
     /// The outer ring (counter-clockwise).
     pub fn outer(&self) -> &[P2] {
@@ -233,6 +264,8 @@ impl Region {
             cos: c,
             outer: f(&self.outer),
             holes: self.holes.iter().map(|h| f(h)).collect(),
+            zones: self.zones.clone(),
+            keep_out: self.keep_out.clone(),
         }
     }
 }
@@ -246,6 +279,10 @@ pub struct Frame {
     pub outer: Vec<P2>,
     /// Exclusions in `(u, v)`.
     pub holes: Vec<Vec<P2>>,
+    /// No-fly zones (local frame), as given.
+    zones: Vec<Zone>,
+    /// The zones widened by the standoff (local frame).
+    keep_out: Vec<Zone>,
 }
 
 /// An interval `[lo, hi]` along a line.
@@ -255,6 +292,24 @@ impl Frame {
     /// The local-frame point of `(u, v)`.
     pub fn to_local(&self, u: f64, v: f64) -> P2 {
         [u * self.cos - v * self.sin, u * self.sin + v * self.cos]
+    }
+    /// The open intervals of `u` where the line `v` is inside a widened keep-out zone.
+    pub fn keep_out_spans(&self, v: f64) -> Vec<Span> {
+        // to_local is affine in u: the zone's line parameter s is u itself
+        let (a, b) = (self.to_local(0.0, v), self.to_local(1.0, v));
+        let mut out = Vec::new();
+        for z in &self.keep_out {
+            z.line_pieces(a, b, &mut out);
+        }
+        out
+    }
+    /// True when the straight leg `a → b` (local frame) enters a zone (as given) horizontally.
+    pub fn blocked(&self, a: P2, b: P2) -> bool {
+        self.zones.iter().any(|z| {
+            let mut s = Vec::new();
+            z.line_pieces(a, b, &mut s);
+            s.iter().any(|&(s1, s2)| s1 < 1.0 && s2 > 0.0)
+        })
     }
     /// `[v_min, v_max]` of the outer ring.
     pub fn v_range(&self) -> Span {
@@ -284,7 +339,10 @@ impl Frame {
             }
         }
         xs.sort_by(f64::total_cmp);
-        let chords: Vec<Span> = xs.chunks_exact(2).map(|c| (c[0], c[1])).collect();
+        let mut chords: Vec<Span> = xs.chunks_exact(2).map(|c| (c[0], c[1])).collect();
+        if !self.keep_out.is_empty() {
+            chords = subtract(&chords, &self.keep_out_spans(v));
+        }
         if headland <= 0.0 {
             return chords;
         }
@@ -328,6 +386,24 @@ fn capsule_span(a: P2, b: P2, d: f64, v: f64) -> Option<Span> {
     (lo <= hi).then_some((lo, hi))
 }
 
+/// True when `z` reaches into the ring `r`'s bounding box (a cheap, conservative filter).
+fn box_near(r: &[P2], z: &Zone) -> bool {
+    let (lo, hi) = r.iter().fold(
+        ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+        |(lo, hi), p| {
+            (
+                [lo[0].min(p[0]), lo[1].min(p[1])],
+                [hi[0].max(p[0]), hi[1].max(p[1])],
+            )
+        },
+    );
+    let c = [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])];
+    // the zone's depth is 1-Lipschitz: a zone whose depth at the box centre is below minus half the
+    // diagonal cannot reach the box
+    let half_diag = 0.5 * (hi[0] - lo[0]).hypot(hi[1] - lo[1]);
+    z.depth_xy(c) > -half_diag
+}
+
 /// Sorted disjoint union of spans.
 pub fn union(mut s: Vec<Span>) -> Vec<Span> {
     s.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -342,7 +418,7 @@ pub fn union(mut s: Vec<Span>) -> Vec<Span> {
 }
 
 /// `a` minus the union of `cut` (both lists of spans; `a` sorted and disjoint).
-fn subtract(a: &[Span], cut: &[Span]) -> Vec<Span> {
+pub fn subtract(a: &[Span], cut: &[Span]) -> Vec<Span> {
     let cut = union(cut.to_vec());
     let mut out = Vec::new();
     for &(lo, hi) in a {

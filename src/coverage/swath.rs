@@ -18,10 +18,12 @@
 //!   ones in decreasing order` (n = 6: `0 2 4 5 3 1`), each flown opposite to the previous one, so that
 //!   every turn but one spans two spacings (wide turns for vehicles that cannot turn on the spot).
 //!
+//! A turn or crossing that would enter a no-fly zone is a [`LegKind::Detour`].
+//!
 //! Of the four ways to fly an order (it or its reverse, first line forwards or backwards) the one with
 //! the shortest entry from `start` and exit to `end` is taken.
 
-use super::polygon::{union, Frame, Span, P2};
+use super::polygon::{subtract, union, Frame, Span, P2};
 
 /// One swath line: its offset `v` and the pieces `[u0, u1]` to spray along it.
 #[derive(Clone, Debug, PartialEq)]
@@ -53,6 +55,13 @@ pub enum LegKind {
     Turn,
     /// Along a line across a gap between two of its pieces (not spraying, no change of direction).
     Cross,
+    /// A turn or crossing that would enter a no-fly zone: not flown straight; the planner replaces
+    /// it by a climb, a transit leg around or over the zone, and a descent. `turn`: it changes line
+    /// (else it crosses a gap along one).
+    Detour {
+        /// True when it replaces a turn.
+        turn: bool,
+    },
 }
 
 /// A straight 2D leg of the pattern.
@@ -130,9 +139,19 @@ pub fn lines(frame: &Frame, w: f64, spacing: f64, headland: f64) -> Vec<Line> {
     let (lo, hi) = frame.v_range();
     offsets(lo + headland, hi - headland, w, spacing)
         .into_iter()
-        .map(|v| Line {
-            v,
-            pieces: band_pieces(frame, v, w / 2.0, headland),
+        .map(|v| {
+            let pieces = band_pieces(frame, v, w / 2.0, headland);
+            // the centre line itself keeps out of the zones (the band's hull may span one)
+            let keep = frame.keep_out_spans(v);
+            let pieces = if keep.is_empty() {
+                pieces
+            } else {
+                subtract(&pieces, &keep)
+                    .into_iter()
+                    .filter(|(a, b)| b - a > 1e-6)
+                    .collect()
+            };
+            Line { v, pieces }
         })
         .filter(|l| !l.pieces.is_empty())
         .collect()
@@ -163,7 +182,9 @@ fn legs_of(frame: &Frame, lines: &[Line], order: &[usize], forward: bool) -> Vec
         }
         for (j, &(a, b)) in ends.iter().enumerate() {
             if let Some(prev) = legs.last().map(|g| g.to) {
-                let kind = if j == 0 {
+                let kind = if frame.blocked(prev, a) {
+                    LegKind::Detour { turn: j == 0 }
+                } else if j == 0 {
                     LegKind::Turn
                 } else {
                     LegKind::Cross

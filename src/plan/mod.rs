@@ -125,6 +125,9 @@ pub struct PlanResult {
     /// Coverage missions: the measured coverage and AGL band.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub coverage: Option<coverage::CoverageReport>,
+    /// Coverage missions with `vehicle.battery_wh`: the sorties the mission is split into.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sorties: Option<coverage::SortieReport>,
 }
 
 /// `waypoints_wgs84` and `frame` of a plan over a stored terrain (None, None otherwise).
@@ -391,6 +394,7 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         frame,
         segments: None,
         coverage: None,
+        sorties: None,
         cost: problem.terms(&c.x),
         control_points: codec.polygon(&c.x),
         straight_line_m: dist(&s, &g),

@@ -57,6 +57,28 @@ fn add(a: &mut CostTerms, b: &CostTerms) {
     a.total += b.total;
 }
 
+/// The legs' cost terms summed, and their convergence curves summed point by point (a leg that
+/// stopped earlier counts with its last value).
+pub(super) fn summed(legs: &[PlanResult]) -> (CostTerms, Vec<f64>) {
+    let mut cost = legs[0].cost;
+    legs[1..].iter().for_each(|l| add(&mut cost, &l.cost));
+    let len = legs.iter().map(|l| l.convergence.len()).max().unwrap_or(0);
+    let convergence = (0..len)
+        .map(|i| {
+            legs.iter()
+                .map(|l| {
+                    l.convergence
+                        .get(i)
+                        .or(l.convergence.last())
+                        .copied()
+                        .unwrap_or(0.0)
+                })
+                .sum()
+        })
+        .collect();
+    (cost, convergence)
+}
+
 /// Plans every leg and joins them.
 pub(super) fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> PlanResult {
     let t0 = Instant::now();
@@ -110,22 +132,7 @@ fn join(spec: &PlanSpec, pts: &[[f64; 3]], legs: Vec<PlanResult>, t0: Instant) -
         s[2] - spec.terrain.height(s[0], s[1]),
         g[2] - spec.terrain.height(g[0], g[1]),
     );
-    let mut cost = legs[0].cost;
-    legs[1..].iter().for_each(|l| add(&mut cost, &l.cost));
-    let len = legs.iter().map(|l| l.convergence.len()).max().unwrap_or(0);
-    let convergence = (0..len)
-        .map(|i| {
-            legs.iter()
-                .map(|l| {
-                    l.convergence
-                        .get(i)
-                        .or(l.convergence.last())
-                        .copied()
-                        .unwrap_or(0.0)
-                })
-                .sum()
-        })
-        .collect();
+    let (cost, convergence) = summed(&legs);
     let stop_reason = legs
         .iter()
         .map(|l| l.stop_reason)
@@ -163,6 +170,7 @@ fn join(spec: &PlanSpec, pts: &[[f64; 3]], legs: Vec<PlanResult>, t0: Instant) -
         via_turn_deg,
         segments: None,
         coverage: None,
+        sorties: None,
         waypoints,
     }
 }

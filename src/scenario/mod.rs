@@ -178,21 +178,13 @@ impl PlanRequest {
             (Some(t), Some(c)) => c.parse(t, &mut errs),
             _ => None,
         };
-        if self.mission.coverage.is_some() {
-            // The coverage legs are not checked against zones yet: refuse rather than return a
-            // `feasible: true` that was never proven against them.
-            if self.airspace.as_ref().is_some_and(|a| !a.is_empty()) {
-                errs.push(
-                    "#/airspace",
-                    "no-fly zones are not supported with mission.coverage yet (plan the transit legs as separate requests)",
-                );
-            }
-            if !self.mission.via.is_empty() {
-                errs.push(
-                    "#/mission/via",
-                    "via points cannot be combined with mission.coverage",
-                );
-            }
+        if self.mission.coverage.is_some() && !self.mission.via.is_empty() {
+            // Where via points would go relative to the field (before it, after it, between
+            // sorties) is not defined by the API, so the combination is refused.
+            errs.push(
+                "#/mission/via",
+                "via points cannot be combined with mission.coverage (the order of via points and the field is not defined; plan them as separate requests)",
+            );
         }
         match (terrain, mission, planner, zones, via) {
             (Some(terrain), Some(mission), Some(planner), Some(zones), Some(via))

@@ -246,6 +246,9 @@ pub(crate) fn check_vehicle(vehicle: &Vehicle, errs: &mut Errors) {
     ] {
         errs.finite_in(&format!("#/vehicle/{name}"), v, lo, 1e6, name);
     }
+    if let Some(b) = vehicle.battery_wh {
+        errs.finite_in("#/vehicle/battery_wh", b, 1e-3, 1e7, "battery_wh");
+    }
 }
 
 impl CostDto {

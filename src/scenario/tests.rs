@@ -194,19 +194,18 @@ mod coverage {
     }
 
     #[test]
-    fn coverage_with_no_fly_zones_or_via_points_is_refused_until_its_legs_are_checked_against_zones(
-    ) {
+    fn coverage_with_via_points_is_refused_and_with_no_fly_zones_is_accepted() {
         let text = include_str!("../../examples/scenarios/coverage-ridge.json");
         let mut v: serde_json::Value = serde_json::from_str(text).unwrap();
         v["airspace"] = serde_json::json!({"no_fly": [
             {"kind": "cylinder", "center": [100, 100], "radius_m": 5}]});
+        let r = parse_request(&v.to_string()).unwrap();
+        let spec = r.into_spec(&Limits::default()).unwrap();
+        assert_eq!(spec.airspace.zones.len(), 1);
         v["mission"]["via"] = serde_json::json!([[60, 60, 40]]);
         let r = parse_request(&v.to_string()).unwrap();
         let p = pointers(&r);
-        assert!(p.contains(&"#/airspace".to_string()), "{p:?}");
-        assert!(p.contains(&"#/mission/via".to_string()), "{p:?}");
-        // without them the same request plans
-        assert!(ridge().into_spec(&Limits::default()).is_ok());
+        assert_eq!(p, vec!["#/mission/via".to_string()], "{p:?}");
     }
 
     #[test]
