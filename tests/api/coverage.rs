@@ -65,6 +65,106 @@ fn peaks_height(terrain: &Value, x: f64, y: f64) -> f64 {
         .sum()
 }
 
+/// The `from..=to` waypoint ranges of the segments of `kind`.
+fn ranges(res: &Value, kind: &str) -> Vec<(usize, usize)> {
+    res["segments"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|s| s["kind"] == kind)
+        .map(|s| {
+            (
+                s["from"].as_u64().unwrap() as usize,
+                s["to"].as_u64().unwrap() as usize,
+            )
+        })
+        .collect()
+}
+
+/// The AGL band along every spray segment, 100 points per piece, on the terrain evaluated here.
+fn check_band(body: &Value, wps: &[[f64; 3]], spray: &[(usize, usize)]) {
+    let cov = &body["mission"]["coverage"];
+    let (agl, tol) = (
+        cov["agl_m"].as_f64().unwrap(),
+        cov["agl_tolerance_m"].as_f64().unwrap(),
+    );
+    for &(a, b) in spray {
+        for s in wps[a..=b].windows(2) {
+            for k in 0..=100 {
+                let t = k as f64 / 100.0;
+                let p = [
+                    s[0][0] + t * (s[1][0] - s[0][0]),
+                    s[0][1] + t * (s[1][1] - s[0][1]),
+                    s[0][2] + t * (s[1][2] - s[0][2]),
+                ];
+                let h = p[2] - peaks_height(&body["terrain"], p[0], p[1]);
+                assert!((h - agl).abs() <= tol + 1e-6, "{p:?}: {h} m above ground");
+            }
+        }
+    }
+}
+
+async fn plan_now(body: &Value) -> Value {
+    let app = spawn().await;
+    let r = app
+        .client
+        .post(app.url("/v1/plans?wait=60"))
+        .json(body)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 200);
+    let v: Value = r.json().await.unwrap();
+    app.shutdown().await.unwrap();
+    v["result"].clone()
+}
+
+#[tokio::test]
+async fn a_field_over_a_slope_is_sprayed_inside_the_agl_band() {
+    let mut body = scenario("coverage-ridge");
+    body["terrain"]["peaks"] =
+        serde_json::json!([{"center": [700, 300], "height": 150, "spread": [300, 3000]}]);
+    body["mission"]["coverage"]["field"] =
+        serde_json::json!([[150, 150], [450, 160], [440, 400], [160, 420]]);
+    body["mission"]["coverage"]["exclusions"] = serde_json::json!([]);
+    let res = plan_now(&body).await;
+    assert_eq!(res["feasible"], true, "{}", res["coverage"]);
+    let wps = pts(&res["waypoints"]);
+    let spray = ranges(&res, "spray");
+    assert!(spray.len() > 10);
+    // the ground really slopes under the field: tens of metres between its corners
+    let h = |x: f64, y: f64| peaks_height(&body["terrain"], x, y);
+    assert!(h(450.0, 160.0) - h(150.0, 150.0) > 40.0);
+    check_band(&body, &wps, &spray);
+}
+
+/// True when the horizontal segment `a → b` comes strictly closer than `r` to `c`.
+fn enters_disc(a: [f64; 3], b: [f64; 3], c: [f64; 2], r: f64) -> bool {
+    dist_seg(c, a, b) < r
+}
+
+#[tokio::test]
+async fn a_field_behind_a_no_fly_zone_is_reached_around_it() {
+    let mut body = scenario("coverage-ridge");
+    let (c, r) = ([150.0, 150.0], 45.0);
+    body["airspace"] =
+        serde_json::json!({"no_fly": [{"kind": "cylinder", "center": c, "radius_m": r}]});
+    let res = plan_now(&body).await;
+    assert_eq!(res["feasible"], true, "{}", res["infeasible_reason"]);
+    let wps = pts(&res["waypoints"]);
+    for w in wps.windows(2) {
+        assert!(!enters_disc(w[0], w[1], c, r), "{:?} enters the zone", w);
+    }
+    // the zone is in the way: the straight line between the ends of a transit leg (base and field)
+    // crosses it, so that leg went around
+    let blocked = ranges(&res, "transit")
+        .into_iter()
+        .filter(|&(a, b)| enters_disc(wps[a], wps[b], c, r))
+        .count();
+    assert!(blocked >= 1);
+    assert!(res["coverage"]["covered_fraction"].as_f64().unwrap() >= 0.99);
+}
+
 #[tokio::test]
 async fn a_concave_field_with_an_exclusion_over_a_ridge_is_covered_and_flown_inside_the_agl_band() {
     let app = spawn().await;
@@ -83,23 +183,8 @@ async fn a_concave_field_with_an_exclusion_over_a_ridge_is_covered_and_flown_ins
     let wps = pts(&res["waypoints"]);
     let cov = &body["mission"]["coverage"];
     let (field, hole) = (ring(&cov["field"]), ring(&cov["exclusions"][0]));
-    let (w, agl, tol) = (
-        cov["swath_width_m"].as_f64().unwrap(),
-        cov["agl_m"].as_f64().unwrap(),
-        cov["agl_tolerance_m"].as_f64().unwrap(),
-    );
-    let spray: Vec<(usize, usize)> = res["segments"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|s| s["kind"] == "spray")
-        .map(|s| {
-            (
-                s["from"].as_u64().unwrap() as usize,
-                s["to"].as_u64().unwrap() as usize,
-            )
-        })
-        .collect();
+    let w = cov["swath_width_m"].as_f64().unwrap();
+    let spray = ranges(res, "spray");
     assert!(spray.len() > 10);
     // coverage: 1 m cells of the field minus the exclusion, covered when within w/2 of a spray segment
     let (mut cells, mut covered) = (0u64, 0u64);
@@ -125,21 +210,7 @@ async fn a_concave_field_with_an_exclusion_over_a_ridge_is_covered_and_flown_ins
         (frac - reported).abs() < 0.01,
         "{frac} vs reported {reported}"
     );
-    // AGL band along every spray segment, 100 points per piece, on the terrain evaluated here
-    for &(a, b) in &spray {
-        for s in wps[a..=b].windows(2) {
-            for k in 0..=100 {
-                let t = k as f64 / 100.0;
-                let p = [
-                    s[0][0] + t * (s[1][0] - s[0][0]),
-                    s[0][1] + t * (s[1][1] - s[0][1]),
-                    s[0][2] + t * (s[1][2] - s[0][2]),
-                ];
-                let h = p[2] - peaks_height(&body["terrain"], p[0], p[1]);
-                assert!((h - agl).abs() <= tol + 1e-6, "{p:?}: {h} m above ground");
-            }
-        }
-    }
+    check_band(&body, &wps, &spray);
     assert_eq!(wps[0], wps[wps.len() - 1], "a round trip back to start");
     app.shutdown().await.unwrap();
 }
