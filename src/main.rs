@@ -59,8 +59,9 @@ enum Command {
         #[arg(long, default_value_t = 5, requires = "dem")]
         runs: usize,
         /// `paper`: the bundled paper scenarios (docs/benchmarks.md's main tables); `robust`: the
-        /// generated family against its stored references.
-        #[arg(long, value_parser = ["paper", "robust"], default_value = "paper")]
+        /// generated family against its stored references; `coverage`: coverage missions on 24
+        /// generated fields (issue #15).
+        #[arg(long, value_parser = ["paper", "robust", "coverage"], default_value = "paper")]
         suite: String,
         /// With `--suite robust`: compute the missing references (resumable) instead of measuring.
         #[arg(long)]
@@ -215,6 +216,7 @@ fn bench(
             ))?;
         }
         ("robust", false) => emit(&robust::run(references, seeds.unwrap_or(3), half)?)?,
+        ("coverage", _) => emit(&uavplan::bench::coverage::run())?,
         _ => emit(&uavplan::bench::run(seeds.unwrap_or(20), speed_only))?,
     }
     Ok(0)

@@ -1,8 +1,11 @@
 //! `uavplan bench`: speed and quality measurements on the bundled paper scenarios, written as
 //! Markdown (docs/benchmarks.md is this command's output). Timings are single-threaded wall clock.
-//! [`robust`] is the generated family (`--suite robust`).
+//! [`robust`] is the generated family (`--suite robust`), [`coverage`] the coverage fields
+//! (`--suite coverage`).
 
 pub mod robust;
+
+pub mod coverage;
 
 pub mod dem;
 

@@ -373,6 +373,46 @@ mod tests {
     }
 
     #[test]
+    fn a_zone_across_a_rectangle_is_cut_out_and_the_gaps_over_it_become_detours() {
+        let zone = crate::airspace::Zone {
+            name: None,
+            shape: crate::airspace::Shape::Disc {
+                center: [100.0, 50.0],
+                radius: 15.0,
+            },
+            buffer: 0.0,
+            floor: f64::NEG_INFINITY,
+            ceiling: f64::INFINITY,
+        };
+        let r = rect(200.0, 100.0).with_keep_out(std::slice::from_ref(&zone), 5.0);
+        let p = Params {
+            angle_deg: Some(0.0),
+            ..params(10.0)
+        };
+        let l = layout(&r, &p, [0.0, 0.0], [0.0, 0.0]).unwrap();
+        // lines at v = 35, 45, 55, 65 meet the zone widened to 20 m: each is cut once
+        let detours = l
+            .legs
+            .iter()
+            .filter(|g| g.kind == LegKind::Detour { turn: false })
+            .count();
+        assert_eq!(detours, 4, "{:?}", l.legs);
+        for g in l.legs.iter().filter(|g| g.kind == LegKind::Spray) {
+            let d = crate::airspace::dist_to_segment([100.0, 50.0], g.from, g.to);
+            assert!(d >= 20.0 - 1e-6, "{g:?} is {d} m from the centre");
+        }
+        // the area inside the widened zone is not counted: 20 000 − π·20² up to the strip rule
+        let want = 20_000.0 - std::f64::consts::PI * 400.0;
+        assert!(
+            (l.field_area_m2 - want).abs() < 0.005 * want,
+            "{}",
+            l.field_area_m2
+        );
+        assert!(l.covered_fraction >= 0.99, "{l:?}");
+        assert_eq!(l.turns, 9);
+    }
+
+    #[test]
     fn the_same_request_gives_the_same_layout_bit_for_bit() {
         let r = arrow();
         let a = layout(&r, &params(7.0), [5.0, 5.0], [300.0, 0.0]).unwrap();

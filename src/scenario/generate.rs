@@ -111,7 +111,7 @@ impl Generated {
     }
 }
 
-type Rng = rand_chacha::ChaCha8Rng;
+pub(crate) type Rng = rand_chacha::ChaCha8Rng;
 
 /// Log-uniform draw in `[lo, hi]`.
 fn log_uniform(rng: &mut Rng, lo: f64, hi: f64) -> f64 {
@@ -198,7 +198,7 @@ fn fractal(seed: u64, rng: &mut Rng, clearance: f64) -> Generated {
 
 /// `n × n` diamond-square values (row-major), cropped from the next `2^k + 1` square; the
 /// displacement shrinks by `2^-hurst` per level.
-fn diamond_square(rng: &mut Rng, n: usize, hurst: f64) -> Vec<f64> {
+pub(crate) fn diamond_square(rng: &mut Rng, n: usize, hurst: f64) -> Vec<f64> {
     let size = (n - 1).next_power_of_two() + 1;
     let mut h = vec![0.0f64; size * size];
     let at = |r: usize, c: usize| r * size + c;
