@@ -60,8 +60,9 @@ enum Command {
         runs: usize,
         /// `paper`: the bundled paper scenarios (docs/benchmarks.md's main tables); `robust`: the
         /// generated family against its stored references; `airspace`: a no-fly zone across the
-        /// best route of each paper scenario against its stored reference, and replan latency.
-        #[arg(long, value_parser = ["paper", "robust", "airspace"], default_value = "paper")]
+        /// best route of each paper scenario against its stored reference, and replan latency;
+        /// `coverage`: coverage missions on 24 generated fields (issue #15).
+        #[arg(long, value_parser = ["paper", "robust", "airspace", "coverage"], default_value = "paper")]
         suite: String,
         /// With `--suite robust` or `airspace`: compute the missing references (resumable) instead
         /// of measuring.
@@ -230,6 +231,7 @@ fn bench(
             ))?;
         }
         ("robust", false) => emit(&robust::run(references, seeds.unwrap_or(3), half)?)?,
+        ("coverage", _) => emit(&uavplan::bench::coverage::run())?,
         _ => emit(&uavplan::bench::run(seeds.unwrap_or(20), speed_only))?,
     }
     Ok(0)

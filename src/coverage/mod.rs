@@ -19,8 +19,11 @@
 //! **Metrics** ([`metrics`]) are measured on the result, not assumed: covered and doubly covered
 //! fractions of the field minus exclusions, under the spray pieces widened by `w/2`.
 //!
-//! Zones (no-fly areas) do not enter here yet: the legs are straight 2D segments that the caller lifts
-//! and verifies; a zone check slots into that verification (and into the transit planner).
+//! **Zones** (no-fly areas, [`Region::with_keep_out`]) are cut out of the field like exclusions (not
+//! sprayed, not counted in `field_area_m2`), but a turn or crossing that would enter one is a
+//! [`LegKind::Detour`], priced in the search at its straight length plus [`DETOUR_COST_M`]; the
+//! planner flies it as a verified transit leg. Zones are taken as full-height over the field (the
+//! spray band is low; a conservative reading of a zone with a floor).
 
 pub mod follow;
 pub mod metrics;
@@ -33,6 +36,17 @@ pub use swath::{Leg, LegKind, Line, Pattern};
 /// Default cost of one turn in metres of flight: a multirotor stopping and re-accelerating at
 /// 1.25 m/s² from a 5 m/s spray speed loses `v/a` = 4 s, i.e. 20 m of flight.
 pub const DEFAULT_TURN_COST_M: f64 = 20.0;
+
+/// Extra cost of a detour around a zone in the angle search (m): a climb to the transit height and
+/// back down, which the straight length does not see.
+pub const DETOUR_COST_M: f64 = 100.0;
+
+/// Changes of line in `legs`: turns and the detours that replace turns.
+pub fn count_turns(legs: &[Leg]) -> usize {
+    legs.iter()
+        .filter(|l| matches!(l.kind, LegKind::Turn | LegKind::Detour { turn: true }))
+        .count()
+}
 
 /// Parameters of the layout (validated by the request parser).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -119,8 +133,12 @@ fn trial(region: &Region, p: &Params, angle: f64, start: P2, end: P2) -> Trial {
     let spacing = p.swath_width_m * (1.0 - p.overlap);
     let lines = swath::lines(&frame, p.swath_width_m, spacing, p.headland_m);
     let legs = swath::route(&frame, &lines, p.pattern, start, end);
-    let turns = legs.iter().filter(|l| l.kind == LegKind::Turn).count();
-    let flown: f64 = legs.iter().map(Leg::length).sum();
+    let turns = count_turns(&legs);
+    let detours = legs
+        .iter()
+        .filter(|l| matches!(l.kind, LegKind::Detour { .. }))
+        .count();
+    let flown: f64 = legs.iter().map(Leg::length).sum::<f64>() + detours as f64 * DETOUR_COST_M;
     let d = |a: P2, b: P2| (b[0] - a[0]).hypot(b[1] - a[1]);
     let cost = match (legs.first(), legs.last()) {
         (Some(f), Some(l)) => {
@@ -168,11 +186,15 @@ pub fn layout(region: &Region, p: &Params, start: P2, end: P2) -> Result<Layout,
     };
     Ok(Layout {
         angle_deg: best.angle,
-        turns: best.legs.iter().filter(|l| l.kind == LegKind::Turn).count(),
+        turns: count_turns(&best.legs),
         spray_length_m: len(Some(LegKind::Spray)),
         pattern_length_m: len(None),
         cost_m: best.cost,
-        field_area_m2: region.area(),
+        field_area_m2: if region.zones().is_empty() {
+            region.area()
+        } else {
+            cover.area_m2
+        },
         covered_fraction: cover.covered,
         overlap_fraction: cover.overlap,
         angles_evaluated: angles.len(),
@@ -348,6 +370,46 @@ mod tests {
             "{}",
             l.overlap_fraction
         );
+    }
+
+    #[test]
+    fn a_zone_across_a_rectangle_is_cut_out_and_the_gaps_over_it_become_detours() {
+        let zone = crate::airspace::Zone {
+            name: None,
+            shape: crate::airspace::Shape::Disc {
+                center: [100.0, 50.0],
+                radius: 15.0,
+            },
+            buffer: 0.0,
+            floor: f64::NEG_INFINITY,
+            ceiling: f64::INFINITY,
+        };
+        let r = rect(200.0, 100.0).with_keep_out(std::slice::from_ref(&zone), 5.0);
+        let p = Params {
+            angle_deg: Some(0.0),
+            ..params(10.0)
+        };
+        let l = layout(&r, &p, [0.0, 0.0], [0.0, 0.0]).unwrap();
+        // lines at v = 35, 45, 55, 65 meet the zone widened to 20 m: each is cut once
+        let detours = l
+            .legs
+            .iter()
+            .filter(|g| g.kind == LegKind::Detour { turn: false })
+            .count();
+        assert_eq!(detours, 4, "{:?}", l.legs);
+        for g in l.legs.iter().filter(|g| g.kind == LegKind::Spray) {
+            let d = crate::airspace::dist_to_segment([100.0, 50.0], g.from, g.to);
+            assert!(d >= 20.0 - 1e-6, "{g:?} is {d} m from the centre");
+        }
+        // the area inside the widened zone is not counted: 20 000 − π·20² up to the strip rule
+        let want = 20_000.0 - std::f64::consts::PI * 400.0;
+        assert!(
+            (l.field_area_m2 - want).abs() < 0.005 * want,
+            "{}",
+            l.field_area_m2
+        );
+        assert!(l.covered_fraction >= 0.99, "{l:?}");
+        assert_eq!(l.turns, 9);
     }
 
     #[test]
