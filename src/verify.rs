@@ -202,7 +202,11 @@ pub fn verify_path(
     airspace: &Airspace,
     pts: &[[f64; 3]],
 ) -> Verification {
-    let mut v = verify_polyline(terrain, mission, pts);
+    with_zones(verify_polyline(terrain, mission, pts), airspace, pts)
+}
+
+/// `v` with the first zone of `airspace` that `pts` enters, if any (infeasible then).
+fn with_zones(mut v: Verification, airspace: &Airspace, pts: &[[f64; 3]]) -> Verification {
     if let Some(h) = airspace.first_violation(pts) {
         v.feasible = false;
         v.first_violation.get_or_insert(h.position);
@@ -214,6 +218,81 @@ pub fn verify_path(
         });
     }
     v
+}
+
+/// A stretch of a polyline (vertex indices `from..=to`) with its own height band: at least
+/// `clearance` and (when given) at most `ceiling` metres above the exact terrain. A coverage
+/// mission's spray lines keep `agl_m ± agl_tolerance_m`, its turns and approaches the band's floor,
+/// its transits the mission's clearance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Band {
+    /// First vertex.
+    pub from: usize,
+    /// Last vertex.
+    pub to: usize,
+    /// Least height above the ground (m).
+    pub clearance: f64,
+    /// Greatest height above the ground (m), if any.
+    pub ceiling: Option<f64>,
+}
+
+/// [`verify_path`] with each stretch of `bands` held to its own band (vertices `0..=last` not in any
+/// band keep `mission`'s); zones are checked on the whole polyline. Without bands, [`verify_path`].
+pub fn verify_banded(
+    terrain: &dyn Terrain,
+    mission: &Mission,
+    airspace: &Airspace,
+    pts: &[[f64; 3]],
+    bands: &[Band],
+) -> Verification {
+    if bands.is_empty() || pts.len() < 2 {
+        return verify_path(terrain, mission, airspace, pts);
+    }
+    let last = pts.len() - 1;
+    let default = |from, to| Band {
+        from,
+        to,
+        clearance: mission.min_clearance_m(),
+        ceiling: mission.max_agl_m(),
+    };
+    let mut sorted: Vec<Band> = bands
+        .iter()
+        .filter(|b| b.from < b.to && b.to <= last)
+        .copied()
+        .collect();
+    sorted.sort_by_key(|b| b.from);
+    let mut all = Vec::with_capacity(2 * sorted.len() + 1);
+    let mut at = 0;
+    for b in sorted {
+        if b.from > at {
+            all.push(default(at, b.from));
+        }
+        all.push(b);
+        at = at.max(b.to);
+    }
+    if at < last {
+        all.push(default(at, last));
+    }
+    let mut v = verify_band(terrain, &pts[..1], 0.0, None, 1);
+    v.checks = 0;
+    for b in all {
+        let w = verify_band(
+            terrain,
+            &pts[b.from..=b.to],
+            b.clearance,
+            b.ceiling,
+            CHECK_BUDGET,
+        );
+        v.feasible &= w.feasible;
+        v.inside_box &= w.inside_box;
+        v.min_clearance_m = v.min_clearance_m.min(w.min_clearance_m);
+        v.max_agl_m = v.max_agl_m.max(w.max_agl_m);
+        v.checks += w.checks;
+        if v.first_violation.is_none() {
+            v.first_violation = w.first_violation;
+        }
+    }
+    with_zones(v, airspace, pts)
 }
 
 #[cfg(test)]

@@ -12,7 +12,7 @@ use crate::geo::Georef;
 use crate::geom::{dist, lerp, P3};
 use crate::mission::Mission;
 use crate::terrain::Terrain;
-use crate::verify::{verify_path, Verification};
+use crate::verify::{verify_banded, Band, Verification};
 use serde_json::{json, Value};
 
 pub mod mission;
@@ -82,7 +82,8 @@ pub struct Simplified {
 }
 
 /// Simplifies `pts` for `mission` (and clear of `airspace`) without losing feasibility, keeping
-/// every vertex in `pins` (a coverage mission's segment ends):
+/// the ends of every band in `bands` (a coverage mission's segments) and holding each band's stretch
+/// to its own height band ([`verify_banded`]):
 /// - with `tolerance_m`, Douglas–Peucker at that tolerance, halved until the result verifies
 ///   (down to 1 cm, then the original);
 /// - with `max_waypoints`, the smallest tolerance (doubling from 1 cm) that reaches at most that many
@@ -96,10 +97,12 @@ pub fn simplify(
     mission: &Mission,
     airspace: &Airspace,
     pts: &[P3],
-    pins: &[usize],
+    bands: &[Band],
     tolerance_m: Option<f64>,
     max_waypoints: Option<usize>,
 ) -> Result<Simplified, String> {
+    let pins: Vec<usize> = bands.iter().flat_map(|b| [b.from, b.to]).collect();
+    let pins = &pins[..];
     let check = |kept: Vec<usize>, lift: f64, t: f64| {
         let last = kept.len().saturating_sub(1);
         let p: Vec<P3> = (kept.iter().enumerate())
@@ -111,7 +114,15 @@ pub fn simplify(
                 q
             })
             .collect();
-        let v = verify_path(terrain, mission, airspace, &p);
+        let at = |i: usize| kept.binary_search(&i).unwrap_or_else(|k| k);
+        let local: Vec<Band> = (bands.iter())
+            .map(|b| Band {
+                from: at(b.from),
+                to: at(b.to),
+                ..*b
+            })
+            .collect();
+        let v = verify_banded(terrain, mission, airspace, &p, &local);
         Simplified {
             points: p,
             kept,
@@ -120,7 +131,7 @@ pub fn simplify(
         }
     };
     let all: Vec<usize> = (0..pts.len()).collect();
-    let original_ok = verify_path(terrain, mission, airspace, pts).feasible;
+    let original_ok = verify_banded(terrain, mission, airspace, pts, bands).feasible;
     if let Some(n) = max_waypoints {
         if pts.len() <= n {
             return Ok(check(all, 0.0, 0.0));
@@ -288,10 +299,31 @@ mod tests {
         );
     }
 
+    /// Bands between consecutive `pins` at the mission's own clearance.
+    fn pinned(m: &Mission, pins: &[usize]) -> Vec<Band> {
+        (pins.windows(2))
+            .map(|w| Band {
+                from: w[0],
+                to: w[1],
+                clearance: m.min_clearance_m(),
+                ceiling: m.max_agl_m(),
+            })
+            .collect()
+    }
+
     #[test]
     fn pinned_vertices_survive_every_simplification() {
         let (t, m, pts) = setup();
-        let s = simplify(&t, &m, &Airspace::default(), &pts, &[17, 60], None, Some(8)).unwrap();
+        let s = simplify(
+            &t,
+            &m,
+            &Airspace::default(),
+            &pts,
+            &pinned(&m, &[17, 60]),
+            None,
+            Some(8),
+        )
+        .unwrap();
         assert!(s.kept.contains(&17) && s.kept.contains(&60) && s.points.len() <= 8);
         assert_eq!(s.points.len(), s.kept.len());
         assert!(simplify(
@@ -299,7 +331,7 @@ mod tests {
             &m,
             &Airspace::default(),
             &pts,
-            &[5, 6, 7],
+            &pinned(&m, &[5, 6, 7]),
             None,
             Some(4)
         )

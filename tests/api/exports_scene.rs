@@ -270,6 +270,17 @@ async fn a_coverage_plan_switches_the_sprayer_around_every_spray_segment_in_ever
         );
     }
 
+    for q in ["mission.waypoints", "mission.plan?max_waypoints=400"] {
+        let r = (app.client.get(app.url(&format!("/v1/plans/{id}/{q}"))))
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(
+            r.headers()["x-uavplan-feasible"],
+            "true",
+            "{q}: the export is verified segment by segment, spray lines in their band"
+        );
+    }
     let (_, _, plan) = get(&app, &id, "mission.plan?firmware=px4&max_waypoints=400").await;
     let items = serde_json::from_str::<Value>(&plan).unwrap()["mission"]["items"].clone();
     let acts: Vec<f64> = (items.as_array().unwrap().iter())

@@ -11,6 +11,7 @@ use crate::export::scene::Scene;
 use crate::invalid::FieldError;
 use crate::plan::coverage::{Segment, SegmentKind};
 use crate::plan::PlanResult;
+use crate::verify::Band;
 use axum::extract::State;
 use axum::http::{header, HeaderMap, HeaderName, HeaderValue};
 use axum::response::{IntoResponse, Response};
@@ -99,19 +100,43 @@ fn simplified(
             "max_waypoints must be at least 2".into(),
         ));
     }
-    let pins: Vec<usize> = (r.segments.iter().flatten())
-        .flat_map(|s| [s.from, s.to])
-        .collect();
+    let bands = bands(job, r);
     export::simplify(
         &job.spec.terrain,
         &job.spec.mission,
         &job.spec.airspace,
         &r.waypoints,
-        &pins,
+        &bands,
         tolerance_m,
         max_waypoints,
     )
     .map_err(|e| ApiError::Invalid(vec![FieldError::new("?max_waypoints", e)]))
+}
+
+/// A coverage plan's segments as height bands (spray: `agl_m ± agl_tolerance_m`; turns and
+/// approaches: at least its floor; transits: the mission's clearance), so a simplified export is
+/// verified as the planner verified it; none for a plain plan.
+fn bands(job: &Job, r: &PlanResult) -> Vec<Band> {
+    let (Some(segs), Some(cov)) = (&r.segments, &job.spec.coverage) else {
+        return Vec::new();
+    };
+    let m = &job.spec.mission;
+    let (agl, tol) = (cov.band.agl_m, cov.band.tolerance_m);
+    (segs.iter())
+        .map(|g| {
+            let (clearance, ceiling) = match g.kind {
+                SegmentKind::Spray => (agl - tol, Some(agl + tol)),
+                SegmentKind::Turn | SegmentKind::Approach => (agl - tol, None),
+                SegmentKind::Transit => (m.min_clearance_m(), m.max_agl_m()),
+            };
+            Band {
+                from: g.from,
+                to: g.to,
+                clearance,
+                ceiling,
+            }
+        })
+        .collect()
 }
 
 /// The result's segments as indices into the simplified waypoints (their ends are pinned, so each
