@@ -17,10 +17,14 @@
 //! - `E`: the energy estimate of [`crate::energy`] (weight 0 by default, so a feasible cost is the
 //!   length, as the paper reports).
 //!
+//! With `collision: segments` ([`crate::cost_segments`]) `Tc` and `Zc` are charged per segment between
+//! samples, at its deepest point, instead of per sample.
+//!
 //! Samples are taken on the terrain's fast field ([`crate::terrain::Terrain::fast_field`]); the
 //! returned path is judged separately on the exact terrain by [`crate::verify`].
 
 use crate::airspace::Airspace;
+pub use crate::cost_segments::Collision;
 use crate::energy::Vehicle;
 use crate::geom::dist;
 use crate::mission::Mission;
@@ -59,6 +63,8 @@ pub struct CostWeights {
     pub energy_per_j: f64,
     /// Penalty form.
     pub penalty: PenaltyMode,
+    /// Where the terrain and zone terms look: at the samples or along the segments between them.
+    pub collision: Collision,
 }
 
 impl Default for CostWeights {
@@ -66,6 +72,7 @@ impl Default for CostWeights {
         Self {
             energy_per_j: 0.0,
             penalty: PenaltyMode::Graded,
+            collision: Collision::Samples,
         }
     }
 }
@@ -112,6 +119,8 @@ pub struct PathProblem {
     airspace: Arc<Airspace>,
     zone_margin: f64,
     joints: Joints,
+    /// With `collision: segments`, the field's slope bound ([`crate::cost_segments::field_slope`]).
+    segment_slope: Option<f64>,
 }
 
 /// The default number of curve samples: about four per narrowest terrain feature along the straight line.
@@ -140,6 +149,8 @@ impl PathProblem {
         let start_agl = s[2] - terrain.height(s[0], s[1]);
         let goal_agl = g[2] - terrain.height(g[0], g[1]);
         let vertical_j = vehicle.estimate(0.0, 0.0, start_agl, goal_agl).vertical_j;
+        let segment_slope = (weights.collision == Collision::Segments)
+            .then(|| crate::cost_segments::field_slope(&field));
         Self {
             codec,
             basis: SplineBasis::new(n + 2, samples),
@@ -154,6 +165,7 @@ impl PathProblem {
             airspace: Arc::default(),
             zone_margin: 0.0,
             joints: Joints::default(),
+            segment_slope,
         }
     }
 
@@ -271,6 +283,17 @@ impl PathProblem {
             }
         }
         let goal = cps[cps.len() - 1];
+        if let Some(slope) = self.segment_slope {
+            let m = self.zone_margin + self.margin;
+            let c = crate::cost_segments::SegmentModel::new(slope, clearance, ceiling, m).charge(
+                &self.field,
+                &self.airspace,
+                cps[0],
+                self.basis.interior_points(cps),
+                goal,
+            );
+            (t_count, t_depth, z_count, z_depth) = c.into();
+        }
         length += dist(&prev, &goal);
         climb += (goal[2] - prev[2]).max(0.0);
         let price = |count: u32, depth: f64| match self.weights.penalty {

@@ -18,6 +18,7 @@ pub mod api;
 pub mod bench;
 pub mod cli;
 pub mod cost;
+pub mod cost_segments;
 pub mod coverage;
 pub mod dem;
 pub mod energy;

@@ -151,7 +151,12 @@ impl PlanRequest {
             .parse(limits, &mut errs);
         let vehicle = self.vehicle.unwrap_or_default();
         planner::check_vehicle(&vehicle, &mut errs);
-        let weights = self.cost.clone().unwrap_or_default().parse(&mut errs);
+        let pipeline = self.planner.as_ref().and_then(|p| p.pipeline);
+        let weights = self
+            .cost
+            .clone()
+            .unwrap_or_default()
+            .parse(pipeline, &mut errs);
         self.mission.check_origin(&mut errs);
         let mission = terrain
             .as_ref()

@@ -3,7 +3,7 @@
 
 use super::checks::Errors;
 use super::Limits;
-use crate::cost::{CostWeights, PenaltyMode};
+use crate::cost::{Collision, CostWeights, PenaltyMode};
 use crate::energy::Vehicle;
 use crate::optim::{Algorithm, AlgorithmSpec};
 use crate::path::MAX_CONTROL_POINTS;
@@ -76,6 +76,20 @@ pub struct CostDto {
     pub energy_weight: Option<f64>,
     /// `graded` (default) or `indicator` (the paper's form).
     pub penalty: Option<PenaltyMode>,
+    /// Where the terrain and no-fly-zone terms look: `samples` (at the curve samples, the paper's
+    /// model; default of `pipeline: "paper"`) or `segments` (the deepest point of every segment between
+    /// samples, so no candidate is cheap by slipping between them); default: see
+    /// [`default_collision`].
+    pub collision: Option<Collision>,
+}
+
+/// The default `cost.collision` of a pipeline: `samples` for both (docs/results.md measures both
+/// modes; the default pipeline's polish and verification already judge the path on the exact terrain,
+/// and `segments` costs about twice the time per evaluation).
+pub fn default_collision(pipeline: PipelineDto) -> Collision {
+    match pipeline {
+        PipelineDto::Paper | PipelineDto::Default => Collision::Samples,
+    }
 }
 
 /// Which stages of the pipeline run.
@@ -250,12 +264,15 @@ pub(crate) fn check_vehicle(vehicle: &Vehicle, errs: &mut Errors) {
 
 impl CostDto {
     /// The validated cost weights.
-    pub(crate) fn parse(&self, errs: &mut Errors) -> CostWeights {
+    pub(crate) fn parse(&self, pipeline: Option<PipelineDto>, errs: &mut Errors) -> CostWeights {
         let energy = self.energy_weight.unwrap_or(0.0);
         errs.finite_in("#/cost/energy_weight", energy, 0.0, 1e3, "energy_weight");
         CostWeights {
             energy_per_j: energy,
             penalty: self.penalty.unwrap_or(PenaltyMode::Graded),
+            collision: self
+                .collision
+                .unwrap_or_else(|| default_collision(pipeline.unwrap_or(PipelineDto::Default))),
         }
     }
 }

@@ -130,7 +130,7 @@ mod properties {
                 mission: MissionDto { start: start.into(), goal: Some(goal.into()), end: None, coverage: None, min_clearance_m: clearance, max_agl_m: agl, origin: None, via: vec![] },
                 planner: Some(PlannerDto { population, iterations, control_points, max_duration_s: duration, waypoint_spacing_m: spacing, ..Default::default() }),
                 vehicle: Some(Vehicle { speed_mps: speed, ..Vehicle::default() }),
-                cost: Some(CostDto { energy_weight: energy, penalty: None }),
+                cost: Some(CostDto { energy_weight: energy, penalty: None, collision: None }),
                 airspace: None,
             };
             match req.into_spec(&Limits::default()) {
