@@ -31,6 +31,7 @@ use crate::terrain::{Grid, Terrain};
     Default,
     PartialEq,
     Eq,
+    Hash,
     serde::Serialize,
     serde::Deserialize,
     utoipa::ToSchema,

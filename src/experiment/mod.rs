@@ -7,9 +7,11 @@
 //! `runs.jsonl`). Scenario runs use `pipeline: "paper"` (the algorithm alone, n = 3 control points) and
 //! report the verified length of the returned polyline.
 
+mod modes;
 pub mod paper;
 pub mod stats;
 
+use crate::cost::Collision;
 use crate::functions::FunctionId;
 use crate::optim::{self, Algorithm, AlgorithmSpec, Budget, NoObserver, RunConfig};
 use crate::plan::plan;
@@ -59,6 +61,10 @@ pub struct ExperimentArgs {
     /// Worker threads (default: the number of cores).
     #[arg(long)]
     pub threads: Option<usize>,
+    /// `cost.collision` of the scenario runs: `samples` (the paper's model), `segments`, or `both`
+    /// (each scenario suite twice; the second's name ends in `_segments`).
+    #[arg(long, default_value = "samples", value_parser = ["samples", "segments", "both"])]
+    pub collision: String,
 }
 
 /// A problem of the experiments.
@@ -139,7 +145,7 @@ fn scenario_problem(stem: &str, text: &str) -> Result<Problem, String> {
     })
 }
 
-fn run_one(p: &Problem, a: Algorithm, seed: u64, c: &Config) -> Record {
+fn run_one(p: &Problem, a: Algorithm, seed: u64, mode: Collision, c: &Config) -> Record {
     let t = Instant::now();
     let (iters, max_evals) = match c.evaluations {
         Some(e) => (Limits::default().max_iterations, Some(e)),
@@ -191,6 +197,7 @@ fn run_one(p: &Problem, a: Algorithm, seed: u64, c: &Config) -> Record {
                 route_seed: false,
                 polish: false,
             };
+            s.weights.collision = mode;
             let r = plan(&s, &mut NoObserver, &AtomicBool::new(false));
             Record {
                 algorithm: a.name(),
@@ -209,23 +216,30 @@ fn run_one(p: &Problem, a: Algorithm, seed: u64, c: &Config) -> Record {
     }
 }
 
+/// One run to do: (problem index, algorithm, seed, collision mode).
+type Task = (usize, Algorithm, u64, Collision);
+
+/// The collision modes of `--collision` and the suffix of their scenario suites.
+fn collision_modes(arg: &str) -> Vec<(Collision, &'static str)> {
+    match arg {
+        "segments" => vec![(Collision::Segments, "_segments")],
+        "both" => vec![(Collision::Samples, ""), (Collision::Segments, "_segments")],
+        _ => vec![(Collision::Samples, "")],
+    }
+}
+
 /// Runs the tasks on `threads` threads; results come back in task order.
-fn execute(
-    tasks: &[(usize, Algorithm, u64)],
-    problems: &[Problem],
-    c: &Config,
-    threads: usize,
-) -> Vec<Record> {
+fn execute(tasks: &[Task], problems: &[Problem], c: &Config, threads: usize) -> Vec<Record> {
     let next = AtomicUsize::new(0);
     let out: Mutex<Vec<Option<Record>>> = Mutex::new(vec![None; tasks.len()]);
     std::thread::scope(|sc| {
         for _ in 0..threads.max(1) {
             sc.spawn(|| loop {
                 let i = next.fetch_add(1, Ordering::Relaxed);
-                let Some(&(p, a, seed)) = tasks.get(i) else {
+                let Some(&(p, a, seed, mode)) = tasks.get(i) else {
                     break;
                 };
-                let r = run_one(&problems[p], a, seed, c);
+                let r = run_one(&problems[p], a, seed, mode, c);
                 out.lock().expect("results lock")[i] = Some(r);
             });
         }
@@ -239,7 +253,7 @@ fn execute(
 
 /// Statistics of one (problem, algorithm) cell.
 #[derive(Clone, Debug)]
-struct Cell {
+pub(crate) struct Cell {
     runs: usize,
     values: Vec<f64>,
     test_values: Vec<f64>,
@@ -452,7 +466,8 @@ pub fn run(args: &ExperimentArgs) -> Result<(), String> {
     }
     let is_fn = |p: &Problem| matches!(p, Problem::Function(_));
     // tasks, deduplicated across suites by (problem, algorithm, seed)
-    let mut plan_of: Vec<(&str, bool, Vec<Algorithm>)> = Vec::new();
+    let modes = collision_modes(&args.collision);
+    let mut plan_of: Vec<(String, bool, Vec<Algorithm>, Collision)> = Vec::new();
     for s in &suites {
         let default = if *s == "ablation" {
             Algorithm::ABLATION.to_vec()
@@ -460,18 +475,25 @@ pub fn run(args: &ExperimentArgs) -> Result<(), String> {
             Algorithm::PAPER_COMPARISON.to_vec()
         };
         let algs = chosen.clone().unwrap_or(default);
-        match *s {
-            "functions" => plan_of.push(("functions", true, algs)),
-            "scenarios" => plan_of.push(("scenarios", false, algs)),
-            _ => {
-                plan_of.push(("ablation_functions", true, algs.clone()));
-                plan_of.push(("ablation_scenarios", false, algs));
-            }
+        let (functions, scenarios) = match *s {
+            "functions" => (Some("functions"), None),
+            "scenarios" => (None, Some("scenarios")),
+            _ => (Some("ablation_functions"), Some("ablation_scenarios")),
+        };
+        if let Some(f) = functions {
+            plan_of.push((f.into(), true, algs.clone(), Collision::Samples));
+        }
+        for (mode, suffix) in scenarios
+            .into_iter()
+            .flat_map(|n| modes.iter().map(move |m| (n, m)))
+            .map(|(n, (m, x))| (*m, format!("{n}{x}")))
+        {
+            plan_of.push((suffix, false, algs.clone(), mode));
         }
     }
-    let mut index: HashMap<(usize, Algorithm, u64), usize> = HashMap::new();
+    let mut index: HashMap<Task, usize> = HashMap::new();
     let mut tasks = Vec::new();
-    for (_, functions, algs) in &plan_of {
+    for (_, functions, algs, mode) in &plan_of {
         for (pi, _) in problems
             .iter()
             .enumerate()
@@ -484,7 +506,7 @@ pub fn run(args: &ExperimentArgs) -> Result<(), String> {
             };
             for a in algs {
                 for k in 0..runs {
-                    let key = (pi, *a, c.seed + k);
+                    let key = (pi, *a, c.seed + k, *mode);
                     index.entry(key).or_insert_with(|| {
                         tasks.push(key);
                         tasks.len() - 1
@@ -518,7 +540,8 @@ pub fn run(args: &ExperimentArgs) -> Result<(), String> {
         report_path.parent().unwrap_or(Path::new(".")),
     );
     let mut report = paper::Report::new(&args_line(args), compute_s, threads, tasks.len());
-    for (suite, functions, algs) in &plan_of {
+    let mut by_mode = Vec::new();
+    for (suite, functions, algs, mode) in &plan_of {
         let pnames: Vec<String> = problems
             .iter()
             .filter(|p| is_fn(p) == *functions)
@@ -537,7 +560,7 @@ pub fn run(args: &ExperimentArgs) -> Result<(), String> {
                     c.runs_scenarios
                 };
                 algs.iter()
-                    .flat_map(move |a| (0..runs).map(move |k| (pi, *a, c.seed + k)))
+                    .flat_map(move |a| (0..runs).map(move |k| (pi, *a, c.seed + k, *mode)))
             })
             .map(|key| &records[index[&key]])
             .collect();
@@ -666,6 +689,12 @@ pub fn run(args: &ExperimentArgs) -> Result<(), String> {
             })
             .collect();
         report.suite(suite, *functions, &m, algs, &pnames, &straight, &fig_rel);
+        if !functions {
+            by_mode.push((suite.clone(), *mode, m, algs.clone(), pnames));
+        }
+    }
+    if modes.len() > 1 {
+        report.append(&modes::side_by_side(&by_mode));
     }
     std::fs::write(&report_path, report.finish()).map_err(|e| e.to_string())?;
     eprintln!(
@@ -703,6 +732,9 @@ fn args_line(a: &ExperimentArgs) -> String {
     let _ = write!(s, " --out {}", a.out.display());
     if let Some(r) = &a.report {
         let _ = write!(s, " --report {}", r.display());
+    }
+    if a.collision != "samples" {
+        let _ = write!(s, " --collision {}", a.collision);
     }
     s
 }
@@ -745,6 +777,7 @@ mod tests {
             report: None,
             quick: true,
             threads: Some(2),
+            collision: "samples".into(),
         }
     }
 

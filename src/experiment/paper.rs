@@ -373,6 +373,11 @@ impl Report {
         }
     }
 
+    /// Adds a section of its own after the suites.
+    pub(super) fn append(&mut self, section: &str) {
+        self.body.push_str(section);
+    }
+
     pub(super) fn finish(self) -> String {
         let mut s = self.head;
         s.push_str(&self.body);

@@ -63,10 +63,26 @@ pub struct Snapshot<'a> {
     pub elapsed: Duration,
 }
 
-/// Receives a snapshot after every iteration. Observers must not block.
+/// A pipeline stage after the optimizer, as its result is known (the planner reports these; the
+/// optimizer never does).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StageSnapshot {
+    /// `route_seed`, `polish`, or `chosen` (the returned candidate, last).
+    pub stage: &'static str,
+    /// The stage's cost as the result reports it.
+    pub cost: f64,
+    /// Length of its verified polyline (m).
+    pub length_m: f64,
+    /// Whether that polyline verified feasible.
+    pub feasible: bool,
+}
+
+/// Receives a snapshot after every iteration, then one per later stage. Observers must not block.
 pub trait Observer {
     /// Called after each iteration.
     fn on_iter(&mut self, _s: &Snapshot<'_>) {}
+    /// Called after each stage that follows the optimizer, and for the chosen candidate last.
+    fn on_stage(&mut self, _s: &StageSnapshot) {}
 }
 
 /// An observer that does nothing.

@@ -18,7 +18,9 @@ pub mod registry;
 #[cfg(test)]
 mod conformance;
 
-pub use driver::{run, Budget, NoObserver, Observer, RunConfig, RunResult, Snapshot, StopReason};
+pub use driver::{
+    run, Budget, NoObserver, Observer, RunConfig, RunResult, Snapshot, StageSnapshot, StopReason,
+};
 pub use registry::{Algorithm, AlgorithmSpec};
 
 /// The seeded random generator of a run (a named, versioned stream: not `StdRng`).

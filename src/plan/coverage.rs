@@ -316,6 +316,7 @@ fn failed(spec: &PlanSpec, why: String) -> PlanResult {
         },
         energy: spec.vehicle.estimate(0.0, 0.0, 0.0, 0.0),
         convergence: Vec::new(),
+        stage_convergence: Vec::new(),
         algorithm: spec.planner.algorithm.algorithm.name().into(),
         params: spec.planner.algorithm.params.to_json(),
         seed: spec.planner.seed,

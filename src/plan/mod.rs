@@ -49,6 +49,19 @@ pub struct StageReport {
     pub elapsed_ms: f64,
 }
 
+/// One point of the convergence record after the optimizer: a later stage's verified path and cost.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct StagePoint {
+    /// `route_seed`, `polish`, or `chosen` (last: the returned candidate; its cost is `cost.total`).
+    pub stage: String,
+    /// The stage's cost (the same cost model as `convergence` and `cost`).
+    pub cost: f64,
+    /// Length of its waypoint polyline (m).
+    pub length_m: f64,
+    /// Whether that polyline verified feasible on the exact terrain.
+    pub feasible: bool,
+}
+
 /// The planned path and everything measured about it.
 #[derive(Clone, Debug, Serialize, Deserialize, ToSchema)]
 pub struct PlanResult {
@@ -74,6 +87,10 @@ pub struct PlanResult {
     pub energy: Energy,
     /// Best cost after initialisation and after each iteration.
     pub convergence: Vec<f64>,
+    /// The convergence record's continuation after the optimizer: the route seed and polish as
+    /// costed and verified, then the chosen candidate (single-leg plans; empty for via and coverage).
+    #[serde(default)]
+    pub stage_convergence: Vec<StagePoint>,
     /// Algorithm name.
     pub algorithm: String,
     /// Algorithm parameters used.
@@ -178,6 +195,28 @@ fn candidate(spec: &PlanSpec, codec: &PathCodec, stage: &'static str, x: Vec<f64
     }
 }
 
+/// The convergence point of candidate `c` as stage `stage`, also told to `obs`.
+fn stage_point(
+    problem: &PathProblem,
+    c: &Candidate,
+    stage: &'static str,
+    obs: &mut dyn Observer,
+) -> StagePoint {
+    let s = optim::StageSnapshot {
+        stage,
+        cost: problem.terms(&c.x).total,
+        length_m: c.length,
+        feasible: c.verification.feasible,
+    };
+    obs.on_stage(&s);
+    StagePoint {
+        stage: stage.into(),
+        cost: s.cost,
+        length_m: s.length_m,
+        feasible: s.feasible,
+    }
+}
+
 /// Largest difference between the fast field and the exact terrain on a fixed probe lattice.
 fn field_error(spec: &PlanSpec, field: &crate::terrain::Grid) -> f64 {
     let e = spec.terrain.extent();
@@ -215,8 +254,10 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     let t0 = Instant::now();
     let cfg = &spec.planner;
     let field = spec.terrain.shared_fast_field();
-    // The field's error sets the margins of seeding and polish; the paper pipeline needs neither.
-    let err = if cfg.stages.route_seed || cfg.stages.polish {
+    // The field's error sets the margins of seeding, polish and segment charging; the paper pipeline
+    // with sampled collision needs none.
+    let segments = spec.weights.collision == crate::cost::Collision::Segments;
+    let err = if cfg.stages.route_seed || cfg.stages.polish || segments {
         field_error(spec, &field)
     } else {
         0.0
@@ -224,7 +265,7 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     let samples = cfg
         .samples
         .unwrap_or_else(|| auto_samples(&spec.terrain, &spec.mission));
-    let problem = PathProblem::new(
+    let mut problem = PathProblem::new(
         &spec.terrain,
         field,
         spec.mission,
@@ -238,6 +279,10 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         zones::margin(spec, samples),
     )
     .with_joints(spec.joints);
+    if segments {
+        // segments are charged against the exact terrain's worst case, not the field's
+        problem.set_margin(err);
+    }
     let codec = *problem.codec();
     let walled = zones::walled(spec);
     let mut stages = Vec::new();
@@ -305,6 +350,10 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         initial,
     };
     let run = optim::run(opt.as_mut(), &problem, &run_cfg, obs, cancel);
+    let mut after = Vec::new();
+    if let Some(c) = candidates.first() {
+        after.push(stage_point(&problem, c, "route_seed", obs));
+    }
     evaluations += run.evaluations;
     let best = candidate(spec, &codec, "optimize", run.best.clone());
     stages.push(StageReport {
@@ -351,6 +400,7 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         polished.push(c);
         evaluations += spent;
         let c = polished.swap_remove(shortest_verified(&polished).unwrap_or(0));
+        after.push(stage_point(&problem, &c, "polish", obs));
         stages.push(StageReport {
             stage: "polish".into(),
             length_m: Some(c.length),
@@ -371,6 +421,7 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     }
     .unwrap_or(candidates.len() - 1);
     let c = candidates.swap_remove(chosen);
+    after.push(stage_point(&problem, &c, "chosen", obs));
     let climb: f64 = c
         .waypoints
         .windows(2)
@@ -401,6 +452,7 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         waypoints: c.waypoints,
         energy,
         convergence: run.convergence,
+        stage_convergence: after,
         algorithm: cfg.algorithm.algorithm.name().into(),
         params: cfg.algorithm.params.to_json(),
         seed: cfg.seed,

@@ -145,6 +145,7 @@ fn join(spec: &PlanSpec, pts: &[[f64; 3]], legs: Vec<PlanResult>, t0: Instant) -
         cost,
         energy,
         convergence,
+        stage_convergence: Vec::new(),
         algorithm: first.algorithm.clone(),
         params: first.params.clone(),
         seed: spec.planner.seed,

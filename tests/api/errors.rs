@@ -461,3 +461,14 @@ async fn every_query_parameter_out_of_range_or_unparseable_is_400_bad_parameter_
     }
     app.shutdown().await.unwrap();
 }
+
+#[tokio::test]
+async fn an_unknown_collision_mode_is_422_at_cost_collision() {
+    let app = spawn().await;
+    let mut b = scenario("paper-s1");
+    b["cost"] = serde_json::json!({"collision": "between"});
+    let (s, _, e) = body_problem(&app, &b.to_string()).await;
+    assert_eq!((s, e.0.as_str()), (422, "#/cost/collision"), "{e:?}");
+    assert!(e.1.contains("samples") && e.1.contains("segments"), "{e:?}");
+    app.shutdown().await.unwrap();
+}

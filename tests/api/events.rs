@@ -227,3 +227,47 @@ async fn a_reconnect_after_the_end_gets_exactly_the_events_it_missed_then_204() 
     assert!(t.elapsed() < Duration::from_secs(5));
     app.shutdown().await.unwrap();
 }
+
+#[tokio::test]
+async fn the_last_progress_and_convergence_point_are_the_chosen_stage_and_match_the_result_cost() {
+    let app = spawn().await;
+    let id = submit_id(&app, &quick_s1(40)).await;
+    let (_, r) = SseReader::open(&app.base, &id, None).await;
+    let evs = r.unwrap().rest().await;
+    let (_, v) = app.get_json(&format!("/v1/plans/{id}")).await;
+    assert_eq!(v["status"], "succeeded");
+    let res = &v["result"];
+    let last = evs
+        .iter()
+        .rev()
+        .find(|e| e.name == "progress")
+        .expect("a progress event");
+    let p = &last.data;
+    assert_eq!(p["stage"], "chosen", "{p}");
+    assert_eq!(
+        p["best_cost"], res["cost"]["total"],
+        "{p} vs {}",
+        res["cost"]
+    );
+    assert_eq!(p["length_m"], res["length_m"]);
+    assert_eq!(p["feasible"], res["feasible"]);
+    // the convergence record goes on after the optimizer: the default pipeline's seed and polish
+    let stages: Vec<&str> = res["stage_convergence"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["stage"].as_str().unwrap())
+        .collect();
+    assert_eq!(stages, ["route_seed", "polish", "chosen"]);
+    let chosen = res["stage_convergence"].as_array().unwrap().last().unwrap();
+    assert_eq!(chosen["cost"], res["cost"]["total"]);
+    assert_eq!(chosen["length_m"], res["length_m"]);
+    let picked = res["stages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|s| s["stage"] == res["chosen"])
+        .expect("the chosen stage is reported");
+    assert_eq!(picked["length_m"], res["length_m"]);
+    app.shutdown().await.unwrap();
+}

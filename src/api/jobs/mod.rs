@@ -65,7 +65,32 @@ impl JobStatus {
     }
 }
 
-/// Optimizer progress of a running job.
+/// The pipeline stage a progress value is of.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, serde::Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ProgressStage {
+    /// The optimizer's iterations.
+    Optimize,
+    /// The route seed, costed and verified.
+    RouteSeed,
+    /// The polished path, costed and verified.
+    Polish,
+    /// The returned candidate: its `best_cost` is the result's `cost.total`.
+    Chosen,
+}
+
+impl ProgressStage {
+    fn of(name: &str) -> Self {
+        match name {
+            "route_seed" => Self::RouteSeed,
+            "polish" => Self::Polish,
+            "chosen" => Self::Chosen,
+            _ => Self::Optimize,
+        }
+    }
+}
+
+/// Progress of a running job: the optimizer's iterations, then each later stage.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, serde::Deserialize, ToSchema)]
 pub struct Progress {
     /// Iterations completed.
@@ -74,12 +99,37 @@ pub struct Progress {
     pub of: u64,
     /// Cost evaluations so far.
     pub evaluations: u64,
-    /// Best cost so far (never increases).
+    /// Best cost so far while `stage` is `optimize` (never increases there); then the cost of the
+    /// stage's path; with `stage: "chosen"` (the last progress of a single-leg plan) the result's
+    /// `cost.total`.
     pub best_cost: Option<f64>,
     /// Mean cost of the current population.
     pub mean_cost: Option<f64>,
     /// Optimizer time so far (ms).
     pub elapsed_ms: f64,
+    /// Which stage the values are of (absent: `optimize`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stage: Option<ProgressStage>,
+    /// After the optimizer: the verified length of the stage's path (m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub length_m: Option<f64>,
+    /// After the optimizer: whether the stage's path verified feasible.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub feasible: Option<bool>,
+}
+
+impl Progress {
+    /// The progress after stage `s` (the iteration counts stay).
+    pub fn after_stage(self, s: &crate::optim::StageSnapshot) -> Self {
+        Self {
+            best_cost: s.cost.is_finite().then_some(s.cost),
+            mean_cost: None,
+            stage: Some(ProgressStage::of(s.stage)),
+            length_m: Some(s.length_m),
+            feasible: Some(s.feasible),
+            ..self
+        }
+    }
 }
 
 /// A job's state as last read from the store.

@@ -3,7 +3,7 @@
 //! never blocks), which the attempt's driver ([`super::runner`]) writes to the store.
 
 use super::{JobStatus, Progress};
-use crate::optim::Snapshot;
+use crate::optim::{Observer, Snapshot, StageSnapshot};
 use crate::plan::{plan, PlanResult};
 use crate::scenario::PlanSpec;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -29,28 +29,18 @@ pub struct Outcome {
 /// Panics in the planner are caught and reported as a failed job.
 pub fn run(spec: &PlanSpec, cancel: &AtomicBool, tx: &watch::Sender<Option<Progress>>) -> Outcome {
     tracing::info!("job started");
-    let mut last = Instant::now() - PUBLISH_EVERY;
-    let mut latest = Progress {
-        of: spec.planner.iterations,
-        ..Progress::default()
-    };
-    let mut observer = |snap: &Snapshot<'_>| {
-        latest = Progress {
-            iteration: snap.iter,
-            of: snap.max_iters,
-            evaluations: snap.evals,
-            best_cost: snap.best_cost.is_finite().then_some(snap.best_cost),
-            mean_cost: snap.mean_cost.is_finite().then_some(snap.mean_cost),
-            elapsed_ms: snap.elapsed.as_secs_f64() * 1e3,
-        };
-        if last.elapsed() >= PUBLISH_EVERY || snap.iter == snap.max_iters {
-            last = Instant::now();
-            tx.send_replace(Some(latest));
-        }
+    let mut observer = Publisher {
+        tx,
+        last: Instant::now() - PUBLISH_EVERY,
+        latest: Progress {
+            of: spec.planner.iterations,
+            ..Progress::default()
+        },
     };
     let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         plan(spec, &mut observer, cancel)
     }));
+    let latest = observer.latest;
     match outcome {
         Ok(r) => {
             let cancelled = cancel.load(Ordering::SeqCst);
@@ -64,7 +54,10 @@ pub fn run(spec: &PlanSpec, cancel: &AtomicBool, tx: &watch::Sender<Option<Progr
             let mut progress = latest;
             progress.iteration = r.iterations;
             progress.evaluations = r.evaluations;
-            progress.best_cost = r.convergence.last().copied().filter(|c| c.is_finite());
+            if progress.stage != Some(super::ProgressStage::Chosen) {
+                // via and coverage plans report no stages: the optimizer's last best
+                progress.best_cost = r.convergence.last().copied().filter(|c| c.is_finite());
+            }
             Outcome {
                 status: if cancelled {
                     JobStatus::Cancelled
@@ -80,6 +73,37 @@ pub fn run(spec: &PlanSpec, cancel: &AtomicBool, tx: &watch::Sender<Option<Progr
             tracing::error!("planner panicked");
             failed("internal planner error", latest)
         }
+    }
+}
+
+/// Publishes the optimizer's snapshots (at most every [`PUBLISH_EVERY`], and the last) and every
+/// later stage.
+struct Publisher<'a> {
+    tx: &'a watch::Sender<Option<Progress>>,
+    last: Instant,
+    latest: Progress,
+}
+
+impl Observer for Publisher<'_> {
+    fn on_iter(&mut self, snap: &Snapshot<'_>) {
+        self.latest = Progress {
+            iteration: snap.iter,
+            of: snap.max_iters,
+            evaluations: snap.evals,
+            best_cost: snap.best_cost.is_finite().then_some(snap.best_cost),
+            mean_cost: snap.mean_cost.is_finite().then_some(snap.mean_cost),
+            elapsed_ms: snap.elapsed.as_secs_f64() * 1e3,
+            ..Progress::default()
+        };
+        if self.last.elapsed() >= PUBLISH_EVERY || snap.iter == snap.max_iters {
+            self.last = Instant::now();
+            self.tx.send_replace(Some(self.latest));
+        }
+    }
+
+    fn on_stage(&mut self, s: &StageSnapshot) {
+        self.latest = self.latest.after_stage(s);
+        self.tx.send_replace(Some(self.latest));
     }
 }
 

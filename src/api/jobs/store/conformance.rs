@@ -50,6 +50,7 @@ fn progress(i: u64) -> Progress {
         best_cost: Some(100.0 / i as f64),
         mean_cost: None,
         elapsed_ms: i as f64,
+        ..Progress::default()
     }
 }
 
