@@ -85,7 +85,7 @@ pub struct CostDto {
 
 /// The default `cost.collision` of a pipeline: `samples` for both (docs/results.md measures both
 /// modes; the default pipeline's polish and verification already judge the path on the exact terrain,
-/// and `segments` costs about twice the time per evaluation).
+/// and `segments` costs about six times the CPU per plan: README, "Collision model").
 pub fn default_collision(pipeline: PipelineDto) -> Collision {
     match pipeline {
         PipelineDto::Paper | PipelineDto::Default => Collision::Samples,
