@@ -78,8 +78,8 @@ pub struct CostDto {
     pub penalty: Option<PenaltyMode>,
     /// Where the terrain and no-fly-zone terms look: `samples` (at the curve samples, the paper's
     /// model; default of `pipeline: "paper"`) or `segments` (the deepest point of every segment between
-    /// samples, so no candidate is cheap by slipping between them); default: see
-    /// [`default_collision`].
+    /// samples, so no candidate is cheap by slipping between them); default `samples` for both
+    /// pipelines.
     pub collision: Option<Collision>,
 }
 
