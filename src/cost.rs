@@ -17,10 +17,14 @@
 //! - `E`: the energy estimate of [`crate::energy`] (weight 0 by default, so a feasible cost is the
 //!   length, as the paper reports).
 //!
+//! With `collision: segments` ([`crate::cost_segments`]) `Tc` and `Zc` are charged per segment between
+//! samples, at its deepest point, instead of per sample.
+//!
 //! Samples are taken on the terrain's fast field ([`crate::terrain::Terrain::fast_field`]); the
 //! returned path is judged separately on the exact terrain by [`crate::verify`].
 
 use crate::airspace::Airspace;
+pub use crate::cost_segments::Collision;
 use crate::energy::Vehicle;
 use crate::geom::dist;
 use crate::mission::Mission;
@@ -59,6 +63,8 @@ pub struct CostWeights {
     pub energy_per_j: f64,
     /// Penalty form.
     pub penalty: PenaltyMode,
+    /// Where the terrain and zone terms look: at the samples or along the segments between them.
+    pub collision: Collision,
 }
 
 impl Default for CostWeights {
@@ -66,6 +72,7 @@ impl Default for CostWeights {
         Self {
             energy_per_j: 0.0,
             penalty: PenaltyMode::Graded,
+            collision: Collision::Samples,
         }
     }
 }
@@ -116,6 +123,8 @@ pub struct PathProblem {
     /// [`PathProblem::terrain_block`].
     height_range: [f64; 2],
     skip_tol: f64,
+    /// With `collision: segments`, the field's slope bound ([`crate::cost_segments::field_slope`]).
+    segment_slope: Option<f64>,
 }
 
 /// The default number of curve samples: about four per narrowest terrain feature along the straight line.
@@ -146,6 +155,8 @@ impl PathProblem {
         let vertical_j = vehicle.estimate(0.0, 0.0, start_agl, goal_agl).vertical_j;
         let height_range = field.height_range();
         let scale = 1.0 + height_range[0].abs() + height_range[1].abs() + extent.z.abs();
+        let segment_slope = (weights.collision == Collision::Segments)
+            .then(|| crate::cost_segments::field_slope(&field));
         Self {
             height_range,
             skip_tol: 1e-9 * (scale + mission.min_clearance_m().abs()),
@@ -162,6 +173,7 @@ impl PathProblem {
             airspace: Arc::default(),
             zone_margin: 0.0,
             joints: Joints::default(),
+            segment_slope,
         }
     }
 
@@ -247,9 +259,11 @@ impl PathProblem {
             let pts = &mut block[..e - s];
             self.basis.fill(cps, s, pts);
             t.path(pts);
-            self.terrain_block(pts, &mut t);
-            if !self.airspace.is_empty() {
-                self.zone_block(pts, &mut t);
+            if self.segment_slope.is_none() {
+                self.terrain_block(pts, &mut t);
+                if !self.airspace.is_empty() {
+                    self.zone_block(pts, &mut t);
+                }
             }
             // Convex hull property: a polygon inside the box gives a curve inside the box, so the
             // boundary term is only computed for candidates that leave the bounds.
@@ -259,7 +273,26 @@ impl PathProblem {
             s = e;
         }
         t.path(&cps[cps.len() - 1..]);
+        if let Some(slope) = self.segment_slope {
+            self.segments_charge(cps, slope, &mut t);
+        }
         self.price(cps, &t)
+    }
+
+    /// `collision: segments`: the terrain and zone terms charged along every segment between
+    /// samples ([`crate::cost_segments`]), in place of the per-sample terms.
+    fn segments_charge(&self, cps: &[[f64; 3]], slope: f64, t: &mut Tally) {
+        let clearance = self.mission.min_clearance_m() + self.margin;
+        let ceiling = self.mission.max_agl_m();
+        let m = self.zone_margin + self.margin;
+        let c = crate::cost_segments::SegmentModel::new(slope, clearance, ceiling, m).charge(
+            &self.field,
+            &self.airspace,
+            cps[0],
+            self.basis.interior_points(cps),
+            cps[cps.len() - 1],
+        );
+        (t.t_count, t.t_depth, t.z_count, t.z_depth) = c.into();
     }
 
     /// The terrain term of a block of samples. A sample above the field's highest node plus the
