@@ -1,19 +1,25 @@
 //! The planning pipeline, where we go beyond the paper (all stages switchable; `pipeline: "paper"`
 //! runs stage (b) alone):
 //!
-//! (a) **route seeding** ([`route`]): a lattice A* finds a free corridor; fitted to control points it
-//!     seeds a fifth of the initial population (one exact copy, the rest jittered);
+//! (a) **route seeding** ([`route`], [`stages`]): a lattice A* finds a free corridor, then up to three
+//!     alternatives that may not use the corridors found before (other ways round the peaks, kept
+//!     when at most 1.3 × the first route's length); fitted to control points they seed a fifth of the
+//!     initial population, round robin (each route once exactly, the rest jittered);
 //! (b) **the chosen algorithm** with its budget, through the one driver loop ([`crate::optim::run`]);
 //! (c) **polish** ([`polish`]): Nelder–Mead on the cost with a clearance margin that covers the fast
-//!     field's error, from the optimizer's best.
+//!     field's error, a short trial from the optimizer's best and from every route, then a long run
+//!     from the shortest verified trial; a result that still fails verification is repaired
+//!     ([`repair`]: its control points are lifted where the exact terrain is violated).
 //!
-//! Output: each candidate (polished, optimizer best, seed) is sampled into a waypoint polyline and
+//! Output: each candidate (polished, optimizer best, route seeds) is sampled into a waypoint polyline and
 //! verified on the exact terrain ([`crate::verify`]); the shortest verified-feasible one is returned.
 //! With the `paper` pipeline only the optimizer's best is a candidate, so its verdict is reported as it is.
 
 pub mod coverage;
 pub mod polish;
+mod repair;
 pub mod route;
+mod stages;
 pub mod via;
 mod zones;
 
@@ -27,7 +33,6 @@ use crate::path::PathCodec;
 use crate::scenario::PlanSpec;
 use crate::terrain::Terrain;
 use crate::verify::{verify_path, Verification};
-use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
@@ -37,7 +42,8 @@ use utoipa::ToSchema;
 /// What one stage did.
 #[derive(Clone, Debug, Serialize, Deserialize, ToSchema)]
 pub struct StageReport {
-    /// `route_seed`, `optimize` or `polish`.
+    /// `route_seed`, `route_alt` (an alternative corridor of the lattice search), `optimize` or
+    /// `polish`.
     pub stage: String,
     /// Length of the stage's path (m), sampled as waypoints.
     pub length_m: Option<f64>,
@@ -94,7 +100,7 @@ pub struct PlanResult {
     /// Why the optimizer stopped: `max_iters`, `max_evals`, `timeout` or `cancelled`.
     #[schema(value_type = String)]
     pub stop_reason: StopReason,
-    /// Which candidate was returned: `polish`, `optimize` or `route_seed` (per leg, comma-separated,
+    /// Which candidate was returned: `polish`, `optimize`, `route_seed` or `route_alt` (per leg, comma-separated,
     /// for a mission with via points).
     pub chosen: String,
     /// Per-stage report.
@@ -154,11 +160,6 @@ struct Candidate {
     length: f64,
 }
 
-/// Polish evaluations per dimension for the short trial from each start.
-const POLISH_TRIAL_PER_DIM: usize = 30;
-/// Polish evaluations per dimension for the lead start.
-const POLISH_PER_DIM: usize = 100;
-
 fn ms(t: Instant) -> f64 {
     t.elapsed().as_secs_f64() * 1e3
 }
@@ -214,6 +215,7 @@ pub fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
 fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> PlanResult {
     let t0 = Instant::now();
     let cfg = &spec.planner;
+    let lv = stages::LEVERS;
     let field = spec.terrain.shared_fast_field();
     // The field's error sets the margins of seeding and polish; the paper pipeline needs neither.
     let err = if cfg.stages.route_seed || cfg.stages.polish {
@@ -245,42 +247,22 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     let mut initial = Vec::new();
     let mut evaluations = 0;
 
-    // (a) route seeding
+    // (a) route seeding: the lattice route and its alternatives seed a fifth of the population
     if cfg.stages.route_seed && !walled {
         let t = Instant::now();
-        let e = spec.terrain.extent();
-        if let Some(poly) = route::route(
-            problem.field(),
-            e,
-            spec.mission.min_clearance_m() + err,
-            spec.mission.start(),
-            spec.mission.goal(),
-            (&spec.airspace, problem.zone_margin()),
-        ) {
-            let b = problem.bounds();
-            let mut x = codec.encode(&route::resample(&poly, cfg.control_points));
-            optim::ops::clamp(&mut x, &b.lo, &b.hi);
-            let seeds = (cfg.population / 5).max(1);
-            let mut rng = optim::Rng::seed_from_u64(cfg.seed ^ 0x9E37_79B9_7F4A_7C15);
-            initial.push(x.clone());
-            for _ in 1..seeds {
-                let mut y = x.clone();
-                for (j, v) in y.iter_mut().enumerate() {
-                    *v += 0.01 * (b.hi[j] - b.lo[j]) * optim::ops::normal(&mut rng);
-                }
-                optim::ops::clamp(&mut y, &b.lo, &b.hi);
-                initial.push(y);
-            }
-            let c = candidate(spec, &codec, "route_seed", x);
+        let routes = stages::route_seeds(spec, &problem, err, lv);
+        for (k, x) in routes.iter().enumerate() {
+            let c = candidate(spec, &codec, stages::route_stage(k), x.clone());
             stages.push(StageReport {
-                stage: "route_seed".into(),
+                stage: stages::route_stage(k).into(),
                 length_m: Some(c.length),
                 feasible: Some(c.verification.feasible),
                 evaluations: 0,
                 elapsed_ms: ms(t),
             });
             candidates.push(c);
-        } else {
+        }
+        if routes.is_empty() {
             stages.push(StageReport {
                 stage: "route_seed".into(),
                 length_m: None,
@@ -289,6 +271,7 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
                 elapsed_ms: ms(t),
             });
         }
+        initial = stages::seed_population(&routes, cfg.population, cfg.seed, problem.bounds());
     }
 
     // (b) the algorithm
@@ -315,42 +298,14 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         elapsed_ms: ms(t),
     });
 
-    // (c) polish: a short run from the optimizer's best and from the route seed, then the rest of the
-    // budget on the shortest verified of them (each result verified on its own)
+    // (c) polish: a short run from the optimizer's best and from each route seed, then the rest of
+    // the budget on the shortest verified of them (each result verified, and repaired if it fails)
     if cfg.stages.polish && !walled {
         let t = Instant::now();
         let mut starts = vec![best.x.clone()];
-        if let Some(seed) = candidates.first() {
-            starts.push(seed.x.clone());
-        }
-        let mut spent = 0u64;
-        let mut polish_problem = problem.clone();
-        let mut polished: Vec<Candidate> = Vec::new();
-        for x0 in starts {
-            let (c, e) = polish_from(
-                spec,
-                &mut polish_problem,
-                &codec,
-                err,
-                &x0,
-                POLISH_TRIAL_PER_DIM,
-            );
-            spent += e;
-            polished.push(c);
-        }
-        let lead = shortest_verified(&polished).unwrap_or(0);
-        let (c, e) = polish_from(
-            spec,
-            &mut polish_problem,
-            &codec,
-            err,
-            &polished[lead].x.clone(),
-            POLISH_PER_DIM,
-        );
-        spent += e;
-        polished.push(c);
+        starts.extend(candidates.iter().map(|c| c.x.clone()));
+        let (c, spent) = stages::polish_stage(spec, &problem, err, &starts, lv);
         evaluations += spent;
-        let c = polished.swap_remove(shortest_verified(&polished).unwrap_or(0));
         stages.push(StageReport {
             stage: "polish".into(),
             length_m: Some(c.length),
@@ -414,39 +369,6 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         stages,
         elapsed_ms: ms(t0),
     }
-}
-
-/// Nelder–Mead from `x0` on `polish` (`per_dim × D` evaluations, then two restarts of half that),
-/// with a clearance margin that grows until the result verifies (three tries).
-fn polish_from(
-    spec: &PlanSpec,
-    polish: &mut PathProblem,
-    codec: &PathCodec,
-    err: f64,
-    x0: &[f64],
-    per_dim: usize,
-) -> (Candidate, u64) {
-    let b = polish.bounds().clone();
-    let step: Vec<f64> = (0..x0.len()).map(|j| 0.002 * (b.hi[j] - b.lo[j])).collect();
-    let fine: Vec<f64> = step.iter().map(|s| s * 0.2).collect();
-    let budget = per_dim * x0.len();
-    let mut margin = 1.5 * err + 1e-3;
-    let mut spent = 0u64;
-    let mut last = None;
-    for _ in 0..3 {
-        polish.set_margin(margin);
-        let (x1, _, e1) = polish::nelder_mead(polish, x0, &step, budget);
-        let (x2, _, e2) = polish::nelder_mead(polish, &x1, &fine, budget / 2);
-        let (x3, _, e3) = polish::nelder_mead(polish, &x2, &step, budget / 2);
-        spent += (e1 + e2 + e3) as u64;
-        let c = candidate(spec, codec, "polish", x3);
-        if c.verification.feasible {
-            return (c, spent);
-        }
-        margin = margin * 4.0 + 0.05;
-        last = Some(c);
-    }
-    (last.expect("three polish attempts"), spent)
 }
 
 /// Index of the shortest verified-feasible candidate.

@@ -67,15 +67,79 @@ impl Ord for Open {
     }
 }
 
+/// Corridors an alternative route should stay away from: lattice edges ending within `radius_cells`
+/// cells (horizontally) of any of `routes` cost `1 + penalty` times their length.
+#[derive(Clone, Copy)]
+pub struct Avoid<'a> {
+    /// Polylines found before.
+    pub routes: &'a [Vec<[f64; 3]>],
+    /// Tube radius in lattice cells.
+    pub radius_cells: f64,
+    /// Extra cost factor inside the tube.
+    pub penalty: f64,
+}
+
+impl Avoid<'_> {
+    /// No corridor to avoid.
+    pub const NONE: Avoid<'static> = Avoid {
+        routes: &[],
+        radius_cells: 0.0,
+        penalty: 0.0,
+    };
+    /// Cost factor of an edge ending at `p` (cell size `h`): the tube is not penalised within one
+    /// cell more than its radius of the end points `ends`, which every route shares.
+    fn factor(&self, p: [f64; 3], h: f64, ends: [[f64; 3]; 2]) -> f64 {
+        let r = self.radius_cells * h;
+        let at_end = ends
+            .iter()
+            .any(|e| (p[0] - e[0]).hypot(p[1] - e[1]) < r + h);
+        let near = !at_end
+            && self.routes.iter().any(|poly| {
+                poly.windows(2)
+                    .any(|w| xy_distance_to_segment(p, w[0], w[1]) < r)
+            });
+        if near {
+            1.0 + self.penalty
+        } else {
+            1.0
+        }
+    }
+}
+
+/// What one route search learnt about the lattice (free nodes, free unit edges), reused by the
+/// next search over the **same** field, extent, clearance and zones (the alternatives): only the
+/// costs differ between those searches, so no segment is checked twice.
+#[derive(Default)]
+pub struct LatticeCache {
+    /// Per node: 0 unknown, 1 free, 2 blocked.
+    node: Vec<u8>,
+    /// Per node and unit move (27 slots): 0 unknown, 1 free, 2 blocked.
+    edge: Vec<u8>,
+}
+
+/// Horizontal distance from `p` to the segment `a`–`b`.
+fn xy_distance_to_segment(p: [f64; 3], a: [f64; 3], b: [f64; 3]) -> f64 {
+    let (ux, uy) = (b[0] - a[0], b[1] - a[1]);
+    let l2 = ux * ux + uy * uy;
+    let t = if l2 > 0.0 {
+        (((p[0] - a[0]) * ux + (p[1] - a[1]) * uy) / l2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (p[0] - a[0] - t * ux).hypot(p[1] - a[1] - t * uy)
+}
+
 /// A short free polyline from `start` to `goal` (clear of `zones.0` by `zones.1` metres), or `None`
-/// when the lattice finds none.
+/// when the lattice finds none; with `avoid`, edges near earlier routes cost more, so the search
+/// prefers another corridor (another way round the peaks). `cache` carries lattice checks between
+/// searches with the same field, extent, clearance, end points and zones.
 pub fn route(
     field: &Grid,
     extent: Extent,
     clearance: f64,
-    start: [f64; 3],
-    goal: [f64; 3],
+    (start, goal): ([f64; 3], [f64; 3]),
     zones: (&Airspace, f64),
+    (avoid, cache): (Avoid, &mut LatticeCache),
 ) -> Option<Vec<[f64; 3]>> {
     let cells = 32usize;
     let h = extent.x.max(extent.y) / cells as f64;
@@ -120,6 +184,18 @@ pub fn route(
         )
     };
     let (gi, gj, gk) = cell_of(goal);
+    // per lattice column: the edge cost factor of `avoid`; per node: free (1), blocked (2), unknown (0)
+    let column: Vec<f64> = (0..nx * ny)
+        .map(|c| avoid.factor(pos(c), h, [start, goal]))
+        .collect();
+    if cache.node.len() != n {
+        *cache = LatticeCache {
+            node: vec![0; n],
+            edge: vec![0; 27 * n],
+        };
+    }
+    let edge = &mut cache.edge;
+    let node_free = &mut cache.node;
     let mut expansions = 0usize;
     while let Some(Open(_, u)) = open.pop() {
         if closed[u] {
@@ -143,16 +219,34 @@ pub fn route(
                 (u / (nx * ny)) as isize,
             )
         };
-        let mut relax = |v: usize, pv: [f64; 3], open: &mut BinaryHeap<Open>, g: &mut Vec<f64>| {
-            let c = g[u] + d(&pu, &pv);
-            if c < g[v] && free.segment(pu, pv) {
+        // `slot`: the cache entry of a unit move between lattice nodes
+        let mut relax = |v: usize,
+                         pv: [f64; 3],
+                         slot: Option<usize>,
+                         open: &mut BinaryHeap<Open>,
+                         g: &mut Vec<f64>| {
+            let factor = if v < n { column[v % (nx * ny)] } else { 1.0 };
+            let c = g[u] + d(&pu, &pv) * factor;
+            if c >= g[v] {
+                return;
+            }
+            let clear = match slot {
+                Some(k) => {
+                    if edge[k] == 0 {
+                        edge[k] = if free.segment(pu, pv) { 1 } else { 2 };
+                    }
+                    edge[k] == 1
+                }
+                None => free.segment(pu, pv),
+            };
+            if clear {
                 g[v] = c;
                 parent[v] = u;
                 open.push(Open(c + d(&pv, &goal), v));
             }
         };
         if (ci - gi).abs() <= 2 && (cj - gj).abs() <= 2 && (ck - gk).abs() <= 2 {
-            relax(goal_id, goal, &mut open, &mut g);
+            relax(goal_id, goal, None, &mut open, &mut g);
         }
         let r: isize = if u == start_id { 2 } else { 1 };
         for kk in -r..=r {
@@ -174,10 +268,18 @@ pub fn route(
                         continue;
                     }
                     let pv = pos(v);
-                    if !free.point(pv) {
+                    if column[v % (nx * ny)].is_infinite() {
+                        continue; // an infinite penalty blocks the avoided corridor
+                    }
+                    if node_free[v] == 0 {
+                        node_free[v] = if free.point(pv) { 1 } else { 2 };
+                    }
+                    if node_free[v] == 2 {
                         continue;
                     }
-                    relax(v, pv, &mut open, &mut g);
+                    let slot =
+                        (u < n).then(|| 27 * u + (ii + 1 + 3 * (jj + 1) + 9 * (kk + 1)) as usize);
+                    relax(v, pv, slot, &mut open, &mut g);
                 }
             }
         }
@@ -232,24 +334,34 @@ mod tests {
     use super::*;
     use crate::terrain::{Peak, Peaks};
 
-    #[test]
-    fn the_route_around_a_wall_of_peaks_is_free_and_connects_start_to_goal() {
+    /// A 100 × 100 × 400 m box with one 300 m peak in the middle.
+    fn one_peak(spread: [f64; 2]) -> (Extent, Grid) {
         let e = Extent {
             x: 100.0,
             y: 100.0,
             z: 400.0,
         };
-        let t = Peaks::new(
-            e,
-            vec![Peak {
-                center: [50.0, 50.0],
-                height: 300.0,
-                spread: [8.0, 30.0],
-            }],
-        );
-        let f = t.fast_field();
+        let peak = Peak {
+            center: [50.0, 50.0],
+            height: 300.0,
+            spread,
+        };
+        (e, Peaks::new(e, vec![peak]).fast_field())
+    }
+
+    #[test]
+    fn the_route_around_a_wall_of_peaks_is_free_and_connects_start_to_goal() {
+        let (e, f) = one_peak([8.0, 30.0]);
         let (s, g) = ([10.0, 50.0, 20.0], [90.0, 50.0, 20.0]);
-        let r = route(&f, e, 0.0, s, g, (&Airspace::default(), 0.0)).expect("a route exists");
+        let r = route(
+            &f,
+            e,
+            0.0,
+            (s, g),
+            (&Airspace::default(), 0.0),
+            (Avoid::NONE, &mut LatticeCache::default()),
+        )
+        .expect("a route exists");
         assert_eq!((r[0], *r.last().unwrap()), (s, g));
         let free = FreeSpace::new(&f, e, 0.0, 0.1);
         assert!(r.windows(2).all(|w| free.segment(w[0], w[1])));
@@ -277,9 +389,39 @@ mod tests {
             }],
         };
         let (s, g) = ([10.0, 50.0, 20.0], [90.0, 50.0, 20.0]);
-        let r = route(&f, e, 0.0, s, g, (&a, 1.0)).expect("a route exists");
+        let r = route(
+            &f,
+            e,
+            0.0,
+            (s, g),
+            (&a, 1.0),
+            (Avoid::NONE, &mut LatticeCache::default()),
+        )
+        .expect("a route exists");
         assert!(a.first_violation(&r).is_none(), "{r:?}");
         assert!(polyline_length(&r) > 80.0);
+    }
+
+    #[test]
+    fn the_alternative_route_goes_round_the_other_side_of_a_peak() {
+        let (e, f) = one_peak([10.0, 10.0]);
+        let ends = ([10.0, 50.0, 20.0], [90.0, 50.0, 20.0]);
+        let none = (&Airspace::default(), 0.0);
+        let mut cache = LatticeCache::default();
+        let first =
+            route(&f, e, 0.0, ends, none, (Avoid::NONE, &mut cache)).expect("a route exists");
+        let found = [first.clone()];
+        let avoid = Avoid {
+            routes: &found,
+            radius_cells: 2.0,
+            penalty: 2.0,
+        };
+        let second =
+            route(&f, e, 0.0, ends, none, (avoid, &mut cache)).expect("an alternative exists");
+        let side = |r: &[[f64; 3]]| r.iter().map(|p| p[1] - 50.0).sum::<f64>().signum();
+        assert_eq!(side(&first), -side(&second), "{first:?} {second:?}");
+        let free = FreeSpace::new(&f, e, 0.0, 0.1);
+        assert!(second.windows(2).all(|w| free.segment(w[0], w[1])));
     }
 
     #[test]

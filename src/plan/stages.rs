@@ -1,0 +1,271 @@
+//! The pipeline's seeding and polish stages: the lattice route and its alternatives (other
+//! corridors, so that the population and the polish see more than one way round the peaks), the
+//! seeded part of the initial population, and the verified polish from several starts (with a
+//! repair of a result that fails verification on the exact terrain).
+
+use super::{candidate, repair, route, shortest_verified, Candidate};
+use crate::cost::PathProblem;
+use crate::geom::polyline_length;
+use crate::optim::{self, Objective};
+use crate::path::PathCodec;
+use crate::scenario::PlanSpec;
+use crate::terrain::Terrain;
+use rand::SeedableRng;
+
+/// Polish evaluations per dimension for the short trial from each start.
+const POLISH_TRIAL_PER_DIM: usize = 30;
+/// Polish evaluations per dimension for the lead start.
+const POLISH_PER_DIM: usize = 100;
+
+/// Nelder–Mead from `x0` on `polish` (`per_dim × D` evaluations, then two restarts of half that),
+/// with a clearance margin that grows until the result verifies (three tries).
+fn polish_from(
+    spec: &PlanSpec,
+    polish: &mut PathProblem,
+    codec: &PathCodec,
+    err: f64,
+    x0: &[f64],
+    (per_dim, repair): (usize, bool),
+) -> (Candidate, u64) {
+    let b = polish.bounds().clone();
+    let step: Vec<f64> = (0..x0.len()).map(|j| 0.002 * (b.hi[j] - b.lo[j])).collect();
+    let fine: Vec<f64> = step.iter().map(|s| s * 0.2).collect();
+    let budget = per_dim * x0.len();
+    let mut margin = 1.5 * err + 1e-3;
+    let mut spent = 0u64;
+    let mut last = None;
+    for _ in 0..3 {
+        polish.set_margin(margin);
+        let (x1, _, e1) = super::polish::nelder_mead(polish, x0, &step, budget);
+        let (x2, _, e2) = super::polish::nelder_mead(polish, &x1, &fine, budget / 2);
+        let (x3, _, e3) = super::polish::nelder_mead(polish, &x2, &step, budget / 2);
+        spent += (e1 + e2 + e3) as u64;
+        let c = candidate(spec, codec, "polish", x3);
+        if c.verification.feasible {
+            return (c, spent);
+        }
+        margin = margin * 4.0 + 0.05;
+        last = Some(c);
+    }
+    let last = last.expect("three polish attempts");
+    if repair {
+        return (repair::lift(spec, codec, &b, last), spent);
+    }
+    (last, spent)
+}
+
+/// Tunable parts of the pipeline (each measured in docs/benchmarks.md, "Robust suite").
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Levers {
+    /// Lattice routes: the first, then alternatives that avoid the earlier corridors.
+    routes: usize,
+    /// Radius of the avoided corridor (lattice cells).
+    tube_cells: f64,
+    /// Extra cost factor inside an avoided corridor.
+    tube_penalty: f64,
+    /// An alternative is kept only if at most this many times the first route's length.
+    alt_ratio: f64,
+    /// Repair (lift where it violates) a polish result that fails verification.
+    repair: bool,
+    /// Long polishes, from the shortest distinct verified short trials.
+    long_polishes: usize,
+}
+
+/// The pipeline's levers (one set; the measured alternatives are in docs/benchmarks.md).
+pub(super) const LEVERS: Levers = Levers {
+    routes: 4,
+    tube_cells: 1.0,
+    tube_penalty: 4.0,
+    alt_ratio: 1.3,
+    repair: true,
+    long_polishes: 1,
+};
+
+pub(super) fn route_stage(k: usize) -> &'static str {
+    if k == 0 {
+        "route_seed"
+    } else {
+        "route_alt"
+    }
+}
+
+/// The lattice route and up to `routes − 1` alternatives (each avoiding the corridors before it,
+/// kept when not much longer than the first), as clamped decision vectors.
+pub(super) fn route_seeds(
+    spec: &PlanSpec,
+    problem: &PathProblem,
+    err: f64,
+    lv: Levers,
+) -> Vec<Vec<f64>> {
+    let codec = *problem.codec();
+    let b = problem.bounds();
+    let mut polys: Vec<Vec<[f64; 3]>> = Vec::new();
+    let mut cache = route::LatticeCache::default();
+    for _ in 0..lv.routes.max(1) {
+        let avoid = route::Avoid {
+            routes: &polys,
+            radius_cells: lv.tube_cells,
+            penalty: lv.tube_penalty,
+        };
+        let Some(poly) = route::route(
+            problem.field(),
+            spec.terrain.extent(),
+            spec.mission.min_clearance_m() + err,
+            (spec.mission.start(), spec.mission.goal()),
+            (&spec.airspace, problem.zone_margin()),
+            (avoid, &mut cache),
+        ) else {
+            break;
+        };
+        if polys
+            .first()
+            .is_some_and(|p0| polyline_length(&poly) > lv.alt_ratio * polyline_length(p0))
+        {
+            break;
+        }
+        polys.push(poly);
+    }
+    polys
+        .iter()
+        .map(|poly| {
+            let mut x = codec.encode(&route::resample(poly, codec.n()));
+            optim::ops::clamp(&mut x, &b.lo, &b.hi);
+            x
+        })
+        .collect()
+}
+
+/// A fifth of the population from the routes, round robin: each route once exactly, then jittered
+/// copies (1 % of the box per coordinate).
+pub(super) fn seed_population(
+    routes: &[Vec<f64>],
+    population: usize,
+    seed: u64,
+    b: &optim::Bounds,
+) -> Vec<Vec<f64>> {
+    if routes.is_empty() {
+        return Vec::new();
+    }
+    let seeds = (population / 5).max(1);
+    let mut rng = optim::Rng::seed_from_u64(seed ^ 0x9E37_79B9_7F4A_7C15);
+    let mut out = Vec::with_capacity(seeds);
+    for i in 0..seeds {
+        let mut y = routes[i % routes.len()].clone();
+        if i >= routes.len() {
+            for (j, v) in y.iter_mut().enumerate() {
+                *v += 0.01 * (b.hi[j] - b.lo[j]) * optim::ops::normal(&mut rng);
+            }
+            optim::ops::clamp(&mut y, &b.lo, &b.hi);
+        }
+        out.push(y);
+    }
+    out
+}
+
+/// The polish stage: a short trial from each start, then long polishes from the shortest distinct
+/// verified trials (or the first trial when none verified); the shortest verified result.
+pub(super) fn polish_stage(
+    spec: &PlanSpec,
+    problem: &PathProblem,
+    err: f64,
+    starts: &[Vec<f64>],
+    lv: Levers,
+) -> (Candidate, u64) {
+    let codec = *problem.codec();
+    let mut spent = 0u64;
+    let mut pp = problem.clone();
+    let mut polished: Vec<Candidate> = Vec::new();
+    for x0 in starts {
+        let (c, e) = polish_from(
+            spec,
+            &mut pp,
+            &codec,
+            err,
+            x0,
+            (POLISH_TRIAL_PER_DIM, lv.repair),
+        );
+        spent += e;
+        polished.push(c);
+    }
+    let mut order: Vec<usize> = (0..polished.len())
+        .filter(|&i| polished[i].verification.feasible)
+        .collect();
+    order.sort_by(|&a, &b| polished[a].length.total_cmp(&polished[b].length));
+    order.dedup_by(|a, b| (polished[*a].length - polished[*b].length).abs() < 1e-6);
+    if order.is_empty() {
+        order.push(0);
+    }
+    for &i in order.iter().take(lv.long_polishes.max(1)) {
+        let x0 = polished[i].x.clone();
+        let (c, e) = polish_from(spec, &mut pp, &codec, err, &x0, (POLISH_PER_DIM, lv.repair));
+        spent += e;
+        polished.push(c);
+    }
+    let best = shortest_verified(&polished).unwrap_or(0);
+    (polished.swap_remove(best), spent)
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::optim::NoObserver;
+    use crate::scenario::generate::scenario;
+    use crate::scenario::{Limits, PlanSpec, PlannerDto};
+    use crate::terrain::Terrain;
+    use std::sync::atomic::AtomicBool;
+
+    fn plan_generated(family_seed: u64, seed: u64) -> (PlanSpec, super::super::PlanResult) {
+        let dto = PlannerDto {
+            seed: Some(seed),
+            ..Default::default()
+        };
+        let spec = scenario(family_seed)
+            .spec(&dto, &Limits::default())
+            .expect("generated scenarios are valid");
+        let r = super::super::plan(&spec, &mut NoObserver, &AtomicBool::new(false));
+        (spec, r)
+    }
+
+    fn reference(family_seed: u64) -> f64 {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/docs/results-robust/reference.jsonl"
+        );
+        let refs = crate::bench::robust::load(std::path::Path::new(path)).expect("references");
+        refs[&family_seed]
+            .reference_m
+            .expect("a feasible reference")
+    }
+
+    #[test]
+    fn an_alternative_corridor_finds_the_shorter_way_round_on_robust_070() {
+        // with the lattice route alone every seed ended 18.6 % above the reference
+        let (_, r) = plan_generated(70, 1);
+        assert!(r.feasible);
+        assert!(
+            r.stages.iter().any(|s| s.stage == "route_alt"),
+            "{:?}",
+            r.stages
+        );
+        let gap = r.length_m / reference(70) - 1.0;
+        assert!(gap < 0.01, "gap {:+.3} %", gap * 100.0);
+    }
+
+    #[test]
+    fn the_repaired_polish_makes_robust_024_feasible_on_the_exact_terrain() {
+        // without the repair, seeds 1 and 3 returned the optimizer's infeasible path
+        for seed in [1, 3] {
+            let (spec, r) = plan_generated(24, seed);
+            assert!(r.feasible, "seed {seed}: {:?}", r.verification);
+            let clearance = spec.mission.min_clearance_m();
+            let agl = |p: &[f64; 3]| p[2] - spec.terrain.height(p[0], p[1]);
+            assert!(r.waypoints.iter().all(|p| agl(p) >= clearance - 1e-6));
+        }
+    }
+
+    #[test]
+    fn the_same_seed_gives_the_same_path_with_alternative_corridors() {
+        let (a, b) = (plan_generated(70, 2).1, plan_generated(70, 2).1);
+        assert_eq!(a.waypoints, b.waypoints);
+        assert_eq!(a.chosen, b.chosen);
+    }
+}
