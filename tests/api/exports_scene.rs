@@ -66,11 +66,13 @@ fn ring_dist(p: [f64; 2], r: &[[f64; 2]]) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// paper-s1-airspace with an origin, a via point and a full-height concave polygon off the route.
+/// paper-s1-airspace with an origin, a via point and a full-height concave polygon off the route;
+/// the barn (ceiling 120 m) is stretched across the box, so every path to the via point overflies it.
 fn airspace_body() -> Value {
     let mut b = scenario("paper-s1-airspace");
     b["mission"]["origin"] = json!(ORIGIN);
     b["mission"]["via"] = json!([[50, 80, 150]]);
+    b["airspace"]["no_fly"][1]["vertices"] = json!([[0, 30], [100, 30], [100, 45], [0, 45]]);
     b["airspace"]["no_fly"]
         .as_array_mut()
         .unwrap()
