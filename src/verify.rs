@@ -257,7 +257,7 @@ pub fn verify_banded(
     };
     let mut sorted: Vec<Band> = bands
         .iter()
-        .filter(|b| b.from < b.to && b.to <= last)
+        .filter(|b| b.from <= b.to && b.to <= last)
         .copied()
         .collect();
     sorted.sort_by_key(|b| b.from);
@@ -398,6 +398,36 @@ mod tests {
             zones: vec![zone(100.0)],
         };
         assert!(verify_path(&t, &m, &low, &pts).feasible);
+    }
+
+    #[test]
+    fn banded_stretches_are_held_to_their_own_band_and_not_to_the_missions_clearance() {
+        let t = hill();
+        let m = Mission::new(&t, [10.0, 20.0, 15.0], [90.0, 20.0, 15.0], 10.0, None).unwrap();
+        let low = |z: f64| [m.start(), [30.0, 20.0, z], [70.0, 20.0, z], m.goal()];
+        let band = |from, to, clearance, ceiling| Band {
+            from,
+            to,
+            clearance,
+            ceiling,
+        };
+        let spray = [
+            band(0, 1, 2.0, None),
+            band(1, 2, 2.0, Some(4.0)),
+            band(2, 3, 2.0, None),
+        ];
+        let none = Airspace::default();
+        assert!(
+            !verify_banded(&t, &m, &none, &low(3.0), &[]).feasible,
+            "3 m < 10 m clearance"
+        );
+        assert!(verify_banded(&t, &m, &none, &low(3.0), &spray).feasible);
+        let high = verify_banded(&t, &m, &none, &low(5.0), &spray);
+        assert!(!high.feasible, "5 m is over the spray band's 4 m");
+        assert!((high.max_agl_m - 15.0).abs() < 1e-6, "{high:?}");
+        // a stretch no band names keeps the mission's clearance
+        let gap = verify_banded(&t, &m, &none, &low(3.0), &spray[1..2]);
+        assert!(!gap.feasible);
     }
 
     #[test]
