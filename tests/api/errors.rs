@@ -320,6 +320,10 @@ async fn body_problem(app: &TestApp, body: &str) -> (u16, Value, (String, String
         errors[0]["pointer"].as_str().unwrap().to_string(),
         errors[0]["detail"].as_str().unwrap().to_string(),
     );
+    // the request id is a random UUID, which may well contain "f64"
+    let mut text = v.clone();
+    text.as_object_mut().map(|o| o.remove("request_id"));
+    let text = text.to_string();
     for rust in [
         "PlanRequest",
         "MissionDto",
@@ -329,7 +333,7 @@ async fn body_problem(app: &TestApp, body: &str) -> (u16, Value, (String, String
         "usize",
         "sequence",
     ] {
-        assert!(!v.to_string().contains(rust), "a Rust name ({rust}) in {v}");
+        assert!(!text.contains(rust), "a Rust name ({rust}) in {v}");
     }
     (s, v, e)
 }
