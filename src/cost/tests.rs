@@ -15,6 +15,20 @@ fn box_of(peaks: Vec<Peak>) -> TerrainModel {
     ))
 }
 
+/// A flat path at z = 10 across a 100 m peak.
+fn under_a_peak() -> PathProblem {
+    problem(
+        vec![Peak {
+            center: [50.0, 50.0],
+            height: 100.0,
+            spread: [10.0, 10.0],
+        }],
+        [0.0, 50.0, 10.0],
+        [100.0, 50.0, 10.0],
+        3,
+    )
+}
+
 fn problem(peaks: Vec<Peak>, start: [f64; 3], goal: [f64; 3], n: usize) -> PathProblem {
     let t = box_of(peaks);
     let m = Mission::new(&t, start, goal, 0.0, None).unwrap();
@@ -47,16 +61,7 @@ fn control_points_on_the_straight_line_cost_exactly_its_length_over_flat_ground(
 #[test]
 fn samples_under_a_peak_are_priced_by_count_and_depth() {
     // A flat path at z = 10 across a 100 m peak: many samples are far below the terrain.
-    let p = problem(
-        vec![Peak {
-            center: [50.0, 50.0],
-            height: 100.0,
-            spread: [10.0, 10.0],
-        }],
-        [0.0, 50.0, 10.0],
-        [100.0, 50.0, 10.0],
-        3,
-    );
+    let p = under_a_peak();
     let x = p
         .codec()
         .encode(&[[25.0, 50.0, 10.0], [50.0, 50.0, 10.0], [75.0, 50.0, 10.0]]);
@@ -154,16 +159,7 @@ fn skipping_provably_clear_samples_gives_exactly_the_terms_of_looking_up_every_s
 
 #[test]
 fn the_indicator_penalty_is_one_constant_whatever_the_depth() {
-    let mut p = problem(
-        vec![Peak {
-            center: [50.0, 50.0],
-            height: 100.0,
-            spread: [10.0, 10.0],
-        }],
-        [0.0, 50.0, 10.0],
-        [100.0, 50.0, 10.0],
-        3,
-    );
+    let mut p = under_a_peak();
     p.weights.penalty = PenaltyMode::Indicator;
     let x = p
         .codec()
