@@ -106,15 +106,7 @@ fn check_band(body: &Value, wps: &[[f64; 3]], spray: &[(usize, usize)]) {
 
 async fn plan_now(body: &Value) -> Value {
     let app = spawn().await;
-    let r = app
-        .client
-        .post(app.url("/v1/plans?wait=60"))
-        .json(body)
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status().as_u16(), 200);
-    let v: Value = r.json().await.unwrap();
+    let v = app.plan_now(body).await;
     app.shutdown().await.unwrap();
     v["result"].clone()
 }
@@ -169,15 +161,7 @@ async fn a_field_behind_a_no_fly_zone_is_reached_around_it() {
 async fn a_concave_field_with_an_exclusion_over_a_ridge_is_covered_and_flown_inside_the_agl_band() {
     let app = spawn().await;
     let body = scenario("coverage-ridge");
-    let r = app
-        .client
-        .post(app.url("/v1/plans?wait=60"))
-        .json(&body)
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status().as_u16(), 200);
-    let v: Value = r.json().await.unwrap();
+    let v = app.plan_now(&body).await;
     let res = &v["result"];
     assert_eq!(res["feasible"], true, "{}", res["coverage"]);
     let wps = pts(&res["waypoints"]);

@@ -4,15 +4,7 @@ use crate::helpers::*;
 use serde_json::Value;
 
 async fn finished(app: &TestApp, body: &Value) -> String {
-    let r = app
-        .client
-        .post(app.url("/v1/plans?wait=60"))
-        .json(body)
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status().as_u16(), 200);
-    let v: Value = r.json().await.unwrap();
+    let v = app.plan_now(body).await;
     assert_eq!(
         v["result"]["feasible"], true,
         "{}",

@@ -96,6 +96,16 @@ impl TestApp {
             .await
             .expect("request")
     }
+    /// Submits `body` with `?wait=60` and returns the job, which must have finished (200).
+    pub async fn plan_now(&self, body: &Value) -> Value {
+        let r = (self.client.post(self.url("/v1/plans?wait=60")))
+            .json(body)
+            .send()
+            .await
+            .expect("request");
+        assert_eq!(r.status().as_u16(), 200, "finished within the wait");
+        r.json().await.expect("a job")
+    }
     pub async fn get_json(&self, p: &str) -> (u16, Value) {
         status_json(self.client.get(self.url(p))).await
     }

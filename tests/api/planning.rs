@@ -130,15 +130,7 @@ async fn the_same_request_and_seed_return_the_same_path_bit_for_bit() {
     body["planner"]["seed"] = 1234.into();
     let mut paths = Vec::new();
     for _ in 0..2 {
-        let r = app
-            .client
-            .post(app.url("/v1/plans?wait=60"))
-            .json(&body)
-            .send()
-            .await
-            .unwrap();
-        assert_eq!(r.status().as_u16(), 200);
-        let v: Value = r.json().await.unwrap();
+        let v = app.plan_now(&body).await;
         paths.push(serde_json::to_string(&v["result"]["waypoints"]).unwrap());
     }
     assert_eq!(paths[0], paths[1]);
