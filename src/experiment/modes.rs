@@ -1,6 +1,7 @@
 //! The scenario results of both `cost.collision` modes side by side (`--collision both`).
 
-use super::{stats, Cell};
+use super::stats;
+use super::summary::Cell;
 use crate::cost::Collision;
 use crate::optim::Algorithm;
 use std::collections::BTreeMap;

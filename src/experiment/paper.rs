@@ -3,7 +3,8 @@
 //! Table 6 lost the signs of its exponents in text extraction ("8.63 × 10 1" may be 8.63e1 or
 //! 8.63e−1); those are shown as printed with `e?`. Table 7 lost its separators; its rows are quoted.
 
-use super::{sci, stats, Cell};
+use super::stats;
+use super::summary::{sci, Cell};
 use crate::optim::Algorithm;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
