@@ -8,23 +8,14 @@
 
 #[path = "common/http_client.rs"]
 mod http_client;
+#[path = "common/server.rs"]
+mod server;
 
 use serde_json::Value;
-use std::process::{Child, Command, Stdio};
+use server::{free_port, status_of, Server};
+use std::process::Command;
 use std::time::{Duration, Instant};
 use uavplan::api::jobs::store::postgres;
-
-struct Replica {
-    child: Child,
-    base: String,
-}
-
-impl Drop for Replica {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
 
 fn say_skipped(why: &str) {
     use std::io::Write;
@@ -44,51 +35,19 @@ fn pg_ctl(cluster: &str, action: &str) {
     assert!(ok.success(), "pg_ctlcluster {cluster} {action}: {ok:?}");
 }
 
-async fn replica(db: &str) -> Replica {
-    let port = std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port();
-    let child = Command::new(env!("CARGO_BIN_EXE_uavplan"))
-        .args([
-            "serve",
-            "--bind",
-            &format!("127.0.0.1:{port}"),
-            "--workers",
-            "1",
-            "--store",
-            "postgres",
-            "--database-url",
-            db,
-        ])
-        .env("UAVPLAN_LEASE_S", "3")
-        .env("UAVPLAN_LOG_FILTER", "warn")
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .expect("start the binary");
-    let r = Replica {
-        child,
-        base: format!("http://127.0.0.1:{port}"),
-    };
-    wait_ready(&r.base, Duration::from_secs(30)).await;
+/// A replica of the binary on `db` with one worker and a lease of 3 s, ready.
+async fn replica(db: &str) -> Server {
+    let args = [
+        "--workers",
+        "1",
+        "--store",
+        "postgres",
+        "--database-url",
+        db,
+    ];
+    let r = Server::spawn(free_port(), args, &[("UAVPLAN_LEASE_S", "3")]);
+    r.wait_for("/readyz", Duration::from_secs(30)).await;
     r
-}
-
-async fn code(req: http_client::RequestBuilder) -> u16 {
-    match tokio::time::timeout(Duration::from_secs(10), req.send()).await {
-        Ok(Ok(r)) => r.status().as_u16(),
-        _ => 0,
-    }
-}
-
-async fn wait_ready(base: &str, limit: Duration) {
-    let (c, t) = (http_client::Client::new(), Instant::now());
-    while code(c.get(format!("{base}/readyz"))).await != 200 {
-        assert!(t.elapsed() < limit, "{base} not ready after {limit:?}");
-        tokio::time::sleep(Duration::from_millis(100)).await;
-    }
 }
 
 fn job(seed: u64) -> Value {
@@ -152,7 +111,7 @@ async fn a_database_restart_under_load_gives_503s_then_recovers_without_losing_a
             "{p}"
         );
         assert_eq!(
-            code(http_client::Client::new().get(format!("{}/readyz", r.base))).await,
+            status_of(http_client::Client::new().get(format!("{}/readyz", r.base))).await,
             503
         );
     }
@@ -160,7 +119,7 @@ async fn a_database_restart_under_load_gives_503s_then_recovers_without_losing_a
     pg_ctl(&cluster, "start");
     let outage = down.elapsed();
     for r in [&a, &b] {
-        wait_ready(&r.base, Duration::from_secs(30)).await;
+        r.wait_for("/readyz", Duration::from_secs(30)).await;
     }
     let r = submit(&b.base, 5).await;
     assert_eq!(r.status().as_u16(), 202, "submits are accepted again");

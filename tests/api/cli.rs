@@ -2,12 +2,13 @@
 //! `healthcheck` tells a live service from a dead or failing one; DEM files through `terrain info`
 //! and `plan --terrain`.
 
+use crate::server::uavplan;
 use std::io::Read;
-use std::process::{Command, Stdio};
+use std::process::Stdio;
 
 /// Runs `uavplan ARGS`, reads `keep` bytes of its stdout, closes the pipe and waits for the exit.
 fn run_and_close_pipe(args: &[&str], keep: usize) -> (std::process::ExitStatus, String, Vec<u8>) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_uavplan"))
+    let mut child = uavplan()
         .args(args)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -55,7 +56,7 @@ fn plan_json_piped_into_head_exits_zero_without_a_panic() {
 
 #[test]
 fn plan_without_a_terminal_draws_no_progress_bar() {
-    let out = Command::new(env!("CARGO_BIN_EXE_uavplan"))
+    let out = uavplan()
         .args([
             "plan",
             "examples/scenarios/paper-s1.json",
@@ -76,7 +77,7 @@ fn plan_without_a_terminal_draws_no_progress_bar() {
 
 #[test]
 fn a_missing_scenario_file_is_an_error_naming_it() {
-    let out = Command::new(env!("CARGO_BIN_EXE_uavplan"))
+    let out = uavplan()
         .args(["plan", "examples/scenarios/no-such-file.json"])
         .output()
         .expect("run uavplan");
@@ -88,14 +89,10 @@ fn a_missing_scenario_file_is_an_error_naming_it() {
 /// `uavplan healthcheck ADDR` run to its end (off the runtime's threads): exit code and stderr.
 async fn healthcheck(addr: &str) -> (Option<i32>, String) {
     let addr = addr.to_string();
-    let out = tokio::task::spawn_blocking(move || {
-        Command::new(env!("CARGO_BIN_EXE_uavplan"))
-            .args(["healthcheck", &addr])
-            .output()
-    })
-    .await
-    .expect("join")
-    .expect("run uavplan healthcheck");
+    let out = tokio::task::spawn_blocking(move || uavplan().args(["healthcheck", &addr]).output())
+        .await
+        .expect("join")
+        .expect("run uavplan healthcheck");
     (
         out.status.code(),
         String::from_utf8_lossy(&out.stderr).into(),
@@ -157,10 +154,7 @@ fn dem_file() -> std::path::PathBuf {
 
 /// Runs `uavplan ARGS`, asserts success, and parses its stdout as JSON.
 fn json_of(args: &[&std::ffi::OsStr]) -> serde_json::Value {
-    let out = Command::new(env!("CARGO_BIN_EXE_uavplan"))
-        .args(args)
-        .output()
-        .expect("run uavplan");
+    let out = uavplan().args(args).output().expect("run uavplan");
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{err}");
     serde_json::from_slice(&out.stdout).expect("JSON on stdout")

@@ -4,65 +4,30 @@
 
 use crate::helpers::*;
 use crate::http_client;
+use crate::server::{free_port, Server};
 use serde_json::Value;
-use std::process::{Child, Command, Stdio};
+use std::process::Command;
 use std::time::{Duration, Instant};
-
-struct Server {
-    child: Child,
-    base: String,
-}
-
-/// A failed assertion must not leave the server running.
-impl Drop for Server {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
-
-fn free_port() -> u16 {
-    std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port()
-}
 
 async fn start(dir: &std::path::Path, port: u16) -> Server {
     start_with(dir, port, &[]).await
 }
 
-/// Starts the binary with extra `UAVPLAN_…` environment variables.
+/// Starts the binary on `dir` with extra `UAVPLAN_…` environment variables; waits for /livez.
 async fn start_with(dir: &std::path::Path, port: u16, env: &[(&str, &str)]) -> Server {
-    let child = Command::new(env!("CARGO_BIN_EXE_uavplan"))
-        .args([
-            "serve",
-            "--bind",
-            &format!("127.0.0.1:{port}"),
-            "--workers",
-            "1",
-            "--data-dir",
-        ])
-        .arg(dir)
-        .env("UAVPLAN_SHUTDOWN_GRACE_S", "0.3")
-        .env("UAVPLAN_LOG_FILTER", "warn")
-        .envs(env.iter().copied())
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .expect("start the binary");
-    let base = format!("http://127.0.0.1:{port}");
-    let client = http_client::Client::new();
-    let t = Instant::now();
-    while client.get(format!("{base}/livez")).send().await.is_err() {
-        assert!(
-            t.elapsed() < Duration::from_secs(20),
-            "server did not start"
-        );
-        tokio::time::sleep(Duration::from_millis(20)).await;
-    }
-    Server { child, base }
+    let env: Vec<_> = [("UAVPLAN_SHUTDOWN_GRACE_S", "0.3")]
+        .into_iter()
+        .chain(env.iter().copied())
+        .collect();
+    let args: [&std::ffi::OsStr; 4] = [
+        "--workers".as_ref(),
+        "1".as_ref(),
+        "--data-dir".as_ref(),
+        dir.as_os_str(),
+    ];
+    let s = Server::spawn(port, args, &env);
+    s.wait_for("/livez", Duration::from_secs(20)).await;
+    s
 }
 
 fn slow_job(seed: u64) -> Value {

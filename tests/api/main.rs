@@ -17,4 +17,6 @@ mod planning;
 mod replica_terrains;
 mod replicas;
 mod scaleout;
+#[path = "../common/server.rs"]
+mod server;
 mod terrains;

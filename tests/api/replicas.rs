@@ -6,23 +6,13 @@
 use crate::events::{assert_well_formed, SseReader};
 use crate::helpers::*;
 use crate::http_client;
+use crate::server::{free_port, Server};
 use serde_json::Value;
-use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 use uavplan::api::jobs::store::{postgres, say_postgres_skipped};
 
 /// A replica: the binary serving on a free loopback port, killed when dropped.
-pub struct Replica {
-    pub child: Child,
-    pub base: String,
-}
-
-impl Drop for Replica {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
+pub type Replica = Server;
 
 /// A fresh database on the test server, or None (skipped, and said so).
 pub async fn scratch_db() -> Option<String> {
@@ -37,47 +27,27 @@ pub async fn scratch_db() -> Option<String> {
     )
 }
 
-fn free_port() -> u16 {
-    std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port()
-}
-
 /// Starts a replica on `db` with `workers` workers and a lease of 3 s, and waits for /readyz.
 pub async fn replica(db: &str, workers: usize, env: &[(&str, &str)]) -> Replica {
-    let port = free_port();
-    let child = Command::new(env!("CARGO_BIN_EXE_uavplan"))
-        .args(["serve", "--bind", &format!("127.0.0.1:{port}"), "--workers"])
-        .arg(workers.to_string())
-        .args(["--store", "postgres", "--database-url", db])
-        .env("UAVPLAN_LEASE_S", "3")
-        .env("UAVPLAN_SHUTDOWN_GRACE_S", "0.3")
-        .env("UAVPLAN_LOG_FILTER", "warn")
-        .envs(env.iter().copied())
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .expect("start the binary");
-    let r = Replica {
-        child,
-        base: format!("http://127.0.0.1:{port}"),
-    };
-    let client = http_client::Client::new();
-    let t = Instant::now();
-    loop {
-        if let Ok(x) = client.get(format!("{}/readyz", r.base)).send().await {
-            if x.status().as_u16() == 200 {
-                return r;
-            }
-        }
-        assert!(
-            t.elapsed() < Duration::from_secs(30),
-            "replica did not become ready"
-        );
-        tokio::time::sleep(Duration::from_millis(50)).await;
-    }
+    let env: Vec<_> = [
+        ("UAVPLAN_LEASE_S", "3"),
+        ("UAVPLAN_SHUTDOWN_GRACE_S", "0.3"),
+    ]
+    .into_iter()
+    .chain(env.iter().copied())
+    .collect();
+    let workers = workers.to_string();
+    let args = [
+        "--workers",
+        &workers,
+        "--store",
+        "postgres",
+        "--database-url",
+        db,
+    ];
+    let r = Server::spawn(free_port(), args, &env);
+    r.wait_for("/readyz", Duration::from_secs(30)).await;
+    r
 }
 
 pub fn s4(iterations: u64, seed: u64) -> Value {
