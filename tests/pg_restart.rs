@@ -8,14 +8,16 @@
 
 #[path = "common/http_client.rs"]
 mod http_client;
+#[path = "common/scratch_db.rs"]
+mod scratch_db;
 #[path = "common/server.rs"]
 mod server;
 
+use scratch_db::ScratchDb;
 use serde_json::Value;
 use server::{free_port, status_of, Server};
 use std::process::Command;
 use std::time::{Duration, Instant};
-use uavplan::api::jobs::store::postgres;
 
 fn say_skipped(why: &str) {
     use std::io::Write;
@@ -76,9 +78,7 @@ async fn a_database_restart_under_load_gives_503s_then_recovers_without_losing_a
         say_skipped("needs UAVPLAN_TEST_DATABASE_URL and UAVPLAN_TEST_PG_RESTART=VERSION/CLUSTER (it stops the server)");
         return;
     };
-    let db = postgres::create_scratch_database(&url, "uavplan_test")
-        .await
-        .expect("test database");
+    let db = ScratchDb::create(&url).await;
     let (a, b) = (replica(&db).await, replica(&db).await);
     let mut ids = Vec::new();
     for seed in 0..4 {
@@ -153,5 +153,4 @@ async fn a_database_restart_under_load_gives_503s_then_recovers_without_losing_a
         "database down for {outage:?}; all {} accepted jobs succeeded",
         ids.len()
     );
-    let _ = postgres::drop_scratch_database(&url, &db).await;
 }

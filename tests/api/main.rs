@@ -17,6 +17,8 @@ mod planning;
 mod replica_terrains;
 mod replicas;
 mod scaleout;
+#[path = "../common/scratch_db.rs"]
+mod scratch_db;
 #[path = "../common/server.rs"]
 mod server;
 mod terrains;

@@ -6,25 +6,17 @@
 use crate::events::{assert_well_formed, SseReader};
 use crate::helpers::*;
 use crate::http_client;
+use crate::scratch_db::ScratchDb;
 use crate::server::{free_port, Server};
 use serde_json::Value;
 use std::time::{Duration, Instant};
-use uavplan::api::jobs::store::{postgres, say_postgres_skipped};
 
 /// A replica: the binary serving on a free loopback port, killed when dropped.
 pub type Replica = Server;
 
-/// A fresh database on the test server, or None (skipped, and said so).
-pub async fn scratch_db() -> Option<String> {
-    let Ok(url) = std::env::var("UAVPLAN_TEST_DATABASE_URL") else {
-        say_postgres_skipped("multi-replica PostgreSQL tests");
-        return None;
-    };
-    Some(
-        postgres::create_scratch_database(&url, "uavplan_test")
-            .await
-            .expect("create a test database"),
-    )
+/// A fresh database on the test server, dropped with the guard, or None (skipped, and said so).
+pub async fn scratch_db() -> Option<ScratchDb> {
+    crate::scratch_db::scratch_db("multi-replica PostgreSQL tests").await
 }
 
 /// Starts a replica on `db` with `workers` workers and a lease of 3 s, and waits for /readyz.
