@@ -78,7 +78,9 @@ async fn a_database_restart_under_load_gives_503s_then_recovers_without_losing_a
         say_skipped("needs UAVPLAN_TEST_DATABASE_URL and UAVPLAN_TEST_PG_RESTART=VERSION/CLUSTER (it stops the server)");
         return;
     };
-    let db = ScratchDb::create(&url).await;
+    let db = ScratchDb::create(&url, "uavplan_test")
+        .await
+        .expect("create a test database");
     let (a, b) = (replica(&db).await, replica(&db).await);
     let mut ids = Vec::new();
     for seed in 0..4 {

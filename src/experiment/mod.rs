@@ -81,7 +81,11 @@ pub fn run(args: &ExperimentArgs) -> Result<(), String> {
     if modes.len() > 1 {
         report.append(&modes::side_by_side(&by_mode));
     }
-    std::fs::write(&report_path, report.finish()).map_err(|e| e.to_string())?;
+    if let Some(parent) = report_path.parent().filter(|p| !p.as_os_str().is_empty()) {
+        std::fs::create_dir_all(parent).map_err(|e| format!("{}: {e}", parent.display()))?;
+    }
+    std::fs::write(&report_path, report.finish())
+        .map_err(|e| format!("{}: {e}", report_path.display()))?;
     eprintln!(
         "experiment: wrote {} and {} in {:.1} s",
         dir.display(),

@@ -459,7 +459,8 @@ macro_rules! job_store_conformance {
             $(
                 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
                 async fn $case() {
-                    if let Some(s) = $make.await {
+                    // The guard (a scratch database) outlives the store it served.
+                    if let Some((s, _guard)) = $make.await {
                         $crate::api::jobs::store::conformance::$case(s).await;
                     }
                 }

@@ -240,30 +240,33 @@ mod tests {
     use super::*;
     use std::sync::Arc;
 
-    async fn sqlite_file() -> Option<Arc<dyn JobStore>> {
+    /// A store under test and what must outlive it (a scratch database, dropped after the case).
+    type Made = Option<(Arc<dyn JobStore>, Option<postgres::ScratchDb>)>;
+
+    async fn sqlite_file() -> Made {
         let dir = std::env::temp_dir().join(format!(
             "uavplan-conformance-{}",
             uuid::Uuid::new_v4().simple()
         ));
-        Some(Arc::new(sqlite::Sqlite::open(&dir, 0).expect("open")))
+        Some((Arc::new(sqlite::Sqlite::open(&dir, 0).expect("open")), None))
     }
 
-    async fn memory() -> Option<Arc<dyn JobStore>> {
-        Some(Arc::new(sqlite::Sqlite::memory()))
+    async fn memory() -> Made {
+        Some((Arc::new(sqlite::Sqlite::memory()), None))
     }
 
-    /// A PostgreSQL store on a fresh database, or None (skipped) without `UAVPLAN_TEST_DATABASE_URL`.
-    async fn postgres() -> Option<Arc<dyn JobStore>> {
+    /// A PostgreSQL store on a fresh database (dropped after the case), or None (skipped) without
+    /// `UAVPLAN_TEST_DATABASE_URL`.
+    async fn postgres() -> Made {
         let Ok(url) = std::env::var("UAVPLAN_TEST_DATABASE_URL") else {
             say_postgres_skipped("PostgreSQL job store conformance tests");
             return None;
         };
-        let db = postgres::create_scratch_database(&url, "uavplan_test")
+        let db = postgres::ScratchDb::create(&url, "uavplan_test")
             .await
             .expect("create a test database");
-        Some(Arc::new(
-            postgres::Postgres::connect(&db, 8).await.expect("connect"),
-        ))
+        let store = postgres::Postgres::connect(&db, 8).await.expect("connect");
+        Some((Arc::new(store), Some(db)))
     }
 
     crate::job_store_conformance!(sqlite_in_a_file, sqlite_file());

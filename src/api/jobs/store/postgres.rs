@@ -468,4 +468,6 @@ impl JobStore for Postgres {
     }
 }
 
-pub use super::scratch::{create_scratch_database, drop_scratch_database, with_database};
+pub use super::scratch::{
+    create_scratch_database, drop_scratch_database, with_database, ScratchDb,
+};

@@ -51,6 +51,60 @@ pub async fn drop_scratch_database(url: &str, scratch: &str) -> Result<(), Strin
     r.map_err(|e| e.to_string())
 }
 
+/// A scratch database that drops itself (`DROP DATABASE … WITH (FORCE)`) when it goes out of
+/// scope, also while a test unwinds; derefs to its URL. Declare it before whatever connects to it,
+/// so that those are dropped first (FORCE ends any connection still open).
+pub struct ScratchDb {
+    url: String,
+    server: String,
+}
+
+impl ScratchDb {
+    /// Creates a database `<prefix>_<random>` on the server of `server` (a PostgreSQL URL).
+    pub async fn create(server: &str, prefix: &str) -> Result<ScratchDb, String> {
+        let url = create_scratch_database(server, prefix).await?;
+        Ok(ScratchDb {
+            url,
+            server: server.to_string(),
+        })
+    }
+}
+
+impl std::ops::Deref for ScratchDb {
+    type Target = str;
+    fn deref(&self) -> &str {
+        &self.url
+    }
+}
+
+impl std::fmt::Display for ScratchDb {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.url)
+    }
+}
+
+/// Drops the database on a thread of its own with its own runtime: `drop` may run inside a
+/// runtime (which cannot be blocked on) or while a test unwinds.
+impl Drop for ScratchDb {
+    fn drop(&mut self) {
+        let (server, url) = (self.server.clone(), self.url.clone());
+        let dropped = std::thread::spawn(move || {
+            tokio::runtime::Builder::new_current_thread()
+                .enable_all()
+                .build()
+                .map_err(|e| e.to_string())?
+                .block_on(drop_scratch_database(&server, &url))
+        })
+        .join();
+        if !matches!(dropped, Ok(Ok(()))) {
+            eprintln!(
+                "could not drop the scratch database {}: {dropped:?}",
+                self.url
+            );
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     #[test]
