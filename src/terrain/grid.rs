@@ -1,6 +1,7 @@
 //! Heightmap terrain: `rows × cols` heights, row-major, row 0 at y = 0 (south), column 0 at x = 0 (west),
 //! `cell` metres apart, bilinear interpolation between nodes. Also the optimizer's fast height field.
 
+use super::tiles::Tiles;
 use super::{Extent, Terrain};
 use std::sync::OnceLock;
 
@@ -18,6 +19,8 @@ pub struct Grid {
     heights: Vec<f64>,
     /// [`Grid::height_range`], computed on first use (a raster's shared field computes it once).
     range: OnceLock<[f64; 2]>,
+    /// [`Grid::tiles`], built on first use.
+    tiles: OnceLock<Tiles>,
 }
 
 impl Grid {
@@ -42,6 +45,7 @@ impl Grid {
             ceiling,
             heights,
             range: OnceLock::new(),
+            tiles: OnceLock::new(),
         }
     }
 
@@ -117,14 +121,21 @@ impl Grid {
         })
     }
 
+    /// The lowest and highest node of every 8 × 8-cell tile (built once, on first use): the
+    /// height [`Grid::interpolate`] gives in cell `(r, c)` lies in `tiles().range(r, c)`.
+    pub fn tiles(&self) -> &Tiles {
+        self.tiles
+            .get_or_init(|| Tiles::new(self.rows, self.cols, &self.heights))
+    }
+
     #[inline]
     fn at(&self, r: usize, c: usize) -> f64 {
         self.heights[r * self.cols + c]
     }
 
-    /// Cell indices and fractions of a point, clamped into the grid.
+    /// Cell indices (row, column) and fractions (x, y) of a point, clamped into the grid.
     #[inline(always)]
-    fn locate(&self, x: f64, y: f64) -> (usize, usize, f64, f64) {
+    pub fn locate(&self, x: f64, y: f64) -> (usize, usize, f64, f64) {
         // `if` rather than f64::max/min: one instruction each, and NaN ends at the lower edge.
         let clamp = |g: f64, max: f64| {
             let g = if g > 0.0 { g } else { 0.0 };
@@ -139,6 +150,21 @@ impl Grid {
         let (c, cf) = floor_index(gx, self.gx_max - 1.0);
         let (r, rf) = floor_index(gy, self.gy_max - 1.0);
         (r, c, gx - cf, gy - rf)
+    }
+}
+
+impl Grid {
+    /// The bilinear height in cell `(r, c)` at fractions `(fx, fy)` (as [`Grid::locate`] gives them).
+    #[inline(always)]
+    pub fn interpolate(&self, r: usize, c: usize, fx: f64, fy: f64) -> f64 {
+        let i = r * self.cols + c;
+        let j = i + self.cols;
+        // two 2-element slices: two bounds checks instead of four
+        let (s, n) = (&self.heights[i..i + 2], &self.heights[j..j + 2]);
+        let (h00, h01, h10, h11) = (s[0], s[1], n[0], n[1]);
+        let south = h00 + (h01 - h00) * fx;
+        let north = h10 + (h11 - h10) * fx;
+        south + (north - south) * fy
     }
 }
 
@@ -201,14 +227,7 @@ impl Terrain for Grid {
     #[inline(always)]
     fn height(&self, x: f64, y: f64) -> f64 {
         let (r, c, fx, fy) = self.locate(x, y);
-        let i = r * self.cols + c;
-        let j = i + self.cols;
-        // two 2-element slices: two bounds checks instead of four
-        let (s, n) = (&self.heights[i..i + 2], &self.heights[j..j + 2]);
-        let (h00, h01, h10, h11) = (s[0], s[1], n[0], n[1]);
-        let south = h00 + (h01 - h00) * fx;
-        let north = h10 + (h11 - h10) * fx;
-        south + (north - south) * fy
+        self.interpolate(r, c, fx, fy)
     }
 
     /// Inside a bilinear cell `|∂h/∂x|` is at most the larger x-difference of its two rows (likewise y),

@@ -10,12 +10,14 @@
 mod grid;
 mod peaks;
 pub mod raster;
+mod tiles;
 
 use std::sync::Arc;
 
 pub use grid::Grid;
 pub use peaks::{Peak, Peaks};
 pub use raster::Raster;
+pub use tiles::Tiles;
 
 /// The planning box `[0, x] × [0, y] × [0, z]` in metres.
 #[derive(Clone, Copy, Debug, PartialEq)]
