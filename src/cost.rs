@@ -26,7 +26,6 @@
 use crate::airspace::Airspace;
 pub use crate::cost_segments::Collision;
 use crate::energy::Vehicle;
-use crate::geom::dist;
 use crate::mission::Mission;
 use crate::optim::{Bounds, Objective};
 use crate::path::bspline::SplineBasis;
@@ -34,6 +33,7 @@ use crate::path::{PathCodec, Polygon, MAX_CONTROL_POINTS};
 use crate::terrain::{Extent, Grid, Terrain, TerrainModel};
 use crate::via::Joints;
 use std::sync::Arc;
+use tally::{Samples, Tally, BLOCK};
 
 /// Cost of one violating sample in graded mode.
 pub const VIOLATION: f64 = 1.0e4;
@@ -251,13 +251,16 @@ impl PathProblem {
         let cps = self.codec.decode(x, &mut buf);
         let inside = self.bounds.contains(x);
         let mut t = Tally::new(cps[0]);
-        let mut block = [[0.0; 3]; BLOCK];
+        let mut block = [[0.0; BLOCK]; 3];
         let last = self.basis.samples() - 1;
         let mut s = 1;
         while s < last {
             let e = (s + BLOCK).min(last);
-            let pts = &mut block[..e - s];
-            self.basis.fill(cps, s, pts);
+            let [x, y, z] = &mut block;
+            let n = e - s;
+            self.basis
+                .fill(cps, s, [&mut x[..n], &mut y[..n], &mut z[..n]]);
+            let pts = [&x[..n], &y[..n], &z[..n]];
             t.path(pts);
             if self.segment_slope.is_none() {
                 self.terrain_block(pts, &mut t);
@@ -272,7 +275,8 @@ impl PathProblem {
             }
             s = e;
         }
-        t.path(&cps[cps.len() - 1..]);
+        let goal = cps[cps.len() - 1];
+        t.path([&goal[0..1], &goal[1..2], &goal[2..3]]);
         if let Some(slope) = self.segment_slope {
             self.segments_charge(cps, slope, &mut t);
         }
@@ -296,33 +300,37 @@ impl PathProblem {
     }
 
     /// The terrain term of a block of samples. A sample above the field's highest node plus the
-    /// clearance, and below its lowest node plus the ceiling, cannot violate: its lookup is skipped
-    /// (the tolerance covers rounding), so the sum is exactly the one of looking up every sample.
+    /// clearance, and below its lowest node plus the ceiling, cannot violate, nor one likewise clear
+    /// of its tile's nodes ([`crate::terrain::Tiles`]): its lookup is skipped (the tolerance covers
+    /// rounding), so the sum is exactly the one of looking up every sample.
     #[inline]
-    fn terrain_block(&self, pts: &[[f64; 3]], t: &mut Tally) {
+    fn terrain_block(&self, pts: Samples, t: &mut Tally) {
         let clearance = self.mission.min_clearance_m() + self.margin;
         let ceiling = self.mission.max_agl_m().unwrap_or(f64::INFINITY);
         let [low, high] = self.height_range;
-        let clear = (
-            high + clearance + self.skip_tol,
-            low + ceiling - self.skip_tol,
-        );
-        let (n, depth) = terrain_violations(&self.field, pts, clearance, ceiling, clear);
+        let skip = terrain::Skip {
+            field: (
+                high + clearance + self.skip_tol,
+                low + ceiling - self.skip_tol,
+            ),
+            tile: (clearance + self.skip_tol, ceiling - self.skip_tol),
+        };
+        let (n, depth) = terrain::violations(&self.field, pts, clearance, ceiling, &skip);
         t.t_count += n;
         t.t_depth += depth;
     }
 
-    fn zone_block(&self, pts: &[[f64; 3]], t: &mut Tally) {
-        for q in pts {
-            let (n, d) = self.zone_depth(*q);
+    fn zone_block(&self, pts: Samples, t: &mut Tally) {
+        for q in tally::points(pts) {
+            let (n, d) = self.zone_depth(q);
             t.z_count += n;
             t.z_depth += d;
         }
     }
 
-    fn boundary_block(&self, pts: &[[f64; 3]], t: &mut Tally) {
+    fn boundary_block(&self, pts: Samples, t: &mut Tally) {
         let e = self.extent;
-        for q in pts {
+        for q in tally::points(pts) {
             let out = (-q[0]).max(q[0] - e.x).max(0.0)
                 + (-q[1]).max(q[1] - e.y).max(0.0)
                 + (-q[2]).max(q[2] - e.z).max(0.0);
@@ -368,81 +376,6 @@ impl PathProblem {
     }
 }
 
-/// Count and total depth of the clearance and ceiling violations of `pts` on `field`, skipping
-/// the lookup of samples with `clear.0 < z < clear.1` (a separate function: its loop then keeps
-/// everything in registers).
-#[inline(never)]
-fn terrain_violations(
-    field: &Grid,
-    pts: &[[f64; 3]],
-    clearance: f64,
-    ceiling: f64,
-    clear: (f64, f64),
-) -> (u32, f64) {
-    let (mut n, mut depth) = (0u32, 0.0);
-    for q in pts {
-        if q[2] > clear.0 && q[2] < clear.1 {
-            continue;
-        }
-        let h = field.height(q[0], q[1]);
-        let below = h + clearance - q[2];
-        if below > 0.0 {
-            n += 1;
-            depth += below;
-        }
-        let above = q[2] - h - ceiling;
-        if above > 0.0 {
-            n += 1;
-            depth += above;
-        }
-    }
-    (n, depth)
-}
-
-/// Curve samples evaluated per block of [`PathProblem::terms`] (a stack buffer; any count works).
-const BLOCK: usize = 64;
-
-/// The running sums of one evaluation.
-struct Tally {
-    length: f64,
-    climb: f64,
-    prev: [f64; 3],
-    t_count: u32,
-    t_depth: f64,
-    b_count: u32,
-    b_depth: f64,
-    z_count: u32,
-    z_depth: f64,
-}
-
-impl Tally {
-    fn new(start: [f64; 3]) -> Self {
-        Self {
-            length: 0.0,
-            climb: 0.0,
-            prev: start,
-            t_count: 0,
-            t_depth: 0.0,
-            b_count: 0,
-            b_depth: 0.0,
-            z_count: 0,
-            z_depth: 0.0,
-        }
-    }
-
-    /// Adds the polyline through `pts` (from the previous point) to the length and the climb.
-    #[inline(never)]
-    fn path(&mut self, pts: &[[f64; 3]]) {
-        let (mut length, mut climb, mut prev) = (self.length, self.climb, self.prev);
-        for q in pts {
-            length += dist(&prev, q);
-            climb += (q[2] - prev[2]).max(0.0);
-            prev = *q;
-        }
-        (self.length, self.climb, self.prev) = (length, climb, prev);
-    }
-}
-
 impl Objective for PathProblem {
     fn dim(&self) -> usize {
         self.codec.dim()
@@ -456,5 +389,7 @@ impl Objective for PathProblem {
     }
 }
 
+mod tally;
+mod terrain;
 #[cfg(test)]
 mod tests;

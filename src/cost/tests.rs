@@ -103,6 +103,50 @@ fn samples_inside_a_zone_are_priced_like_terrain_and_vanish_over_its_ceiling() {
     assert_eq!((over.zones, over.violations), (0.0, 0));
 }
 
+/// The graded terrain term of `x` looking up every sample (block by block, as `terms` sums), and
+/// the number of samples the field-wide and the tile skips leave out.
+fn terrain_looking_up_everything(p: &PathProblem, x: &[f64]) -> (f64, usize, usize) {
+    let mut buf = [[0.0; 3]; MAX_CONTROL_POINTS + 2];
+    let cps = p.codec().decode(x, &mut buf);
+    let clearance = p.mission.min_clearance_m() + p.margin;
+    let ceiling = p.mission.max_agl_m().unwrap_or(f64::INFINITY);
+    let tiles = p.field.tiles();
+    let (mut count, mut depth, mut by_field, mut by_tile) = (0u32, 0.0, 0, 0);
+    let mut block = [[0.0; BLOCK]; 3];
+    let last = p.samples() - 1;
+    for s in (1..last).step_by(BLOCK) {
+        let len = (s + BLOCK).min(last) - s;
+        let [x, y, z] = &mut block;
+        p.basis
+            .fill(cps, s, [&mut x[..len], &mut y[..len], &mut z[..len]]);
+        let (mut n, mut d) = (0u32, 0.0);
+        for q in tally::points([&x[..len], &y[..len], &z[..len]]) {
+            let h = p.field.height(q[0], q[1]);
+            for v in [h + clearance - q[2], q[2] - h - ceiling] {
+                if v > 0.0 {
+                    (n, d) = (n + 1, d + v);
+                }
+            }
+            let [low, high] = p.field.height_range();
+            let (r, c, _, _) = p.field.locate(q[0], q[1]);
+            let [tile_low, tile_high] = tiles.range(r, c);
+            let clear =
+                |low: f64, high: f64| q[2] > high + clearance + 1e-6 && q[2] < low + ceiling;
+            if clear(low, high) {
+                by_field += 1;
+            } else if clear(tile_low, tile_high) {
+                by_tile += 1;
+            }
+        }
+        (count, depth) = (count + n, depth + d);
+    }
+    (
+        count as f64 * VIOLATION + DEPTH_WEIGHT * depth,
+        by_field,
+        by_tile,
+    )
+}
+
 #[test]
 fn skipping_provably_clear_samples_gives_exactly_the_terms_of_looking_up_every_sample() {
     let peaks = (0..6)
@@ -120,16 +164,13 @@ fn skipping_provably_clear_samples_gives_exactly_the_terms_of_looking_up_every_s
             .wrapping_add(1442695040888963407);
         (seed >> 11) as f64 / (1u64 << 53) as f64
     };
-    let (mut skipped, mut violating) = (0, 0);
+    let (mut by_field, mut by_tile, mut violating) = (0, 0, 0);
     for (ceiling, margin, samples) in [(None, 0.0, 101), (Some(40.0), 0.5, 700)] {
         let m = Mission::new(&t, [0.0, 0.0, 30.0], [100.0, 90.0, 40.0], 5.0, ceiling).unwrap();
         let field = Arc::new(t.fast_field());
         let w = CostWeights::default();
         let mut p = PathProblem::new(&t, field, m, Vehicle::default(), w, 4, samples);
         p.set_margin(margin);
-        let mut every = p.clone();
-        every.height_range = [f64::NEG_INFINITY, f64::INFINITY];
-        let top = p.height_range[1] + 5.0 + margin;
         for k in 0..400 {
             // random control points, half of them hugging the ground within ±3 m of the floor
             let cps: Vec<[f64; 3]> = (0..4)
@@ -144,17 +185,18 @@ fn skipping_provably_clear_samples_gives_exactly_the_terms_of_looking_up_every_s
                 })
                 .collect();
             let x = p.codec().encode(&cps);
-            let (fast, slow) = (p.terms(&x), every.terms(&x));
-            assert_eq!(fast, slow, "candidate {k}");
-            violating += (fast.violations > 0) as u32;
-            let mut buf = [[0.0; 3]; MAX_CONTROL_POINTS + 2];
-            let poly = p.codec().decode(&x, &mut buf);
-            let pts = (1..samples - 1).map(|s| p.basis.point(poly, s));
-            skipped += pts.filter(|q| q[2] > top + 1e-6).count();
+            let fast = p.terms(&x);
+            let (slow, field_clear, tile_clear) = terrain_looking_up_everything(&p, &x);
+            assert_eq!(fast.terrain.to_bits(), slow.to_bits(), "candidate {k}");
+            violating += (fast.terrain > 0.0) as u32;
+            (by_field, by_tile) = (by_field + field_clear, by_tile + tile_clear);
         }
     }
-    // violating candidates and skipped lookups both occur, so the comparison covers both
-    assert!(violating > 100 && skipped > 10_000, "{violating} {skipped}");
+    // violating candidates and both kinds of skipped lookup occur, so the comparison covers all
+    assert!(
+        violating > 100 && by_field > 1_000 && by_tile > 10_000,
+        "{violating} {by_field} {by_tile}"
+    );
 }
 
 #[test]

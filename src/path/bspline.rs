@@ -206,15 +206,20 @@ impl SplineBasis {
         self.taps[1..n].iter().map(move |t| self.combine(cps, t))
     }
 
-    /// Writes the curve points of samples `from .. from + out.len()` into `out`: the values of
-    /// [`Self::point`] to rounding (≈ 1e-15 relative), by Horner's rule on each span's power form,
-    /// which is the cost function's hot path (six multiply-adds per coordinate, no weight table).
+    /// Writes the curve points of samples `from .. from + n` into `out` by coordinate (`out[k][i]`
+    /// is coordinate `k` of sample `from + i`; the three slices have the same length `n`): the
+    /// values of [`Self::point`] to rounding (≈ 1e-15 relative), by Horner's rule on each span's
+    /// power form, which is the cost function's hot path (six multiply-adds per coordinate, no
+    /// weight table; one coordinate at a time, so the loop runs on two samples per instruction).
     #[inline(never)]
-    pub fn fill(&self, cps: &[[f64; 3]], from: usize, out: &mut [[f64; 3]]) {
-        let to = from + out.len();
+    pub fn fill(&self, cps: &[[f64; 3]], from: usize, mut out: [&mut [f64]; 3]) {
+        let to = from + out[0].len();
         if self.p < DEGREE {
-            for (q, t) in out.iter_mut().zip(&self.taps[from..to]) {
-                *q = combine(cps, t.first, &t.w[..=self.p]);
+            for (i, t) in self.taps[from..to].iter().enumerate() {
+                let q = combine(cps, t.first, &t.w[..=self.p]);
+                for k in 0..3 {
+                    out[k][i] = q[k];
+                }
             }
             return;
         }
@@ -224,16 +229,15 @@ impl SplineBasis {
                 continue;
             }
             let c = &cps[span.first..span.first + 4];
-            let coef = span.mono.map(|row| {
-                let mut a = [0.0; 3];
-                for (k, a) in a.iter_mut().enumerate() {
+            let mut coef = [[0.0; 4]; 3];
+            for (k, coef) in coef.iter_mut().enumerate() {
+                for (a, row) in coef.iter_mut().zip(&span.mono) {
                     *a = row[0] * c[0][k] + row[1] * c[1][k] + row[2] * c[2][k] + row[3] * c[3][k];
                 }
-                a
-            });
-            for (q, &tau) in out[b - from..e - from].iter_mut().zip(&self.tau[b..e]) {
-                for k in 0..3 {
-                    q[k] = coef[0][k] + tau * (coef[1][k] + tau * (coef[2][k] + tau * coef[3][k]));
+            }
+            for (out, &[c0, c1, c2, c3]) in out.iter_mut().zip(&coef) {
+                for (q, &tau) in out[b - from..e - from].iter_mut().zip(&self.tau[b..e]) {
+                    *q = c0 + tau * (c1 + tau * (c2 + tau * c3));
                 }
             }
         }
@@ -406,15 +410,16 @@ mod tests {
                 })
                 .collect();
             let b = SplineBasis::new(m, 53);
-            let mut filled = vec![[f64::NAN; 3]; 40];
-            b.fill(&cps, 7, &mut filled);
+            let mut filled = [[f64::NAN; 40]; 3];
+            let [fx, fy, fz] = &mut filled;
+            b.fill(&cps, 7, [fx, fy, fz]);
             for s in 0..53 {
                 let direct = eval(&cps, s as f64 / 52.0);
                 let q = b.point(&cps, s);
                 for k in 0..3 {
                     assert!((q[k] - direct[k]).abs() < 1e-12, "m {m} sample {s}");
                     if (7..47).contains(&s) {
-                        let f = filled[s - 7][k];
+                        let f = filled[k][s - 7];
                         assert!((f - direct[k]).abs() < 1e-12, "fill, m {m} sample {s}: {f}");
                     }
                 }
