@@ -55,13 +55,14 @@ pub fn nelder_mead(
         }
         centroid.iter_mut().for_each(|c| *c = 0.0);
         for &i in &order[..d] {
-            for j in 0..d {
-                centroid[j] += simplex[i][j] / d as f64;
+            for (c, v) in centroid.iter_mut().zip(&simplex[i]) {
+                *c += v / d as f64;
             }
         }
         let point = |out: &mut Vec<f64>, t: f64, simplex: &Vec<Vec<f64>>| {
-            for j in 0..d {
-                out[j] = centroid[j] + t * (simplex[worst][j] - centroid[j]);
+            let w = simplex[worst].iter().zip(&centroid);
+            for (o, (v, c)) in out.iter_mut().zip(w) {
+                *o = c + t * (v - c);
             }
         };
         point(&mut xr, -1.0, &simplex);
@@ -89,8 +90,8 @@ pub fn nelder_mead(
             } else {
                 let xb = simplex[best].clone();
                 for &i in &order[1..] {
-                    for j in 0..d {
-                        simplex[i][j] = xb[j] + 0.5 * (simplex[i][j] - xb[j]);
+                    for (v, b) in simplex[i].iter_mut().zip(&xb) {
+                        *v = b + 0.5 * (*v - b);
                     }
                     costs[i] = eval(&mut simplex[i], &mut evals);
                 }
