@@ -8,8 +8,10 @@
 //! (b) **the chosen algorithm** with its budget, through the one driver loop ([`crate::optim::run`]);
 //! (c) **polish** ([`polish`]): Nelder–Mead on the cost with a clearance margin that covers the fast
 //!     field's error, a short trial from the optimizer's best and from every route, then a long run
-//!     from the shortest verified trial; a result that still fails verification is repaired
-//!     ([`repair`]: its control points are lifted where the exact terrain is violated).
+//!     from the shortest verified trial, then a run from the shortest verified result refined to
+//!     twice the knot spans ([`refine`]: the same curve with 2n − 1 control points, which can bend
+//!     where n cannot); a result that still fails verification is repaired ([`repair`]: its
+//!     control points are lifted where the exact terrain is violated).
 //!
 //! Output: each candidate (polished, optimizer best, route seeds) is sampled into a waypoint polyline and
 //! verified on the exact terrain ([`crate::verify`]); the shortest verified-feasible one is returned.
@@ -17,6 +19,7 @@
 
 pub mod coverage;
 pub mod polish;
+mod refine;
 mod repair;
 pub mod route;
 mod stages;
@@ -107,7 +110,8 @@ pub struct PlanResult {
     pub seed: u64,
     /// Population size.
     pub population: usize,
-    /// Intermediate control points.
+    /// Intermediate control points of the returned path (more than requested when the polish in
+    /// a refined representation, the same curve with more control points, won).
     pub control_point_count: usize,
     /// Curve samples per evaluation.
     pub samples: usize,
@@ -175,6 +179,8 @@ fn geo_fields(
 
 struct Candidate {
     stage: &'static str,
+    /// The codec of `x` (the refined polish has more control points than the problem).
+    codec: PathCodec,
     x: Vec<f64>,
     waypoints: Vec<[f64; 3]>,
     verification: Verification,
@@ -193,6 +199,7 @@ fn candidate(spec: &PlanSpec, codec: &PathCodec, stage: &'static str, x: Vec<f64
     let length = polyline_length(&waypoints);
     Candidate {
         stage,
+        codec: *codec,
         x,
         waypoints,
         verification,
@@ -200,16 +207,49 @@ fn candidate(spec: &PlanSpec, codec: &PathCodec, stage: &'static str, x: Vec<f64
     }
 }
 
-/// The convergence point of candidate `c` as stage `stage`, also told to `obs`.
-fn stage_point(
+/// The problem of one leg with `n` intermediate control points (`margin`: extra clearance).
+fn leg_problem(
+    spec: &PlanSpec,
+    field: &Arc<crate::terrain::Grid>,
+    n: usize,
+    samples: usize,
+    margin: f64,
+) -> PathProblem {
+    let (t, m) = (&spec.terrain, spec.mission);
+    let mut p = PathProblem::new(t, field.clone(), m, spec.vehicle, spec.weights, n, samples)
+        .with_airspace(
+            Arc::new(spec.airspace.clone()),
+            zones::margin(spec, samples),
+        )
+        .with_joints(spec.joints);
+    p.set_margin(margin);
+    p
+}
+
+/// The cost terms of candidate `c` on `problem`, or on the problem of `c`'s own control-point
+/// count when it was refined (`build`).
+fn terms_of(
     problem: &PathProblem,
+    build: &dyn Fn(usize) -> PathProblem,
+    c: &Candidate,
+) -> CostTerms {
+    if c.codec.n() == problem.codec().n() {
+        problem.terms(&c.x)
+    } else {
+        build(c.codec.n()).terms(&c.x)
+    }
+}
+
+/// The convergence point of candidate `c` (of cost `cost`) as stage `stage`, also told to `obs`.
+fn stage_point(
+    cost: f64,
     c: &Candidate,
     stage: &'static str,
     obs: &mut dyn Observer,
 ) -> StagePoint {
     let s = optim::StageSnapshot {
         stage,
-        cost: problem.terms(&c.x).total,
+        cost,
         length_m: c.length,
         feasible: c.verification.feasible,
     };
@@ -271,24 +311,10 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     let samples = cfg
         .samples
         .unwrap_or_else(|| auto_samples(&spec.terrain, &spec.mission));
-    let mut problem = PathProblem::new(
-        &spec.terrain,
-        field,
-        spec.mission,
-        spec.vehicle,
-        spec.weights,
-        cfg.control_points,
-        samples,
-    )
-    .with_airspace(
-        Arc::new(spec.airspace.clone()),
-        zones::margin(spec, samples),
-    )
-    .with_joints(spec.joints);
-    if segments {
-        // segments are charged against the exact terrain's worst case, not the field's
-        problem.set_margin(err);
-    }
+    // segments are charged against the exact terrain's worst case, not the field's
+    let margin = if segments { err } else { 0.0 };
+    let build = |n: usize| leg_problem(spec, &field, n, samples, margin);
+    let problem = build(cfg.control_points);
     let codec = *problem.codec();
     let walled = zones::walled(spec);
     let mut stages = Vec::new();
@@ -347,7 +373,7 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     let run = optim::run(opt.as_mut(), &problem, &run_cfg, obs, cancel);
     let mut after = Vec::new();
     if let Some(c) = candidates.first() {
-        after.push(stage_point(&problem, c, "route_seed", obs));
+        after.push(stage_point(problem.terms(&c.x).total, c, "route_seed", obs));
     }
     evaluations += run.evaluations;
     let best = candidate(spec, &codec, "optimize", run.best.clone());
@@ -366,9 +392,10 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         let mut starts = vec![best.x.clone()];
         starts.extend(candidates.iter().map(|c| c.x.clone()));
         starts.extend(warm);
-        let (c, spent) = stages::polish_stage(spec, &problem, err, &starts, lv);
+        let (c, spent) = stages::polish_stage(spec, (&problem, &build), err, &starts, lv);
         evaluations += spent;
-        after.push(stage_point(&problem, &c, "polish", obs));
+        let cost = terms_of(&problem, &build, &c).total;
+        after.push(stage_point(cost, &c, "polish", obs));
         stages.push(StageReport {
             stage: "polish".into(),
             length_m: Some(c.length),
@@ -389,7 +416,8 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     }
     .unwrap_or(candidates.len() - 1);
     let c = candidates.swap_remove(chosen);
-    after.push(stage_point(&problem, &c, "chosen", obs));
+    let terms = terms_of(&problem, &build, &c);
+    after.push(stage_point(terms.total, &c, "chosen", obs));
     let climb: f64 = c
         .waypoints
         .windows(2)
@@ -411,8 +439,8 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         segments: None,
         coverage: None,
         sorties: None,
-        cost: problem.terms(&c.x),
-        control_points: codec.polygon(&c.x),
+        cost: terms,
+        control_points: c.codec.polygon(&c.x),
         straight_line_m: dist(&s, &g),
         min_clearance_m: c.verification.min_clearance_m,
         feasible: c.verification.feasible,
@@ -426,7 +454,7 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         params: cfg.algorithm.params.to_json(),
         seed: cfg.seed,
         population: cfg.population,
-        control_point_count: cfg.control_points,
+        control_point_count: c.codec.n(),
         samples,
         iterations: run.iterations,
         evaluations,

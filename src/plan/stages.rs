@@ -3,7 +3,7 @@
 //! seeded part of the initial population, and the verified polish from several starts (with a
 //! repair of a result that fails verification on the exact terrain).
 
-use super::{candidate, repair, route, shortest_verified, Candidate};
+use super::{candidate, refine, repair, route, shortest_verified, Candidate};
 use crate::cost::PathProblem;
 use crate::geom::polyline_length;
 use crate::optim::{self, Objective};
@@ -12,20 +12,16 @@ use crate::scenario::PlanSpec;
 use crate::terrain::Terrain;
 use rand::SeedableRng;
 
-/// Polish evaluations per dimension for the short trial from each start.
-const POLISH_TRIAL_PER_DIM: usize = 30;
-/// Polish evaluations per dimension for the lead start.
-const POLISH_PER_DIM: usize = 100;
-
 /// Nelder–Mead from `x0` on `polish` (`per_dim × D` evaluations, then two restarts of half that),
-/// with a clearance margin that grows until the result verifies (three tries).
+/// with a clearance margin that grows until the result verifies (at most `tries` tries), then
+/// (with `repair`) the last try repaired.
 fn polish_from(
     spec: &PlanSpec,
     polish: &mut PathProblem,
     codec: &PathCodec,
     err: f64,
     x0: &[f64],
-    (per_dim, repair): (usize, bool),
+    (per_dim, tries, repair): (usize, usize, bool),
 ) -> (Candidate, u64) {
     let b = polish.bounds().clone();
     let step: Vec<f64> = (0..x0.len()).map(|j| 0.002 * (b.hi[j] - b.lo[j])).collect();
@@ -34,7 +30,7 @@ fn polish_from(
     let mut margin = 1.5 * err + 1e-3;
     let mut spent = 0u64;
     let mut last = None;
-    for _ in 0..3 {
+    for _ in 0..tries.max(1) {
         polish.set_margin(margin);
         let (x1, _, e1) = super::polish::nelder_mead(polish, x0, &step, budget);
         let (x2, _, e2) = super::polish::nelder_mead(polish, &x1, &fine, budget / 2);
@@ -47,7 +43,7 @@ fn polish_from(
         margin = margin * 4.0 + 0.05;
         last = Some(c);
     }
-    let last = last.expect("three polish attempts");
+    let last = last.expect("at least one polish attempt");
     if repair {
         return (repair::lift(spec, codec, &b, last), spent);
     }
@@ -69,6 +65,18 @@ pub(super) struct Levers {
     repair: bool,
     /// Long polishes, from the shortest distinct verified short trials.
     long_polishes: usize,
+    /// Clearance margins each short trial and long polish tries before its result is repaired.
+    tries: usize,
+    /// Polish evaluations per dimension of the short trial from each start.
+    trial_per_dim: usize,
+    /// Polish evaluations per dimension of each long polish.
+    long_per_dim: usize,
+    /// Knot-span split factor of the refined polish from the best verified result (< 2: none).
+    refine: usize,
+    /// Polish evaluations per dimension of the refined polish.
+    refine_per_dim: usize,
+    /// Clearance margins the refined polish tries before its result is repaired.
+    refine_tries: usize,
 }
 
 /// The pipeline's levers (one set; the measured alternatives are in docs/benchmarks.md).
@@ -79,6 +87,12 @@ pub(super) const LEVERS: Levers = Levers {
     alt_ratio: 1.3,
     repair: true,
     long_polishes: 1,
+    tries: 3,
+    trial_per_dim: 15,
+    long_per_dim: 100,
+    refine: 2,
+    refine_per_dim: 30,
+    refine_tries: 1,
 };
 
 pub(super) fn route_stage(k: usize) -> &'static str {
@@ -163,10 +177,12 @@ pub(super) fn seed_population(
 }
 
 /// The polish stage: a short trial from each start, then long polishes from the shortest distinct
-/// verified trials (or the first trial when none verified); the shortest verified result.
+/// verified trials (or the first trial when none verified), then (lever `refine`) a polish of the
+/// best verified result refined to more control points; the shortest verified result.
+/// `build(n)` is the problem with `n` intermediate control points.
 pub(super) fn polish_stage(
     spec: &PlanSpec,
-    problem: &PathProblem,
+    (problem, build): (&PathProblem, &dyn Fn(usize) -> PathProblem),
     err: f64,
     starts: &[Vec<f64>],
     lv: Levers,
@@ -176,14 +192,8 @@ pub(super) fn polish_stage(
     let mut pp = problem.clone();
     let mut polished: Vec<Candidate> = Vec::new();
     for x0 in starts {
-        let (c, e) = polish_from(
-            spec,
-            &mut pp,
-            &codec,
-            err,
-            x0,
-            (POLISH_TRIAL_PER_DIM, lv.repair),
-        );
+        let budget = (lv.trial_per_dim, lv.tries, lv.repair);
+        let (c, e) = polish_from(spec, &mut pp, &codec, err, x0, budget);
         spent += e;
         polished.push(c);
     }
@@ -197,12 +207,48 @@ pub(super) fn polish_stage(
     }
     for &i in order.iter().take(lv.long_polishes.max(1)) {
         let x0 = polished[i].x.clone();
-        let (c, e) = polish_from(spec, &mut pp, &codec, err, &x0, (POLISH_PER_DIM, lv.repair));
+        let (c, e) = polish_from(
+            spec,
+            &mut pp,
+            &codec,
+            err,
+            &x0,
+            (lv.long_per_dim, lv.tries, lv.repair),
+        );
         spent += e;
         polished.push(c);
     }
+    if let Some(best) = shortest_verified(&polished) {
+        if let Some((c, e)) = refined_polish(spec, build, err, &polished[best], lv) {
+            spent += e;
+            polished.push(c);
+        }
+    }
     let best = shortest_verified(&polished).unwrap_or(0);
     (polished.swap_remove(best), spent)
+}
+
+/// The polish of `c` refined by knot insertion to `lv.refine` times the knot spans (the same curve,
+/// more control points), on `build(n)`; None when the lever is off or the curve cannot be refined.
+fn refined_polish(
+    spec: &PlanSpec,
+    build: &dyn Fn(usize) -> PathProblem,
+    err: f64,
+    c: &Candidate,
+    lv: Levers,
+) -> Option<(Candidate, u64)> {
+    let n = refine::refined_count(c.codec.n(), lv.refine)
+        .filter(|&n| n <= crate::path::MAX_CONTROL_POINTS)?;
+    let mut pp = build(n);
+    let codec = *pp.codec();
+    let poly = refine::refine(&c.codec.polygon(&c.x), lv.refine);
+    let mut x0 = codec.encode(&poly[1..poly.len() - 1]);
+    let b = pp.bounds();
+    optim::ops::clamp(&mut x0, &b.lo, &b.hi);
+    let budget = (lv.refine_per_dim, lv.refine_tries, lv.repair);
+    let (mut r, e) = polish_from(spec, &mut pp, &codec, err, &x0, budget);
+    r.stage = "polish";
+    Some((r, e))
 }
 
 #[cfg(test)]
@@ -260,6 +306,35 @@ mod tests {
             let agl = |p: &[f64; 3]| p[2] - spec.terrain.height(p[0], p[1]);
             assert!(r.waypoints.iter().all(|p| agl(p) >= clearance - 1e-6));
         }
+    }
+
+    #[test]
+    fn the_refined_polish_bends_robust_058_to_within_1_percent_of_its_reference() {
+        // with the five control points of the request alone every seed ended 1.9–2.1 % above it
+        let (spec, r) = plan_generated(58, 1);
+        assert!(r.feasible, "{:?}", r.verification);
+        assert!(r.control_point_count > spec.planner.control_points);
+        assert_eq!(r.control_points.len(), r.control_point_count + 2);
+        let again =
+            crate::verify::verify_path(&spec.terrain, &spec.mission, &spec.airspace, &r.waypoints);
+        assert!(again.feasible, "{again:?}");
+        let gap = r.length_m / reference(58) - 1.0;
+        assert!(gap < 0.01, "gap {:+.3} %", gap * 100.0);
+    }
+
+    #[test]
+    fn the_refined_polish_reports_the_cost_of_its_own_control_points() {
+        let (_, r) = plan_generated(58, 2);
+        let chosen = r.stage_convergence.last().expect("the chosen point");
+        assert_eq!(chosen.cost, r.cost.total);
+        assert!((r.cost.length - r.length_m).abs() < 1e-2 * r.length_m);
+    }
+
+    #[test]
+    fn the_same_seed_gives_the_same_path_with_the_refined_polish() {
+        let (a, b) = (plan_generated(58, 3).1, plan_generated(58, 3).1);
+        assert_eq!(a.waypoints, b.waypoints);
+        assert_eq!(a.control_points, b.control_points);
     }
 
     #[test]
