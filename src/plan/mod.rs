@@ -95,7 +95,9 @@ pub struct PlanResult {
     /// Best cost after initialisation and after each iteration.
     pub convergence: Vec<f64>,
     /// The convergence record's continuation after the optimizer: the route seed and polish as
-    /// costed and verified, then the chosen candidate (single-leg plans; empty for via and coverage).
+    /// costed and verified, then the chosen candidate, whose cost is `cost.total`. With via points
+    /// or coverage the route seed and polish points are the legs' (transit legs') summed, like
+    /// `convergence`, and only when every leg has them.
     #[serde(default)]
     pub stage_convergence: Vec<StagePoint>,
     /// Algorithm name.
@@ -207,18 +209,26 @@ fn stage_point(
     stage: &'static str,
     obs: &mut dyn Observer,
 ) -> StagePoint {
-    let s = optim::StageSnapshot {
-        stage,
+    let p = StagePoint {
+        stage: String::new(),
         cost: problem.terms(&c.x).total,
         length_m: c.length,
         feasible: c.verification.feasible,
     };
-    obs.on_stage(&s);
+    told(stage, p, obs)
+}
+
+/// Point `p` as stage `stage`, told to `obs`.
+fn told(stage: &'static str, p: StagePoint, obs: &mut dyn Observer) -> StagePoint {
+    obs.on_stage(&optim::StageSnapshot {
+        stage,
+        cost: p.cost,
+        length_m: p.length_m,
+        feasible: p.feasible,
+    });
     StagePoint {
         stage: stage.into(),
-        cost: s.cost,
-        length_m: s.length_m,
-        feasible: s.feasible,
+        ..p
     }
 }
 

@@ -4,12 +4,17 @@
 //! Guarantees: every via point is a vertex of the returned polyline, in order; `feasible` is true
 //! only when the whole polyline verifies (terrain, box, zones) **and** the turn at every via point
 //! is at most [`MAX_VIA_TURN_DEG`]. Each leg gets the request's full budget and seed + leg index.
+//!
+//! Progress: the legs' optimizer iterations are passed on as they come (each leg's own best cost);
+//! the legs' later stages are not, since a leg's `chosen` is not the result's. Once the legs are
+//! joined, the plan reports its own stages after the optimizer ([`stages_after`]), on the scale of
+//! `convergence` (the legs summed), ending with `chosen` at the result's `cost.total`.
 
-use super::{plan_leg, PlanResult, StageReport};
+use super::{plan_leg, told, PlanResult, StagePoint, StageReport};
 use crate::cost::CostTerms;
 use crate::geom::{dist, polyline_length};
 use crate::mission::Mission;
-use crate::optim::{Observer, StopReason};
+use crate::optim::{Observer, Snapshot, StopReason};
 use crate::scenario::PlanSpec;
 use crate::terrain::Terrain;
 use crate::verify::verify_path;
@@ -81,21 +86,81 @@ pub(super) fn summed(legs: &[PlanResult]) -> (CostTerms, Vec<f64>) {
     (cost, convergence)
 }
 
+/// An observer for the legs of a plan: passes their iterations on and holds their later stages back
+/// (the joined plan reports its own, [`stages_after`]).
+pub(super) struct Legs<'a>(pub &'a mut dyn Observer);
+
+impl Observer for Legs<'_> {
+    fn on_iter(&mut self, s: &Snapshot<'_>) {
+        self.0.on_iter(s)
+    }
+}
+
+/// The stages after the optimizer that are summed over the legs, in pipeline order.
+const SUMMED_STAGES: [&str; 2] = ["route_seed", "polish"];
+
+/// The continuation of a joined plan's `convergence` (the legs' curves summed), each point also told
+/// to `obs`: `route_seed` and `polish` when every leg reports them, as the legs' costs and lengths
+/// summed in leg order (feasible when every leg's path is), then `chosen`: the joined result's
+/// `cost.total`, `length_m` and `feasible`.
+pub(super) fn stages_after(
+    legs: &[PlanResult],
+    joined: &PlanResult,
+    obs: &mut dyn Observer,
+) -> Vec<StagePoint> {
+    let of = |l: &PlanResult, stage: &str| {
+        l.stage_convergence
+            .iter()
+            .find(|p| p.stage == stage)
+            .cloned()
+    };
+    let mut out = Vec::new();
+    for stage in SUMMED_STAGES {
+        let Some(pts) = legs
+            .iter()
+            .map(|l| of(l, stage))
+            .collect::<Option<Vec<_>>>()
+        else {
+            continue;
+        };
+        let Some((first, rest)) = pts.split_first() else {
+            continue;
+        };
+        let sum = rest.iter().fold(first.clone(), |a, p| StagePoint {
+            cost: a.cost + p.cost,
+            length_m: a.length_m + p.length_m,
+            feasible: a.feasible && p.feasible,
+            ..a
+        });
+        out.push(told(stage, sum, obs));
+    }
+    let chosen = StagePoint {
+        stage: String::new(),
+        cost: joined.cost.total,
+        length_m: joined.length_m,
+        feasible: joined.feasible,
+    };
+    out.push(told("chosen", chosen, obs));
+    out
+}
+
 /// Plans every leg and joins them.
 pub(super) fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> PlanResult {
     let t0 = Instant::now();
     let pts = sequence(spec);
     let legs: Vec<PlanResult> = (0..pts.len() - 1)
-        .map(|k| plan_leg(&leg(spec, &pts, k), obs, cancel))
+        .map(|k| plan_leg(&leg(spec, &pts, k), &mut Legs(obs), cancel))
         .collect();
-    join(spec, &pts, legs, t0)
+    let mut r = join(spec, &pts, &legs, t0);
+    r.stage_convergence = stages_after(&legs, &r, obs);
+    r
 }
 
-/// One result from the legs' results.
-fn join(spec: &PlanSpec, pts: &[[f64; 3]], legs: Vec<PlanResult>, t0: Instant) -> PlanResult {
+/// One result from the legs' results (`stage_convergence` left empty: [`stages_after`]).
+fn join(spec: &PlanSpec, pts: &[[f64; 3]], legs: &[PlanResult], t0: Instant) -> PlanResult {
     let mut waypoints: Vec<[f64; 3]> = Vec::new();
     let mut joints = Vec::new();
-    for l in &legs {
+    for l in legs {
         if !waypoints.is_empty() {
             joints.push(waypoints.len() - 1);
         }
@@ -134,7 +199,7 @@ fn join(spec: &PlanSpec, pts: &[[f64; 3]], legs: Vec<PlanResult>, t0: Instant) -
         s[2] - spec.terrain.height(s[0], s[1]),
         g[2] - spec.terrain.height(g[0], g[1]),
     );
-    let (cost, convergence) = summed(&legs);
+    let (cost, convergence) = summed(legs);
     let stop_reason = legs
         .iter()
         .map(|l| l.stop_reason)

@@ -228,15 +228,15 @@ async fn a_reconnect_after_the_end_gets_exactly_the_events_it_missed_then_204() 
     app.shutdown().await.unwrap();
 }
 
-#[tokio::test]
-async fn the_last_progress_and_convergence_point_are_the_chosen_stage_and_match_the_result_cost() {
-    let app = spawn().await;
-    let id = submit_id(&app, &quick_s1(40)).await;
+/// Plans `body` and checks that the last progress and the last `stage_convergence` point are
+/// `chosen` with the result's `cost.total`, `length_m` and `feasible`; returns the result.
+async fn plan_ending_at_the_result_cost(app: &TestApp, body: &Value) -> Value {
+    let id = submit_id(app, body).await;
     let (_, r) = SseReader::open(&app.base, &id, None).await;
     let evs = r.unwrap().rest().await;
     let (_, v) = app.get_json(&format!("/v1/plans/{id}")).await;
     assert_eq!(v["status"], "succeeded");
-    let res = &v["result"];
+    let res = v["result"].clone();
     let last = evs
         .iter()
         .rev()
@@ -251,17 +251,34 @@ async fn the_last_progress_and_convergence_point_are_the_chosen_stage_and_match_
     );
     assert_eq!(p["length_m"], res["length_m"]);
     assert_eq!(p["feasible"], res["feasible"]);
-    // the convergence record goes on after the optimizer: the default pipeline's seed and polish
-    let stages: Vec<&str> = res["stage_convergence"]
+    let chosen = res["stage_convergence"]
+        .as_array()
+        .unwrap()
+        .last()
+        .expect("a stage point");
+    assert_eq!(chosen["stage"], "chosen");
+    assert_eq!(chosen["cost"], res["cost"]["total"]);
+    assert_eq!(chosen["length_m"], res["length_m"]);
+    assert_eq!(chosen["feasible"], res["feasible"]);
+    res
+}
+
+/// The stage names of a result's `stage_convergence`.
+fn stage_names(res: &Value) -> Vec<&str> {
+    res["stage_convergence"]
         .as_array()
         .unwrap()
         .iter()
         .map(|s| s["stage"].as_str().unwrap())
-        .collect();
-    assert_eq!(stages, ["route_seed", "polish", "chosen"]);
-    let chosen = res["stage_convergence"].as_array().unwrap().last().unwrap();
-    assert_eq!(chosen["cost"], res["cost"]["total"]);
-    assert_eq!(chosen["length_m"], res["length_m"]);
+        .collect()
+}
+
+#[tokio::test]
+async fn the_last_progress_and_convergence_point_are_the_chosen_stage_and_match_the_result_cost() {
+    let app = spawn().await;
+    let res = plan_ending_at_the_result_cost(&app, &quick_s1(40)).await;
+    // the convergence record goes on after the optimizer: the default pipeline's seed and polish
+    assert_eq!(stage_names(&res), ["route_seed", "polish", "chosen"]);
     let picked = res["stages"]
         .as_array()
         .unwrap()
@@ -269,5 +286,46 @@ async fn the_last_progress_and_convergence_point_are_the_chosen_stage_and_match_
         .find(|s| s["stage"] == res["chosen"])
         .expect("the chosen stage is reported");
     assert_eq!(picked["length_m"], res["length_m"]);
+    app.shutdown().await.unwrap();
+}
+
+#[tokio::test]
+async fn a_via_plan_ends_its_progress_and_convergence_at_the_joined_paths_cost() {
+    let app = spawn().await;
+    let mut body = quick_s1(40);
+    body["mission"]["via"] = serde_json::json!([[20, 60, 150], [55, 85, 200]]);
+    let res = plan_ending_at_the_result_cost(&app, &body).await;
+    assert_eq!(stage_names(&res), ["route_seed", "polish", "chosen"]);
+    // the legs' points are summed like `convergence`: lengths and verdicts agree with the legs'
+    // own stage reports
+    let legs = res["stages"].as_array().unwrap();
+    for (k, name) in ["route_seed", "polish"].iter().enumerate() {
+        let of: Vec<&Value> = legs.iter().filter(|s| s["stage"] == *name).collect();
+        assert_eq!(of.len(), 3, "one {name} per leg");
+        let length: f64 = of.iter().map(|s| s["length_m"].as_f64().unwrap()).sum();
+        let point = &res["stage_convergence"][k];
+        let got = point["length_m"].as_f64().unwrap();
+        assert!((got - length).abs() <= 1e-9 * length, "{point} vs {length}");
+        let feasible = of.iter().all(|s| s["feasible"] == true);
+        assert_eq!(point["feasible"], feasible, "{point}");
+    }
+    app.shutdown().await.unwrap();
+}
+
+#[tokio::test]
+async fn a_coverage_plan_ends_its_progress_and_convergence_at_the_reported_total() {
+    let app = spawn().await;
+    let mut body = scenario("coverage-ridge");
+    body["planner"]["iterations"] = serde_json::json!(20);
+    let res = plan_ending_at_the_result_cost(&app, &body).await;
+    assert_eq!(res["feasible"], true, "{}", res["infeasible_reason"]);
+    let transits = res["stages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|s| s["stage"].as_str().unwrap().ends_with("/optimize"))
+        .count();
+    assert!(transits >= 2, "out and back: {}", res["stages"]);
+    assert_eq!(stage_names(&res).last(), Some(&"chosen"));
     app.shutdown().await.unwrap();
 }

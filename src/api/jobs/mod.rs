@@ -100,7 +100,7 @@ pub struct Progress {
     /// Cost evaluations so far.
     pub evaluations: u64,
     /// Best cost so far while `stage` is `optimize` (never increases there); then the cost of the
-    /// stage's path; with `stage: "chosen"` (the last progress of a single-leg plan) the result's
+    /// stage's path; with `stage: "chosen"` (the last progress of every plan) the result's
     /// `cost.total`.
     pub best_cost: Option<f64>,
     /// Mean cost of the current population.

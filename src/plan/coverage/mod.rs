@@ -27,7 +27,10 @@
 //! sum of the transit legs' cost terms and `convergence` the sum of their best-cost curves (a leg that
 //! stopped earlier counts with its last value): those are the parts an optimizer solved; the spray part
 //! is constructed, not optimized, and is described by `coverage`. `stages` lists each transit leg's
-//! stages as `transit_<k>/<stage>`. A transit leg of zero length is left out.
+//! stages as `transit_<k>/<stage>`. A transit leg of zero length is left out. `stage_convergence`
+//! (and the progress after the optimizer) continues `convergence` in the same way: the transit legs'
+//! `route_seed` and `polish` points summed ([`super::via::stages_after`]), then `chosen` with the
+//! result's `cost.total`, `feasible` and `length_m` (there, the whole mission's length).
 
 mod fly;
 mod sorties;
@@ -164,27 +167,35 @@ fn lift_runs(spec: &PlanSpec, cov: &CoverageSpec, lay: &Layout) -> Result<Vec<Li
     Ok(runs)
 }
 
-/// Plans a coverage mission (see the module doc).
+/// Plans a coverage mission (see the module doc). The transit legs' later stages are held back
+/// from `obs`; the mission's own ([`super::via::stages_after`]) follow, ending with `chosen`.
 pub fn plan_coverage(
     spec: &PlanSpec,
     cov: &CoverageSpec,
     obs: &mut dyn Observer,
     cancel: &AtomicBool,
 ) -> PlanResult {
+    let (mut r, transits) = fly_mission(spec, cov, &mut super::via::Legs(obs), cancel)
+        .unwrap_or_else(|why| (failed(spec, why), Vec::new()));
+    r.stage_convergence = super::via::stages_after(&transits, &r, obs);
+    r
+}
+
+/// The mission planned and assembled, with its transit legs' results; why not, if it cannot be.
+fn fly_mission(
+    spec: &PlanSpec,
+    cov: &CoverageSpec,
+    obs: &mut dyn Observer,
+    cancel: &AtomicBool,
+) -> Result<(PlanResult, Vec<PlanResult>), String> {
     let t0 = std::time::Instant::now();
     let (s, g) = (spec.mission.start(), spec.mission.goal());
     let region = cov
         .region
         .clone()
         .with_keep_out(&spec.airspace.zones, ZONE_STANDOFF_M);
-    let lay = match layout(&region, &cov.params, [s[0], s[1]], [g[0], g[1]]) {
-        Ok(l) => l,
-        Err(e) => return failed(spec, e.detail),
-    };
-    let runs = match lift_runs(spec, cov, &lay) {
-        Ok(r) => r,
-        Err(e) => return failed(spec, e),
-    };
+    let lay = layout(&region, &cov.params, [s[0], s[1]], [g[0], g[1]]).map_err(|e| e.detail)?;
+    let runs = lift_runs(spec, cov, &lay)?;
     let field = Field {
         spec,
         runs: &runs,
@@ -193,12 +204,10 @@ pub fn plan_coverage(
         floor: cov.band.agl_m - cov.band.tolerance_m,
     };
     if field.blocks.is_empty() {
-        return failed(spec, "the layout has no spray line to fly".into());
+        return Err("the layout has no spray line to fly".into());
     }
-    match sorties::split(&field, spec.vehicle.battery_wh, obs, cancel) {
-        Ok(flown) => assemble(spec, &lay, &runs, flown, t0),
-        Err(e) => failed(spec, e),
-    }
+    let flown = sorties::split(&field, spec.vehicle.battery_wh, obs, cancel)?;
+    Ok(assemble(spec, &lay, &runs, flown, t0))
 }
 
 fn report(lay: &Layout, runs: &[Lifted]) -> CoverageReport {
@@ -285,7 +294,7 @@ fn assemble(
     runs: &[Lifted],
     mut flown: Flown,
     t0: std::time::Instant,
-) -> PlanResult {
+) -> (PlanResult, Vec<PlanResult>) {
     let legs = std::mem::take(&mut flown.transits);
     let mut r = legs
         .first()
@@ -332,7 +341,7 @@ fn assemble(
     r.coverage = Some(report(lay, runs));
     r.chosen = "coverage".into();
     r.elapsed_ms = t0.elapsed().as_secs_f64() * 1e3;
-    r
+    (r, flown.transits)
 }
 
 /// A result that plans nothing, with why in `coverage.note` (feasible false).
