@@ -16,6 +16,7 @@ use crate::verify::{verify_banded, Band, Verification};
 use serde_json::{json, Value};
 
 pub mod mission;
+mod offset;
 pub mod scene;
 pub mod zones;
 

@@ -3,11 +3,13 @@
 //!
 //! - [`outline`]: the shape a zone forbids, `buffer_m` applied. A cylinder is a polygon of
 //!   [`DISC_VERTICES`] vertices on the widened circle; a polygon is offset outwards by the buffer
-//!   (round corners at convex vertices, [`DISC_VERTICES`] per full turn; mitred reflex vertices).
-//!   The vertices lie on the exact widened boundary, so the outline is inside the zone: the verified
-//!   path, which keeps out of the zone, never crosses it. A buffer wider than a concave notch or a
-//!   thin part of the polygon can make the mitred offset fold over itself there (a true offset would
-//!   fill the notch); the exports do not repair that.
+//!   ([`super::offset`]: round corners at convex vertices, [`DISC_VERTICES`] chords per full turn;
+//!   straight edges meeting where the offset edges cross). The vertices lie on the exact widened
+//!   boundary, so the outline is inside the zone: the verified path, which keeps out of the zone,
+//!   never crosses it; and it holds every point within `buffer_m · cos(π / DISC_VERTICES)` of the
+//!   polygon (the chords' depth). A buffer wider than a concave notch or a thin part of the polygon
+//!   fills the notch: the outline is the outer boundary of the widened shape, a simple ring (a hole
+//!   the buffer closes off, like the inside of a C, is filled with it).
 //! - [`geofence`]: QGroundControl's fence is two-dimensional (each polygon or circle is a column
 //!   from the ground up), so a zone goes into it only when that column cannot contradict the plan:
 //!   a zone spanning every height of the terrain box, or a zone with a floor or ceiling whose
@@ -15,6 +17,7 @@
 //!   left out (the route names it in `X-Uavplan-Fence-Omitted`): as a column it would make the
 //!   autopilot stop a verified path.
 
+use super::offset::offset;
 use crate::airspace::{Airspace, Shape, Zone, P2};
 use crate::coverage::polygon::signed_area2;
 use crate::geo::Georef;
@@ -47,46 +50,6 @@ pub fn outline(z: &Zone) -> Vec<P2> {
             }
         }
     }
-}
-
-/// The outward unit normal of the counter-clockwise edge `a → b`.
-fn normal(a: P2, b: P2) -> P2 {
-    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-    let l = dx.hypot(dy).max(1e-300);
-    [dy / l, -dx / l]
-}
-
-/// The counter-clockwise ring `v` offset outwards by `b`.
-fn offset(v: &[P2], b: f64) -> Vec<P2> {
-    let n = v.len();
-    let mut out = Vec::with_capacity(n * 4);
-    for i in 0..n {
-        let (p, c, q) = (v[(i + n - 1) % n], v[i], v[(i + 1) % n]);
-        let (n1, n2) = (normal(p, c), normal(c, q));
-        let cross = n1[0] * n2[1] - n1[1] * n2[0];
-        let dot = n1[0] * n2[0] + n1[1] * n2[1];
-        let at = |d: P2| [c[0] + b * d[0], c[1] + b * d[1]];
-        if cross > 1e-12 {
-            // convex: an arc from n1 to n2 around the vertex
-            let sweep = cross.atan2(dot);
-            let steps = (sweep / (TAU / DISC_VERTICES as f64)).ceil().max(1.0) as usize;
-            let a1 = n1[1].atan2(n1[0]);
-            out.extend((0..=steps).map(|k| {
-                let a = a1 + sweep * k as f64 / steps as f64;
-                at([a.cos(), a.sin()])
-            }));
-        } else if cross < -1e-12 && 1.0 + dot > 1e-6 {
-            // reflex: where the two offset edges meet
-            let s = 1.0 / (1.0 + dot);
-            out.push(at([(n1[0] + n2[0]) * s, (n1[1] + n2[1]) * s]));
-        } else if dot > 0.0 {
-            out.push(at(n1));
-        } else {
-            out.push(at(n1));
-            out.push(at(n2));
-        }
-    }
-    out
 }
 
 /// True when QGroundControl's fence column over `z` cannot contradict `path`: the zone spans every
@@ -140,6 +103,7 @@ pub fn geofence(o: &dyn Georef, airspace: &Airspace, top: f64, path: &[P3]) -> (
 mod tests {
     use super::*;
     use crate::airspace::polygon_signed_distance;
+    use crate::coverage::polygon::inside_ring;
 
     fn zone(shape: Shape, buffer: f64, floor: f64, ceiling: f64) -> Zone {
         Zone {
@@ -182,6 +146,74 @@ mod tests {
         let exact = 300.0 + 80.0 * 3.0 + 1.25 * std::f64::consts::PI * 9.0 - 9.0;
         let got = signed_area2(&ring) / 2.0;
         assert!((got - exact).abs() / exact < 2e-3, "{got} vs {exact}");
+    }
+
+    /// True when no two edges of the closed ring `r` meet except adjacent ones at their shared
+    /// vertex.
+    fn simple(r: &[P2]) -> bool {
+        let n = r.len();
+        let cross =
+            |o: P2, a: P2, b: P2| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+        let meet = |a: P2, b: P2, c: P2, d: P2| {
+            let (d1, d2) = (cross(c, d, a), cross(c, d, b));
+            let (d3, d4) = (cross(a, b, c), cross(a, b, d));
+            d1 * d2 <= 0.0 && d3 * d4 <= 0.0 && (d1 != 0.0 || d2 != 0.0 || d3 != 0.0)
+        };
+        (0..n).all(|i| {
+            (i + 2..n)
+                .filter(|&j| !(i == 0 && j == n - 1))
+                .all(|j| !meet(r[i], r[(i + 1) % n], r[j], r[(j + 1) % n]))
+        })
+    }
+
+    #[test]
+    fn a_buffer_wider_than_a_notch_gives_a_simple_outline_that_holds_the_widened_zone() {
+        // a U: two prongs 10 m wide, a notch 2 m wide and 15 m deep between them, buffered by 6 m
+        let u = vec![
+            [0.0, 0.0],
+            [22.0, 0.0],
+            [22.0, 20.0],
+            [12.0, 20.0],
+            [12.0, 5.0],
+            [10.0, 5.0],
+            [10.0, 20.0],
+            [0.0, 20.0],
+        ];
+        let b = 6.0;
+        let z = zone(
+            Shape::Polygon {
+                vertices: u.clone(),
+            },
+            b,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+        );
+        let ring = outline(&z);
+        assert!(simple(&ring), "the outline crosses itself: {ring:?}");
+        assert!(signed_area2(&ring) > 0.0);
+        for p in &ring {
+            let d = polygon_signed_distance(*p, &u);
+            assert!(
+                d <= b + 1e-9,
+                "{p:?} is {d} m from the zone, outside its widened shape"
+            );
+        }
+        // every point within b·cos(π / DISC_VERTICES) of the zone (the chords' depth) is inside
+        let inner = b * (std::f64::consts::PI / DISC_VERTICES as f64).cos() - 1e-9;
+        let mut probes = 0;
+        for i in 0..=180 {
+            for j in 0..=180 {
+                let p = [-7.0 + 0.2 * i as f64, -7.0 + 0.2 * j as f64];
+                if polygon_signed_distance(p, &u) <= inner {
+                    probes += 1;
+                    assert!(
+                        inside_ring(&ring, p),
+                        "{p:?} is within the buffer but outside"
+                    );
+                }
+            }
+        }
+        assert!(probes > 10_000);
     }
 
     #[test]

@@ -14,6 +14,7 @@ in the tangent plane at `mission.origin` (PROJ `topocentric`, h_0 = 0, read back
 """
 
 import json
+import math
 import os
 import sys
 import time
@@ -274,6 +275,12 @@ def check_fence_shapes(fence, airspace, top, path, origin, omitted):
             assert got.is_valid, f"zone {i}: the fence polygon is not a valid polygon"
             diff = got.symmetric_difference(want).area / want.area
             assert diff < 2e-3, f"zone {i}: fence and widened zone differ by {diff:.2%} of the area"
+            # inside the widened zone (the path may fly up to it), and holding it but for the depth of
+            # the chords of its round corners (64 per full turn, vertices on the arc)
+            assert zone_shape(z, b + 1e-3).contains(got), f"zone {i}: the fence polygon leaves the widened zone"
+            if b > 0:
+                inner = zone_shape(z, b * math.cos(math.pi / 64))
+                assert got.buffer(1e-3).contains(inner), f"zone {i}: the fence polygon misses part of the widened zone"
     assert next(polygons, None) is None and next(circles, None) is None, "extra fence shapes"
     assert omitted == left_out, f"omitted {omitted}, expected {left_out}"
     return left_out
@@ -300,11 +307,14 @@ def with_origin(name):
 
 
 def airspace_scenario():
-    """paper-s1-airspace with an origin and two more polygons off its route: a concave full-height one
-    and one with a ceiling (the fence takes either as a column unless the path enters it)."""
+    """paper-s1-airspace with an origin and three more polygons off its route: a concave full-height
+    one, a full-height fork whose 2 m notch the 5 m buffer fills, and one with a ceiling (the fence
+    takes each as a column unless the path enters it)."""
     s = with_origin("paper-s1-airspace")
     s["airspace"]["no_fly"] += [
         {"kind": "polygon", "name": "hedge", "vertices": [[70, 5], [95, 5], [95, 30], [88, 30], [88, 14], [70, 14]]},
+        {"kind": "polygon", "name": "fork",
+         "vertices": [[1, 88], [14, 88], [14, 98], [8.5, 98], [8.5, 92], [6.5, 92], [6.5, 98], [1, 98]]},
         {"kind": "polygon", "name": "shed", "vertices": [[4, 62], [18, 62], [18, 76], [4, 76]],
          "floor_m": 0, "ceiling_m": 90},
     ]
