@@ -208,4 +208,36 @@ mod tests {
         assert!(!b.contains(&[2.0, 2.0]), "{b:?}");
         assert_eq!(crate::coverage::polygon::signed_area2(&b), 32.0);
     }
+
+    #[test]
+    fn a_hole_the_buffer_closes_off_is_filled() {
+        // a C (a 20 m square ring 3 m thick, its mouth 2 m wide on the right), buffered by 2 m: the
+        // mouth closes, the 14 m pocket inside stays free of the buffer but is inside the outline
+        let c = [
+            [0.0, 0.0],
+            [20.0, 0.0],
+            [20.0, 9.0],
+            [17.0, 9.0],
+            [17.0, 3.0],
+            [3.0, 3.0],
+            [3.0, 17.0],
+            [17.0, 17.0],
+            [17.0, 11.0],
+            [20.0, 11.0],
+            [20.0, 20.0],
+            [0.0, 20.0],
+        ];
+        let ring = offset(&c, 2.0);
+        assert!(crate::coverage::polygon::inside_ring(&ring, [10.0, 10.0]));
+        assert!(!ring
+            .iter()
+            .any(|p| p[0] > 3.0 && p[0] < 17.0 && p[1] > 3.0 && p[1] < 17.0));
+        let area = crate::coverage::polygon::signed_area2(&ring) / 2.0;
+        // the 24 m square with round corners, less the dip where the arcs round the mouth's two
+        // tips meet (at x = 20 + √3)
+        let pi = std::f64::consts::PI;
+        let dip = 2.0 * (2.0 - (3f64.sqrt() / 2.0 + pi / 3.0));
+        let exact = 24.0 * 24.0 - (4.0 - pi) * 4.0 - dip;
+        assert!((area - exact).abs() < 0.05, "{area} vs {exact}");
+    }
 }
