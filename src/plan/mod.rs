@@ -113,7 +113,9 @@ pub struct PlanResult {
     /// Population size.
     pub population: usize,
     /// Intermediate control points of the returned path (more than requested when the polish in
-    /// a refined representation, the same curve with more control points, won).
+    /// a refined representation, the same curve with more control points, won). For a mission
+    /// with via points: the sum over its legs, whose polygons `control_points` lists in order
+    /// (each with its own two end points, so it holds this count + 2 × legs points).
     pub control_point_count: usize,
     /// Curve samples per evaluation.
     pub samples: usize,

@@ -224,7 +224,7 @@ fn join(spec: &PlanSpec, pts: &[[f64; 3]], legs: &[PlanResult], t0: Instant) -> 
         params: first.params.clone(),
         seed: spec.planner.seed,
         population: first.population,
-        control_point_count: first.control_point_count,
+        control_point_count: legs.iter().map(|l| l.control_point_count).sum(),
         samples: first.samples,
         iterations: legs.iter().map(|l| l.iterations).sum(),
         evaluations: legs.iter().map(|l| l.evaluations).sum(),
@@ -277,6 +277,8 @@ mod tests {
         assert!(r.via_turn_deg.iter().all(|t| *t <= MAX_VIA_TURN_DEG));
         assert_eq!(r.waypoints[0], spec.mission.start());
         assert_eq!(*r.waypoints.last().unwrap(), spec.mission.goal());
+        // three legs, each polygon with its own end points
+        assert_eq!(r.control_points.len(), r.control_point_count + 2 * 3);
     }
 
     #[test]
