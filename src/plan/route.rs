@@ -7,65 +7,15 @@
 //! clearance on the fast field; edges are checked lazily when a node is expanded, by sampling the
 //! segment every quarter cell. Start and goal connect to the lattice through checked segments.
 
+mod free;
+mod search;
+
+pub use free::{FreeSpace, TerrainBound};
+
 use crate::airspace::Airspace;
 use crate::geom::{dist, lerp, polyline_length};
-use crate::terrain::{Extent, Grid, Terrain};
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
-
-/// Free-space test of a segment on the fast field (and outside no-fly zones grown by a margin).
-pub struct FreeSpace<'a> {
-    field: &'a Grid,
-    extent: Extent,
-    clearance: f64,
-    step: f64,
-    zones: Option<(&'a Airspace, f64)>,
-}
-
-impl<'a> FreeSpace<'a> {
-    /// Free space `clearance` above `field` in `extent`, segment samples `step` metres apart.
-    pub fn new(field: &'a Grid, extent: Extent, clearance: f64, step: f64) -> Self {
-        Self {
-            field,
-            extent,
-            clearance,
-            step,
-            zones: None,
-        }
-    }
-    /// The same free space, also `margin` metres clear of every zone of `airspace`.
-    pub fn with_zones(mut self, airspace: &'a Airspace, margin: f64) -> Self {
-        self.zones = (!airspace.is_empty()).then_some((airspace, margin));
-        self
-    }
-    /// True when the point is inside the box, `clearance` above the field and clear of the zones.
-    pub fn point(&self, p: [f64; 3]) -> bool {
-        self.extent.contains(p)
-            && p[2] >= self.field.height(p[0], p[1]) + self.clearance
-            && self
-                .zones
-                .map_or(true, |(a, m)| a.zones.iter().all(|z| z.depth(p, m) <= 0.0))
-    }
-    /// True when every sample of the segment is free.
-    pub fn segment(&self, a: [f64; 3], b: [f64; 3]) -> bool {
-        let k = (dist(&a, &b) / self.step).ceil().max(1.0) as usize;
-        (0..=k).all(|i| self.point(lerp(&a, &b, i as f64 / k as f64)))
-    }
-}
-
-#[derive(PartialEq)]
-struct Open(f64, usize);
-impl Eq for Open {}
-impl PartialOrd for Open {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for Open {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.0.total_cmp(&self.0).then(o.1.cmp(&self.1))
-    }
-}
+use crate::terrain::{Extent, Grid};
+use search::{Checks, Lattice};
 
 /// Corridors an alternative route should stay away from: lattice edges ending within `radius_cells`
 /// cells (horizontally) of any of `routes` cost `1 + penalty` times their length.
@@ -115,6 +65,10 @@ pub struct LatticeCache {
     node: Vec<u8>,
     /// Per node and unit move (27 slots): 0 unknown, 1 free, 2 blocked.
     edge: Vec<u8>,
+    /// Per node: its position.
+    pts: Vec<[f64; 3]>,
+    /// The terrain floors of the lattice cells (none for a very large field).
+    bound: Option<TerrainBound>,
 }
 
 /// Horizontal distance from `p` to the segment `a`–`b`.
@@ -147,152 +101,39 @@ pub fn route(
     let ny = (extent.y / h).round() as usize + 1;
     let (dx, dy) = (extent.x / (nx - 1) as f64, extent.y / (ny - 1) as f64);
     let nz = 16usize;
-    let top = (field.max_height() + clearance).max(start[2]).max(goal[2]);
+    // the highest node (the same value as `max_height`, computed once per field)
+    let top = (field.height_range()[1] + clearance)
+        .max(start[2])
+        .max(goal[2]);
     let ztop = (top + 0.15 * top.max(1.0)).min(extent.z);
     let dz = ztop / (nz - 1) as f64;
     let margin = 0.25 * dz.min(h);
-    let free = FreeSpace::new(field, extent, clearance + margin, 0.25 * dx.min(dy).min(dz))
-        .with_zones(zones.0, zones.1 + margin);
-    let pos = |i: usize| -> [f64; 3] {
-        let (x, rest) = (i % nx, i / nx);
-        let (y, z) = (rest % ny, rest / ny);
-        [x as f64 * dx, y as f64 * dy, z as f64 * dz]
+    let lat = Lattice {
+        n: [nx, ny, nz],
+        d: [dx, dy, dz],
     };
-    let n = nx * ny * nz;
-    let (start_id, goal_id) = (n, n + 1);
-    let at = |id: usize| {
-        if id == start_id {
-            start
-        } else if id == goal_id {
-            goal
-        } else {
-            pos(id)
-        }
-    };
-    let d = dist;
-    let mut g = vec![f64::INFINITY; n + 2];
-    let mut parent = vec![usize::MAX; n + 2];
-    let mut closed = vec![false; n + 2];
-    let mut open = BinaryHeap::new();
-    g[start_id] = 0.0;
-    open.push(Open(d(&start, &goal), start_id));
-    let cell_of = |p: [f64; 3]| {
-        (
-            (p[0] / dx) as isize,
-            (p[1] / dy) as isize,
-            (p[2] / dz) as isize,
-        )
-    };
-    let (gi, gj, gk) = cell_of(goal);
-    // per lattice column: the edge cost factor of `avoid`; per node: free (1), blocked (2), unknown (0)
+    let n = lat.len();
+    // per lattice column: the edge cost factor of `avoid`
     let column: Vec<f64> = (0..nx * ny)
-        .map(|c| avoid.factor(pos(c), h, [start, goal]))
+        .map(|c| avoid.factor(lat.pos(c), h, [start, goal]))
         .collect();
     if cache.node.len() != n {
         *cache = LatticeCache {
             node: vec![0; n],
             edge: vec![0; 27 * n],
+            pts: (0..n).map(|i| lat.pos(i)).collect(),
+            bound: TerrainBound::new(field, [nx - 1, ny - 1], [dx, dy], clearance + margin),
         };
     }
-    let edge = &mut cache.edge;
-    let node_free = &mut cache.node;
-    let mut expansions = 0usize;
-    while let Some(Open(_, u)) = open.pop() {
-        if closed[u] {
-            continue;
-        }
-        closed[u] = true;
-        if u == goal_id {
-            break;
-        }
-        expansions += 1;
-        if expansions > 200_000 {
-            return None;
-        }
-        let pu = at(u);
-        let (ci, cj, ck) = if u == start_id {
-            cell_of(start)
-        } else {
-            (
-                (u % nx) as isize,
-                ((u / nx) % ny) as isize,
-                (u / (nx * ny)) as isize,
-            )
-        };
-        // `slot`: the cache entry of a unit move between lattice nodes
-        let mut relax = |v: usize,
-                         pv: [f64; 3],
-                         slot: Option<usize>,
-                         open: &mut BinaryHeap<Open>,
-                         g: &mut Vec<f64>| {
-            let factor = if v < n { column[v % (nx * ny)] } else { 1.0 };
-            let c = g[u] + d(&pu, &pv) * factor;
-            if c >= g[v] {
-                return;
-            }
-            let clear = match slot {
-                Some(k) => {
-                    if edge[k] == 0 {
-                        edge[k] = if free.segment(pu, pv) { 1 } else { 2 };
-                    }
-                    edge[k] == 1
-                }
-                None => free.segment(pu, pv),
-            };
-            if clear {
-                g[v] = c;
-                parent[v] = u;
-                open.push(Open(c + d(&pv, &goal), v));
-            }
-        };
-        if (ci - gi).abs() <= 2 && (cj - gj).abs() <= 2 && (ck - gk).abs() <= 2 {
-            relax(goal_id, goal, None, &mut open, &mut g);
-        }
-        let r: isize = if u == start_id { 2 } else { 1 };
-        for kk in -r..=r {
-            for jj in -r..=r {
-                for ii in -r..=r {
-                    let (x, y, z) = (ci + ii, cj + jj, ck + kk);
-                    if (ii, jj, kk) == (0, 0, 0) && u != start_id
-                        || x < 0
-                        || y < 0
-                        || z < 0
-                        || x >= nx as isize
-                        || y >= ny as isize
-                        || z >= nz as isize
-                    {
-                        continue;
-                    }
-                    let v = x as usize + nx * (y as usize + ny * z as usize);
-                    if closed[v] {
-                        continue;
-                    }
-                    let pv = pos(v);
-                    if column[v % (nx * ny)].is_infinite() {
-                        continue; // an infinite penalty blocks the avoided corridor
-                    }
-                    if node_free[v] == 0 {
-                        node_free[v] = if free.point(pv) { 1 } else { 2 };
-                    }
-                    if node_free[v] == 2 {
-                        continue;
-                    }
-                    let slot =
-                        (u < n).then(|| 27 * u + (ii + 1 + 3 * (jj + 1) + 9 * (kk + 1)) as usize);
-                    relax(v, pv, slot, &mut open, &mut g);
-                }
-            }
-        }
-    }
-    if parent[goal_id] == usize::MAX {
-        return None;
-    }
-    let mut ids = vec![goal_id];
-    while *ids.last()? != start_id {
-        ids.push(parent[*ids.last()?]);
-    }
-    ids.reverse();
-    let pts: Vec<[f64; 3]> = ids.into_iter().map(at).collect();
+    let free = FreeSpace::new(field, extent, clearance + margin, 0.25 * dx.min(dy).min(dz))
+        .with_zones(zones.0, zones.1 + margin)
+        .with_bound(cache.bound.as_ref());
+    let checks = Checks {
+        pts: &cache.pts,
+        node: &mut cache.node,
+        edge: &mut cache.edge,
+    };
+    let pts = search::search(lat, (start, goal), &column, &free, checks)?;
     // string pulling: from each kept vertex jump to the farthest visible one
     let mut out = vec![pts[0]];
     let mut i = 0;
