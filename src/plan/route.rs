@@ -173,7 +173,7 @@ pub fn resample(poly: &[[f64; 3]], n: usize) -> Vec<[f64; 3]> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::terrain::{Peak, Peaks};
+    use crate::terrain::{Peak, Peaks, Terrain};
 
     /// A 100 × 100 × 400 m box with one 300 m peak in the middle.
     fn one_peak(spread: [f64; 2]) -> (Extent, Grid) {

@@ -60,12 +60,14 @@ impl<'a> FreeSpace<'a> {
         self
     }
     /// True when the point is inside the box, `clearance` above the field and clear of the zones.
+    #[inline(always)]
     pub fn point(&self, p: [f64; 3]) -> bool {
         self.extent.contains(p)
             && (self.bound.is_some_and(|t| t.above(p))
                 || p[2] >= self.field.height(p[0], p[1]) + self.clearance)
-            && self.clear_of_zones(p)
+            && (self.zones.is_none() || self.clear_of_zones(p))
     }
+    #[inline(never)]
     fn clear_of_zones(&self, p: [f64; 3]) -> bool {
         self.zones
             .map_or(true, |(a, m)| a.zones.iter().all(|z| z.depth(p, m) <= 0.0))

@@ -44,17 +44,25 @@ pub(super) struct Checks<'a> {
     pub edge: &'a mut [u8],
 }
 
-#[derive(PartialEq)]
-struct Open(f64, usize);
-impl Eq for Open {}
+/// An open-list entry: the estimate as a key that orders like `f64::total_cmp` (the same
+/// transformation of the bits, done once per push instead of in every comparison), and the node.
+#[derive(PartialEq, Eq)]
+struct Open(i64, usize);
+impl Open {
+    fn new(estimate: f64, node: usize) -> Self {
+        let bits = estimate.to_bits() as i64;
+        Self(bits ^ (((bits >> 63) as u64) >> 1) as i64, node)
+    }
+}
 impl PartialOrd for Open {
     fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
         Some(self.cmp(o))
     }
 }
 impl Ord for Open {
+    /// The heap pops the greatest: the lowest estimate, then the lowest node.
     fn cmp(&self, o: &Self) -> Ordering {
-        o.0.total_cmp(&self.0).then(o.1.cmp(&self.1))
+        o.0.cmp(&self.0).then(o.1.cmp(&self.1))
     }
 }
 
@@ -83,7 +91,7 @@ impl Search {
         if clear() {
             self.g[v] = c;
             self.parent[v] = u;
-            self.open.push(Open(c + dist(&pv, &self.goal), v));
+            self.open.push(Open::new(c + dist(&pv, &self.goal), v));
         }
     }
 }
@@ -115,7 +123,7 @@ pub(super) fn search(
     };
     let mut closed = vec![false; n + 2];
     s.g[start_id] = 0.0;
-    s.open.push(Open(dist(&start, &goal), start_id));
+    s.open.push(Open::new(dist(&start, &goal), start_id));
     let [gi, gj, gk] = lat.cell_of(goal);
     // unit moves in the order (dz, dy, dx) ascending; slot `m` of a node's 27 edge states
     let offset: [isize; 27] = std::array::from_fn(|m| {
@@ -207,4 +215,27 @@ pub(super) fn search(
         ids.push(s.parent[*ids.last()?]);
     }
     Some(ids.into_iter().rev().map(at).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_open_list_pops_in_the_order_of_total_cmp_then_the_lower_node() {
+        let keys = [3.5, -0.0, 0.0, 1e-300, -2.0, 3.5, f64::INFINITY, 7.25, 3.5];
+        let mut heap: BinaryHeap<Open> = keys
+            .iter()
+            .enumerate()
+            .map(|(i, &f)| Open::new(f, 100 - i))
+            .collect();
+        let mut want: Vec<(f64, usize)> = keys
+            .iter()
+            .enumerate()
+            .map(|(i, &f)| (f, 100 - i))
+            .collect();
+        want.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        let popped: Vec<usize> = std::iter::from_fn(|| heap.pop().map(|o| o.1)).collect();
+        assert_eq!(popped, want.iter().map(|w| w.1).collect::<Vec<_>>());
+    }
 }
