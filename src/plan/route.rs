@@ -176,7 +176,7 @@ mod tests {
     use crate::terrain::{Peak, Peaks, Terrain};
 
     /// A 100 × 100 × 400 m box with one 300 m peak in the middle.
-    fn one_peak(spread: [f64; 2]) -> (Extent, Grid) {
+    pub(super) fn one_peak(spread: [f64; 2]) -> (Extent, Grid) {
         let e = Extent {
             x: 100.0,
             y: 100.0,

@@ -265,17 +265,7 @@ mod tests {
 
     #[test]
     fn a_segment_grazing_a_peak_is_not_cleared_by_the_bound() {
-        let e = Extent {
-            x: 100.0,
-            y: 100.0,
-            z: 400.0,
-        };
-        let peak = Peak {
-            center: [50.0, 50.0],
-            height: 300.0,
-            spread: [10.0, 10.0],
-        };
-        let field = Peaks::new(e, vec![peak]).fast_field();
+        let (_, field) = super::super::tests::one_peak([10.0, 10.0]);
         let bound = TerrainBound::new(&field, [10, 10], [10.0, 10.0], 0.0).expect("small");
         let at_peak = field.height(50.0, 50.0);
         let low = [40.0, 50.0, at_peak - 1e-6];
