@@ -93,6 +93,12 @@ impl Grid {
     pub fn cell(&self) -> f64 {
         self.cell
     }
+    /// The node heights, row by row (`rows × cols`; node `(r, c)` at `(c·cell, r·cell)`): every
+    /// interpolated height of a cell lies between its four nodes.
+    pub fn nodes(&self) -> &[f64] {
+        &self.heights
+    }
+
     /// The highest node of the grid.
     pub fn max_height(&self) -> f64 {
         self.heights

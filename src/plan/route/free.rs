@@ -16,8 +16,8 @@ use crate::terrain::{Extent, Grid, Terrain};
 /// (a few units in the last place, ~1e-16 relative): far larger, so the bound never under-estimates.
 const SLACK: f64 = 1e-9;
 
-/// Grids with more nodes than this get no bound: reading every node would cost more than the
-/// sampling it saves (a 512 × 512 field reads in ≈ 9 M instructions).
+/// Grids with more nodes than this get no bound (raising it to 1024 × 1024 did not change the
+/// robust suite's CPU time measurably; see docs/benchmarks.md, "Session 6: route stage").
 const MAX_BOUND_NODES: usize = 512 * 512;
 
 /// Free-space test of a segment on the fast field (and outside no-fly zones grown by a margin).
@@ -131,17 +131,11 @@ impl TerrainBound {
         if rows * cols > MAX_BOUND_NODES || cells.contains(&0) {
             return None;
         }
-        // node heights as the field interpolates them at the nodes (within rounding of the nodes)
-        let mut h = Vec::with_capacity(rows * cols);
-        let mut big = 0.0f64;
-        for r in 0..rows {
-            let y = r as f64 * cell;
-            for c in 0..cols {
-                let v = field.height(c as f64 * cell, y);
-                big = big.max(v.abs());
-                h.push(v);
-            }
-        }
+        // bilinear interpolation is a convex combination of a cell's four nodes (the slack covers
+        // its rounding), so the nodes bound every height the field gives
+        let h = field.nodes();
+        let [lo, hi] = field.height_range();
+        let big = lo.abs().max(hi.abs());
         let slack = SLACK * (1.0 + big);
         // the grid nodes whose patches a point of cell `i` (padded by one node) can use
         let nodes = |i: usize, d: f64, n: usize| {
