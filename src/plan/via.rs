@@ -86,13 +86,52 @@ pub(super) fn summed(legs: &[PlanResult]) -> (CostTerms, Vec<f64>) {
     (cost, convergence)
 }
 
-/// An observer for the legs of a plan: passes their iterations on and holds their later stages back
-/// (the joined plan reports its own, [`stages_after`]).
-pub(super) struct Legs<'a>(pub &'a mut dyn Observer);
+/// An observer for the legs of a plan: passes their iterations on as one mission-wide run and holds
+/// their later stages back (the joined plan reports its own, [`stages_after`]).
+///
+/// Iterations and evaluations count on across the legs (a new leg is noticed when the iteration
+/// count starts again), `of` is every leg's budget when the number of legs is known (else the legs
+/// so far plus this one's), and the best and mean costs are this leg's plus the finished legs' best
+/// (so the last iteration's best is the last point of the summed `convergence`).
+pub(super) struct Legs<'a> {
+    obs: &'a mut dyn Observer,
+    legs: Option<u64>,
+    t0: Instant,
+    /// The finished legs' iterations, evaluations and best costs.
+    done: (u64, u64, f64),
+    /// The current leg's last snapshot: iterations, evaluations, best cost.
+    last: Option<(u64, u64, f64)>,
+}
+
+impl<'a> Legs<'a> {
+    /// `legs`: how many legs will run, when known.
+    pub(super) fn new(obs: &'a mut dyn Observer, legs: Option<usize>) -> Self {
+        Legs {
+            obs,
+            legs: legs.map(|n| n as u64),
+            t0: Instant::now(),
+            done: (0, 0, 0.0),
+            last: None,
+        }
+    }
+}
 
 impl Observer for Legs<'_> {
     fn on_iter(&mut self, s: &Snapshot<'_>) {
-        self.0.on_iter(s)
+        if let Some((iter, evals, best)) = self.last.filter(|l| s.iter <= l.0) {
+            self.done = (self.done.0 + iter, self.done.1 + evals, self.done.2 + best);
+        }
+        self.last = Some((s.iter, s.evals, s.best_cost));
+        let (iters, evals, best) = self.done;
+        self.obs.on_iter(&Snapshot {
+            iter: iters + s.iter,
+            max_iters: self.legs.map_or(iters + s.max_iters, |n| n * s.max_iters),
+            evals: evals + s.evals,
+            best_cost: best + s.best_cost,
+            mean_cost: best + s.mean_cost,
+            best: s.best,
+            elapsed: self.t0.elapsed(),
+        })
     }
 }
 
@@ -148,8 +187,9 @@ pub(super) fn stages_after(
 pub(super) fn plan(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> PlanResult {
     let t0 = Instant::now();
     let pts = sequence(spec);
+    let mut seen = Legs::new(obs, Some(pts.len() - 1));
     let legs: Vec<PlanResult> = (0..pts.len() - 1)
-        .map(|k| plan_leg(&leg(spec, &pts, k), &mut Legs(obs), cancel))
+        .map(|k| plan_leg(&leg(spec, &pts, k), &mut seen, cancel))
         .collect();
     let mut r = join(spec, &pts, &legs, t0);
     r.stage_convergence = stages_after(&legs, &r, obs);
@@ -279,6 +319,33 @@ mod tests {
         assert_eq!(*r.waypoints.last().unwrap(), spec.mission.goal());
         // three legs, each polygon with its own end points
         assert_eq!(r.control_points.len(), r.control_point_count + 2 * 3);
+    }
+
+    #[test]
+    fn the_legs_iterations_reach_the_observer_as_one_run_ending_at_the_summed_convergence() {
+        let mut v: serde_json::Value = serde_json::from_str(PAPER_SCENARIOS[0].1).unwrap();
+        v["mission"]["via"] = serde_json::json!([[20, 60, 150], [55, 85, 200]]);
+        v["planner"]["iterations"] = serde_json::json!(30);
+        let spec = parse_request(&v.to_string())
+            .unwrap()
+            .into_spec(&Limits::default())
+            .unwrap();
+        let mut seen: Vec<(u64, u64, u64, f64)> = Vec::new();
+        let mut obs =
+            |s: &crate::optim::Snapshot<'_>| seen.push((s.iter, s.max_iters, s.evals, s.best_cost));
+        let r = super::super::plan(&spec, &mut obs, &AtomicBool::new(false));
+        assert!(
+            seen.windows(2).all(|w| w[0].0 < w[1].0 && w[0].2 < w[1].2),
+            "{seen:?}"
+        );
+        assert!(seen.iter().all(|s| s.1 == 3 * 30 && s.0 <= s.1), "{seen:?}");
+        let last = seen.last().unwrap();
+        assert_eq!(last.0, 90);
+        let summed = r.convergence.last().unwrap();
+        assert!(
+            (last.3 - summed).abs() <= 1e-9 * summed,
+            "{last:?} vs {summed}"
+        );
     }
 
     #[test]

@@ -93,9 +93,9 @@ impl ProgressStage {
 /// Progress of a running job: the optimizer's iterations, then each later stage.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, serde::Deserialize, ToSchema)]
 pub struct Progress {
-    /// Iterations completed.
+    /// Iterations completed (counted on across the legs of a via or coverage plan).
     pub iteration: u64,
-    /// Iteration budget.
+    /// Iteration budget (a via plan: every leg's; coverage: the legs so far and the current one's).
     pub of: u64,
     /// Cost evaluations so far.
     pub evaluations: u64,

@@ -175,7 +175,7 @@ pub fn plan_coverage(
     obs: &mut dyn Observer,
     cancel: &AtomicBool,
 ) -> PlanResult {
-    let (mut r, transits) = fly_mission(spec, cov, &mut super::via::Legs(obs), cancel)
+    let (mut r, transits) = fly_mission(spec, cov, &mut super::via::Legs::new(obs, None), cancel)
         .unwrap_or_else(|why| (failed(spec, why), Vec::new()));
     r.stage_convergence = super::via::stages_after(&transits, &r, obs);
     r
