@@ -12,6 +12,7 @@
 
 use super::zones::DISC_VERTICES;
 use crate::airspace::P2;
+use std::collections::HashMap;
 use std::f64::consts::TAU;
 
 /// The outward unit normal of the counter-clockwise edge `a → b`.
@@ -100,12 +101,21 @@ fn arrangement(ring: &[P2]) -> (Vec<P2>, Vec<Vec<usize>>) {
         .max(1.0);
     let tol = 1e-9 * size;
     let mut nodes: Vec<P2> = Vec::new();
+    // nodes by cell of side `tol`: a node within `tol` per coordinate lies in one of the nine cells
+    // around a point, so the first such node is found without scanning them all
+    let mut cells: HashMap<(i64, i64), Vec<usize>> = HashMap::new();
+    let cell = |x: P2| ((x[0] / tol).floor() as i64, (x[1] / tol).floor() as i64);
     let mut node = |x: P2| {
-        let found = nodes
-            .iter()
-            .position(|m| (m[0] - x[0]).abs() <= tol && (m[1] - x[1]).abs() <= tol);
+        let (cx, cy) = cell(x);
+        let near = |m: &P2| (m[0] - x[0]).abs() <= tol && (m[1] - x[1]).abs() <= tol;
+        let found = (cx - 1..=cx + 1)
+            .flat_map(|i| (cy - 1..=cy + 1).map(move |j| (i, j)))
+            .filter_map(|k| cells.get(&k))
+            .flat_map(|ids| ids.iter().copied().filter(|&id| near(&nodes[id])))
+            .min();
         found.unwrap_or_else(|| {
             nodes.push(x);
+            cells.entry((cx, cy)).or_default().push(nodes.len() - 1);
             nodes.len() - 1
         })
     };
