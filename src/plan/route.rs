@@ -101,7 +101,7 @@ pub fn route(
     let ny = (extent.y / h).round() as usize + 1;
     let (dx, dy) = (extent.x / (nx - 1) as f64, extent.y / (ny - 1) as f64);
     let nz = 16usize;
-    // the highest node (the same value as `max_height`, computed once per field)
+    // the highest node (computed once per field)
     let top = (field.height_range()[1] + clearance)
         .max(start[2])
         .max(goal[2]);

@@ -99,14 +99,6 @@ impl Grid {
         &self.heights
     }
 
-    /// The highest node of the grid.
-    pub fn max_height(&self) -> f64 {
-        self.heights
-            .iter()
-            .copied()
-            .fold(f64::NEG_INFINITY, f64::max)
-    }
-
     /// The lowest and the highest node of the grid (computed once, on first use): every
     /// interpolated height lies between them.
     pub fn height_range(&self) -> [f64; 2] {
