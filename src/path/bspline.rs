@@ -235,10 +235,19 @@ impl SplineBasis {
                     *a = row[0] * c[0][k] + row[1] * c[1][k] + row[2] * c[2][k] + row[3] * c[3][k];
                 }
             }
-            for (out, &[c0, c1, c2, c3]) in out.iter_mut().zip(&coef) {
-                for (q, &tau) in out[b - from..e - from].iter_mut().zip(&self.tau[b..e]) {
-                    *q = c0 + tau * (c1 + tau * (c2 + tau * c3));
-                }
+            let [xs, ys, zs] = &mut out;
+            let (xs, ys, zs) = (
+                &mut xs[b - from..e - from],
+                &mut ys[b - from..e - from],
+                &mut zs[b - from..e - from],
+            );
+            let taus = &self.tau[b..e];
+            let (ys, zs) = (&mut ys[..taus.len()], &mut zs[..taus.len()]);
+            let horner = |[c0, c1, c2, c3]: [f64; 4], tau: f64| c0 + tau * (c1 + tau * (c2 + tau * c3));
+            for (i, (x, &tau)) in xs.iter_mut().zip(taus).enumerate() {
+                *x = horner(coef[0], tau);
+                ys[i] = horner(coef[1], tau);
+                zs[i] = horner(coef[2], tau);
             }
         }
     }

@@ -56,6 +56,19 @@ impl Grid {
         max_nodes: usize,
         f: impl Fn(f64, f64) -> f64,
     ) -> Self {
+        let (rows, cols, d) = Self::lattice(extent, cell, max_nodes);
+        let mut heights = Vec::with_capacity(rows * cols);
+        for r in 0..rows {
+            for c in 0..cols {
+                heights.push(f(c as f64 * d, r as f64 * d));
+            }
+        }
+        Self::new(rows, cols, d, extent.z, heights)
+    }
+
+    /// The `(rows, cols, spacing)` of [`Grid::sample`]'s lattice: square cells of about `cell`
+    /// metres covering `extent`, at most `max_nodes` per axis before squaring.
+    pub fn lattice(extent: Extent, cell: f64, max_nodes: usize) -> (usize, usize, f64) {
         let n_for = |len: f64| ((len / cell).ceil() as usize + 1).clamp(2, max_nodes.max(2));
         let cols = n_for(extent.x);
         let rows = n_for(extent.y);
@@ -65,13 +78,7 @@ impl Grid {
         let d = dx.min(dy);
         let cols = (extent.x / d).ceil() as usize + 1;
         let rows = (extent.y / d).ceil() as usize + 1;
-        let mut heights = Vec::with_capacity(rows * cols);
-        for r in 0..rows {
-            for c in 0..cols {
-                heights.push(f(c as f64 * d, r as f64 * d));
-            }
-        }
-        Self::new(rows, cols, d, extent.z, heights)
+        (rows, cols, d)
     }
 
     /// The same heights with node spacing `cell` (metres).

@@ -92,8 +92,7 @@ impl Terrain for Peaks {
     /// so that each node costs two multiplications per peak instead of an `exp`.
     fn fast_field(&self) -> Grid {
         let cell = self.feature_scale() / FIELD_CELLS_PER_SPREAD;
-        let probe = Grid::sample(self.extent, cell, FIELD_MAX_NODES, |_, _| 0.0);
-        let (rows, cols, d) = (probe.rows(), probe.cols(), probe.cell());
+        let (rows, cols, d) = Grid::lattice(self.extent, cell, FIELD_MAX_NODES);
         let mut heights = vec![0.0; rows * cols];
         let mut ex = vec![0.0; cols];
         let mut ey = vec![0.0; rows];
