@@ -183,8 +183,8 @@ fn measure(seeds: u64, spec_of: &dyn Fn(u64) -> PlanSpec) -> (Vec<f64>, usize, f
 pub fn run(path: &Path, seeds: u64) -> Result<String, String> {
     let refs = load(path)?;
     let mut md = String::new();
-    let _ = writeln!(md, "Default pipeline (HMSDBO 30 × 200, route seed + polish), seeds 1–{seeds} per case, with and without the case's zone. Feasible = verified on the exact terrain and every zone. Gap = median verified length / reference − 1. Time = whole `plan` call on one core: median wall and mean CPU of this thread (/proc, 10 ms ticks summed over the runs); ratio = CPU with the zone / CPU without.\n");
-    let _ = writeln!(md, "| case | feasible | best | median | median gap | reference (run) | zone-free length | CPU zone / free | ratio | wall median zone / free |\n|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(md, "Default pipeline (HMSDBO 30 × 200, route seed + polish), seeds 1–{seeds} per case, with and without the case's zone. Feasible = verified on the exact terrain and every zone. Gap = median verified length / reference − 1. Time = whole `plan` call on one core: median wall and mean CPU of this thread (/proc, 10 ms ticks summed over the runs); ratio = CPU with the zone / CPU without. Zone-free length at placement = the length of the zone-free path the zone was placed across, stored with the reference (not today's zone-free path).\n");
+    let _ = writeln!(md, "| case | feasible | best | median | median gap | reference (run) | zone-free length at placement | CPU zone / free | ratio | wall median zone / free |\n|---|---|---|---|---|---|---|---|---|---|");
     for r in &refs {
         let i = PAPER_SCENARIOS
             .iter()
