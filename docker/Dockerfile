@@ -3,12 +3,18 @@
 FROM rust:1-bookworm AS builder
 WORKDIR /app
 COPY Cargo.toml Cargo.lock ./
+# x86-64 images target x86-64-v3 (.cargo/config.toml; AVX2 hosts). For an older CPU:
+#   docker build --build-arg UAVPLAN_RUSTFLAGS="-C target-cpu=x86-64" -f docker/Dockerfile .
+# (arm64 images are unaffected: the setting is for x86_64 only).
+COPY .cargo ./.cargo
+ARG UAVPLAN_RUSTFLAGS=
 COPY src ./src
 COPY examples ./examples
 COPY openapi ./openapi
 COPY config ./config
 COPY migrations ./migrations
-RUN cargo build --release --locked --bin uavplan
+RUN if [ -n "$UAVPLAN_RUSTFLAGS" ]; then export RUSTFLAGS="$UAVPLAN_RUSTFLAGS"; fi; \
+    cargo build --release --locked --bin uavplan
 
 FROM debian:bookworm-slim
 RUN useradd --system --uid 10001 --no-create-home uavplan && mkdir /data && chown 10001 /data

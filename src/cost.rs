@@ -252,6 +252,7 @@ impl PathProblem {
         let inside = self.bounds.contains(x);
         let mut t = Tally::new(cps[0]);
         let mut block = [[0.0; BLOCK]; 3];
+        let mut located = terrain::Located::new();
         let last = self.basis.samples() - 1;
         let mut s = 1;
         while s < last {
@@ -263,7 +264,7 @@ impl PathProblem {
             let pts = [&x[..n], &y[..n], &z[..n]];
             t.path(pts);
             if self.segment_slope.is_none() {
-                self.terrain_block(pts, &mut t);
+                self.terrain_block(pts, &mut t, &mut located);
                 if !self.airspace.is_empty() {
                     self.zone_block(pts, &mut t);
                 }
@@ -304,7 +305,7 @@ impl PathProblem {
     /// of its tile's nodes ([`crate::terrain::Tiles`]): its lookup is skipped (the tolerance covers
     /// rounding), so the sum is exactly the one of looking up every sample.
     #[inline]
-    fn terrain_block(&self, pts: Samples, t: &mut Tally) {
+    fn terrain_block(&self, pts: Samples, t: &mut Tally, located: &mut terrain::Located) {
         let clearance = self.mission.min_clearance_m() + self.margin;
         let ceiling = self.mission.max_agl_m().unwrap_or(f64::INFINITY);
         let [low, high] = self.height_range;
@@ -315,7 +316,7 @@ impl PathProblem {
             ),
             tile: (clearance + self.skip_tol, ceiling - self.skip_tol),
         };
-        let (n, depth) = terrain::violations(&self.field, pts, clearance, ceiling, &skip);
+        let (n, depth) = terrain::violations(&self.field, pts, clearance, ceiling, &skip, located);
         t.t_count += n;
         t.t_depth += depth;
     }

@@ -290,7 +290,38 @@ fn keygen(tenant: &str) -> Result<i32, Failure> {
     Ok(0)
 }
 
+/// A binary built for x86-64-v3 (.cargo/config.toml) stops with a message naming the missing CPU
+/// features and the portable build, instead of dying of an illegal instruction mid-request.
+#[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+#[inline(never)]
+fn require_cpu_features() {
+    let missing: Vec<&str> = [
+        ("avx2", std::is_x86_feature_detected!("avx2")),
+        ("fma", std::is_x86_feature_detected!("fma")),
+        ("bmi2", std::is_x86_feature_detected!("bmi2")),
+        ("lzcnt", std::is_x86_feature_detected!("lzcnt")),
+        ("movbe", std::is_x86_feature_detected!("movbe")),
+        ("f16c", std::is_x86_feature_detected!("f16c")),
+    ]
+    .into_iter()
+    .filter_map(|(name, present)| (!present).then_some(name))
+    .collect();
+    if !missing.is_empty() {
+        eprintln!(
+            "error: this uavplan binary was built for x86-64-v3 and this CPU lacks {}; build a \
+             portable one with RUSTFLAGS=\"-C target-cpu=x86-64\" cargo build --release --locked \
+             (the same paths, planning about 30 % slower)",
+            missing.join(", ")
+        );
+        std::process::exit(1);
+    }
+}
+
+#[cfg(not(all(target_arch = "x86_64", target_feature = "avx2")))]
+fn require_cpu_features() {}
+
 fn main() {
+    require_cpu_features();
     let cli = Cli::parse();
     // Usage errors exit 2 (clap's convention); failures of a command that ran exit 1.
     let usage = matches!(cli.command, Command::Plan(_) | Command::Keygen { .. });

@@ -243,7 +243,8 @@ impl SplineBasis {
             );
             let taus = &self.tau[b..e];
             let (ys, zs) = (&mut ys[..taus.len()], &mut zs[..taus.len()]);
-            let horner = |[c0, c1, c2, c3]: [f64; 4], tau: f64| c0 + tau * (c1 + tau * (c2 + tau * c3));
+            let horner =
+                |[c0, c1, c2, c3]: [f64; 4], tau: f64| c0 + tau * (c1 + tau * (c2 + tau * c3));
             for (i, (x, &tau)) in xs.iter_mut().zip(taus).enumerate() {
                 *x = horner(coef[0], tau);
                 ys[i] = horner(coef[1], tau);

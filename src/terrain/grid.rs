@@ -159,6 +159,26 @@ impl Grid {
 }
 
 impl Grid {
+    /// [`Grid::locate`] of every point `(xs[i], ys[i])` into `cells[i] = [row, column]` and
+    /// `fractions[i] = [x, y]`: the same arithmetic, written as one loop over the points so that it
+    /// runs on several points per instruction (the cost function's terrain loop then reads the results).
+    #[inline(always)]
+    pub fn locate_all(
+        &self,
+        xs: &[f64],
+        ys: &[f64],
+        cells: &mut [[usize; 2]],
+        fractions: &mut [[f64; 2]],
+    ) {
+        let n = xs.len();
+        let (ys, cells, fractions) = (&ys[..n], &mut cells[..n], &mut fractions[..n]);
+        for i in 0..n {
+            let (r, c, fx, fy) = self.locate(xs[i], ys[i]);
+            cells[i] = [r, c];
+            fractions[i] = [fx, fy];
+        }
+    }
+
     /// The bilinear height in cell `(r, c)` at fractions `(fx, fy)` (as [`Grid::locate`] gives them).
     #[inline(always)]
     pub fn interpolate(&self, r: usize, c: usize, fx: f64, fy: f64) -> f64 {
@@ -180,13 +200,30 @@ const TWO_52: f64 = 4_503_599_627_370_496.0;
 /// float-to-integer cast saturates (about ten instructions with its checks); this is five, exact.
 #[inline(always)]
 fn floor_index(g: f64, max: f64) -> (usize, f64) {
-    let r = (g + TWO_52) - TWO_52;
-    let f = if r > g { r - 1.0 } else { r };
+    // With SSE4.1 `floor` is one rounding instruction; without, a libm call, so the 2^52 trick
+    // (the same value: both are exact).
+    let f = if cfg!(target_feature = "sse4.1") {
+        g.floor()
+    } else {
+        floor_by_rounding(g)
+    };
     let f = if f < max { f } else { max };
     (
         (f + TWO_52).to_bits().wrapping_sub(TWO_52.to_bits()) as usize,
         f,
     )
+}
+
+/// `⌊g⌋` for `0 ≤ g < 2^52`: `g` rounded to an integer by adding and subtracting 2^52, less one
+/// where that rounded up.
+#[inline(always)]
+fn floor_by_rounding(g: f64) -> f64 {
+    let r = (g + TWO_52) - TWO_52;
+    if r > g {
+        r - 1.0
+    } else {
+        r
+    }
 }
 
 impl Grid {
@@ -330,6 +367,28 @@ mod tests {
             g.locate(f64::INFINITY, f64::NEG_INFINITY),
             (0, 999, 1.0, 0.0)
         );
+    }
+
+    #[test]
+    fn the_rounding_floor_equals_floor_so_both_builds_locate_alike() {
+        // the portable build floors by rounding, the x86-64-v3 build by `f64::floor`
+        let mut g = 0.0f64;
+        for k in 0..200_000u64 {
+            g = (g * 1.618_033_988_749 + 0.377) % 4096.0;
+            for v in [
+                g,
+                g.floor(),
+                k as f64,
+                f64::from_bits(g.floor().to_bits().wrapping_sub(1)),
+            ] {
+                let v = v.max(0.0);
+                assert_eq!(floor_by_rounding(v).to_bits(), v.floor().to_bits(), "{v}");
+            }
+        }
+        let top = (1u64 << 31) as f64;
+        for v in [0.0, 0.5, 1.0 - f64::EPSILON / 2.0, top - 0.5, top - 1.0] {
+            assert_eq!(floor_by_rounding(v), v.floor(), "{v}");
+        }
     }
 
     #[test]
