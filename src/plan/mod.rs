@@ -3,8 +3,9 @@
 //!
 //! (a) **route seeding** ([`route`], [`stages`]): a lattice A* finds a free corridor, then up to three
 //!     alternatives that may not use the corridors found before (other ways round the peaks, kept
-//!     when at most 1.3 × the first route's length); fitted to control points they seed a fifth of the
-//!     initial population, round robin (each route once exactly, the rest jittered);
+//!     when at most 1.3 × the first route's length); fitted to control points (the polygon on the
+//!     corridor, and after one that fails verification the fit whose curve passes through it) they
+//!     seed a fifth of the initial population, round robin (each once exactly, the rest jittered);
 //! (b) **the chosen algorithm** with its budget, through the one driver loop ([`crate::optim::run`]);
 //! (c) **polish** ([`polish`]): Nelder–Mead on the cost with a clearance margin that covers the fast
 //!     field's error, a short trial from the optimizer's best and from every route, then a long run
@@ -338,16 +339,14 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     if cfg.stages.route_seed && !walled {
         let t = Instant::now();
         let routes = stages::route_seeds(spec, &problem, err, lv);
-        for (k, x) in routes.iter().enumerate() {
-            let c = candidate(spec, &codec, stages::route_stage(k), x.clone());
+        for c in &routes {
             stages.push(StageReport {
-                stage: stages::route_stage(k).into(),
+                stage: c.stage.into(),
                 length_m: Some(c.length),
                 feasible: Some(c.verification.feasible),
                 evaluations: 0,
                 elapsed_ms: ms(t),
             });
-            candidates.push(c);
         }
         if routes.is_empty() {
             stages.push(StageReport {
@@ -358,7 +357,9 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
                 elapsed_ms: ms(t),
             });
         }
-        initial = stages::seed_population(&routes, cfg.population, cfg.seed, problem.bounds());
+        let xs: Vec<Vec<f64>> = routes.iter().map(|c| c.x.clone()).collect();
+        initial = stages::seed_population(&xs, cfg.population, cfg.seed, problem.bounds());
+        candidates.extend(routes);
     }
 
     // (a') the warm start, first in the population and a polish start

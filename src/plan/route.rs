@@ -7,9 +7,11 @@
 //! clearance on the fast field; edges are checked lazily when a node is expanded, by sampling the
 //! segment every quarter cell. Start and goal connect to the lattice through checked segments.
 
+mod fit;
 mod free;
 mod search;
 
+pub use fit::interpolating;
 pub use free::{FreeSpace, TerrainBound};
 
 use crate::airspace::Airspace;

@@ -77,6 +77,9 @@ pub(super) struct Levers {
     refine_per_dim: usize,
     /// Clearance margins the refined polish tries before its result is repaired.
     refine_tries: usize,
+    /// A route whose control polygon on the corridor fails verification also seeds the fit whose
+    /// curve passes through the corridor ([`route::interpolating`]).
+    through_fit: bool,
 }
 
 /// The pipeline's levers (one set; the measured alternatives are in docs/benchmarks.md).
@@ -93,6 +96,7 @@ pub(super) const LEVERS: Levers = Levers {
     refine: 2,
     refine_per_dim: 30,
     refine_tries: 1,
+    through_fit: true,
 };
 
 pub(super) fn route_stage(k: usize) -> &'static str {
@@ -104,15 +108,13 @@ pub(super) fn route_stage(k: usize) -> &'static str {
 }
 
 /// The lattice route and up to `routes − 1` alternatives (each avoiding the corridors before it,
-/// kept when not much longer than the first), as clamped decision vectors.
-pub(super) fn route_seeds(
+/// kept when not much longer than the first), as polylines.
+fn lattice_routes(
     spec: &PlanSpec,
     problem: &PathProblem,
     err: f64,
     lv: Levers,
-) -> Vec<Vec<f64>> {
-    let codec = *problem.codec();
-    let b = problem.bounds();
+) -> Vec<Vec<[f64; 3]>> {
     let mut polys: Vec<Vec<[f64; 3]>> = Vec::new();
     let mut cache = route::LatticeCache::default();
     for _ in 0..lv.routes.max(1) {
@@ -140,13 +142,36 @@ pub(super) fn route_seeds(
         polys.push(poly);
     }
     polys
-        .iter()
-        .map(|poly| {
-            let mut x = codec.encode(&route::resample(poly, codec.n()));
-            optim::ops::clamp(&mut x, &b.lo, &b.hi);
-            x
-        })
-        .collect()
+}
+
+/// The route seeds, verified: each lattice route's control polygon resampled on the corridor, and
+/// (lever `through_fit`) after one that fails verification the fit whose curve passes through
+/// that corridor (the polygon on the corridor cuts its corners on the inside, into the peak it
+/// bends round; the curve through it overshoots outwards instead). Stage names by position.
+pub(super) fn route_seeds(
+    spec: &PlanSpec,
+    problem: &PathProblem,
+    err: f64,
+    lv: Levers,
+) -> Vec<Candidate> {
+    let codec = *problem.codec();
+    let b = problem.bounds();
+    let seed = |out: &[Candidate], cps: Vec<[f64; 3]>| {
+        let mut x = codec.encode(&cps);
+        optim::ops::clamp(&mut x, &b.lo, &b.hi);
+        candidate(spec, &codec, route_stage(out.len()), x)
+    };
+    let mut out = Vec::new();
+    for poly in lattice_routes(spec, problem, err, lv) {
+        let c = seed(&out, route::resample(&poly, codec.n()));
+        let through = lv.through_fit && !c.verification.feasible;
+        out.push(c);
+        if through {
+            let c = seed(&out, route::interpolating(&poly, codec.n()));
+            out.push(c);
+        }
+    }
+    out
 }
 
 /// A fifth of the population from the routes, round robin: each route once exactly, then jittered
@@ -282,6 +307,16 @@ mod tests {
             .expect("a feasible reference")
     }
 
+    /// The gap of `r` to the reference of scenario `family_seed`, once `r` is shown feasible by its
+    /// flag and by verifying its waypoints again.
+    fn verified_gap(family_seed: u64, spec: &PlanSpec, r: &super::super::PlanResult) -> f64 {
+        assert!(r.feasible, "{:?}", r.verification);
+        let again =
+            crate::verify::verify_path(&spec.terrain, &spec.mission, &spec.airspace, &r.waypoints);
+        assert!(again.feasible, "{again:?}");
+        r.length_m / reference(family_seed) - 1.0
+    }
+
     #[test]
     fn an_alternative_corridor_finds_the_shorter_way_round_on_robust_070() {
         // with the lattice route alone every seed ended 18.6 % above the reference
@@ -312,13 +347,9 @@ mod tests {
     fn the_refined_polish_bends_robust_058_to_within_1_percent_of_its_reference() {
         // with the five control points of the request alone every seed ended 1.9–2.1 % above it
         let (spec, r) = plan_generated(58, 1);
-        assert!(r.feasible, "{:?}", r.verification);
         assert!(r.control_point_count > spec.planner.control_points);
         assert_eq!(r.control_points.len(), r.control_point_count + 2);
-        let again =
-            crate::verify::verify_path(&spec.terrain, &spec.mission, &spec.airspace, &r.waypoints);
-        assert!(again.feasible, "{again:?}");
-        let gap = r.length_m / reference(58) - 1.0;
+        let gap = verified_gap(58, &spec, &r);
         assert!(gap < 0.01, "gap {:+.3} %", gap * 100.0);
     }
 
@@ -342,5 +373,21 @@ mod tests {
         let (a, b) = (plan_generated(70, 2).1, plan_generated(70, 2).1);
         assert_eq!(a.waypoints, b.waypoints);
         assert_eq!(a.chosen, b.chosen);
+    }
+
+    #[test]
+    fn the_fit_through_the_corridor_brings_robust_097_within_1_percent_of_its_reference() {
+        // with the polygon on the corridor alone (infeasible) every seed ended 5.8 % above it
+        let (spec, r) = plan_generated(97, 1);
+        assert_eq!(r.stages[0].feasible, Some(false), "{:?}", r.stages);
+        let gap = verified_gap(97, &spec, &r);
+        assert!(gap < 0.01, "gap {:+.3} %", gap * 100.0);
+    }
+
+    #[test]
+    fn the_same_seed_gives_the_same_path_with_the_fit_through_the_corridor() {
+        let (a, b) = (plan_generated(97, 2).1, plan_generated(97, 2).1);
+        assert_eq!(a.waypoints, b.waypoints);
+        assert_eq!(a.stages.len(), b.stages.len());
     }
 }
