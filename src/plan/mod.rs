@@ -47,8 +47,8 @@ use utoipa::ToSchema;
 /// What one stage did.
 #[derive(Clone, Debug, Serialize, Deserialize, ToSchema)]
 pub struct StageReport {
-    /// `route_seed`, `route_alt` (an alternative corridor of the lattice search), `optimize` or
-    /// `polish`.
+    /// `route_seed`, `route_alt` (an alternative corridor of the lattice search, or a curve fitted
+    /// through a corridor whose first seed failed verification), `optimize` or `polish`.
     pub stage: String,
     /// Length of the stage's path (m), sampled as waypoints.
     pub length_m: Option<f64>,
