@@ -73,7 +73,7 @@ enum Command {
         #[arg(long)]
         references: Option<std::path::PathBuf>,
         /// With `--suite robust`: which halves to measure (or, with `--reference`, to compute).
-        #[arg(long, value_enum, default_value_t = uavplan::bench::robust::Halves::Both)]
+        #[arg(long, value_enum, default_value_t = uavplan::bench::robust::Halves::All)]
         half: uavplan::bench::robust::Halves,
     },
     /// Exit 0 when the service at ADDR answers /livez (for container health checks).

@@ -21,8 +21,9 @@ use std::path::Path;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
-/// Scenarios in the family (seeds `0..FAMILY`; even tuning, odd held out).
-pub const FAMILY: u64 = 100;
+/// Scenarios in the family: seeds `0..FAMILY`; below 100 (`UNSEEN_FROM`) even seeds are tuned on and
+/// odd ones held out, from it on the unseen set ([`Half::Unseen`], 40 scenarios added in session 7).
+pub const FAMILY: u64 = 140;
 /// Iterations of the reference's long runs (20 × the default 200).
 const REFERENCE_ITERATIONS: u64 = 4000;
 
@@ -242,20 +243,26 @@ fn summary_row(md: &mut String, label: &str, rows: &[&Outcome]) {
 /// Which halves `run` evaluates.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Halves {
-    /// Both halves (what docs/benchmarks.md reports).
+    /// The tuning and the held-out halves (seeds below 100).
     Both,
     /// Only the tuning half (what a change is tuned on).
     Tuning,
     /// Only the held-out half.
     HeldOut,
+    /// Only the unseen set (seeds 100–139).
+    Unseen,
+    /// All three (what docs/benchmarks.md reports).
+    All,
 }
 
 impl Halves {
     fn includes(self, h: Half) -> bool {
         match self {
-            Halves::Both => true,
+            Halves::All => true,
+            Halves::Both => h != Half::Unseen,
             Halves::Tuning => h == Half::Tuning,
             Halves::HeldOut => h == Half::HeldOut,
+            Halves::Unseen => h == Half::Unseen,
         }
     }
 }
@@ -317,7 +324,7 @@ pub fn run(path: &Path, seeds: u64, halves: Halves) -> Result<String, String> {
     let mut md = String::new();
     let _ = writeln!(md, "Default pipeline (HMSDBO 30 × 200, route seed + polish), seeds 1–{seeds} per scenario, against the stored reference of each scenario. Gap = verified length / reference − 1 over feasible plans (negative: the plan beat the reference); feasible = proven by the verifier on the exact terrain. Time = whole `plan` call, one core.\n");
     let _ = writeln!(md, "| subset | plans | feasible | median gap | p95 gap | worst gap | median time | p95 time |\n|---|---|---|---|---|---|---|---|");
-    for half in [Half::Tuning, Half::HeldOut] {
+    for half in [Half::Tuning, Half::HeldOut, Half::Unseen] {
         for kind in [None, Some("peaks"), Some("fractal")] {
             let rows: Vec<&Outcome> = out
                 .iter()

@@ -16,24 +16,33 @@ use rand::{Rng as _, SeedableRng};
 pub enum Half {
     /// Even seeds: the levers of the pipeline may be tuned on these.
     Tuning,
-    /// Odd seeds: only ever evaluated.
+    /// Odd seeds below [`UNSEEN_FROM`]: only ever evaluated.
     HeldOut,
+    /// Seeds from [`UNSEEN_FROM`] on: generated after every lever so far was chosen, and never
+    /// looked at before they were evaluated (the held-out half's worst scenario had been).
+    Unseen,
 }
+
+/// The first seed of [`Half::Unseen`].
+pub const UNSEEN_FROM: u64 = 100;
 
 impl Half {
     /// The half of scenario `seed`.
     pub fn of(seed: u64) -> Self {
-        if seed % 2 == 0 {
+        if seed >= UNSEEN_FROM {
+            Half::Unseen
+        } else if seed % 2 == 0 {
             Half::Tuning
         } else {
             Half::HeldOut
         }
     }
-    /// `tuning` or `held-out`.
+    /// `tuning`, `held-out` or `unseen`.
     pub fn name(self) -> &'static str {
         match self {
             Half::Tuning => "tuning",
             Half::HeldOut => "held-out",
+            Half::Unseen => "unseen",
         }
     }
 }
@@ -307,5 +316,8 @@ mod tests {
     fn even_seeds_tune_and_odd_seeds_are_held_out() {
         assert_eq!(Half::of(4), Half::Tuning);
         assert_eq!(Half::of(5), Half::HeldOut);
+        assert_eq!(Half::of(UNSEEN_FROM - 1), Half::HeldOut);
+        assert_eq!(Half::of(UNSEEN_FROM), Half::Unseen);
+        assert_eq!(Half::of(UNSEEN_FROM + 1), Half::Unseen);
     }
 }
