@@ -15,6 +15,7 @@ use crate::terrain::Terrain;
 use crate::verify::{verify_banded, Band, Verification};
 use serde_json::{json, Value};
 
+mod crossings;
 pub mod mission;
 mod offset;
 pub mod scene;

@@ -52,6 +52,21 @@ pub fn outline(z: &Zone) -> Vec<P2> {
     }
 }
 
+/// A comb, counter-clockwise: `teeth` teeth 10 m tall and `pitch / 2` wide, `pitch` apart, on a 2 m
+/// base; `4 · teeth` vertices. Its buffered outline is the offset's hard case (benchmarks, tests).
+pub fn comb(teeth: usize, pitch: f64) -> Vec<P2> {
+    let (w, base, top) = (pitch * (teeth as f64 - 0.5), 2.0, 12.0);
+    let mut v = vec![[0.0, 0.0], [w, 0.0]];
+    for k in (0..teeth).rev() {
+        let x = pitch * k as f64;
+        v.extend([[x + pitch / 2.0, top], [x, top]]);
+        if k > 0 {
+            v.extend([[x, base], [x - pitch / 2.0, base]]);
+        }
+    }
+    v
+}
+
 /// True when QGroundControl's fence column over `z` cannot contradict `path`: the zone spans every
 /// height of the box `[0, top]`, or the path never enters its widened horizontal shape.
 pub fn fits_the_fence(z: &Zone, top: f64, path: &[P3]) -> bool {
@@ -214,6 +229,38 @@ mod tests {
             }
         }
         assert!(probes > 10_000);
+    }
+
+    #[test]
+    fn a_pocket_closed_where_two_round_corners_just_touch_is_filled_by_a_simple_outline() {
+        // a C whose upper arm hooks down: the lower arm's tip (20, 3) and the hook's corner
+        // (20 + 2√2, 3 + 2√2) are 2b apart, so their round corners touch at one point
+        let q = 20.0 + 2.0 * 2f64.sqrt();
+        let hook = vec![
+            [0.0, 0.0],
+            [20.0, 0.0],
+            [20.0, 3.0],
+            [3.0, 3.0],
+            [3.0, 17.0],
+            [q, 17.0],
+            [q, q - 17.0],
+            [26.0, q - 17.0],
+            [26.0, 20.0],
+            [0.0, 20.0],
+        ];
+        let z = zone(
+            Shape::Polygon { vertices: hook },
+            2.0,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+        );
+        let ring = outline(&z);
+        assert!(simple(&ring), "the outline touches itself: {ring:?}");
+        assert!(inside_ring(&ring, [10.0, 10.0]), "the pocket is not filled");
+        let touch = [20.0 + 2f64.sqrt(), 3.0 + 2f64.sqrt()];
+        assert!(ring
+            .iter()
+            .any(|p| (p[0] - touch[0]).abs() < 1e-9 && (p[1] - touch[1]).abs() < 1e-9));
     }
 
     #[test]

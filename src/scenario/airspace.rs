@@ -17,6 +17,10 @@ use utoipa::ToSchema;
 pub const MAX_ZONES: usize = 500;
 /// Most vertices of one polygon.
 pub const MAX_VERTICES: usize = 2000;
+/// Most polygon vertices in one request, all zones together: bounds the work of the `.plan` fence,
+/// whose outline of a polygon costs up to its vertex count squared where the buffer is wider than
+/// many of its notches at once (docs/benchmarks.md, "Fence offset scaling").
+pub const MAX_TOTAL_VERTICES: usize = 20_000;
 /// Largest |coordinate| of a local zone point and largest buffer (m).
 const FAR_M: f64 = 1e7;
 
@@ -175,6 +179,23 @@ impl AirspaceDto {
                 format!(
                     "{} zones exceed the limit of {MAX_ZONES} (no_fly and GeoJSON features together)",
                     out.airspace.zones.len()
+                ),
+            );
+        }
+        let vertices: usize = out
+            .airspace
+            .zones
+            .iter()
+            .map(|z| match &z.shape {
+                Shape::Polygon { vertices } => vertices.len(),
+                Shape::Disc { .. } => 0,
+            })
+            .sum();
+        if vertices > MAX_TOTAL_VERTICES {
+            errs.limit(
+                "#/airspace/no_fly",
+                format!(
+                    "{vertices} polygon vertices exceed the limit of {MAX_TOTAL_VERTICES} per request (no_fly and GeoJSON polygons together)"
                 ),
             );
         }

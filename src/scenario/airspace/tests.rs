@@ -229,3 +229,33 @@ fn bad_geojson_names_the_feature_and_the_coordinate() {
         ]
     );
 }
+
+#[test]
+fn polygon_vertices_beyond_the_request_budget_are_refused_naming_the_limit() {
+    use crate::scenario::airspace::{MAX_TOTAL_VERTICES, MAX_VERTICES};
+    // regular polygons of the most vertices each, one more of them than the budget holds
+    let ring: Vec<[f64; 2]> = (0..MAX_VERTICES)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / MAX_VERTICES as f64;
+            [50.0 + 5.0 * a.cos(), 40.0 + 5.0 * a.sin()]
+        })
+        .collect();
+    let zones = |n: usize| -> Vec<Value> {
+        (0..n)
+            .map(|_| json!({"kind": "polygon", "vertices": ring}))
+            .collect()
+    };
+    let fits = MAX_TOTAL_VERTICES / MAX_VERTICES;
+    let spec = s1_with(json!({"buffer_m": 1, "no_fly": zones(fits)}))
+        .into_spec(&Limits::default())
+        .expect("as many vertices as the budget holds");
+    assert_eq!(spec.airspace.zones.len(), fits);
+    let r = rejection(json!({"buffer_m": 1, "no_fly": zones(fits + 1)}));
+    assert_eq!(pointers(&r), vec!["#/airspace/no_fly"]);
+    assert!(r.limit_exceeded);
+    let want = format!(
+        "{} polygon vertices exceed the limit of {MAX_TOTAL_VERTICES}",
+        (fits + 1) * MAX_VERTICES
+    );
+    assert!(r.errors[0].detail.contains(&want), "{}", r.errors[0].detail);
+}

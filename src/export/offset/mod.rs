@@ -10,10 +10,12 @@
 //! boundary, traced through every crossing, is the simple ring returned. A hole the buffer encloses
 //! (the inside of a C whose mouth it closes) is filled.
 
+use super::crossings::Grid;
 use super::zones::DISC_VERTICES;
 use crate::airspace::P2;
 use std::collections::HashMap;
 use std::f64::consts::TAU;
+use std::hash::{BuildHasherDefault, Hasher};
 
 /// The outward unit normal of the counter-clockwise edge `a → b`.
 fn normal(a: P2, b: P2) -> P2 {
@@ -91,46 +93,36 @@ fn splits(p: P2, r: P2, q: P2, s: P2, eps: f64, out: &mut Vec<f64>) {
 }
 
 /// The planar graph of the closed polyline `ring` split at every crossing: nodes (merged within a
-/// tolerance of the ring's size) and, per node, its neighbours.
-fn arrangement(ring: &[P2]) -> (Vec<P2>, Vec<Vec<usize>>) {
+/// tolerance of the ring's size), per node its neighbours, and how many segment pairs were tested.
+/// Only pairs that share a cell of a [`Grid`] are tested: the others cannot meet.
+fn arrangement(ring: &[P2]) -> (Vec<P2>, Vec<Vec<usize>>, usize) {
     let n = ring.len();
-    let seg = |i: usize| (ring[i], sub(ring[(i + 1) % n], ring[i]));
+    let segs: Vec<(P2, P2)> = (0..n).map(|i| (ring[i], ring[(i + 1) % n])).collect();
     let size = ring
         .iter()
         .fold(0.0f64, |m, p| m.max(p[0].abs()).max(p[1].abs()))
         .max(1.0);
     let tol = 1e-9 * size;
-    let mut nodes: Vec<P2> = Vec::new();
-    // nodes by cell of side `tol`: a node within `tol` per coordinate lies in one of the nine cells
-    // around a point, so the first such node is found without scanning them all
-    let mut cells: HashMap<(i64, i64), Vec<usize>> = HashMap::new();
-    let cell = |x: P2| ((x[0] / tol).floor() as i64, (x[1] / tol).floor() as i64);
-    let mut node = |x: P2| {
-        let (cx, cy) = cell(x);
-        let near = |m: &P2| (m[0] - x[0]).abs() <= tol && (m[1] - x[1]).abs() <= tol;
-        let found = (cx - 1..=cx + 1)
-            .flat_map(|i| (cy - 1..=cy + 1).map(move |j| (i, j)))
-            .filter_map(|k| cells.get(&k))
-            .flat_map(|ids| ids.iter().copied().filter(|&id| near(&nodes[id])))
-            .min();
-        found.unwrap_or_else(|| {
-            nodes.push(x);
-            cells.entry((cx, cy)).or_default().push(nodes.len() - 1);
-            nodes.len() - 1
-        })
-    };
-    let mut edges: Vec<(usize, usize)> = Vec::new();
-    for i in 0..n {
-        let (p, r) = seg(i);
+    let longest = segs
+        .iter()
+        .fold(0.0f64, |m, &(a, b)| m.max((b[0] - a[0]).hypot(b[1] - a[1])));
+    // `splits` accepts a crossing up to 1e-9 of either segment's length beyond its end
+    let grid = Grid::new(&segs, 4e-9 * longest + tol);
+    let mut node = node_map(tol);
+    let (mut edges, mut near, mut tests) = (Vec::new(), Vec::new(), 0);
+    for (i, &(p, end)) in segs.iter().enumerate() {
+        let r = sub(end, p);
         let mut ts = vec![0.0, 1.0];
-        for j in (0..n).filter(|&j| j != i) {
-            let (q, s) = seg(j);
-            splits(p, r, q, s, 1e-9, &mut ts);
+        grid.near(i, &mut near);
+        tests += near.len();
+        for &j in &near {
+            let (q, e) = segs[j];
+            splits(p, r, q, sub(e, q), 1e-9, &mut ts);
         }
         ts.sort_by(f64::total_cmp);
         let ids: Vec<usize> = ts
             .iter()
-            .map(|&t| node([p[0] + t * r[0], p[1] + t * r[1]]))
+            .map(|&t| node.node([p[0] + t * r[0], p[1] + t * r[1]]))
             .collect();
         edges.extend(
             ids.windows(2)
@@ -138,6 +130,7 @@ fn arrangement(ring: &[P2]) -> (Vec<P2>, Vec<Vec<usize>>) {
                 .map(|w| (w[0], w[1])),
         );
     }
+    let nodes = node.nodes();
     let mut adj = vec![Vec::new(); nodes.len()];
     for (a, b) in edges {
         if !adj[a].contains(&b) {
@@ -145,14 +138,89 @@ fn arrangement(ring: &[P2]) -> (Vec<P2>, Vec<Vec<usize>>) {
             adj[b].push(a);
         }
     }
-    (nodes, adj)
+    (nodes, adj, tests)
+}
+
+/// Nodes merged within `tol` per coordinate: a point's node is the first one so near, else a new one.
+struct NodeMap {
+    tol: f64,
+    nodes: Vec<P2>,
+    // nodes by cell of side `2 tol`: a node within `tol` per coordinate lies in one of the four
+    // cells nearest to a point, so the first such node is found without scanning them all
+    cells: HashMap<(i64, i64), Vec<usize>, BuildHasherDefault<CellHash>>,
+}
+
+/// A multiplicative hash of a cell's two coordinates (the standard SipHash costs more than the rest
+/// of a lookup).
+#[derive(Default)]
+struct CellHash(u64);
+
+impl Hasher for CellHash {
+    fn write(&mut self, bytes: &[u8]) {
+        bytes.iter().for_each(|&b| self.write_u64(b as u64));
+    }
+    fn write_i64(&mut self, v: i64) {
+        self.write_u64(v as u64);
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(26) ^ v).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    }
+    fn finish(&self) -> u64 {
+        self.0 ^ (self.0 >> 29)
+    }
+}
+
+fn node_map(tol: f64) -> NodeMap {
+    NodeMap {
+        tol,
+        nodes: Vec::new(),
+        cells: HashMap::default(),
+    }
+}
+
+impl NodeMap {
+    fn node(&mut self, x: P2) -> usize {
+        let tol = self.tol;
+        let side = 2.0 * tol;
+        let (fx, fy) = (x[0] / side, x[1] / side);
+        let (cx, cy) = (fx.floor() as i64, fy.floor() as i64);
+        // the neighbouring column (row) on the side of the cell's half the point is in
+        let (nx, ny) = (
+            cx + if fx - fx.floor() < 0.5 { -1 } else { 1 },
+            cy + if fy - fy.floor() < 0.5 { -1 } else { 1 },
+        );
+        let near = |m: &P2| (m[0] - x[0]).abs() <= tol && (m[1] - x[1]).abs() <= tol;
+        let found = [(cx, cy), (nx, cy), (cx, ny), (nx, ny)]
+            .iter()
+            .filter_map(|k| self.cells.get(k))
+            .flat_map(|ids| ids.iter().copied().filter(|&id| near(&self.nodes[id])))
+            .min();
+        found.unwrap_or_else(|| {
+            self.nodes.push(x);
+            self.cells
+                .entry((cx, cy))
+                .or_default()
+                .push(self.nodes.len() - 1);
+            self.nodes.len() - 1
+        })
+    }
+
+    fn nodes(self) -> Vec<P2> {
+        self.nodes
+    }
 }
 
 /// The outer boundary of the closed polyline `ring`, counter-clockwise: from its lowest node, at
 /// every node the edge first met turning counter-clockwise from the way back (the outside kept on
 /// the right).
 fn outer_boundary(ring: &[P2]) -> Vec<P2> {
-    let (nodes, adj) = arrangement(ring);
+    let (nodes, adj, _) = arrangement(ring);
+    trace(&nodes, &adj)
+}
+
+/// The outer boundary of the planar graph of `nodes` and their neighbours `adj` (see
+/// [`outer_boundary`]).
+fn trace(nodes: &[P2], adj: &[Vec<usize>]) -> Vec<P2> {
     let Some(start) = (0..nodes.len()).min_by(|&a, &b| {
         (nodes[a][1], nodes[a][0])
             .partial_cmp(&(nodes[b][1], nodes[b][0]))
@@ -194,60 +262,6 @@ fn outer_boundary(ring: &[P2]) -> Vec<P2> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn two_crossing_loops_trace_to_their_outer_boundary() {
-        // a bow tie: the outer boundary is the two triangles joined at the crossing, 6 vertices
-        let ring = [[0.0, 0.0], [2.0, 2.0], [2.0, 0.0], [0.0, 2.0]];
-        let b = outer_boundary(&ring);
-        assert_eq!(b.len(), 6, "{b:?}");
-        assert_eq!(b.iter().filter(|p| **p == [1.0, 1.0]).count(), 2, "{b:?}");
-        // a square with a tail folded back inside: the tail is interior
-        let ring = [
-            [0.0, 0.0],
-            [4.0, 0.0],
-            [4.0, 4.0],
-            [2.0, 4.0],
-            [2.0, 2.0],
-            [2.0, 4.0],
-            [0.0, 4.0],
-        ];
-        let b = outer_boundary(&ring);
-        assert!(!b.contains(&[2.0, 2.0]), "{b:?}");
-        assert_eq!(crate::coverage::polygon::signed_area2(&b), 32.0);
-    }
-
-    #[test]
-    fn a_hole_the_buffer_closes_off_is_filled() {
-        // a C (a 20 m square ring 3 m thick, its mouth 2 m wide on the right), buffered by 2 m: the
-        // mouth closes, the 14 m pocket inside stays free of the buffer but is inside the outline
-        let c = [
-            [0.0, 0.0],
-            [20.0, 0.0],
-            [20.0, 9.0],
-            [17.0, 9.0],
-            [17.0, 3.0],
-            [3.0, 3.0],
-            [3.0, 17.0],
-            [17.0, 17.0],
-            [17.0, 11.0],
-            [20.0, 11.0],
-            [20.0, 20.0],
-            [0.0, 20.0],
-        ];
-        let ring = offset(&c, 2.0);
-        assert!(crate::coverage::polygon::inside_ring(&ring, [10.0, 10.0]));
-        assert!(!ring
-            .iter()
-            .any(|p| p[0] > 3.0 && p[0] < 17.0 && p[1] > 3.0 && p[1] < 17.0));
-        let area = crate::coverage::polygon::signed_area2(&ring) / 2.0;
-        // the 24 m square with round corners, less the dip where the arcs round the mouth's two
-        // tips meet (at x = 20 + √3)
-        let pi = std::f64::consts::PI;
-        let dip = 2.0 * (2.0 - (3f64.sqrt() / 2.0 + pi / 3.0));
-        let exact = 24.0 * 24.0 - (4.0 - pi) * 4.0 - dip;
-        assert!((area - exact).abs() < 0.05, "{area} vs {exact}");
-    }
-}
+mod reference;
+#[cfg(test)]
+mod tests;
