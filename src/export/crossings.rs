@@ -11,6 +11,7 @@ pub struct Grid {
     start: Vec<usize>,
     ids: Vec<usize>,
     cells_of: Vec<Vec<usize>>,
+    frame: Frame,
 }
 
 struct Frame {
@@ -109,7 +110,16 @@ impl Grid {
             start: count,
             ids,
             cells_of,
+            frame,
         }
+    }
+
+    /// The segments entered in the cell of the point `p` (every segment within the margin of `p`
+    /// among them).
+    pub fn at(&self, p: P2) -> &[usize] {
+        let f = &self.frame;
+        let c = f.index(p[1], f.origin[1], f.ny) * f.nx + f.index(p[0], f.origin[0], f.nx);
+        &self.ids[self.start[c]..self.start[c + 1]]
     }
 
     /// The segments other than `i` that share a cell with it, ascending, each once.

@@ -9,6 +9,10 @@
 //! buffer is wider than a notch or a thin part of the polygon the raw ring crosses itself; its outer
 //! boundary, traced through every crossing, is the simple ring returned. A hole the buffer encloses
 //! (the inside of a C whose mouth it closes) is filled.
+//!
+//! Cost: raw segments that lie deep inside the widened shape are left out first ([`inside`]), and
+//! of the rest only pairs that share a cell of a grid are tested for crossings
+//! ([`super::crossings`]); the outline is the same as testing every pair of the whole raw ring.
 
 use super::crossings::Grid;
 use super::zones::DISC_VERTICES;
@@ -26,7 +30,44 @@ fn normal(a: P2, b: P2) -> P2 {
 
 /// The counter-clockwise ring `v` offset outwards by `b > 0`, simple and counter-clockwise.
 pub fn offset(v: &[P2], b: f64) -> Vec<P2> {
-    outer_boundary(&raw_offset(v, b))
+    let raw = raw_offset(v, b);
+    let (nodes, adj, _) = arrangement(&raw, &inside(&raw, v, b));
+    trace(&nodes, &adj)
+}
+
+/// Distance from `p` to the segment `a → b`.
+fn to_segment(p: P2, a: P2, b: P2) -> f64 {
+    let (ab, ap) = (sub(b, a), sub(p, a));
+    let t = ((ap[0] * ab[0] + ap[1] * ab[1]) / (ab[0] * ab[0] + ab[1] * ab[1]).max(1e-300))
+        .clamp(0.0, 1.0);
+    (ap[0] - t * ab[0]).hypot(ap[1] - t * ab[1])
+}
+
+/// Per segment of the raw ring of `v` offset by `b`, true when it lies deep inside the widened
+/// shape: both its ends nearer than `b · cos(π / DISC_VERTICES)` (the chords' depth, less a
+/// margin) to one edge of `v`, so all of it is (the distance to a segment is convex). Every point
+/// that near `v` is wound around by the raw ring with room to spare, so such a segment is not on the
+/// outer boundary, and neither is any crossing on it: the arrangement leaves it out.
+fn inside(raw: &[P2], v: &[P2], b: f64) -> Vec<bool> {
+    let (n, m) = (v.len(), raw.len());
+    let size = v
+        .iter()
+        .fold(0.0f64, |s, p| s.max(p[0].abs()).max(p[1].abs()));
+    let r = b * (std::f64::consts::PI / DISC_VERTICES as f64).cos() - 1e-6 * (b + size);
+    if r <= 0.0 {
+        return vec![false; m];
+    }
+    let edges: Vec<(P2, P2)> = (0..n).map(|i| (v[i], v[(i + 1) % n])).collect();
+    let grid = Grid::new(&edges, r);
+    (0..m)
+        .map(|i| {
+            let (a, c) = (raw[i], raw[(i + 1) % m]);
+            grid.at(a).iter().any(|&e| {
+                let (p, q) = edges[e];
+                to_segment(a, p, q) < r && to_segment(c, p, q) < r
+            })
+        })
+        .collect()
 }
 
 /// The raw offset ring of the counter-clockwise ring `v` (see the module doc); it may cross itself.
@@ -95,9 +136,12 @@ fn splits(p: P2, r: P2, q: P2, s: P2, eps: f64, out: &mut Vec<f64>) {
 /// The planar graph of the closed polyline `ring` split at every crossing: nodes (merged within a
 /// tolerance of the ring's size), per node its neighbours, and how many segment pairs were tested.
 /// Only pairs that share a cell of a [`Grid`] are tested: the others cannot meet.
-fn arrangement(ring: &[P2]) -> (Vec<P2>, Vec<Vec<usize>>, usize) {
+fn arrangement(ring: &[P2], skip: &[bool]) -> (Vec<P2>, Vec<Vec<usize>>, usize) {
     let n = ring.len();
-    let segs: Vec<(P2, P2)> = (0..n).map(|i| (ring[i], ring[(i + 1) % n])).collect();
+    let segs: Vec<(P2, P2)> = (0..n)
+        .filter(|&i| !skip.get(i).copied().unwrap_or(false))
+        .map(|i| (ring[i], ring[(i + 1) % n]))
+        .collect();
     let size = ring
         .iter()
         .fold(0.0f64, |m, p| m.max(p[0].abs()).max(p[1].abs()))
@@ -213,13 +257,15 @@ impl NodeMap {
 /// The outer boundary of the closed polyline `ring`, counter-clockwise: from its lowest node, at
 /// every node the edge first met turning counter-clockwise from the way back (the outside kept on
 /// the right).
+#[cfg(test)]
 fn outer_boundary(ring: &[P2]) -> Vec<P2> {
-    let (nodes, adj, _) = arrangement(ring);
+    let (nodes, adj, _) = arrangement(ring, &[]);
     trace(&nodes, &adj)
 }
 
-/// The outer boundary of the planar graph of `nodes` and their neighbours `adj` (see
-/// [`outer_boundary`]).
+/// The outer boundary of the planar graph of `nodes` and their neighbours `adj`, counter-clockwise:
+/// from its lowest node, at every node the edge first met turning counter-clockwise from the way
+/// back (the outside kept on the right).
 fn trace(nodes: &[P2], adj: &[Vec<usize>]) -> Vec<P2> {
     let Some(start) = (0..nodes.len()).min_by(|&a, &b| {
         (nodes[a][1], nodes[a][0])

@@ -87,19 +87,26 @@ fn the_grid_arrangement_traces_the_same_outline_as_testing_every_pair() {
         (comb(20, 0.3), 4.0),
         (comb(12, 2.0), 0.5),
     ]);
-    let mut crossed = 0;
+    let (mut crossed, mut skipped) = (0, 0);
     for (v, b) in &rings {
         let raw = raw_offset(v, *b);
-        let (nodes, adj, _) = arrangement(&raw);
         let (ref_nodes, ref_adj, _) = reference::arrangement(&raw);
-        crossed += usize::from(nodes.len() > raw.len());
+        let want = trace(&ref_nodes, &ref_adj);
+        // every segment, then without those deep inside
+        let (nodes, adj, _) = arrangement(&raw, &[]);
+        assert_eq!(nodes, ref_nodes);
+        assert_eq!(trace(&nodes, &adj), want, "{v:?} by {b}");
+        let skip = inside(&raw, v, *b);
+        let (nodes, adj, _) = arrangement(&raw, &skip);
         assert_eq!(
             trace(&nodes, &adj),
-            trace(&ref_nodes, &ref_adj),
-            "{v:?} by {b}"
+            want,
+            "{v:?} by {b}, deep segments left out"
         );
-        assert_eq!(nodes, ref_nodes);
+        crossed += usize::from(ref_nodes.len() > raw.len());
+        skipped += skip.iter().filter(|&&s| s).count();
     }
+    assert!(skipped > 1000, "only {skipped} segments left out");
     assert!(crossed > 20, "only {crossed} raw rings crossed themselves");
 }
 
@@ -108,11 +115,38 @@ fn a_2000_vertex_comb_tests_a_few_dozen_pairs_per_segment_not_all() {
     // 500 teeth 1 m wide and 1 m apart, a 30 m buffer: every tooth's offset crosses its 30
     // neighbours' on each side; all pairs would be 20 028² ≈ 4·10⁸ tests
     let raw = raw_offset(&comb(500, 2.0), 30.0);
-    let (nodes, _, tests) = arrangement(&raw);
+    let (nodes, _, tests) = arrangement(&raw, &[]);
     assert!(nodes.len() > 2 * raw.len(), "{} nodes", nodes.len());
     assert!(
         tests <= 40 * raw.len(),
         "{tests} pair tests for {} segments",
         raw.len()
     );
+}
+
+#[test]
+fn segments_deep_inside_a_dense_comb_are_left_out_of_its_arrangement() {
+    // 500 teeth 2 cm wide within 20 m under a 30 m buffer: every tooth's offset crosses every
+    // other's, but nearly all of them lie deep inside the widened comb
+    let (v, b) = (comb(500, 0.04), 30.0);
+    let raw = raw_offset(&v, b);
+    let skip = inside(&raw, &v, b);
+    let (_, _, tests) = arrangement(&raw, &skip);
+    let kept = skip.iter().filter(|&&s| !s).count();
+    assert!(
+        kept * 10 < raw.len(),
+        "{kept} of {} segments kept",
+        raw.len()
+    );
+    assert!(
+        tests <= 40 * raw.len(),
+        "{tests} pair tests for {} segments",
+        raw.len()
+    );
+    // and what is left traces the same outline as every segment (a smaller comb, 5 cm teeth)
+    let (v, b) = (comb(200, 0.1), 30.0);
+    let raw = raw_offset(&v, b);
+    let (nodes, adj, _) = arrangement(&raw, &inside(&raw, &v, b));
+    let (all_nodes, all_adj, _) = arrangement(&raw, &[]);
+    assert_eq!(trace(&nodes, &adj), trace(&all_nodes, &all_adj));
 }
