@@ -4,11 +4,21 @@
 //! `cargo run --release --example fence_offset -- TEETH [PITCH_M] [BUFFER_M] [REPEAT]`: a comb of
 //! TEETH teeth (4 · TEETH vertices), each PITCH_M / 2 wide and 10 m tall on a 2 m base, PITCH_M
 //! apart (default 2 m), offset by BUFFER_M (default 30 m), REPEAT times (default 1). Prints the
-//! vertex counts and the wall time per outline.
+//! vertex counts and the wall time per outline. PITCH_M = 0: a regular polygon of 4 · TEETH
+//! vertices and 10 m radius instead (convex: no crossings, every raw segment on the outline).
 
 use std::time::Instant;
 use uavplan::airspace::{Shape, Zone};
 use uavplan::export::zones::{comb, outline};
+
+fn regular(n: usize) -> Vec<[f64; 2]> {
+    (0..n)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / n as f64;
+            [10.0 * a.cos(), 10.0 * a.sin()]
+        })
+        .collect()
+}
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -17,7 +27,11 @@ fn main() {
     let zone = Zone {
         name: None,
         shape: Shape::Polygon {
-            vertices: comb(teeth as usize, pitch),
+            vertices: if pitch > 0.0 {
+                comb(teeth as usize, pitch)
+            } else {
+                regular(4 * teeth as usize)
+            },
         },
         buffer,
         floor: f64::NEG_INFINITY,

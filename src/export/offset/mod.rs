@@ -30,10 +30,14 @@ fn normal(a: P2, b: P2) -> P2 {
 
 /// The counter-clockwise ring `v` offset outwards by `b > 0`, simple and counter-clockwise.
 pub fn offset(v: &[P2], b: f64) -> Vec<P2> {
-    let raw = raw_offset(v, b);
-    let (nodes, adj, _) = arrangement(&raw, &inside(&raw, v, b));
+    let (raw, from) = raw_offset_from(v, b);
+    let (nodes, adj, _) = arrangement(&raw, &inside(&raw, &from, v, b));
     trace(&nodes, &adj)
 }
+
+/// Edges of `v` [`inside`] tries per raw segment, nearest in the ring to the one it came from first:
+/// a bound on its work where none is near enough (a convex polygon under a buffer wider than it).
+const COVER_TRIES: usize = 128;
 
 /// Distance from `p` to the segment `a → b`.
 fn to_segment(p: P2, a: P2, b: P2) -> f64 {
@@ -43,12 +47,14 @@ fn to_segment(p: P2, a: P2, b: P2) -> f64 {
     (ap[0] - t * ab[0]).hypot(ap[1] - t * ab[1])
 }
 
-/// Per segment of the raw ring of `v` offset by `b`, true when it lies deep inside the widened
-/// shape: both its ends nearer than `b · cos(π / DISC_VERTICES)` (the chords' depth, less a
-/// margin) to one edge of `v`, so all of it is (the distance to a segment is convex). Every point
-/// that near `v` is wound around by the raw ring with room to spare, so such a segment is not on the
-/// outer boundary, and neither is any crossing on it: the arrangement leaves it out.
-fn inside(raw: &[P2], v: &[P2], b: f64) -> Vec<bool> {
+/// Per segment of the raw ring of `v` offset by `b` (`from`: each point's vertex of `v`), true when
+/// it lies deep inside the widened shape: both its ends nearer than `b · cos(π / DISC_VERTICES)`
+/// (the chords' depth, less a margin) to one edge of `v`, so all of it is (the distance to a
+/// segment is convex). Every point that near `v` is wound around by the raw ring with room to
+/// spare, so such a segment is not on the outer boundary, and neither is any crossing on it: the
+/// arrangement leaves it out. Of the edges near its start, [`COVER_TRIES`] are tried, those nearest
+/// in the ring to the segment's own vertex first.
+fn inside(raw: &[P2], from: &[usize], v: &[P2], b: f64) -> Vec<bool> {
     let (n, m) = (v.len(), raw.len());
     let size = v
         .iter()
@@ -62,18 +68,45 @@ fn inside(raw: &[P2], v: &[P2], b: f64) -> Vec<bool> {
     (0..m)
         .map(|i| {
             let (a, c) = (raw[i], raw[(i + 1) % m]);
-            grid.at(a).iter().any(|&e| {
-                let (p, q) = edges[e];
-                to_segment(a, p, q) < r && to_segment(c, p, q) < r
-            })
+            covered(a, c, grid.at(a), from[i], &edges, r)
         })
         .collect()
 }
 
+/// True when one of `near` (ascending edge indices), tried outwards from `own`, [`COVER_TRIES`]
+/// at most, has both `a` and `c` nearer than `r`.
+fn covered(a: P2, c: P2, near: &[usize], own: usize, edges: &[(P2, P2)], r: f64) -> bool {
+    let mut lo = near.partition_point(|&e| e < own);
+    let mut hi = lo;
+    for t in 0..COVER_TRIES {
+        let e = if hi < near.len() && (t % 2 == 0 || lo == 0) {
+            hi += 1;
+            near[hi - 1]
+        } else if lo > 0 {
+            lo -= 1;
+            near[lo]
+        } else {
+            return false;
+        };
+        let (p, q) = edges[e];
+        if to_segment(a, p, q) < r && to_segment(c, p, q) < r {
+            return true;
+        }
+    }
+    false
+}
+
 /// The raw offset ring of the counter-clockwise ring `v` (see the module doc); it may cross itself.
+#[cfg(test)]
 fn raw_offset(v: &[P2], b: f64) -> Vec<P2> {
+    raw_offset_from(v, b).0
+}
+
+/// The raw offset ring of `v` and, per point, the vertex of `v` it was built from (the segment from
+/// a point to the next runs round that vertex or along the edge after it).
+fn raw_offset_from(v: &[P2], b: f64) -> (Vec<P2>, Vec<usize>) {
     let n = v.len();
-    let mut out = Vec::with_capacity(n * 4);
+    let (mut out, mut from) = (Vec::with_capacity(n * 4), Vec::with_capacity(n * 4));
     for i in 0..n {
         let (p, c, q) = (v[(i + n - 1) % n], v[i], v[(i + 1) % n]);
         let (n1, n2) = (normal(p, c), normal(c, q));
@@ -98,8 +131,9 @@ fn raw_offset(v: &[P2], b: f64) -> Vec<P2> {
             out.push(at(n1));
             out.push(at(n2));
         }
+        from.resize(out.len(), i);
     }
-    out
+    (out, from)
 }
 
 fn cross(a: P2, b: P2) -> f64 {

@@ -89,14 +89,14 @@ fn the_grid_arrangement_traces_the_same_outline_as_testing_every_pair() {
     ]);
     let (mut crossed, mut skipped) = (0, 0);
     for (v, b) in &rings {
-        let raw = raw_offset(v, *b);
+        let (raw, from) = raw_offset_from(v, *b);
         let (ref_nodes, ref_adj, _) = reference::arrangement(&raw);
         let want = trace(&ref_nodes, &ref_adj);
         // every segment, then without those deep inside
         let (nodes, adj, _) = arrangement(&raw, &[]);
         assert_eq!(nodes, ref_nodes);
         assert_eq!(trace(&nodes, &adj), want, "{v:?} by {b}");
-        let skip = inside(&raw, v, *b);
+        let skip = inside(&raw, &from, v, *b);
         let (nodes, adj, _) = arrangement(&raw, &skip);
         assert_eq!(
             trace(&nodes, &adj),
@@ -129,8 +129,8 @@ fn segments_deep_inside_a_dense_comb_are_left_out_of_its_arrangement() {
     // 500 teeth 2 cm wide within 20 m under a 30 m buffer: every tooth's offset crosses every
     // other's, but nearly all of them lie deep inside the widened comb
     let (v, b) = (comb(500, 0.04), 30.0);
-    let raw = raw_offset(&v, b);
-    let skip = inside(&raw, &v, b);
+    let (raw, from) = raw_offset_from(&v, b);
+    let skip = inside(&raw, &from, &v, b);
     let (_, _, tests) = arrangement(&raw, &skip);
     let kept = skip.iter().filter(|&&s| !s).count();
     assert!(
@@ -145,8 +145,8 @@ fn segments_deep_inside_a_dense_comb_are_left_out_of_its_arrangement() {
     );
     // and what is left traces the same outline as every segment (a smaller comb, 5 cm teeth)
     let (v, b) = (comb(200, 0.1), 30.0);
-    let raw = raw_offset(&v, b);
-    let (nodes, adj, _) = arrangement(&raw, &inside(&raw, &v, b));
+    let (raw, from) = raw_offset_from(&v, b);
+    let (nodes, adj, _) = arrangement(&raw, &inside(&raw, &from, &v, b));
     let (all_nodes, all_adj, _) = arrangement(&raw, &[]);
     assert_eq!(trace(&nodes, &adj), trace(&all_nodes, &all_adj));
 }
