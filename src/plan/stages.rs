@@ -77,9 +77,9 @@ pub(super) struct Levers {
     refine_per_dim: usize,
     /// Clearance margins the refined polish tries before its result is repaired.
     refine_tries: usize,
-    /// A route whose control polygon on the corridor fails verification also seeds the fit whose
-    /// curve passes through the corridor ([`route::interpolating`]).
-    through_fit: bool,
+    /// Up to this many routes whose control polygon on the corridor fails verification (the first
+    /// ones) also seed the fit whose curve passes through the corridor ([`route::interpolating`]).
+    through_fits: usize,
 }
 
 /// The pipeline's levers (one set; the measured alternatives are in docs/benchmarks.md).
@@ -96,7 +96,7 @@ pub(super) const LEVERS: Levers = Levers {
     refine: 2,
     refine_per_dim: 30,
     refine_tries: 1,
-    through_fit: true,
+    through_fits: 1,
 };
 
 pub(super) fn route_stage(k: usize) -> &'static str {
@@ -145,7 +145,7 @@ fn lattice_routes(
 }
 
 /// The route seeds, verified: each lattice route's control polygon resampled on the corridor, and
-/// (lever `through_fit`) after one that fails verification the fit whose curve passes through
+/// (lever `through_fits`) after the first ones that fail verification the fit whose curve passes through
 /// that corridor (the polygon on the corridor cuts its corners on the inside, into the peak it
 /// bends round; the curve through it overshoots outwards instead). Stage names by position.
 pub(super) fn route_seeds(
@@ -161,12 +161,13 @@ pub(super) fn route_seeds(
         optim::ops::clamp(&mut x, &b.lo, &b.hi);
         candidate(spec, &codec, route_stage(out.len()), x)
     };
-    let mut out = Vec::new();
+    let (mut out, mut fits) = (Vec::new(), 0);
     for poly in lattice_routes(spec, problem, err, lv) {
         let c = seed(&out, route::resample(&poly, codec.n()));
-        let through = lv.through_fit && !c.verification.feasible;
+        let through = fits < lv.through_fits && !c.verification.feasible;
         out.push(c);
         if through {
+            fits += 1;
             let c = seed(&out, route::interpolating(&poly, codec.n()));
             out.push(c);
         }
