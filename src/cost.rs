@@ -117,6 +117,8 @@ pub struct PathProblem {
     margin: f64,
     vertical_j: f64,
     airspace: Arc<Airspace>,
+    /// Each zone's [`crate::airspace::Zone::polygon_box`], computed once.
+    zone_boxes: Vec<Option<[f64; 4]>>,
     zone_margin: f64,
     joints: Joints,
     /// The field's [`Grid::height_range`] and the rounding tolerance of the skip test of
@@ -171,6 +173,7 @@ impl PathProblem {
             margin: 0.0,
             vertical_j,
             airspace: Arc::default(),
+            zone_boxes: Vec::new(),
             zone_margin: 0.0,
             joints: Joints::default(),
             segment_slope,
@@ -187,6 +190,7 @@ impl PathProblem {
     /// The same problem keeping out of `airspace`'s zones by `zone_margin` metres (plus the polish
     /// margin) at every sample.
     pub fn with_airspace(mut self, airspace: Arc<Airspace>, zone_margin: f64) -> Self {
+        self.zone_boxes = airspace.zones.iter().map(|z| z.polygon_box()).collect();
         self.airspace = airspace;
         self.zone_margin = zone_margin;
         self
@@ -202,8 +206,8 @@ impl PathProblem {
     fn zone_depth(&self, q: [f64; 3]) -> (u32, f64) {
         let m = self.zone_margin + self.margin;
         let (mut n, mut depth) = (0, 0.0);
-        for z in &self.airspace.zones {
-            let d = z.depth(q, m);
+        for (z, &bbox) in self.airspace.zones.iter().zip(&self.zone_boxes) {
+            let d = z.depth_in_box(q, m, bbox);
             if d > 0.0 {
                 n += 1;
                 depth += d;

@@ -164,19 +164,44 @@ impl Zone {
     /// sample near the zone pays for the distance. Outside, the value is negative but not always
     /// minus the distance.
     pub fn depth(&self, p: [f64; 3], margin: f64) -> f64 {
+        self.depth_in_box(p, margin, self.polygon_box())
+    }
+
+    /// A polygon's vertex box `[min x, max x, min y, max y]` (`None` for a disc), for
+    /// [`Zone::depth_in_box`].
+    pub fn polygon_box(&self) -> Option<[f64; 4]> {
+        let Shape::Polygon { vertices } = &self.shape else {
+            return None;
+        };
+        let mut b = [
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        for v in vertices {
+            b = [
+                b[0].min(v[0]),
+                b[1].max(v[0]),
+                b[2].min(v[1]),
+                b[3].max(v[1]),
+            ];
+        }
+        Some(b)
+    }
+
+    /// [`Zone::depth`] with the polygon's box `bbox` ([`Zone::polygon_box`]) computed once by the
+    /// caller. The same value bit for bit: rounding is monotone, so `min_v (v.x − p.x)` is
+    /// `min_v v.x − p.x` exactly, and likewise for the other three sides.
+    #[inline]
+    pub fn depth_in_box(&self, p: [f64; 3], margin: f64, bbox: Option<[f64; 4]>) -> f64 {
         let vertical = (p[2] - self.floor).min(self.ceiling - p[2]) + margin;
         if vertical <= 0.0 {
             return vertical;
         }
-        if let Shape::Polygon { vertices } = &self.shape {
+        if let Some(b) = bbox {
             // beyond the vertices' box grown by buffer + margin the polygon is farther than that
-            let mut gap = [f64::INFINITY; 4];
-            for v in vertices {
-                gap[0] = gap[0].min(v[0] - p[0]);
-                gap[1] = gap[1].min(p[0] - v[0]);
-                gap[2] = gap[2].min(v[1] - p[1]);
-                gap[3] = gap[3].min(p[1] - v[1]);
-            }
+            let gap = [b[0] - p[0], p[0] - b[1], b[2] - p[1], p[1] - b[3]];
             let out = gap.iter().fold(f64::NEG_INFINITY, |a, &g| a.max(g)) - self.buffer - margin;
             if out > 0.0 {
                 return -out;

@@ -202,8 +202,42 @@ fn point() -> impl Strategy<Value = [f64; 3]> {
     (0.0..100.0f64, 0.0..100.0f64, 0.0..60.0f64).prop_map(|(x, y, z)| [x, y, z])
 }
 
+/// The depth as the cost computed it before the polygon's box was kept: the box gaps taken vertex
+/// by vertex for every point.
+fn depth_by_vertex_gaps(z: &Zone, p: [f64; 3], margin: f64) -> f64 {
+    let vertical = (p[2] - z.floor).min(z.ceiling - p[2]) + margin;
+    if vertical <= 0.0 {
+        return vertical;
+    }
+    if let Shape::Polygon { vertices } = &z.shape {
+        let mut gap = [f64::INFINITY; 4];
+        for v in vertices {
+            gap[0] = gap[0].min(v[0] - p[0]);
+            gap[1] = gap[1].min(p[0] - v[0]);
+            gap[2] = gap[2].min(v[1] - p[1]);
+            gap[3] = gap[3].min(p[1] - v[1]);
+        }
+        let out = gap.iter().fold(f64::NEG_INFINITY, |a, &g| a.max(g)) - z.buffer - margin;
+        if out > 0.0 {
+            return -out;
+        }
+    }
+    (z.depth_xy([p[0], p[1]]) + margin).min(vertical)
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    #[test]
+    fn the_depth_with_the_box_kept_is_the_depth_by_vertex_gaps_bit_for_bit(
+        z in zone(), p in point(), margin in 0.0..5.0f64, far in -300.0..300.0f64
+    ) {
+        for q in [p, [p[0] + far, p[1] - far / 3.0, p[2]], [p[0] * 1e-3, p[1] + far * 1e-7, p[2]]] {
+            let want = depth_by_vertex_gaps(&z, q, margin);
+            prop_assert_eq!(z.depth(q, margin).to_bits(), want.to_bits());
+            prop_assert_eq!(z.depth_in_box(q, margin, z.polygon_box()).to_bits(), want.to_bits());
+        }
+    }
 
     #[test]
     fn the_analytic_check_agrees_with_dense_sampling_wherever_sampling_is_unambiguous(
