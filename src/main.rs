@@ -310,7 +310,7 @@ fn require_cpu_features() {
         eprintln!(
             "error: this uavplan binary was built for x86-64-v3 and this CPU lacks {}; build a \
              portable one with RUSTFLAGS=\"-C target-cpu=x86-64\" cargo build --release --locked \
-             (the same paths, planning about 30 % slower)",
+             (the same paths; planning takes about a third more time)",
             missing.join(", ")
         );
         std::process::exit(1);

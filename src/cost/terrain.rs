@@ -13,8 +13,7 @@ pub(super) struct Skip {
 
 /// Count and total depth of the clearance and ceiling violations of `pts` on `field`, skipping
 /// the lookup of the samples `skip` proves clear (a separate function: its loop then keeps
-/// everything in registers). The samples are located first, all in one loop that runs on several
-/// samples per instruction. Every sample is located first, in one loop that runs on several
+/// everything in registers). Every sample is located first, in one loop that runs on several
 /// samples per instruction.
 #[inline(never)]
 pub(super) fn violations(
