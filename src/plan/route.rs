@@ -153,10 +153,15 @@ pub fn route(
 /// `n` points at equal arc-length fractions `k/(n+1)` along a polyline (its interior).
 pub fn resample(poly: &[[f64; 3]], n: usize) -> Vec<[f64; 3]> {
     let total = polyline_length(poly);
-    let mut out = Vec::with_capacity(n);
+    at_lengths(poly, (1..n + 1).map(|k| total * k as f64 / (n + 1) as f64))
+}
+
+/// The points of `poly` at arc lengths `targets` (non-decreasing; clamped to the polyline), in one
+/// walk along it.
+fn at_lengths(poly: &[[f64; 3]], targets: impl ExactSizeIterator<Item = f64>) -> Vec<[f64; 3]> {
+    let mut out = Vec::with_capacity(targets.len());
     let (mut seg, mut acc) = (0usize, 0.0);
-    for k in 1..=n {
-        let target = total * k as f64 / (n + 1) as f64;
+    for target in targets {
         while seg + 1 < poly.len() - 1 && acc + dist(&poly[seg], &poly[seg + 1]) < target {
             acc += dist(&poly[seg], &poly[seg + 1]);
             seg += 1;

@@ -2,21 +2,13 @@
 //! Greville abscissae, rather than the control polygon on the route (which cuts every corner of the
 //! corridor on the inside, towards the peak it bends round).
 
-use crate::geom::{dist, lerp, polyline_length};
+use crate::geom::polyline_length;
 use crate::path::bspline::{degree_for, eval};
 
-/// Point at arc-length fraction `s ∈ [0, 1]` of `poly`.
-fn at_fraction(poly: &[[f64; 3]], s: f64) -> [f64; 3] {
-    let target = s.clamp(0.0, 1.0) * polyline_length(poly);
-    let mut acc = 0.0;
-    for w in poly.windows(2) {
-        let l = dist(&w[0], &w[1]);
-        if acc + l >= target && l > 0.0 {
-            return lerp(&w[0], &w[1], (target - acc) / l);
-        }
-        acc += l;
-    }
-    poly[poly.len() - 1]
+/// The points of `poly` at arc-length fractions `fractions` (non-decreasing, in `[0, 1]`).
+fn at_fractions(poly: &[[f64; 3]], fractions: &[f64]) -> Vec<[f64; 3]> {
+    let total = polyline_length(poly);
+    super::at_lengths(poly, fractions.iter().map(|s| s.clamp(0.0, 1.0) * total))
 }
 
 /// Greville abscissae of the clamped uniform knot vector of `m` control points (degree `p`).
@@ -35,7 +27,7 @@ fn greville(m: usize, p: usize) -> Vec<f64> {
 pub fn interpolating(poly: &[[f64; 3]], n: usize) -> Vec<[f64; 3]> {
     let m = n + 2;
     let g = greville(m, degree_for(m));
-    let target: Vec<[f64; 3]> = g.iter().map(|&s| at_fraction(poly, s)).collect();
+    let target = at_fractions(poly, &g);
     let mut cps = target.clone();
     cps[0] = poly[0];
     cps[m - 1] = poly[poly.len() - 1];
@@ -53,6 +45,7 @@ pub fn interpolating(poly: &[[f64; 3]], n: usize) -> Vec<[f64; 3]> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geom::dist;
     use crate::plan::route::resample;
 
     /// A route round a corner at (100, 0).
@@ -70,7 +63,7 @@ mod tests {
         let cps = curve(&interpolating(&CORNER, 5));
         let g = greville(7, 3);
         for &u in &g[1..6] {
-            let (c, q) = (eval(&cps, u), at_fraction(&CORNER, u));
+            let (c, q) = (eval(&cps, u), at_fractions(&CORNER, &[u])[0]);
             assert!(dist(&c, &q) < 1e-3, "u {u}: {c:?} vs {q:?}");
         }
     }
