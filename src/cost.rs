@@ -28,8 +28,8 @@ pub use crate::cost_segments::Collision;
 use crate::energy::Vehicle;
 use crate::mission::Mission;
 use crate::optim::{Bounds, Objective};
-use crate::path::bspline::SplineBasis;
-use crate::path::{PathCodec, Polygon, MAX_CONTROL_POINTS};
+use crate::path::bspline::{PowerForm, SplineBasis};
+use crate::path::{PathCodec, MAX_CONTROL_POINTS};
 use crate::terrain::{Extent, Grid, Terrain, TerrainModel};
 use crate::via::Joints;
 use std::sync::Arc;
@@ -248,27 +248,35 @@ impl PathProblem {
         self.basis.samples()
     }
 
-    /// All terms for candidate `x`: the curve is evaluated block by block into a stack buffer, and
-    /// each block is summed term by term (tight loops, little live state).
+    /// All terms for candidate `x`: the curve is evaluated block by block into a buffer (the
+    /// thread's, [`scratch`]), and each block is summed term by term (tight loops, little live state).
     pub fn terms(&self, x: &[f64]) -> CostTerms {
-        let mut buf: Polygon = [[0.0; 3]; MAX_CONTROL_POINTS + 2];
-        let cps = self.codec.decode(x, &mut buf);
+        scratch::with(|buffers| self.terms_in(x, buffers))
+    }
+
+    fn terms_in(&self, x: &[f64], buffers: &mut scratch::Scratch) -> CostTerms {
+        let scratch::Scratch {
+            polygon,
+            block,
+            steps,
+            located,
+        } = buffers;
+        let cps = self.codec.decode(x, polygon);
         let inside = self.bounds.contains(x);
         let mut t = Tally::new(cps[0]);
-        let mut block = [[0.0; BLOCK]; 3];
-        let mut located = terrain::Located::new();
+        let mut form = PowerForm::new();
         let last = self.basis.samples() - 1;
         let mut s = 1;
         while s < last {
             let e = (s + BLOCK).min(last);
-            let [x, y, z] = &mut block;
+            let [x, y, z] = &mut *block;
             let n = e - s;
             self.basis
-                .fill(cps, s, [&mut x[..n], &mut y[..n], &mut z[..n]]);
+                .fill(cps, s, [&mut x[..n], &mut y[..n], &mut z[..n]], &mut form);
             let pts = [&x[..n], &y[..n], &z[..n]];
-            t.path(pts);
+            t.path(pts, steps);
             if self.segment_slope.is_none() {
-                self.terrain_block(pts, &mut t, &mut located);
+                self.terrain_block(pts, &mut t, located);
                 if !self.airspace.is_empty() {
                     self.zone_block(pts, &mut t);
                 }
@@ -281,7 +289,7 @@ impl PathProblem {
             s = e;
         }
         let goal = cps[cps.len() - 1];
-        t.path([&goal[0..1], &goal[1..2], &goal[2..3]]);
+        t.path([&goal[0..1], &goal[1..2], &goal[2..3]], steps);
         if let Some(slope) = self.segment_slope {
             self.segments_charge(cps, slope, &mut t);
         }
@@ -309,7 +317,7 @@ impl PathProblem {
     /// of its tile's nodes ([`crate::terrain::Tiles`]): its lookup is skipped (the tolerance covers
     /// rounding), so the sum is exactly the one of looking up every sample.
     #[inline]
-    fn terrain_block(&self, pts: Samples, t: &mut Tally, located: &mut terrain::Located) {
+    fn terrain_block(&self, pts: Samples, t: &mut Tally, located: &mut terrain::Scratch) {
         let clearance = self.mission.min_clearance_m() + self.margin;
         let ceiling = self.mission.max_agl_m().unwrap_or(f64::INFINITY);
         let [low, high] = self.height_range;
@@ -394,6 +402,7 @@ impl Objective for PathProblem {
     }
 }
 
+mod scratch;
 mod tally;
 mod terrain;
 #[cfg(test)]

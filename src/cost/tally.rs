@@ -17,14 +17,26 @@ pub(super) fn points(pts: Samples<'_>) -> impl Iterator<Item = [f64; 3]> + '_ {
     x.iter().zip(y).zip(z).map(|((&x, &y), &z)| [x, y, z])
 }
 
+/// Scratch of [`Tally::path`]: the length and the rise of each step of a block.
+pub(super) struct Steps {
+    step: [f64; BLOCK],
+    rise: [f64; BLOCK],
+}
+
+impl Steps {
+    pub const fn new() -> Self {
+        Self {
+            step: [0.0; BLOCK],
+            rise: [0.0; BLOCK],
+        }
+    }
+}
+
 /// The running sums of one evaluation.
 pub(super) struct Tally {
     pub length: f64,
     pub climb: f64,
     prev: [f64; 3],
-    /// Scratch of [`Tally::path`]: the length and the rise of each step of a block.
-    step: [f64; BLOCK],
-    rise: [f64; BLOCK],
     pub t_count: u32,
     pub t_depth: f64,
     pub b_count: u32,
@@ -39,8 +51,6 @@ impl Tally {
             length: 0.0,
             climb: 0.0,
             prev: start,
-            step: [0.0; BLOCK],
-            rise: [0.0; BLOCK],
             t_count: 0,
             t_depth: 0.0,
             b_count: 0,
@@ -54,10 +64,10 @@ impl Tally {
     /// first every step's length `√(dx² + dy² + dz²)` and rise `max(dz, 0)` (independent, two
     /// samples per instruction), then their sums in order (the same sums as one step at a time).
     #[inline(never)]
-    pub fn path(&mut self, pts: Samples<'_>) {
+    pub fn path(&mut self, pts: Samples<'_>, steps: &mut Steps) {
         let [x, y, z] = pts;
         let n = x.len();
-        let (step, rise) = (&mut self.step, &mut self.rise);
+        let Steps { step, rise } = steps;
         let p = self.prev;
         (step[0], rise[0]) = step_from(p, [x[0], y[0], z[0]]);
         let m = n - 1;
@@ -67,12 +77,10 @@ impl Tally {
         for i in 0..m {
             (step_rest[i], rise_rest[i]) = step_from([xa[i], ya[i], za[i]], [xb[i], yb[i], zb[i]]);
         }
-        let (mut length, mut climb) = (self.length, self.climb);
-        for (s, r) in step[..n].iter().zip(&rise[..n]) {
-            length += s;
-            climb += r;
-        }
-        (self.length, self.climb) = (length, climb);
+        // two sums, not one loop of both: each then adds from memory (one instruction a step),
+        // where the joint loop packs the pair into a vector first (three)
+        self.length = step[..n].iter().fold(self.length, |sum, s| sum + s);
+        self.climb = rise[..n].iter().fold(self.climb, |sum, r| sum + r);
         self.prev = [x[m], y[m], z[m]];
     }
 }

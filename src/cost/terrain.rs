@@ -1,7 +1,7 @@
 //! The per-sample terrain term's inner loop (`Tc` of [`super::PathProblem::terms`]).
 
 use super::tally::{Samples, BLOCK};
-use crate::terrain::Grid;
+use crate::terrain::{Grid, Located};
 
 /// The skip thresholds of [`violations`]: a sample with `field.0 < z < field.1` is clear of the
 /// whole field; one with `max + tile.0 < z < min + tile.1` (its tile's lowest and highest node)
@@ -22,25 +22,37 @@ pub(super) fn violations(
     clearance: f64,
     ceiling: f64,
     skip: &Skip,
-    located: &mut Located,
+    scratch: &mut Scratch,
 ) -> (u32, f64) {
     let tiles = field.tiles();
     let (mut n, mut depth) = (0u32, 0.0);
     let [xs, ys, zs] = pts;
-    let Located { cells, fractions } = located;
-    field.locate_all(xs, ys, cells, fractions);
-    let (zs, cells, fractions) = (&zs[..xs.len()], &cells[..xs.len()], &fractions[..xs.len()]);
-    for i in 0..xs.len() {
+    let Scratch {
+        nodes,
+        tiles: tile,
+        fx,
+        fy,
+    } = scratch;
+    let located = Located {
+        nodes: &mut nodes[..],
+        tiles: &mut tile[..],
+        fx: &mut fx[..],
+        fy: &mut fy[..],
+    };
+    field.locate_all(tiles, xs, ys, located);
+    let m = xs.len();
+    let (zs, nodes, tile) = (&zs[..m], &nodes[..m], &tile[..m]);
+    let (fx, fy) = (&fx[..m], &fy[..m]);
+    for i in 0..m {
         let z = zs[i];
         if z > skip.field.0 && z < skip.field.1 {
             continue;
         }
-        let ([r, c], [fx, fy]) = (cells[i], fractions[i]);
-        let [low, high] = tiles.range(r, c);
+        let [low, high] = tiles.range_at(tile[i]);
         if z > high + skip.tile.0 && z < low + skip.tile.1 {
             continue;
         }
-        let h = field.interpolate(r, c, fx, fy);
+        let h = field.interpolate_at(nodes[i], fx[i], fy[i]);
         let below = h + clearance - z;
         if below > 0.0 {
             n += 1;
@@ -55,18 +67,21 @@ pub(super) fn violations(
     (n, depth)
 }
 
-/// Scratch of [`violations`]: the cell and the fractions of each sample of a block (one per
-/// evaluation, so it is zeroed once per evaluation, not once per block).
-pub(super) struct Located {
-    cells: [[usize; 2]; BLOCK],
-    fractions: [[f64; 2]; BLOCK],
+/// Scratch of [`violations`]: where each sample of a block lies ([`Located`]).
+pub(super) struct Scratch {
+    nodes: [usize; BLOCK],
+    tiles: [usize; BLOCK],
+    fx: [f64; BLOCK],
+    fy: [f64; BLOCK],
 }
 
-impl Located {
-    pub fn new() -> Self {
+impl Scratch {
+    pub const fn new() -> Self {
         Self {
-            cells: [[0; 2]; BLOCK],
-            fractions: [[0.0; 2]; BLOCK],
+            nodes: [0; BLOCK],
+            tiles: [0; BLOCK],
+            fx: [0.0; BLOCK],
+            fy: [0.0; BLOCK],
         }
     }
 }

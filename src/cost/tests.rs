@@ -113,12 +113,17 @@ fn terrain_looking_up_everything(p: &PathProblem, x: &[f64]) -> (f64, usize, usi
     let tiles = p.field.tiles();
     let (mut count, mut depth, mut by_field, mut by_tile) = (0u32, 0.0, 0, 0);
     let mut block = [[0.0; BLOCK]; 3];
+    let mut form = crate::path::bspline::PowerForm::new();
     let last = p.samples() - 1;
     for s in (1..last).step_by(BLOCK) {
         let len = (s + BLOCK).min(last) - s;
         let [x, y, z] = &mut block;
-        p.basis
-            .fill(cps, s, [&mut x[..len], &mut y[..len], &mut z[..len]]);
+        p.basis.fill(
+            cps,
+            s,
+            [&mut x[..len], &mut y[..len], &mut z[..len]],
+            &mut form,
+        );
         let (mut n, mut d) = (0u32, 0.0);
         for q in tally::points([&x[..len], &y[..len], &z[..len]]) {
             let h = p.field.height(q[0], q[1]);

@@ -92,6 +92,47 @@ pub struct SplineBasis {
     tau: Vec<f64>,
 }
 
+/// One knot span of a curve in power form, as [`SplineBasis::fill`] last converted it: `coef[a]`
+/// is the coefficient of `τ^a` by coordinate (x, y, z and a zero lane, so that the conversion runs
+/// on all coordinates per instruction).
+#[derive(Clone, Debug)]
+pub struct PowerForm {
+    span: usize,
+    coef: [[f64; 4]; 4],
+}
+
+impl PowerForm {
+    /// No span yet (for a new set of control points).
+    pub fn new() -> Self {
+        Self {
+            span: usize::MAX,
+            coef: [[0.0; 4]; 4],
+        }
+    }
+
+    /// Span `index` of the curve of `cps`: each coefficient `Σ_r mono[a][r]·P[first + r]`,
+    /// summed over `r` in order.
+    #[inline(always)]
+    fn of(span: &Span, cps: &[[f64; 3]], index: usize) -> Self {
+        let c = &cps[span.first..span.first + 4];
+        let pad = |q: [f64; 3]| [q[0], q[1], q[2], 0.0];
+        let p = [pad(c[0]), pad(c[1]), pad(c[2]), pad(c[3])];
+        let mut coef = [[0.0; 4]; 4];
+        for (a, row) in coef.iter_mut().zip(&span.mono) {
+            for (k, v) in a.iter_mut().enumerate() {
+                *v = row[0] * p[0][k] + row[1] * p[1][k] + row[2] * p[2][k] + row[3] * p[3][k];
+            }
+        }
+        Self { span: index, coef }
+    }
+}
+
+impl Default for PowerForm {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 /// A knot span in power form: on it the curve is `Σ_k τ^k Σ_r mono[k][r]·P[first + r]`, for the
 /// samples `begin..end`.
 #[derive(Clone, Debug)]
@@ -211,8 +252,16 @@ impl SplineBasis {
     /// values of [`Self::point`] to rounding (≈ 1e-15 relative), by Horner's rule on each span's
     /// power form, which is the cost function's hot path (six multiply-adds per coordinate, no
     /// weight table; one coordinate at a time, so the loop runs on two samples per instruction).
+    /// `form` keeps the last span's power form for the next call with the same `cps` (a span
+    /// straddling two blocks is converted once).
     #[inline(never)]
-    pub fn fill(&self, cps: &[[f64; 3]], from: usize, mut out: [&mut [f64]; 3]) {
+    pub fn fill(
+        &self,
+        cps: &[[f64; 3]],
+        from: usize,
+        mut out: [&mut [f64]; 3],
+        form: &mut PowerForm,
+    ) {
         let to = from + out[0].len();
         if self.p < DEGREE {
             for (i, t) in self.taps[from..to].iter().enumerate() {
@@ -223,18 +272,15 @@ impl SplineBasis {
             }
             return;
         }
-        for span in &self.spans {
+        for (index, span) in self.spans.iter().enumerate() {
             let (b, e) = (span.begin.max(from), span.end.min(to));
             if b >= e {
                 continue;
             }
-            let c = &cps[span.first..span.first + 4];
-            let mut coef = [[0.0; 4]; 3];
-            for (k, coef) in coef.iter_mut().enumerate() {
-                for (a, row) in coef.iter_mut().zip(&span.mono) {
-                    *a = row[0] * c[0][k] + row[1] * c[1][k] + row[2] * c[2][k] + row[3] * c[3][k];
-                }
+            if form.span != index {
+                *form = PowerForm::of(span, cps, index);
             }
+            let coef = form.coef;
             let [xs, ys, zs] = &mut out;
             let (xs, ys, zs) = (
                 &mut xs[b - from..e - from],
@@ -243,12 +289,13 @@ impl SplineBasis {
             );
             let taus = &self.tau[b..e];
             let (ys, zs) = (&mut ys[..taus.len()], &mut zs[..taus.len()]);
-            let horner =
-                |[c0, c1, c2, c3]: [f64; 4], tau: f64| c0 + tau * (c1 + tau * (c2 + tau * c3));
+            let horner = |k: usize, tau: f64| {
+                coef[0][k] + tau * (coef[1][k] + tau * (coef[2][k] + tau * coef[3][k]))
+            };
             for (i, (x, &tau)) in xs.iter_mut().zip(taus).enumerate() {
-                *x = horner(coef[0], tau);
-                ys[i] = horner(coef[1], tau);
-                zs[i] = horner(coef[2], tau);
+                *x = horner(0, tau);
+                ys[i] = horner(1, tau);
+                zs[i] = horner(2, tau);
             }
         }
     }
@@ -422,7 +469,7 @@ mod tests {
             let b = SplineBasis::new(m, 53);
             let mut filled = [[f64::NAN; 40]; 3];
             let [fx, fy, fz] = &mut filled;
-            b.fill(&cps, 7, [fx, fy, fz]);
+            b.fill(&cps, 7, [fx, fy, fz], &mut PowerForm::new());
             for s in 0..53 {
                 let direct = eval(&cps, s as f64 / 52.0);
                 let q = b.point(&cps, s);

@@ -141,6 +141,13 @@ impl Grid {
     /// Cell indices (row, column) and fractions (x, y) of a point, clamped into the grid.
     #[inline(always)]
     pub fn locate(&self, x: f64, y: f64) -> (usize, usize, f64, f64) {
+        let ([gx, gy], [cf, rf]) = self.cell_of(x, y);
+        (index_of(rf), index_of(cf), gx - cf, gy - rf)
+    }
+
+    /// A point's clamped grid coordinates `[gx, gy]` and its cell's column and row as reals.
+    #[inline(always)]
+    fn cell_of(&self, x: f64, y: f64) -> ([f64; 2], [f64; 2]) {
         // `if` rather than f64::max/min: one instruction each, and NaN ends at the lower edge.
         let clamp = |g: f64, max: f64| {
             let g = if g > 0.0 { g } else { 0.0 };
@@ -152,37 +159,56 @@ impl Grid {
         };
         let gx = clamp(x * self.inv_cell, self.gx_max);
         let gy = clamp(y * self.inv_cell, self.gy_max);
-        let (c, cf) = floor_index(gx, self.gx_max - 1.0);
-        let (r, rf) = floor_index(gy, self.gy_max - 1.0);
-        (r, c, gx - cf, gy - rf)
+        let cf = floor_at_most(gx, self.gx_max - 1.0);
+        let rf = floor_at_most(gy, self.gy_max - 1.0);
+        ([gx, gy], [cf, rf])
     }
 }
 
+/// Where [`Grid::locate_all`] writes, per point: the index of its cell's south-west node in
+/// [`Grid::nodes`] (for [`Grid::interpolate_at`]), the index of its tile (for [`Tiles::range_at`])
+/// and its fractions in x and in y. The four slices are at least as long as the points.
+pub struct Located<'a> {
+    /// Flat index of the cell's south-west node.
+    pub nodes: &'a mut [usize],
+    /// Row-major index of the cell's tile.
+    pub tiles: &'a mut [usize],
+    /// Fraction along x within the cell.
+    pub fx: &'a mut [f64],
+    /// Fraction along y within the cell.
+    pub fy: &'a mut [f64],
+}
+
 impl Grid {
-    /// [`Grid::locate`] of every point `(xs[i], ys[i])` into `cells[i] = [row, column]` and
-    /// `fractions[i] = [x, y]`: the same arithmetic, written as one loop over the points so that it
-    /// runs on several points per instruction (the cost function's terrain loop then reads the results).
+    /// [`Grid::locate`] of every point `(xs[i], ys[i])`, as flat node and tile indices: the same
+    /// arithmetic, written as one loop over the points so that it runs on several points per
+    /// instruction. The indices are computed in floating point (whole numbers below 2^52, so
+    /// exact), as vector integer multiplies are missing; the cost function's terrain loop then
+    /// reads them without index arithmetic of its own.
     #[inline(always)]
-    pub fn locate_all(
-        &self,
-        xs: &[f64],
-        ys: &[f64],
-        cells: &mut [[usize; 2]],
-        fractions: &mut [[f64; 2]],
-    ) {
+    pub fn locate_all(&self, tiles: &Tiles, xs: &[f64], ys: &[f64], out: Located<'_>) {
         let n = xs.len();
-        let (ys, cells, fractions) = (&ys[..n], &mut cells[..n], &mut fractions[..n]);
+        let ys = &ys[..n];
+        let (nodes, tile, fx, fy) = (
+            &mut out.nodes[..n],
+            &mut out.tiles[..n],
+            &mut out.fx[..n],
+            &mut out.fy[..n],
+        );
+        let (cols, tile_cols) = (self.cols as f64, tiles.columns() as f64);
         for i in 0..n {
-            let (r, c, fx, fy) = self.locate(xs[i], ys[i]);
-            cells[i] = [r, c];
-            fractions[i] = [fx, fy];
+            let ([gx, gy], [cf, rf]) = self.cell_of(xs[i], ys[i]);
+            nodes[i] = index_of(rf * cols + cf);
+            let side = Tiles::INV_SIDE;
+            tile[i] = index_of(floor(rf * side) * tile_cols + floor(cf * side));
+            fx[i] = gx - cf;
+            fy[i] = gy - rf;
         }
     }
 
-    /// The bilinear height in cell `(r, c)` at fractions `(fx, fy)` (as [`Grid::locate`] gives them).
+    /// The bilinear height in the cell whose south-west node is `nodes()[i]`, at fractions `(fx, fy)`.
     #[inline(always)]
-    pub fn interpolate(&self, r: usize, c: usize, fx: f64, fy: f64) -> f64 {
-        let i = r * self.cols + c;
+    pub fn interpolate_at(&self, i: usize, fx: f64, fy: f64) -> f64 {
         let j = i + self.cols;
         // two 2-element slices: two bounds checks instead of four
         let (s, n) = (&self.heights[i..i + 2], &self.heights[j..j + 2]);
@@ -191,27 +217,44 @@ impl Grid {
         let north = h10 + (h11 - h10) * fx;
         south + (north - south) * fy
     }
+
+    /// The bilinear height in cell `(r, c)` at fractions `(fx, fy)` (as [`Grid::locate`] gives them).
+    #[inline(always)]
+    pub fn interpolate(&self, r: usize, c: usize, fx: f64, fy: f64) -> f64 {
+        self.interpolate_at(r * self.cols + c, fx, fy)
+    }
 }
 
 /// 2^52: adding it to a real in `[0, 2^52)` rounds that real to an integer in the low mantissa bits.
 const TWO_52: f64 = 4_503_599_627_370_496.0;
 
-/// `min(⌊g⌋, max)` for `0 ≤ g < 2^31` (and `max` a whole number), as an index and as a real. The
-/// float-to-integer cast saturates (about ten instructions with its checks); this is five, exact.
+/// `min(⌊g⌋, max)` for `0 ≤ g < 2^31` (and `max` a whole number).
 #[inline(always)]
-fn floor_index(g: f64, max: f64) -> (usize, f64) {
-    // With SSE4.1 `floor` is one rounding instruction; without, a libm call, so the 2^52 trick
-    // (the same value: both are exact).
-    let f = if cfg!(target_feature = "sse4.1") {
+fn floor_at_most(g: f64, max: f64) -> f64 {
+    let f = floor(g);
+    if f < max {
+        f
+    } else {
+        max
+    }
+}
+
+/// `⌊g⌋` for `0 ≤ g < 2^31`. With SSE4.1 `floor` is one rounding instruction; without, a libm
+/// call, so the 2^52 trick (the same value: both are exact).
+#[inline(always)]
+fn floor(g: f64) -> f64 {
+    if cfg!(target_feature = "sse4.1") {
         g.floor()
     } else {
         floor_by_rounding(g)
-    };
-    let f = if f < max { f } else { max };
-    (
-        (f + TWO_52).to_bits().wrapping_sub(TWO_52.to_bits()) as usize,
-        f,
-    )
+    }
+}
+
+/// A whole number `0 ≤ f < 2^52` as an index. The float-to-integer cast saturates (about ten
+/// instructions with its checks); this is two, exact.
+#[inline(always)]
+fn index_of(f: f64) -> usize {
+    (f + TWO_52).to_bits().wrapping_sub(TWO_52.to_bits()) as usize
 }
 
 /// `⌊g⌋` for `0 ≤ g < 2^52`: `g` rounded to an integer by adding and subtracting 2^52, less one
@@ -407,6 +450,43 @@ mod tests {
         for i in 0..50 {
             let h = g.height(i as f64 * 0.7 - 3.0, i as f64 * 0.45 - 1.0);
             assert!((0.0..=120.0).contains(&h));
+        }
+    }
+
+    #[test]
+    fn locating_all_points_gives_the_nodes_tiles_and_fractions_of_locating_each() {
+        // 20 × 36 cells: partial tiles of 8 × 8 cells at the north and east edges
+        let (rows, cols) = (21, 37);
+        let h = (0..rows * cols)
+            .map(|i| ((i * 7919) % 101) as f64)
+            .collect();
+        let g = Grid::new(rows, cols, 2.5, 100.0, h);
+        let tiles = g.tiles();
+        let (mut xs, mut ys): (Vec<f64>, Vec<f64>) = (0..200)
+            .map(|i| (i as f64 * 0.487 - 5.0, (i * 37 % 200) as f64 * 0.29 - 3.0))
+            .unzip();
+        xs.extend([f64::NAN, f64::INFINITY, 90.0]);
+        ys.extend([1e9, -0.0, 50.0]);
+        let n = xs.len();
+        let (mut nodes, mut tile) = (vec![0; n], vec![0; n]);
+        let (mut fx, mut fy) = (vec![0.0; n], vec![0.0; n]);
+        let out = Located {
+            nodes: &mut nodes,
+            tiles: &mut tile,
+            fx: &mut fx,
+            fy: &mut fy,
+        };
+        g.locate_all(tiles, &xs, &ys, out);
+        for i in 0..n {
+            let (r, c, ex, ey) = g.locate(xs[i], ys[i]);
+            assert_eq!(nodes[i], r * cols + c, "point {i}");
+            assert_eq!(tile[i], (r / 8) * tiles.columns() + c / 8, "point {i}");
+            assert_eq!(
+                (fx[i].to_bits(), fy[i].to_bits()),
+                (ex.to_bits(), ey.to_bits())
+            );
+            let at = g.interpolate_at(nodes[i], fx[i], fy[i]);
+            assert_eq!(at.to_bits(), g.height(xs[i], ys[i]).to_bits(), "point {i}");
         }
     }
 

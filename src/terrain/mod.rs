@@ -14,7 +14,7 @@ mod tiles;
 
 use std::sync::Arc;
 
-pub use grid::Grid;
+pub use grid::{Grid, Located};
 pub use peaks::{Peak, Peaks};
 pub use raster::Raster;
 pub use tiles::Tiles;

@@ -79,10 +79,25 @@ impl Tiles {
         }
     }
 
+    /// `1 / TILE`: the tile of cell `(r, c)` is `⌊r / TILE⌋ · columns() + ⌊c / TILE⌋` (a power of
+    /// two, so the division is exact in floating point too).
+    pub const INV_SIDE: f64 = 1.0 / TILE as f64;
+
+    /// Tiles per row.
+    pub fn columns(&self) -> usize {
+        self.cols
+    }
+
     /// `[lowest, highest]` node of the tile holding cell `(r, c)` (a cell of the grid).
     #[inline(always)]
     pub fn range(&self, r: usize, c: usize) -> [f64; 2] {
-        self.ranges[(r >> SHIFT) * self.cols + (c >> SHIFT)]
+        self.range_at((r >> SHIFT) * self.cols + (c >> SHIFT))
+    }
+
+    /// `[lowest, highest]` node of tile `t` (row-major).
+    #[inline(always)]
+    pub fn range_at(&self, t: usize) -> [f64; 2] {
+        self.ranges[t]
     }
 }
 
