@@ -21,9 +21,10 @@ use std::path::Path;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
-/// Scenarios in the family: seeds `0..FAMILY`; below 100 (`UNSEEN_FROM`) even seeds are tuned on and
-/// odd ones held out, from it on the unseen set ([`Half::Unseen`], 40 scenarios added in session 7).
-pub const FAMILY: u64 = 140;
+/// Scenarios in the family: seeds `0..FAMILY`. Below 100 (`UNSEEN_FROM`) even seeds are tuned on and
+/// odd ones held out; 100–139 are the unseen set ([`Half::Unseen`], added in session 7); 140–239
+/// the wide tuning set ([`Half::Wide`], added in session 8).
+pub const FAMILY: u64 = 240;
 /// Iterations of the reference's long runs (20 × the default 200).
 const REFERENCE_ITERATIONS: u64 = 4000;
 
@@ -34,7 +35,7 @@ pub struct Reference {
     pub name: String,
     /// Family seed.
     pub seed: u64,
-    /// `tuning` or `held-out`.
+    /// `tuning`, `held-out`, `unseen` or `tuning-wide`.
     pub half: String,
     /// `peaks` or `fractal`.
     pub kind: String,
@@ -164,42 +165,63 @@ pub fn load(path: &Path) -> Result<BTreeMap<u64, Reference>, String> {
 }
 
 /// Computes the missing references of `halves` of seeds `0..count` and appends them to `path`, one
-/// line (one `write`, so two processes computing the two halves may share the file) per scenario
-/// as it finishes; progress goes to stderr. Returns how many were computed.
+/// line (one `write`) per scenario as it finishes, on as many threads as the machine has cores
+/// (each search is single-threaded, so its `seconds` is one core's); progress goes to stderr.
+/// Returns how many were computed.
 pub fn extend_references(path: &Path, count: u64, halves: Halves) -> Result<usize, String> {
+    let todo = missing_references(path, count, halves)?;
+    let file = std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(path)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    let file = std::sync::Mutex::new(file);
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let worker = || -> Result<(), String> {
+        while let Some(&seed) = todo.get(next.fetch_add(1, std::sync::atomic::Ordering::Relaxed)) {
+            let r = compute_reference(&scenario(seed));
+            eprintln!(
+                "{} {:.1} s: reference {:?} by {} ({}/{} feasible) — {}",
+                r.name, r.seconds, r.reference_m, r.best_run, r.feasible_runs, r.runs, r.summary
+            );
+            let line = serde_json::to_string(&r).map_err(|e| e.to_string())? + "\n";
+            let mut f = file.lock().map_err(|e| e.to_string())?;
+            f.write_all(line.as_bytes())
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+        }
+        Ok(())
+    };
+    std::thread::scope(|s| {
+        let handles: Vec<_> = (0..threads).map(|_| s.spawn(worker)).collect();
+        handles.into_iter().try_for_each(|h| {
+            h.join()
+                .map_err(|_| "a reference search panicked".to_string())?
+        })
+    })?;
+    Ok(todo.len())
+}
+
+/// The seeds of `halves` among `0..count` with no stored reference; an error when a stored one was
+/// computed for another scenario.
+fn missing_references(path: &Path, count: u64, halves: Halves) -> Result<Vec<u64>, String> {
     let have = load(path)?;
-    let mut done = 0;
+    let mut todo = Vec::new();
     for seed in (0..count).filter(|s| halves.includes(Half::of(*s))) {
         let g = scenario(seed);
-        if have
-            .get(&seed)
-            .is_some_and(|r| r.fingerprint == g.fingerprint())
-        {
-            continue;
+        match have.get(&seed) {
+            Some(r) if r.fingerprint == g.fingerprint() => {}
+            Some(_) => {
+                return Err(format!(
+                    "{}: the reference of {} was computed for another scenario (generator changed); remove its line to recompute it",
+                    path.display(),
+                    g.name()
+                ))
+            }
+            None => todo.push(seed),
         }
-        if have.contains_key(&seed) {
-            return Err(format!(
-                "{}: the reference of {} was computed for another scenario (generator changed); remove its line to recompute it",
-                path.display(),
-                g.name()
-            ));
-        }
-        let r = compute_reference(&g);
-        eprintln!(
-            "{} {:.1} s: reference {:?} by {} ({}/{} feasible) — {}",
-            r.name, r.seconds, r.reference_m, r.best_run, r.feasible_runs, r.runs, r.summary
-        );
-        let line = serde_json::to_string(&r).map_err(|e| e.to_string())? + "\n";
-        let mut f = std::fs::OpenOptions::new()
-            .create(true)
-            .append(true)
-            .open(path)
-            .map_err(|e| format!("{}: {e}", path.display()))?;
-        f.write_all(line.as_bytes())
-            .map_err(|e| format!("{}: {e}", path.display()))?;
-        done += 1;
     }
-    Ok(done)
+    Ok(todo)
 }
 
 /// One default-pipeline plan on one scenario.
@@ -245,8 +267,10 @@ fn summary_row(md: &mut String, label: &str, rows: &[&Outcome]) {
 pub enum Halves {
     /// The tuning and the held-out halves (seeds below 100).
     Both,
-    /// Only the tuning half (what a change is tuned on).
+    /// Both tuning sets, the tuning half and the wide set (what a change is tuned on).
     Tuning,
+    /// Only the wide tuning set (seeds 140–239).
+    Wide,
     /// Only the held-out half.
     HeldOut,
     /// Only the unseen set (seeds 100–139).
@@ -259,8 +283,9 @@ impl Halves {
     fn includes(self, h: Half) -> bool {
         match self {
             Halves::All => true,
-            Halves::Both => h != Half::Unseen,
-            Halves::Tuning => h == Half::Tuning,
+            Halves::Both => h == Half::Tuning || h == Half::HeldOut,
+            Halves::Tuning => h == Half::Tuning || h == Half::Wide,
+            Halves::Wide => h == Half::Wide,
             Halves::HeldOut => h == Half::HeldOut,
             Halves::Unseen => h == Half::Unseen,
         }
@@ -324,7 +349,7 @@ pub fn run(path: &Path, seeds: u64, halves: Halves) -> Result<String, String> {
     let mut md = String::new();
     let _ = writeln!(md, "Default pipeline (HMSDBO 30 × 200, route seed + polish), seeds 1–{seeds} per scenario, against the stored reference of each scenario. Gap = verified length / reference − 1 over feasible plans (negative: the plan beat the reference); feasible = proven by the verifier on the exact terrain. Time = whole `plan` call, one core.\n");
     let _ = writeln!(md, "| subset | plans | feasible | median gap | p95 gap | worst gap | median time | p95 time |\n|---|---|---|---|---|---|---|---|");
-    for half in [Half::Tuning, Half::HeldOut, Half::Unseen] {
+    for half in [Half::Tuning, Half::Wide, Half::HeldOut, Half::Unseen] {
         for kind in [None, Some("peaks"), Some("fractal")] {
             let rows: Vec<&Outcome> = out
                 .iter()

@@ -1,15 +1,17 @@
 //! The planning pipeline, where we go beyond the paper (all stages switchable; `pipeline: "paper"`
 //! runs stage (b) alone):
 //!
-//! (a) **route seeding** ([`route`], [`stages`]): a lattice A* finds a free corridor, then up to three
+//! (a) **route seeding** ([`route`], [`stages`]): a lattice A* finds a free corridor (from end points
+//!     too near the ground for the lattice by a vertical climb), then up to three
 //!     alternatives that may not use the corridors found before (other ways round the peaks, kept
 //!     when at most 1.3 × the first route's length); fitted to control points (the polygon on the
 //!     corridor, and after one that fails verification the fit whose curve passes through it) they
 //!     seed a fifth of the initial population, round robin (each once exactly, the rest jittered);
 //! (b) **the chosen algorithm** with its budget, through the one driver loop ([`crate::optim::run`]);
 //! (c) **polish** ([`polish`]): Nelder–Mead on the cost with a clearance margin that covers the fast
-//!     field's error, a short trial from the optimizer's best and from every route, then a long run
-//!     from the shortest verified trial, then a run from the shortest verified result refined to
+//!     field's error, a short trial from the optimizer's best, from every route and from the
+//!     straight start–goal line, then long runs from the two shortest distinct verified trials
+//!     (one trial's rank is a poor guess of its basin), then a run from the shortest verified result refined to
 //!     twice the knot spans ([`refine`]: the same curve with 2n − 1 control points, which can bend
 //!     where n cannot); a result that still fails verification is repaired ([`repair`]: its
 //!     control points are lifted where the exact terrain is violated).
@@ -398,13 +400,14 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         elapsed_ms: ms(t),
     });
 
-    // (c) polish: a short run from the optimizer's best and from each route seed, then the rest of
-    // the budget on the shortest verified of them (each result verified, and repaired if it fails)
+    // (c) polish: a short run from the optimizer's best, each route seed and the straight line, then
+    // the rest of the budget on the shortest verified of them (each result verified, and repaired if it fails)
     if cfg.stages.polish && !walled {
         let t = Instant::now();
         let mut starts = vec![best.x.clone()];
         starts.extend(candidates.iter().map(|c| c.x.clone()));
         starts.extend(warm);
+        starts.extend(stages::straight_start(spec, &problem, lv));
         let (c, spent) = stages::polish_stage(spec, (&problem, &build), err, &starts, lv);
         evaluations += spent;
         let cost = terms_of(&problem, &build, &c).total;

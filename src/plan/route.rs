@@ -5,7 +5,8 @@
 //! Lattice: 32 cells along the longer horizontal side, 16 altitude levels from 0 to a little above
 //! the highest of the terrain and the end points. A node is free when it is `margin` above terrain +
 //! clearance on the fast field; edges are checked lazily when a node is expanded, by sampling the
-//! segment every quarter cell. Start and goal connect to the lattice through checked segments.
+//! segment every quarter cell. Start and goal connect to the lattice through checked segments; an
+//! end point nearer the ground than the lattice's clearance first climbs straight up to it.
 
 mod fit;
 mod free;
@@ -135,9 +136,15 @@ pub fn route(
         node: &mut cache.node,
         edge: &mut cache.edge,
     };
-    let pts = search::search(lat, (start, goal), &column, &free, checks)?;
+    // an end point too near the ground for the lattice climbs straight up to it first
+    let (s1, g1) = (free.climb(start)?, free.climb(goal)?);
+    let pts = search::search(lat, (s1, g1), &column, &free, checks)?;
     // string pulling: from each kept vertex jump to the farthest visible one
-    let mut out = vec![pts[0]];
+    let mut out = if s1 == start {
+        vec![pts[0]]
+    } else {
+        vec![start, pts[0]]
+    };
     let mut i = 0;
     while i + 1 < pts.len() {
         let mut j = pts.len() - 1;
@@ -146,6 +153,9 @@ pub fn route(
         }
         out.push(pts[j]);
         i = j;
+    }
+    if g1 != goal {
+        out.push(goal);
     }
     Some(out)
 }
@@ -270,6 +280,29 @@ mod tests {
         assert_eq!(side(&first), -side(&second), "{first:?} {second:?}");
         let free = FreeSpace::new(&f, e, 0.0, 0.1);
         assert!(second.windows(2).all(|w| free.segment(w[0], w[1])));
+    }
+
+    #[test]
+    fn an_end_point_nearer_the_ground_than_the_clearance_climbs_straight_up_to_the_route() {
+        let (e, f) = one_peak([10.0, 10.0]);
+        let (s, g) = ([10.0, 50.0, 3.0], [90.0, 50.0, 3.0]);
+        let r = route(
+            &f,
+            e,
+            10.0,
+            (s, g),
+            (&Airspace::default(), 0.0),
+            (Avoid::NONE, &mut LatticeCache::default()),
+        )
+        .expect("a route after the climbs");
+        let n = r.len();
+        assert_eq!((r[0], r[n - 1]), (s, g));
+        for (end, up) in [(s, r[1]), (g, r[n - 2])] {
+            assert_eq!((up[0], up[1]), (end[0], end[1]), "{r:?}");
+            assert!(up[2] >= f.height(end[0], end[1]) + 10.0, "{r:?}");
+        }
+        let free = FreeSpace::new(&f, e, 10.0, 0.1);
+        assert!(r[1..n - 1].windows(2).all(|w| free.segment(w[0], w[1])));
     }
 
     #[test]

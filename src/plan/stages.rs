@@ -80,6 +80,9 @@ pub(super) struct Levers {
     /// Up to this many routes whose control polygon on the corridor fails verification (the first
     /// ones) also seed the fit whose curve passes through the corridor ([`route::interpolating`]).
     through_fits: usize,
+    /// Also polish from the straight start–goal line (control points evenly on it): the start
+    /// nearest a shortest path that only grazes the terrain, which the lattice's corridors miss.
+    straight: bool,
 }
 
 /// The pipeline's levers (one set; the measured alternatives are in docs/benchmarks.md).
@@ -89,14 +92,15 @@ pub(super) const LEVERS: Levers = Levers {
     tube_penalty: 4.0,
     alt_ratio: 1.3,
     repair: true,
-    long_polishes: 1,
+    long_polishes: 2,
     tries: 3,
-    trial_per_dim: 15,
-    long_per_dim: 100,
+    trial_per_dim: 25,
+    long_per_dim: 80,
     refine: 2,
     refine_per_dim: 30,
     refine_tries: 1,
     through_fits: 1,
+    straight: true,
 };
 
 pub(super) fn route_stage(k: usize) -> &'static str {
@@ -175,6 +179,22 @@ pub(super) fn route_seeds(
     out
 }
 
+/// The polish start on the straight start–goal line (lever `straight`), if any.
+pub(super) fn straight_start(
+    spec: &PlanSpec,
+    problem: &PathProblem,
+    lv: Levers,
+) -> Option<Vec<f64>> {
+    lv.straight.then(|| {
+        let codec = problem.codec();
+        let b = problem.bounds();
+        let line = [spec.mission.start(), spec.mission.goal()];
+        let mut x = codec.encode(&route::resample(&line, codec.n()));
+        optim::ops::clamp(&mut x, &b.lo, &b.hi);
+        x
+    })
+}
+
 /// A fifth of the population from the routes, round robin: each route once exactly, then jittered
 /// copies (1 % of the box per coordinate).
 pub(super) fn seed_population(
@@ -202,8 +222,8 @@ pub(super) fn seed_population(
     out
 }
 
-/// The polish stage: a short trial from each start, then long polishes from the shortest distinct
-/// verified trials (or the first trial when none verified), then (lever `refine`) a polish of the
+/// The polish stage: a short trial from each start, then long polishes from the (two) shortest
+/// distinct verified trials (or the first trial when none verified), then (lever `refine`) a polish of the
 /// best verified result refined to more control points; the shortest verified result.
 /// `build(n)` is the problem with `n` intermediate control points.
 pub(super) fn polish_stage(
@@ -383,6 +403,33 @@ mod tests {
         assert_eq!(r.stages[0].feasible, Some(false), "{:?}", r.stages);
         let gap = verified_gap(97, &spec, &r);
         assert!(gap < 0.01, "gap {:+.3} %", gap * 100.0);
+    }
+
+    #[test]
+    fn a_start_too_near_the_ground_for_the_lattice_climbs_to_a_route_on_robust_203() {
+        // the start is 4.6 m above its clearance, below the lattice's margin: no route was found,
+        // and seed 1 returned the optimizer's infeasible path, 24.6 % above the reference
+        let (spec, r) = plan_generated(203, 1);
+        assert!(r.stages[0].length_m.is_some(), "{:?}", r.stages);
+        let gap = verified_gap(203, &spec, &r);
+        assert!(gap < 0.01, "gap {:+.3} %", gap * 100.0);
+    }
+
+    #[test]
+    fn the_straight_line_start_brings_robust_156_within_half_a_percent_of_its_reference() {
+        // its shortest path only grazes the peaks, 0.6 % above the straight line; from the
+        // lattice's corridors alone every seed ended 1.13 % above the reference
+        let (spec, r) = plan_generated(156, 1);
+        let gap = verified_gap(156, &spec, &r);
+        assert!(gap < 0.005, "gap {:+.3} %", gap * 100.0);
+    }
+
+    #[test]
+    fn longer_trials_and_a_second_long_polish_bring_robust_146_within_half_a_percent() {
+        // with 15 × D trials and one long polish every seed ended 4.38 % above the reference
+        let (spec, r) = plan_generated(146, 2);
+        let gap = verified_gap(146, &spec, &r);
+        assert!(gap < 0.005, "gap {:+.3} %", gap * 100.0);
     }
 
     #[test]

@@ -2,8 +2,9 @@
 //! the paper's Table 3 and fractal, DEM-like heightmaps (diamond-square), with random start/goal
 //! pairs and clearances. `uavplan bench --suite robust` plans over them ([`crate::bench`]).
 //!
-//! Scenario `k` is a pure function of `k` (its own ChaCha8 stream). Even `k` form the tuning half,
-//! odd `k` the held-out half: the split is fixed by the seed, not by anything measured.
+//! Scenario `k` is a pure function of `k` (its own ChaCha8 stream). Its role is fixed by the seed,
+//! not by anything measured: below 100 even `k` form the tuning half and odd `k` the held-out
+//! half; 100–139 are the unseen set; from 140 on, the wide tuning set ([`Half`]).
 
 use super::checks::Errors;
 use super::{Limits, PlanSpec, PlannerDto, Rejection};
@@ -18,18 +19,25 @@ pub enum Half {
     Tuning,
     /// Odd seeds below [`UNSEEN_FROM`]: only ever evaluated.
     HeldOut,
-    /// Seeds from [`UNSEEN_FROM`] on: generated after every lever so far was chosen, and never
-    /// looked at before they were evaluated (the held-out half's worst scenario had been).
+    /// Seeds [`UNSEEN_FROM`]..[`WIDE_FROM`]: generated after every lever of session 7 was chosen,
+    /// and never looked at before they were evaluated (the held-out half's worst scenario had been).
     Unseen,
+    /// Seeds from [`WIDE_FROM`] on: a second, larger tuning set (session 8), so that levers are
+    /// chosen on more than 50 scenarios and the unseen set stays unseen.
+    Wide,
 }
 
 /// The first seed of [`Half::Unseen`].
 pub const UNSEEN_FROM: u64 = 100;
+/// The first seed of [`Half::Wide`].
+pub const WIDE_FROM: u64 = 140;
 
 impl Half {
     /// The half of scenario `seed`.
     pub fn of(seed: u64) -> Self {
-        if seed >= UNSEEN_FROM {
+        if seed >= WIDE_FROM {
+            Half::Wide
+        } else if seed >= UNSEEN_FROM {
             Half::Unseen
         } else if seed % 2 == 0 {
             Half::Tuning
@@ -37,12 +45,13 @@ impl Half {
             Half::HeldOut
         }
     }
-    /// `tuning`, `held-out` or `unseen`.
+    /// `tuning`, `held-out`, `unseen` or `tuning-wide`.
     pub fn name(self) -> &'static str {
         match self {
             Half::Tuning => "tuning",
             Half::HeldOut => "held-out",
             Half::Unseen => "unseen",
+            Half::Wide => "tuning-wide",
         }
     }
 }
@@ -313,11 +322,14 @@ mod tests {
     }
 
     #[test]
-    fn even_seeds_tune_and_odd_seeds_are_held_out() {
+    fn a_seed_alone_fixes_whether_it_is_tuned_on_held_out_or_unseen() {
         assert_eq!(Half::of(4), Half::Tuning);
         assert_eq!(Half::of(5), Half::HeldOut);
         assert_eq!(Half::of(UNSEEN_FROM - 1), Half::HeldOut);
         assert_eq!(Half::of(UNSEEN_FROM), Half::Unseen);
         assert_eq!(Half::of(UNSEEN_FROM + 1), Half::Unseen);
+        assert_eq!(Half::of(WIDE_FROM - 1), Half::Unseen);
+        assert_eq!(Half::of(WIDE_FROM), Half::Wide);
+        assert_eq!(Half::of(WIDE_FROM + 1), Half::Wide);
     }
 }

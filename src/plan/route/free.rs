@@ -72,6 +72,23 @@ impl<'a> FreeSpace<'a> {
         self.zones
             .map_or(true, |(a, m)| a.zones.iter().all(|z| z.depth(p, m) <= 0.0))
     }
+    /// `p` when it is free; otherwise (an end point nearer the ground than the lattice's clearance)
+    /// the point straight above it at the free height, when that is inside the box and the climb
+    /// to it is clear of the zones (climbing never brings the terrain nearer); else `None`.
+    pub fn climb(&self, p: [f64; 3]) -> Option<[f64; 3]> {
+        if self.point(p) {
+            return Some(p);
+        }
+        let up = [
+            p[0],
+            p[1],
+            p[2].max(self.field.height(p[0], p[1]) + self.clearance),
+        ];
+        let k = ((up[2] - p[2]) / self.step).ceil().max(1.0) as usize;
+        let clear = self.zones.is_none()
+            || (0..=k).all(|i| self.clear_of_zones(lerp(&p, &up, i as f64 / k as f64)));
+        (clear && self.point(up)).then_some(up)
+    }
     /// True when every sample of the segment is free.
     pub fn segment(&self, a: [f64; 3], b: [f64; 3]) -> bool {
         let k = (dist(&a, &b) / self.step).ceil().max(1.0) as usize;
