@@ -10,8 +10,8 @@
 use std::time::Instant;
 
 use serde_json::{json, Value};
-use uavplan::dem::{read_dem, Crs, ReadOptions};
-use uavplan::terrain::{Raster, Terrain};
+use uavplan_core::dem::{read_dem, Crs, ReadOptions};
+use uavplan_core::terrain::{Raster, Terrain};
 
 fn arg(args: &[String], name: &str) -> Option<String> {
     args.iter()

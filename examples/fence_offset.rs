@@ -8,8 +8,8 @@
 //! vertices and 10 m radius instead (convex: no crossings, every raw segment on the outline).
 
 use std::time::Instant;
-use uavplan::airspace::{Shape, Zone};
-use uavplan::export::zones::{comb, outline};
+use uavplan_core::airspace::{Shape, Zone};
+use uavplan_outputs::export::zones::{comb, outline};
 
 fn regular(n: usize) -> Vec<[f64; 2]> {
     (0..n)

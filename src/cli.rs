@@ -2,12 +2,12 @@
 //! and how every subcommand writes to stdout: through [`emit`] or `writeln!` on a locked stdout, so
 //! that a reader that goes away (`uavplan openapi | head`) ends the command quietly instead of a panic.
 
-use crate::optim::{Algorithm, Snapshot};
-use crate::plan::{plan, PlanResult};
-use crate::scenario::{parse_request, Limits, PipelineDto, PlannerDto};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::{IsTerminal, Write};
 use std::sync::atomic::AtomicBool;
+use uavplan_optim::{Algorithm, Snapshot};
+use uavplan_planner::plan::{plan, PlanResult};
+use uavplan_planner::scenario::{parse_request, Limits, PipelineDto, PlannerDto};
 
 /// Why a subcommand stopped before its end.
 #[derive(Debug)]
@@ -88,24 +88,24 @@ pub struct PlanArgs {
 
 /// A DEM file given to the CLI, read once, as the terrain of any `stored` id.
 struct FileTerrain {
-    dem: crate::dem::Dem,
+    dem: uavplan_core::dem::Dem,
     top: f64,
-    cache: std::cell::RefCell<Option<(Option<f64>, std::sync::Arc<crate::terrain::Raster>)>>,
+    cache: std::cell::RefCell<Option<(Option<f64>, std::sync::Arc<uavplan_core::terrain::Raster>)>>,
 }
 
 impl FileTerrain {
     fn read(path: &std::path::Path, crs: Option<&str>) -> Result<Self, String> {
         let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
         let crs = crs
-            .map(crate::dem::Crs::parse)
+            .map(uavplan_core::dem::Crs::parse)
             .transpose()
             .map_err(|e| format!("--crs: {e}"))?;
-        let opts = crate::dem::ReadOptions {
+        let opts = uavplan_core::dem::ReadOptions {
             crs,
             ..Default::default()
         };
-        let dem =
-            crate::dem::read_dem(&bytes, &opts).map_err(|e| format!("{}: {e}", path.display()))?;
+        let dem = uavplan_core::dem::read_dem(&bytes, &opts)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
         let top = dem.height_range()[1];
         Ok(Self {
             dem,
@@ -115,12 +115,12 @@ impl FileTerrain {
     }
 }
 
-impl crate::scenario::TerrainLookup for FileTerrain {
+impl uavplan_planner::scenario::TerrainLookup for FileTerrain {
     fn raster(
         &self,
         _id: &str,
         max_altitude_m: Option<f64>,
-    ) -> Result<std::sync::Arc<crate::terrain::Raster>, String> {
+    ) -> Result<std::sync::Arc<uavplan_core::terrain::Raster>, String> {
         if let Some((top, r)) = &*self.cache.borrow() {
             if *top == max_altitude_m {
                 return Ok(r.clone());
@@ -128,7 +128,8 @@ impl crate::scenario::TerrainLookup for FileTerrain {
         }
         let ceiling = max_altitude_m.unwrap_or(self.top + crate::api::terrains::DEFAULT_HEADROOM_M);
         let r = std::sync::Arc::new(
-            crate::terrain::Raster::new(self.dem.clone(), ceiling).map_err(|e| e.to_string())?,
+            uavplan_core::terrain::Raster::new(self.dem.clone(), ceiling)
+                .map_err(|e| e.to_string())?,
         );
         *self.cache.borrow_mut() = Some((max_altitude_m, r.clone()));
         Ok(r)
@@ -138,7 +139,7 @@ impl crate::scenario::TerrainLookup for FileTerrain {
 /// `uavplan terrain info FILE`: the metadata the service would store for the file, as JSON.
 pub fn terrain_info(path: &std::path::Path, crs: Option<&str>) -> Result<i32, Failure> {
     let t = FileTerrain::read(path, crs)?;
-    let raster = crate::scenario::TerrainLookup::raster(&t, "", None)?;
+    let raster = uavplan_planner::scenario::TerrainLookup::raster(&t, "", None)?;
     let text = serde_json::to_string_pretty(raster.metadata()).map_err(|e| e.to_string())?;
     emit(&format!("{text}\n"))?;
     Ok(0)
@@ -174,15 +175,20 @@ pub fn plan_command(a: &PlanArgs) -> Result<i32, Failure> {
         .as_deref()
         .map(|p| FileTerrain::read(p, a.crs.as_deref()))
         .transpose()?;
-    if file.is_some() && !matches!(req.terrain, crate::scenario::TerrainDto::Stored { .. }) {
-        req.terrain = crate::scenario::TerrainDto::Stored {
+    if file.is_some()
+        && !matches!(
+            req.terrain,
+            uavplan_planner::scenario::TerrainDto::Stored { .. }
+        )
+    {
+        req.terrain = uavplan_planner::scenario::TerrainDto::Stored {
             id: "cli".into(),
             max_altitude_m: None,
         };
     }
-    let lookup: &dyn crate::scenario::TerrainLookup = match &file {
+    let lookup: &dyn uavplan_planner::scenario::TerrainLookup = match &file {
         Some(f) => f,
-        None => &crate::scenario::NoStoredTerrains,
+        None => &uavplan_planner::scenario::NoStoredTerrains,
     };
     let mut p = req.planner.clone().unwrap_or_default();
     let over = PlannerDto {
@@ -201,7 +207,7 @@ pub fn plan_command(a: &PlanArgs) -> Result<i32, Failure> {
     let base_seed = a
         .seed
         .or(over.seed)
-        .unwrap_or(crate::scenario::DEFAULT_SEED);
+        .unwrap_or(uavplan_planner::scenario::DEFAULT_SEED);
     let mut lengths = Vec::new();
     let mut feasible = 0;
     for k in 0..a.runs.max(1) {
@@ -271,14 +277,14 @@ pub fn algorithms_command() -> Result<(), Failure> {
         writeln!(out, "{:<7} {}", a.name(), a.summary())?;
         for p in a.params() {
             let range = match p.kind {
-                crate::optim::params::Kind::Number { min, max } => {
+                uavplan_optim::params::Kind::Number { min, max } => {
                     format!("number in [{min}, {max}]")
                 }
-                crate::optim::params::Kind::Integer { min, max } => {
+                uavplan_optim::params::Kind::Integer { min, max } => {
                     format!("integer in [{min}, {max}]")
                 }
-                crate::optim::params::Kind::Bool => "bool".into(),
-                crate::optim::params::Kind::Choice { values } => format!("one of {values:?}"),
+                uavplan_optim::params::Kind::Bool => "bool".into(),
+                uavplan_optim::params::Kind::Choice { values } => format!("one of {values:?}"),
             };
             writeln!(
                 out,

@@ -1,39 +1,19 @@
-//! uavplan: 3D path planning for agricultural UAVs over terrain.
+//! uavplan: 3D path planning for agricultural UAVs over terrain, as an HTTP service and a CLI.
 //!
-//! Layers (imports only point down):
-//! - numeric core: [`geom`], [`terrain`], [`path`], [`cost`], [`energy`], [`verify`], [`optim`],
-//!   [`functions`]: no HTTP, no tokio; [`dem`] reads DEM files (GeoTIFF, Esri ASCII) and their CRSs
-//!   into what [`terrain::Raster`] needs;
-//! - [`scenario`]: the request/scenario JSON and its parsing into validated core types;
-//! - [`plan`]: the planning pipeline (route seeding → optimizer → polish → verified output), the only
-//!   code that runs an optimizer on a path problem;
-//! - [`api`]: the HTTP service (axum), whose job worker is the only caller of [`plan`] in the service.
-//!
-//! Glossary: *iteration*, *evaluation* (one cost call), *cost* (lower is better), *candidate*
-//! (decision vector), *control point* (spline vertex), *waypoint* (vertex of the returned polyline).
+//! This root package holds the service and the tools; the layers below it are crates, and their
+//! arrows point down only (the compiler enforces it):
+//! - `uavplan-optim` (crates/optim): the optimizers and the one driver loop; knows nothing of terrain,
+//!   paths or cost;
+//! - `uavplan-core` (crates/core): terrain and DEM reading, paths, cost, verification, energy, airspace
+//!   and coverage geometry; no HTTP, no tokio, no database;
+//! - `uavplan-planner` (crates/planner): request parsing into core types, and the planning pipeline;
+//! - `uavplan-outputs` (crates/outputs): mission files, GeoJSON/KML and plots;
+//! - here: [`api`] (the HTTP service on axum, its job stores and terrain stores; its job worker is the
+//!   only caller of the pipeline in the service), [`cli`], [`bench`] and [`experiment`] (the
+//!   `uavplan` binary's subcommands).
 #![warn(missing_docs)]
 
-pub mod airspace;
 pub mod api;
 pub mod bench;
 pub mod cli;
-pub mod cost;
-pub mod cost_segments;
-pub mod coverage;
-pub mod dem;
-pub mod energy;
 pub mod experiment;
-pub mod export;
-pub mod functions;
-pub mod geo;
-pub mod geom;
-pub mod invalid;
-pub mod mission;
-pub mod optim;
-pub mod path;
-pub mod plan;
-pub mod plot;
-pub mod scenario;
-pub mod terrain;
-pub mod verify;
-pub mod via;

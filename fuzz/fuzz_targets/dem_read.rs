@@ -3,8 +3,8 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use uavplan::dem::{read_dem, Limits, ReadOptions};
-use uavplan::terrain::{Raster, Terrain};
+use uavplan_core::dem::{read_dem, Limits, ReadOptions};
+use uavplan_core::terrain::{Raster, Terrain};
 
 fuzz_target!(|data: &[u8]| {
     let opts = ReadOptions {

@@ -3,11 +3,11 @@
 //! (`__` separates nested keys: `UAVPLAN_LIMITS__MAX_POPULATION=100`), then command-line flags.
 
 use super::auth::{entries_from_env, ApiKeyEntry, ApiKeys};
-use crate::scenario::Limits;
 use figment::providers::{Env, Format, Serialized, Toml};
 use figment::Figment;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
+use uavplan_planner::scenario::Limits;
 
 /// Every setting of the service.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -111,8 +111,8 @@ impl Default for Settings {
             auth: "none".into(),
             api_keys: vec![],
             admin_bind: String::new(),
-            max_terrain_bytes: crate::dem::DEFAULT_MAX_TERRAIN_BYTES,
-            max_terrain_nodes: crate::dem::DEFAULT_MAX_TERRAIN_NODES,
+            max_terrain_bytes: uavplan_core::dem::DEFAULT_MAX_TERRAIN_BYTES,
+            max_terrain_nodes: uavplan_core::dem::DEFAULT_MAX_TERRAIN_NODES,
             terrain_quota_mb: 1024,
             limits: Limits::default(),
         }

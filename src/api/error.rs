@@ -1,10 +1,10 @@
 //! The one API error type, rendered as RFC 9457 `application/problem+json`. The `request_id` member is
 //! added by the request-id middleware ([`super::add_request_id`]) so that every problem carries it.
 
-use crate::invalid::FieldError;
 use axum::http::{header, HeaderValue, StatusCode};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
+use uavplan_core::invalid::FieldError;
 use utoipa::ToSchema;
 
 /// An RFC 9457 problem document.

@@ -4,12 +4,12 @@
 
 use super::error::ApiError;
 use super::schema_error::{parse_body, parse_query};
-use crate::invalid::FieldError;
 use axum::body::Bytes;
 use axum::extract::{FromRequest, FromRequestParts, Request};
 use axum::http::request::Parts;
 use axum::http::{header, HeaderMap, StatusCode};
 use serde::de::DeserializeOwned;
+use uavplan_core::invalid::FieldError;
 
 /// JSON body whose rejections are RFC 9457 problems with a `{pointer, detail}` (see
 /// [`super::schema_error`]).

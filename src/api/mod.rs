@@ -134,7 +134,7 @@ impl AppState {
         );
         let limiter = Arc::new(limiter);
         let upload = terrains::UploadLimits {
-            dem: crate::dem::Limits {
+            dem: uavplan_core::dem::Limits {
                 max_terrain_bytes: settings.max_terrain_bytes,
                 max_terrain_nodes: settings.max_terrain_nodes,
             },

@@ -10,9 +10,9 @@
 //! at `#/terrain` and the message names the member.
 
 use super::error::ApiError;
-use crate::invalid::FieldError;
 use serde::de::DeserializeOwned;
 use serde_path_to_error::{Path, Segment};
+use uavplan_core::invalid::FieldError;
 
 /// The body `bytes` as a `T`: 400 `malformed_json` when it is not JSON, 422 when it is JSON of the
 /// wrong shape; both with one `{pointer, detail}` in `errors`. Every body this API takes is a JSON

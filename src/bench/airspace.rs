@@ -13,9 +13,6 @@
 
 use super::robust::search;
 use super::{median, thread_cpu_ms};
-use crate::optim::NoObserver;
-use crate::plan::{plan, PlanResult};
-use crate::scenario::{parse_request, AirspaceDto, Limits, PlanSpec, PlannerDto, PAPER_SCENARIOS};
 use serde::{Deserialize, Serialize};
 use serde_json::{json, Value};
 use std::fmt::Write as _;
@@ -23,6 +20,11 @@ use std::io::Write as _;
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
+use uavplan_optim::NoObserver;
+use uavplan_planner::plan::{plan, PlanResult};
+use uavplan_planner::scenario::{
+    parse_request, AirspaceDto, Limits, PlanSpec, PlannerDto, PAPER_SCENARIOS,
+};
 
 /// The zone kinds, in table order.
 pub const VARIANTS: [&str; 3] = ["cylinder", "prism", "buffer"];
@@ -229,10 +231,10 @@ pub fn run(path: &Path, seeds: u64) -> Result<String, String> {
 
 /// The replanning problem of paper-s4 (the default plan, seed 1): from one third along the path,
 /// with a cylinder of radius `0.04 d` across the point two thirds along, built as the service does
-/// ([`crate::scenario::replan`]), so it carries the rest of the old path as its warm start.
+/// ([`uavplan_planner::scenario::replan`]), so it carries the rest of the old path as its warm start.
 pub fn replan_spec() -> Result<PlanSpec, String> {
-    use crate::scenario::replan::{finish, replanned, ReplanRequest};
-    use crate::scenario::MissionPoint;
+    use uavplan_planner::scenario::replan::{finish, replanned, ReplanRequest};
+    use uavplan_planner::scenario::MissionPoint;
     let old = parse_request(PAPER_SCENARIOS[3].1)?;
     let first = run_plan(&spec(3, None, &PlannerDto::default())?);
     let w = &first.waypoints;

@@ -2,25 +2,25 @@
 //!
 //! 24 fields, deterministic: even ones convex (vertices on a random ellipse), odd ones concave (a
 //! star with every other vertex pulled in), 1–50 ha (log-uniform), each over its own fractal terrain
-//! (diamond-square, [`crate::scenario::generate`], 129² nodes, 5–40 m of relief) with the base 40 m
+//! (diamond-square, [`uavplan_planner::scenario::generate`], 129² nodes, 5–40 m of relief) with the base 40 m
 //! from a corner. Swath 12 m, spray 3 ± 0.5 m above ground, transit at 20 m clearance, the angle
 //! chosen by the planner. Per field: measured coverage, spray length against the lower bound
 //! area / swath, turns, total length, CPU and wall time of the whole plan (one thread), and the
 //! chosen angle's layout cost against a brute force over every whole degree.
 
 use super::thread_cpu_ms;
-use crate::coverage::{layout, Params, Pattern, Region, DEFAULT_TURN_COST_M, P2};
-use crate::mission::Mission;
-use crate::optim::NoObserver;
-use crate::plan::plan;
-use crate::scenario::coverage::CoverageSpec;
-use crate::scenario::generate::{diamond_square, Rng};
-use crate::scenario::{parse_request, Limits, PlanSpec};
-use crate::terrain::{Grid, Terrain, TerrainModel};
 use rand::{Rng as _, SeedableRng};
 use std::fmt::Write;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
+use uavplan_core::coverage::{layout, Params, Pattern, Region, DEFAULT_TURN_COST_M, P2};
+use uavplan_core::mission::Mission;
+use uavplan_core::terrain::{Grid, Terrain, TerrainModel};
+use uavplan_optim::NoObserver;
+use uavplan_planner::plan::plan;
+use uavplan_planner::scenario::coverage::CoverageSpec;
+use uavplan_planner::scenario::generate::{diamond_square, Rng};
+use uavplan_planner::scenario::{parse_request, Limits, PlanSpec};
 
 /// Number of generated fields.
 pub const FIELDS: u64 = 24;

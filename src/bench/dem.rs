@@ -8,15 +8,15 @@
 
 use super::{median, thread_cpu_ms};
 use crate::api::terrains::{memory::Memory, TenantTerrains, Terrains, UploadLimits};
-use crate::optim::NoObserver;
-use crate::plan::{plan, PlanResult};
-use crate::scenario::{parse_request, Limits, PlanSpec};
-use crate::terrain::Terrain;
 use std::fmt::Write;
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 use std::time::Instant;
+use uavplan_core::terrain::Terrain;
+use uavplan_optim::NoObserver;
+use uavplan_planner::plan::{plan, PlanResult};
+use uavplan_planner::scenario::{parse_request, Limits, PlanSpec};
 
 /// Wall times (ms) and mean CPU time (ms) of `runs` calls of `f`.
 fn timed(runs: usize, mut f: impl FnMut()) -> (Vec<f64>, f64) {
@@ -33,7 +33,7 @@ fn timed(runs: usize, mut f: impl FnMut()) -> (Vec<f64>, f64) {
 
 fn service() -> Terrains {
     let limits = UploadLimits {
-        dem: crate::dem::Limits::default(),
+        dem: uavplan_core::dem::Limits::default(),
         quota_bytes: 0,
     };
     Terrains::new(Arc::new(Memory::default()), limits, 0)
@@ -45,7 +45,7 @@ fn spec(terrains: &Terrains, id: &str) -> Result<PlanSpec, String> {
         terrains,
         owner: Some(""),
     };
-    let r = crate::scenario::TerrainLookup::raster(&lookup, id, None)?;
+    let r = uavplan_planner::scenario::TerrainLookup::raster(&lookup, id, None)?;
     let e = r.extent();
     let point = |fx: f64, fy: f64, agl: f64| {
         let (x, y) = (e.x * fx, e.y * fy);
@@ -115,7 +115,7 @@ pub fn run(path: &Path, runs: usize) -> Result<String, String> {
     let _ = writeln!(
         md,
         "| plan, default pipeline, seed 1 ({} samples, {} evaluations) | {:.1} ms | {m:.1} ms | {pl_cpu:.0} ms |",
-        crate::cost::auto_samples(&sp.terrain, &sp.mission),
+        uavplan_core::cost::auto_samples(&sp.terrain, &sp.mission),
         r.evaluations,
         pl[0]
     );

@@ -10,14 +10,14 @@ pub mod coverage;
 
 pub mod dem;
 
-use crate::cost::{auto_samples, PathProblem};
-use crate::optim::{Algorithm, NoObserver, Objective};
-use crate::plan::plan;
-use crate::scenario::{parse_request, Limits, PipelineDto, PlanSpec, PlannerDto};
-use crate::terrain::Terrain;
 use std::fmt::Write;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
+use uavplan_core::cost::{auto_samples, PathProblem};
+use uavplan_core::terrain::Terrain;
+use uavplan_optim::{Algorithm, NoObserver, Objective};
+use uavplan_planner::plan::plan;
+use uavplan_planner::scenario::{parse_request, Limits, PipelineDto, PlanSpec, PlannerDto};
 
 /// Best-known lengths (offline, large budgets + local polish) and straight-line distances (issue #2).
 pub const BEST_KNOWN: [(f64, f64); 4] = [
@@ -28,7 +28,7 @@ pub const BEST_KNOWN: [(f64, f64); 4] = [
 ];
 
 fn spec(scenario: usize, dto: PlannerDto) -> PlanSpec {
-    let mut r = parse_request(crate::scenario::PAPER_SCENARIOS[scenario - 1].1)
+    let mut r = parse_request(uavplan_planner::scenario::PAPER_SCENARIOS[scenario - 1].1)
         .expect("bundled scenario parses");
     r.planner = Some(dto);
     r.into_spec(&Limits::default())

@@ -1,5 +1,5 @@
 //! `uavplan bench --suite robust`: the default pipeline on the generated family
-//! ([`crate::scenario::generate`]), measured against a stored reference per scenario.
+//! ([`uavplan_planner::scenario::generate`]), measured against a stored reference per scenario.
 //!
 //! The reference (`--reference`) is the shortest verified-feasible path of a long search: every
 //! algorithm with the default pipeline (route seed + polish) at 20× the default iterations, each
@@ -9,10 +9,6 @@
 //! each scenario finishes, so an interrupted computation resumes where it stopped and a changed
 //! generator is detected instead of compared against a stale reference.
 
-use crate::optim::{Algorithm, NoObserver};
-use crate::plan::plan;
-use crate::scenario::generate::{scenario, Generated, Half};
-use crate::scenario::{Limits, PlannerDto};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -20,6 +16,10 @@ use std::io::Write as _;
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
+use uavplan_optim::{Algorithm, NoObserver};
+use uavplan_planner::plan::plan;
+use uavplan_planner::scenario::generate::{scenario, Generated, Half};
+use uavplan_planner::scenario::{Limits, PlannerDto};
 
 /// Scenarios in the family: seeds `0..FAMILY`. Below 100 (`UNSEEN_FROM`) even seeds are tuned on and
 /// odd ones held out; 100–139 are the unseen set ([`Half::Unseen`], added in session 7); 140–239
@@ -99,7 +99,9 @@ pub(crate) struct Search {
 }
 
 /// Runs every [`reference_runs`] entry on the spec `spec_of` makes from its settings.
-pub(crate) fn search(spec_of: &dyn Fn(&PlannerDto) -> crate::scenario::PlanSpec) -> Search {
+pub(crate) fn search(
+    spec_of: &dyn Fn(&PlannerDto) -> uavplan_planner::scenario::PlanSpec,
+) -> Search {
     let mut s = Search {
         best: None,
         best_run: String::new(),

@@ -4,10 +4,10 @@
 use super::runs::{Problem, Record};
 use super::suites::Suite;
 use super::summary::{mean_curve, Cells};
-use crate::functions::FunctionId;
-use crate::plot;
-use crate::scenario::PlanSpec;
 use std::path::Path;
+use uavplan_optim::functions::FunctionId;
+use uavplan_outputs::plot;
+use uavplan_planner::scenario::PlanSpec;
 
 /// Named curves of a line plot.
 type Series = Vec<(String, Vec<(f64, f64)>)>;
@@ -154,7 +154,7 @@ fn paths(dir: &Path, s: &Suite, recs: &[&Record], pn: &str, spec: &PlanSpec) -> 
         &spec.terrain,
         &best_paths,
         spec.mission.min_clearance_m(),
-        spec.profile_datum(),
+        plot::profile_datum(spec),
     )?;
     write_figure(dir, &format!("{suite}_{pn}_profile.svg"), &svg)
 }

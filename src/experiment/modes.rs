@@ -2,10 +2,10 @@
 
 use super::stats;
 use super::summary::Cell;
-use crate::cost::Collision;
-use crate::optim::Algorithm;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
+use uavplan_core::cost::Collision;
+use uavplan_optim::Algorithm;
 
 /// One scenario suite's cells: (suite name, mode, cells, algorithms, scenario names).
 pub(super) type ModeSuite = (

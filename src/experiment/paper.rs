@@ -5,9 +5,9 @@
 
 use super::stats;
 use super::summary::{sci, Cell};
-use crate::optim::Algorithm;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
+use uavplan_optim::Algorithm;
 
 const ALGS6: [&str; 6] = ["hmsdbo", "acgwo", "dbo", "woa", "coa", "hhwoa"];
 

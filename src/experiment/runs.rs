@@ -2,17 +2,17 @@
 //! one `pipeline: "paper"` plan of a scenario, and the thread pool that runs them in task order.
 
 use super::args::Config;
-use crate::cost::Collision;
-use crate::functions::FunctionId;
-use crate::optim::{self, Algorithm, AlgorithmSpec, Budget, NoObserver, RunConfig};
-use crate::plan::plan;
-use crate::scenario::{parse_request, Limits, PlanSpec, Stages, PAPER_CONTROL_POINTS};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
+use uavplan_core::cost::Collision;
+use uavplan_optim::functions::FunctionId;
+use uavplan_optim::{self as optim, Algorithm, AlgorithmSpec, Budget, NoObserver, RunConfig};
+use uavplan_planner::plan::plan;
+use uavplan_planner::scenario::{parse_request, Limits, PlanSpec, Stages, PAPER_CONTROL_POINTS};
 
 /// A problem of the experiments.
 #[derive(Clone)]
@@ -211,7 +211,7 @@ pub(super) fn all_problems(extra: &[PathBuf]) -> Result<Vec<Problem>, String> {
         .iter()
         .map(|f| Problem::Function(*f))
         .collect();
-    for (name, text) in crate::scenario::PAPER_SCENARIOS {
+    for (name, text) in uavplan_planner::scenario::PAPER_SCENARIOS {
         problems.push(scenario_problem(name, text)?);
     }
     for p in extra {

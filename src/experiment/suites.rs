@@ -3,9 +3,9 @@
 
 use super::args::Config;
 use super::runs::{Problem, Record, Task};
-use crate::cost::Collision;
-use crate::optim::Algorithm;
 use std::collections::HashMap;
+use uavplan_core::cost::Collision;
+use uavplan_optim::Algorithm;
 
 /// A suite to report: a CSV, its figures and a section of the report.
 pub(super) struct Suite {

@@ -3,9 +3,9 @@
 
 use super::runs::Record;
 use super::stats;
-use crate::optim::Algorithm;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
+use uavplan_optim::Algorithm;
 
 /// Statistics of one (problem, algorithm) cell.
 #[derive(Clone, Debug)]

@@ -5,7 +5,7 @@
 use crate::coverage::{dist_seg, inside};
 use crate::helpers::{scenario, spawn, TestApp};
 use serde_json::{json, Value};
-use uavplan::geo::Origin;
+use uavplan_core::geo::Origin;
 
 const ORIGIN: Origin = Origin {
     lat: 47.0,
@@ -182,7 +182,7 @@ async fn a_plan_with_zones_exports_them_as_a_qgc_fence_geojson_features_kml_fold
         v[2].as_f64().unwrap(),
     );
     assert!(
-        uavplan::geom::dist(&q, &[50.0, 80.0, 150.0]) < 1e-3,
+        uavplan_core::geom::dist(&q, &[50.0, 80.0, 150.0]) < 1e-3,
         "{q:?}"
     );
 
@@ -267,7 +267,8 @@ async fn a_coverage_plan_switches_the_sprayer_around_every_spray_segment_in_ever
     assert_eq!((on.len(), off.len()), (spray.len(), spray.len()));
     for ((a, b), (s, e)) in spray.iter().zip(on.iter().zip(&off)) {
         assert!(
-            uavplan::geom::dist(s, &p(*a)) < 2e-3 && uavplan::geom::dist(e, &p(*b)) < 2e-3,
+            uavplan_core::geom::dist(s, &p(*a)) < 2e-3
+                && uavplan_core::geom::dist(e, &p(*b)) < 2e-3,
             "spray {a}–{b}"
         );
     }

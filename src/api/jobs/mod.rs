@@ -12,12 +12,12 @@ pub mod sse;
 pub mod store;
 pub mod worker;
 
-use crate::plan::PlanResult;
-use crate::scenario::PlanSpec;
 use serde::Serialize;
 pub use service::Jobs;
 use std::sync::Arc;
 pub use store::JobStore;
+use uavplan_planner::plan::PlanResult;
+use uavplan_planner::scenario::PlanSpec;
 use utoipa::ToSchema;
 
 /// Lifecycle of a job.
@@ -120,7 +120,7 @@ pub struct Progress {
 
 impl Progress {
     /// The progress after stage `s` (the iteration counts stay).
-    pub fn after_stage(self, s: &crate::optim::StageSnapshot) -> Self {
+    pub fn after_stage(self, s: &uavplan_optim::StageSnapshot) -> Self {
         Self {
             best_cost: s.cost.is_finite().then_some(s.cost),
             mean_cost: None,

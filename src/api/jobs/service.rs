@@ -9,12 +9,12 @@ use crate::api::auth::Caller;
 use crate::api::config::Settings;
 use crate::api::error::ApiError;
 use crate::api::metrics::Metrics;
-use crate::scenario::PlanSpec;
 use std::collections::HashMap;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 use tokio::sync::watch;
+use uavplan_planner::scenario::PlanSpec;
 
 /// Parsed requests kept at most (a request is parsed once per replica, not once per read).
 const SPEC_CACHE: usize = 512;
@@ -58,11 +58,11 @@ fn clamp_budget(job_timeout_s: f64, spec: &mut PlanSpec) {
 /// Parses a stored request into its problem again (blocking: it may read a stored DEM).
 fn parse_stored(
     request: &str,
-    limits: &crate::scenario::Limits,
+    limits: &uavplan_planner::scenario::Limits,
     terrains: Option<&crate::api::terrains::Terrains>,
     job_timeout_s: f64,
 ) -> Result<PlanSpec, String> {
-    let req = crate::scenario::parse_request(request).map_err(|e| e.to_string())?;
+    let req = uavplan_planner::scenario::parse_request(request).map_err(|e| e.to_string())?;
     let mut spec = match terrains {
         // The terrain was checked against the tenant at submit; any copy of its id is the same file.
         Some(terrains) => req.into_spec_with(

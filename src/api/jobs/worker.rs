@@ -3,12 +3,12 @@
 //! never blocks), which the attempt's driver ([`super::runner`]) writes to the store.
 
 use super::{JobStatus, Progress};
-use crate::optim::{Observer, Snapshot, StageSnapshot};
-use crate::plan::{plan, PlanResult};
-use crate::scenario::PlanSpec;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 use tokio::sync::watch;
+use uavplan_optim::{Observer, Snapshot, StageSnapshot};
+use uavplan_planner::plan::{plan, PlanResult};
+use uavplan_planner::scenario::PlanSpec;
 
 /// How often progress is published at most (the driver writes it to the store less often).
 const PUBLISH_EVERY: Duration = Duration::from_millis(50);

@@ -5,18 +5,18 @@ use crate::api::error::{ApiError, Problem};
 use crate::api::extract::{ApiPath, ApiQuery};
 use crate::api::jobs::Job;
 use crate::api::AppState;
-use crate::export;
-use crate::export::mission::{Firmware, MissionEnd, MissionPath};
-use crate::export::scene::Scene;
-use crate::invalid::FieldError;
-use crate::plan::coverage::{Segment, SegmentKind};
-use crate::plan::PlanResult;
-use crate::verify::Band;
 use axum::extract::State;
 use axum::http::{header, HeaderMap, HeaderName, HeaderValue};
 use axum::response::{IntoResponse, Response};
 use serde::Deserialize;
 use std::sync::Arc;
+use uavplan_core::invalid::FieldError;
+use uavplan_core::verify::Band;
+use uavplan_outputs::export;
+use uavplan_outputs::export::mission::{Firmware, MissionEnd, MissionPath};
+use uavplan_outputs::export::scene::Scene;
+use uavplan_planner::plan::coverage::{Segment, SegmentKind};
+use uavplan_planner::plan::PlanResult;
 
 /// Waypoint simplification for exports (the simplified polyline is re-verified on the exact terrain).
 #[derive(Debug, Default, Deserialize, utoipa::IntoParams)]
@@ -162,7 +162,7 @@ fn spray(segs: &[Segment]) -> Vec<(usize, usize)> {
 
 /// What GeoJSON and KML draw beside the path.
 fn scene<'a>(job: &'a Job, segs: &'a [Segment]) -> Scene<'a> {
-    use crate::terrain::Terrain as _;
+    use uavplan_core::terrain::Terrain as _;
     Scene {
         airspace: &job.spec.airspace,
         via: &job.spec.via,
@@ -175,12 +175,12 @@ fn scene<'a>(job: &'a Job, segs: &'a [Segment]) -> Scene<'a> {
 /// The simplified path as a mission: home on the terrain under the start, ending as asked.
 fn mission_path<'a>(
     job: &Job,
-    o: &'a dyn crate::geo::Georef,
+    o: &'a dyn uavplan_core::geo::Georef,
     s: &'a export::Simplified,
     end: Option<MissionEnd>,
     spray: &'a [(usize, usize)],
 ) -> MissionPath<'a> {
-    use crate::terrain::Terrain as _;
+    use uavplan_core::terrain::Terrain as _;
     let start = s.points[0];
     MissionPath {
         origin: o,
@@ -191,7 +191,7 @@ fn mission_path<'a>(
     }
 }
 
-fn origin(job: &Job) -> Result<&dyn crate::geo::Georef, ApiError> {
+fn origin(job: &Job) -> Result<&dyn uavplan_core::geo::Georef, ApiError> {
     job.spec.georef().ok_or_else(|| ApiError::Conflict("this export needs geo-referencing: submit the mission with `mission.origin` {lat, lon, alt_m}, or plan over a geo-referenced stored terrain".into()))
 }
 
@@ -240,7 +240,7 @@ pub async fn qgc_plan(
     let s = simplified(&job, &r, q.max_waypoints, q.tolerance_m)?;
     let spray = spray(&segments(&r, &s));
     let m = mission_path(&job, o, &s, q.end, &spray);
-    use crate::terrain::Terrain as _;
+    use uavplan_core::terrain::Terrain as _;
     let top = job.spec.terrain.extent().z;
     let (fence, omitted) = export::zones::geofence(o, &job.spec.airspace, top, &s.points);
     let plan = export::mission::qgc_plan(
@@ -351,10 +351,10 @@ pub async fn kml(
 }
 
 /// The top view's zones, via points, field and spray lines.
-fn overlay(job: &Job, r: &PlanResult) -> crate::plot::Overlay {
+fn overlay(job: &Job, r: &PlanResult) -> uavplan_outputs::plot::Overlay {
     let xy = |p: &[f64; 3]| [p[0], p[1]];
     let spray = spray(r.segments.as_deref().unwrap_or_default());
-    crate::plot::Overlay {
+    uavplan_outputs::plot::Overlay {
         zones: job
             .spec
             .airspace
@@ -373,9 +373,9 @@ fn overlay(job: &Job, r: &PlanResult) -> crate::plot::Overlay {
 }
 
 /// A coverage mission's spray band over its spray segments.
-fn agl_band(job: &Job, r: &PlanResult) -> Option<crate::plot::AglBand> {
+fn agl_band(job: &Job, r: &PlanResult) -> Option<uavplan_outputs::plot::AglBand> {
     let b = job.spec.coverage.as_ref()?.band;
-    Some(crate::plot::AglBand {
+    Some(uavplan_outputs::plot::AglBand {
         lo: b.agl_m - b.tolerance_m,
         hi: b.agl_m + b.tolerance_m,
         spans: spray(r.segments.as_deref().unwrap_or_default()),
@@ -413,24 +413,26 @@ pub async fn plot(
         r.waypoints.clone(),
     )];
     let svg = tokio::task::spawn_blocking(move || match view.as_str() {
-        "top" => crate::plot::top_view_with(
+        "top" => uavplan_outputs::plot::top_view_with(
             &format!("{name}: top view"),
             &job.spec.terrain,
             &path,
             &overlay(&job, &r),
         )
         .map_err(ApiError::Internal),
-        "profile" => crate::plot::profile_with(
+        "profile" => uavplan_outputs::plot::profile_with(
             &format!("{name}: vertical profile"),
             &job.spec.terrain,
             &path,
             job.spec.mission.min_clearance_m(),
-            job.spec.profile_datum(),
+            uavplan_outputs::plot::profile_datum(&job.spec),
             agl_band(&job, &r).as_ref(),
         )
         .map_err(ApiError::Internal),
-        "convergence" => crate::plot::plan_convergence(&format!("{name}: convergence"), &r)
-            .map_err(ApiError::Internal),
+        "convergence" => {
+            uavplan_outputs::plot::plan_convergence(&format!("{name}: convergence"), &r)
+                .map_err(ApiError::Internal)
+        }
         other => Err(ApiError::BadParameter(format!(
             "view = {other:?} must be top, profile or convergence"
         ))),

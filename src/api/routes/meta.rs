@@ -2,15 +2,15 @@
 
 use crate::api::jobs::JobStatus;
 use crate::api::AppState;
-use crate::optim::params::ParamInfo;
-use crate::optim::Algorithm;
-use crate::scenario::Limits;
 use axum::extract::State;
 use axum::http::{header, StatusCode};
 use axum::response::IntoResponse;
 use axum::Json;
 use serde::Serialize;
 use std::collections::BTreeMap;
+use uavplan_optim::params::ParamInfo;
+use uavplan_optim::Algorithm;
+use uavplan_planner::scenario::Limits;
 use utoipa::ToSchema;
 
 /// One algorithm and its parameters.
@@ -140,9 +140,9 @@ pub async fn viewer() -> impl IntoResponse {
 #[utoipa::path(get, path = "/v1/examples", tag = "meta", responses((status = 200, description = "Example requests by name", body = Object)))]
 pub async fn examples() -> Json<serde_json::Map<String, serde_json::Value>> {
     let mut m = serde_json::Map::new();
-    for (name, text) in crate::scenario::PAPER_SCENARIOS
+    for (name, text) in uavplan_planner::scenario::PAPER_SCENARIOS
         .iter()
-        .chain(crate::scenario::EXTRA_EXAMPLES.iter())
+        .chain(uavplan_planner::scenario::EXTRA_EXAMPLES.iter())
     {
         if let Ok(v) = serde_json::from_str(text) {
             m.insert((*name).to_string(), v);

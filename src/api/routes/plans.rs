@@ -7,13 +7,13 @@ use crate::api::extract::ApiJson;
 use crate::api::extract::{ApiPath, ApiQuery};
 use crate::api::jobs::JobView;
 use crate::api::AppState;
-use crate::scenario::PlanRequest;
 use axum::extract::State;
 use axum::http::{header, HeaderMap, HeaderValue, StatusCode};
 use axum::response::{IntoResponse, Response};
 use axum::Json;
 use serde::Deserialize;
 use std::time::Duration;
+use uavplan_planner::scenario::PlanRequest;
 
 /// Query of `POST /v1/plans`.
 #[derive(Debug, Deserialize, utoipa::IntoParams)]
@@ -55,9 +55,15 @@ async fn parse(
     st: &AppState,
     req: &PlanRequest,
     caller: &Caller,
-) -> Result<Result<crate::scenario::PlanSpec, crate::scenario::Rejection>, ApiError> {
+) -> Result<
+    Result<uavplan_planner::scenario::PlanSpec, uavplan_planner::scenario::Rejection>,
+    ApiError,
+> {
     let limits = st.jobs.settings().limits;
-    if !matches!(req.terrain, crate::scenario::TerrainDto::Stored { .. }) {
+    if !matches!(
+        req.terrain,
+        uavplan_planner::scenario::TerrainDto::Stored { .. }
+    ) {
         return Ok(req.into_spec(&limits));
     }
     let (terrains, req, owner) = (
@@ -127,7 +133,10 @@ async fn queue(
     st: &AppState,
     caller: Caller,
     headers: &HeaderMap,
-    checked: Result<(PlanRequest, crate::scenario::PlanSpec), crate::scenario::Rejection>,
+    checked: Result<
+        (PlanRequest, uavplan_planner::scenario::PlanSpec),
+        uavplan_planner::scenario::Rejection,
+    >,
     wait: Option<Duration>,
     pointer: impl Fn(&str) -> String,
 ) -> Result<Response, ApiError> {
@@ -241,7 +250,7 @@ pub async fn delete(
 /// same planner, vehicle and cost, keeping out of the job's zones and the new ones in `airspace`
 /// (one `buffer_m` for all: the larger). The same rules as a submit: the caller's tenant only,
 /// `Idempotency-Key`, limits; problems in `from` or the new zones point into this body.
-#[utoipa::path(post, path = "/v1/plans/{id}/replan", tag = "plans", request_body = crate::scenario::replan::ReplanRequest,
+#[utoipa::path(post, path = "/v1/plans/{id}/replan", tag = "plans", request_body = uavplan_planner::scenario::replan::ReplanRequest,
     params(("id" = String, Path, description = "Job id of the path being flown"), ("Idempotency-Key" = Option<String>, Header, description = "Retry-safe replans")),
     responses(
         (status = 202, description = "Queued", body = JobView),
@@ -259,9 +268,9 @@ pub async fn replan(
     caller: Caller,
     ApiPath(id): ApiPath<String>,
     headers: HeaderMap,
-    ApiJson(body): ApiJson<crate::scenario::replan::ReplanRequest>,
+    ApiJson(body): ApiJson<uavplan_planner::scenario::replan::ReplanRequest>,
 ) -> Result<Response, ApiError> {
-    use crate::scenario::replan::{body_pointer, finish, replanned};
+    use uavplan_planner::scenario::replan::{body_pointer, finish, replanned};
     let job = super::find(&st, &id, &caller).await?;
     let result = job.view().result.ok_or_else(|| {
         ApiError::Conflict(format!("job {id} has no finished path yet to replan from"))
@@ -271,7 +280,7 @@ pub async fn replan(
         .request_of(&id)
         .await?
         .ok_or_else(|| ApiError::NotFound(format!("no job {id}")))?;
-    let old = crate::scenario::parse_request(&text).map_err(ApiError::Internal)?;
+    let old = uavplan_planner::scenario::parse_request(&text).map_err(ApiError::Internal)?;
     let all = replanned(&old, &body);
     let parsed = parse(&st, &all, &caller).await?;
     let old_zones = job.spec.airspace.zones.len();

@@ -6,8 +6,6 @@ use crate::api::error::{ApiError, Problem};
 use crate::api::extract::{ApiPath, ApiQuery};
 use crate::api::terrains::{StoreError, TerrainError};
 use crate::api::AppState;
-use crate::dem::DemError;
-use crate::invalid::FieldError;
 use axum::body::Bytes;
 use axum::extract::{FromRequest, Request, State};
 use axum::http::{header, HeaderValue, StatusCode};
@@ -15,6 +13,8 @@ use axum::response::{IntoResponse, Response};
 use axum::Json;
 use serde::Deserialize;
 use serde_json::Value;
+use uavplan_core::dem::DemError;
+use uavplan_core::invalid::FieldError;
 
 /// Query of `POST /v1/terrains`.
 #[derive(Debug, Deserialize, utoipa::IntoParams)]
@@ -207,7 +207,7 @@ pub async fn plot(
         let Some(r) = raster else { return Ok(None) };
         let short: String = key.chars().take(12).collect();
         let title = format!("terrain {short}…: top view");
-        crate::plot::top_view(&title, r.as_ref(), &[])
+        uavplan_outputs::plot::top_view(&title, r.as_ref(), &[])
             .map(Some)
             .map_err(ApiError::Internal)
     })

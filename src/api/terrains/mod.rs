@@ -1,6 +1,6 @@
 //! Stored terrains (`/v1/terrains`): DEM files uploaded once and planned over by id.
 //!
-//! A terrain is the uploaded file itself plus its metadata (see [`crate::terrain::raster::Metadata`]).
+//! A terrain is the uploaded file itself plus its metadata (see [`uavplan_core::terrain::raster::Metadata`]).
 //! The id is the SHA-256 of the file (and of the `crs` given for an ASCII grid), so the same upload
 //! gives the same id. Records belong to the tenant that uploaded them, exactly like jobs: another
 //! tenant's terrain is a 404. Backends implement [`TerrainStore`] — [`memory::Memory`],
@@ -23,11 +23,11 @@ pub mod memory;
 pub mod postgres;
 pub mod sqlite;
 
-use crate::dem::{read_dem, Crs, DemError, ReadOptions};
-use crate::terrain::Raster;
 use serde_json::Value;
 use std::collections::VecDeque;
 use std::sync::{Arc, Mutex};
+use uavplan_core::dem::{read_dem, Crs, DemError, ReadOptions};
+use uavplan_core::terrain::Raster;
 
 /// A store failure (disk full, file locked, I/O).
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -84,7 +84,7 @@ pub trait TerrainStore: Send + Sync {
 #[derive(Clone, Copy, Debug)]
 pub struct UploadLimits {
     /// Largest file and raster (`max_terrain_bytes`, `max_terrain_nodes`).
-    pub dem: crate::dem::Limits,
+    pub dem: uavplan_core::dem::Limits,
     /// Most bytes of files one tenant may keep (`terrain_quota_mb`; 0 = no limit).
     pub quota_bytes: u64,
 }
@@ -163,7 +163,7 @@ impl Terrains {
             .map(Crs::parse)
             .transpose()
             .map_err(TerrainError::BadCrs)?;
-        let id = crate::dem::content_id(file, parsed_crs);
+        let id = uavplan_core::dem::content_id(file, parsed_crs);
         if let Some(meta) = self.store.meta(owner, &id)? {
             return Ok(Upload {
                 meta,
@@ -282,7 +282,7 @@ pub struct TenantTerrains<'a> {
     pub owner: Option<&'a str>,
 }
 
-impl crate::scenario::TerrainLookup for TenantTerrains<'_> {
+impl uavplan_planner::scenario::TerrainLookup for TenantTerrains<'_> {
     fn raster(&self, id: &str, max_altitude_m: Option<f64>) -> Result<Arc<Raster>, String> {
         match self.terrains.raster(self.owner, id, max_altitude_m) {
             Ok(Some(r)) => Ok(r),
@@ -299,7 +299,7 @@ impl crate::scenario::TerrainLookup for TenantTerrains<'_> {
 fn describe(
     file: &[u8],
     crs: Option<Crs>,
-    limits: &crate::dem::Limits,
+    limits: &uavplan_core::dem::Limits,
 ) -> Result<(Value, Arc<Raster>), TerrainError> {
     let opts = ReadOptions {
         limits: *limits,
@@ -323,7 +323,7 @@ mod tests {
 
     fn service() -> Terrains {
         let limits = UploadLimits {
-            dem: crate::dem::Limits::default(),
+            dem: uavplan_core::dem::Limits::default(),
             quota_bytes: 0,
         };
         Terrains::new(Arc::new(memory::Memory::default()), limits, 0)

@@ -1,0 +1,144 @@
+//! Rings: the point type, the orientation and crossing tests, and the validation of one ring.
+
+/// A point `[x, y]` of the local frame (m).
+pub type P2 = [f64; 2];
+
+/// Which ring of a field a validation error is about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Ring {
+    /// The field's boundary.
+    Outer,
+    /// Exclusion `i`.
+    Hole(usize),
+}
+
+/// What is wrong with a polygon: the ring, the vertex when one is to blame, and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolygonError {
+    /// The ring.
+    pub ring: Ring,
+    /// The offending vertex index (after dropping a closing duplicate), if any.
+    pub vertex: Option<usize>,
+    /// What is wrong, with the values.
+    pub detail: String,
+}
+
+pub(super) fn err(ring: Ring, vertex: Option<usize>, detail: impl Into<String>) -> PolygonError {
+    PolygonError {
+        ring,
+        vertex,
+        detail: detail.into(),
+    }
+}
+
+/// Twice the signed area of a ring (positive when counter-clockwise).
+pub fn signed_area2(r: &[P2]) -> f64 {
+    (0..r.len())
+        .map(|i| {
+            let (a, b) = (r[i], r[(i + 1) % r.len()]);
+            a[0] * b[1] - b[0] * a[1]
+        })
+        .sum()
+}
+
+fn cross(o: P2, a: P2, b: P2) -> f64 {
+    (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+}
+
+/// True when the closed segments `ab` and `cd` share a point.
+fn segments_touch(a: P2, b: P2, c: P2, d: P2) -> bool {
+    let (d1, d2) = (cross(c, d, a), cross(c, d, b));
+    let (d3, d4) = (cross(a, b, c), cross(a, b, d));
+    let on = |p: P2, q: P2, r: P2| {
+        r[0] >= p[0].min(q[0])
+            && r[0] <= p[0].max(q[0])
+            && r[1] >= p[1].min(q[1])
+            && r[1] <= p[1].max(q[1])
+    };
+    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+    {
+        return true;
+    }
+    (d1 == 0.0 && on(c, d, a))
+        || (d2 == 0.0 && on(c, d, b))
+        || (d3 == 0.0 && on(a, b, c))
+        || (d4 == 0.0 && on(a, b, d))
+}
+
+/// Even–odd point-in-ring test.
+pub fn inside_ring(r: &[P2], p: P2) -> bool {
+    let mut inside = false;
+    for i in 0..r.len() {
+        let (a, b) = (r[i], r[(i + 1) % r.len()]);
+        if (a[1] > p[1]) != (b[1] > p[1])
+            && p[0] < a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0])
+        {
+            inside = !inside;
+        }
+    }
+    inside
+}
+
+/// Drops a closing duplicate and checks one ring on its own.
+pub(super) fn clean_ring(ring: Ring, mut r: Vec<P2>) -> Result<Vec<P2>, PolygonError> {
+    if let Some(i) = r
+        .iter()
+        .position(|p| !(p[0].is_finite() && p[1].is_finite()))
+    {
+        return Err(err(ring, Some(i), "coordinates must be finite numbers"));
+    }
+    if r.len() > 1 && r.first() == r.last() {
+        r.pop();
+    }
+    if r.len() < 3 {
+        return Err(err(
+            ring,
+            None,
+            format!(
+                "a polygon needs at least 3 distinct vertices, got {}",
+                r.len()
+            ),
+        ));
+    }
+    for i in 0..r.len() {
+        if r[i] == r[(i + 1) % r.len()] {
+            return Err(err(
+                ring,
+                Some((i + 1) % r.len()),
+                "repeats the previous vertex",
+            ));
+        }
+    }
+    let n = r.len();
+    for i in 0..n {
+        for j in i + 1..n {
+            // adjacent edges share a vertex by construction; skip them
+            if j == i + 1 || (i == 0 && j == n - 1) {
+                continue;
+            }
+            if segments_touch(r[i], r[(i + 1) % n], r[j], r[(j + 1) % n]) {
+                return Err(err(
+                    ring,
+                    Some(j),
+                    format!(
+                        "edge {j}→{} crosses or touches edge {i}→{}: the ring must be simple",
+                        (j + 1) % n,
+                        (i + 1) % n
+                    ),
+                ));
+            }
+        }
+    }
+    if signed_area2(&r).abs() < 1e-6 {
+        return Err(err(ring, None, "the polygon has no area"));
+    }
+    Ok(r)
+}
+
+/// True when some edge of `a` touches some edge of `b`.
+pub(super) fn rings_touch(a: &[P2], b: &[P2]) -> bool {
+    (0..a.len()).any(|i| {
+        (0..b.len()).any(|j| segments_touch(a[i], a[(i + 1) % a.len()], b[j], b[(j + 1) % b.len()]))
+    })
+}

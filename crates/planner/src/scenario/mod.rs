@@ -1,0 +1,254 @@
+//! The request/scenario JSON (the shape of `examples/scenarios/*.json`) and its parsing into validated
+//! core types. Parse at the edge: [`PlanRequest::into_spec`] is the only way to a [`PlanSpec`], and
+//! every rejection names its field with a JSON pointer and the limit it broke.
+//!
+//! One module per concern: [`terrain`] (terrain sources), [`mission`] (mission points and the safety
+//! envelope), [`planner`] (planner, vehicle and cost settings), [`limits`]; `checks` is the error
+//! accumulator they share.
+
+pub mod airspace;
+mod checks;
+pub mod coverage;
+pub mod generate;
+pub mod limits;
+pub mod mission;
+pub mod planner;
+pub mod replan;
+pub mod terrain;
+#[cfg(test)]
+mod tests;
+
+pub use airspace::{AirspaceDto, PlanePoint, ZoneDto, ZoneKind};
+pub use limits::Limits;
+pub use mission::{GeoPoint, MissionDto, MissionPoint};
+pub use planner::{
+    CostDto, PipelineDto, PlannerConfig, PlannerDto, Stages, DEFAULT_CONTROL_POINTS,
+    DEFAULT_ITERATIONS, DEFAULT_POPULATION, DEFAULT_SEED, DEFAULT_SPACING_M, PAPER_CONTROL_POINTS,
+};
+pub use terrain::{NoStoredTerrains, PeakDto, TerrainDto, TerrainLookup};
+
+use checks::Errors;
+use serde::{Deserialize, Serialize};
+use uavplan_core::cost::CostWeights;
+use uavplan_core::energy::Vehicle;
+use uavplan_core::geo::Origin;
+use uavplan_core::invalid::FieldError;
+use uavplan_core::mission::Mission;
+use uavplan_core::terrain::TerrainModel;
+use utoipa::ToSchema;
+
+#[cfg(test)]
+use uavplan_optim::Algorithm;
+
+/// A planning request: terrain and mission exactly as in the scenario files, plus optional planner,
+/// vehicle and cost settings.
+#[derive(Clone, Debug, Deserialize, Serialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PlanRequest {
+    /// Free-form scenario name (echoed).
+    #[serde(default)]
+    pub name: Option<String>,
+    /// Free-form description (ignored).
+    #[serde(default)]
+    pub description: Option<String>,
+    /// The terrain.
+    pub terrain: TerrainDto,
+    /// Start, goal and safety envelope.
+    pub mission: MissionDto,
+    /// Algorithm, budget and pipeline (all optional).
+    #[serde(default)]
+    pub planner: Option<PlannerDto>,
+    /// Vehicle for the energy model (default: the paper's 120 kg aircraft).
+    #[serde(default)]
+    pub vehicle: Option<Vehicle>,
+    /// Cost weighting.
+    #[serde(default)]
+    pub cost: Option<CostDto>,
+    /// No-fly zones the path must keep out of.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub airspace: Option<AirspaceDto>,
+}
+
+/// A fully validated planning problem.
+#[derive(Clone, Debug)]
+pub struct PlanSpec {
+    /// Scenario name, if given.
+    pub name: Option<String>,
+    /// Terrain.
+    pub terrain: TerrainModel,
+    /// Mission.
+    pub mission: Mission,
+    /// Geo-reference of the local frame, if given (`mission.origin`; a geo-referenced stored
+    /// terrain carries its own frame instead).
+    pub origin: Option<Origin>,
+    /// Vehicle.
+    pub vehicle: Vehicle,
+    /// Cost weights.
+    pub weights: CostWeights,
+    /// Planner.
+    pub planner: PlannerConfig,
+    /// No-fly zones (empty without `airspace`).
+    pub airspace: uavplan_core::airspace::Airspace,
+    /// Via points between start and goal (`mission.via`), in order.
+    pub via: Vec<[f64; 3]>,
+    /// Tangent constraints at the ends when this spec is one leg of a via mission (none otherwise).
+    pub joints: uavplan_core::via::Joints,
+    /// A field to cover between start and goal (`mission.coverage`).
+    pub coverage: Option<coverage::CoverageSpec>,
+}
+
+/// Why a request was refused.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rejection {
+    /// True when (only) configured limits were exceeded.
+    pub limit_exceeded: bool,
+    /// Every invalid field.
+    pub errors: Vec<FieldError>,
+}
+
+impl PlanSpec {
+    /// How the local frame lies on WGS 84: a geo-referenced stored terrain's own frame, else
+    /// `mission.origin`; None when neither is given.
+    pub fn georef(&self) -> Option<&dyn uavplan_core::geo::Georef> {
+        match &self.terrain {
+            TerrainModel::Raster(r) if r.projector().frame().crs.epsg().is_some() => {
+                Some(r.projector())
+            }
+            _ => self
+                .origin
+                .as_ref()
+                .map(|o| o as &dyn uavplan_core::geo::Georef),
+        }
+    }
+}
+
+impl PlanRequest {
+    /// Validates everything and builds the planning problem, or names every bad field. A request
+    /// over a stored terrain needs [`PlanRequest::into_spec_with`].
+    pub fn into_spec(&self, limits: &Limits) -> Result<PlanSpec, Rejection> {
+        self.into_spec_with(limits, &NoStoredTerrains)
+    }
+
+    /// [`PlanRequest::into_spec`], with stored terrains found by `lookup`.
+    pub fn into_spec_with(
+        &self,
+        limits: &Limits,
+        lookup: &dyn TerrainLookup,
+    ) -> Result<PlanSpec, Rejection> {
+        let mut errs = Errors::default();
+        let terrain = self.terrain.parse(limits, lookup, &mut errs);
+        let planner = self
+            .planner
+            .clone()
+            .unwrap_or_default()
+            .parse(limits, &mut errs);
+        let vehicle = self.vehicle.unwrap_or_default();
+        planner::check_vehicle(&vehicle, &mut errs);
+        let pipeline = self.planner.as_ref().and_then(|p| p.pipeline);
+        let weights = self
+            .cost
+            .clone()
+            .unwrap_or_default()
+            .parse(pipeline, &mut errs);
+        self.mission.check_origin(&mut errs);
+        let mission = terrain
+            .as_ref()
+            .and_then(|t| self.mission.parse(t, &mut errs));
+        let zones = terrain.as_ref().and_then(|t| {
+            let dto = self.airspace.clone().unwrap_or_default();
+            dto.parse(t, &mut errs)
+        });
+        let via = match (&terrain, &mission) {
+            (Some(t), Some(m)) => self.mission.parse_via(t, m, &mut errs),
+            _ => None,
+        };
+        if let (Some(m), Some(z), Some(via)) = (&mission, &zones, &via) {
+            let mut named = vec![("#/mission/start".to_string(), m.start())];
+            named.extend(
+                via.iter()
+                    .enumerate()
+                    .map(|(i, p)| (format!("#/mission/via/{i}"), *p)),
+            );
+            named.push(("#/mission/goal".to_string(), m.goal()));
+            z.check_points(&named, &mut errs);
+        }
+        let coverage = match (&terrain, &self.mission.coverage) {
+            (Some(t), Some(c)) => c.parse(t, &mut errs),
+            _ => None,
+        };
+        if self.mission.coverage.is_some() && !self.mission.via.is_empty() {
+            // Where via points would go relative to the field (before it, after it, between
+            // sorties) is not defined by the API, so the combination is refused.
+            errs.push(
+                "#/mission/via",
+                "via points cannot be combined with mission.coverage (the order of via points and the field is not defined; plan them as separate requests)",
+            );
+        }
+        match (terrain, mission, planner, zones, via) {
+            (Some(terrain), Some(mission), Some(planner), Some(zones), Some(via))
+                if errs.list.is_empty() =>
+            {
+                Ok(PlanSpec {
+                    via,
+                    joints: Default::default(),
+                    airspace: zones.airspace,
+                    name: self.name.clone(),
+                    terrain,
+                    mission,
+                    origin: self.mission.origin,
+                    vehicle,
+                    weights,
+                    planner,
+                    coverage,
+                })
+            }
+            _ => Err(Rejection {
+                limit_exceeded: errs.limit_exceeded,
+                errors: errs.list,
+            }),
+        }
+    }
+}
+
+/// The paper's four scenarios (Table 3) as bundled in `examples/scenarios/`, compiled into the binary so
+/// that `uavplan bench` and `uavplan experiment` work from any directory.
+pub const PAPER_SCENARIOS: [(&str, &str); 4] = [
+    (
+        "paper-s1",
+        include_str!("../../../../examples/scenarios/paper-s1.json"),
+    ),
+    (
+        "paper-s2",
+        include_str!("../../../../examples/scenarios/paper-s2.json"),
+    ),
+    (
+        "paper-s3",
+        include_str!("../../../../examples/scenarios/paper-s3.json"),
+    ),
+    (
+        "paper-s4",
+        include_str!("../../../../examples/scenarios/paper-s4.json"),
+    ),
+];
+
+/// Further bundled examples (served by the viewer): a geo-referenced mission over a farmland grid,
+/// paper-s1 with no-fly zones, and a field to spray over a ridge.
+pub const EXTRA_EXAMPLES: [(&str, &str); 3] = [
+    (
+        "farm-grid",
+        include_str!("../../../../examples/scenarios/farm-grid.json"),
+    ),
+    (
+        "paper-s1-airspace",
+        include_str!("../../../../examples/scenarios/paper-s1-airspace.json"),
+    ),
+    (
+        "coverage-ridge",
+        include_str!("../../../../examples/scenarios/coverage-ridge.json"),
+    ),
+];
+
+/// Reads a scenario file's text into a request (used by the CLI; the service uses axum's JSON extractor).
+pub fn parse_request(text: &str) -> Result<PlanRequest, String> {
+    serde_json::from_str(text).map_err(|e| e.to_string())
+}
