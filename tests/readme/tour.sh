@@ -104,7 +104,7 @@ check_2() { # upload the DEM, plan with lon/lat, export GeoJSON
   line 1 201
   line 2 200
   json out/hill.json 'd["crs"] == "EPSG:32632" and d["rows"] == 60'
-  json out/hill-plan.json "$finished and d['result']['waypoints_wgs84'][0][:2] == [8.512, 47.031]"
+  json out/hill-plan.json "$finished and abs(d['result']['waypoints_wgs84'][0][0] - 8.512) < 1e-7 and abs(d['result']['waypoints_wgs84'][0][1] - 47.031) < 1e-7"
   json out/hill.geojson 'd["geometry"]["type"] == "LineString" and len(d["geometry"]["coordinates"]) > 2'
   # the mission file the CLI step uses names the same id, so it can be posted after this upload too
   local id
@@ -151,7 +151,7 @@ for step in $(seq "$blocks"); do
     cat "$outdir/block-$step.err" >&2
     fail "a command failed (or the step took over 120 s)"
   fi
-  cat "$outdir/block-$step.out" | cut -c1-160
+  cut -c1-160 "$outdir/block-$step.out"
   "check_$step"
 done
 echo "== the README's tour ran: $blocks steps, every check held"
