@@ -4,6 +4,7 @@ use crate::scenario::{parse_request, Limits, PlanRequest, Rejection, TerrainLook
 use serde_json::{json, Value};
 use std::sync::Arc;
 use uavplan_core::airspace::Shape;
+use uavplan_core::dem::{read_dem, Crs, ReadOptions};
 use uavplan_core::terrain::Raster;
 
 /// paper-s1 (start [10, 10, 80], goal [80, 90, 200] in a 100 × 100 × 400 box) with `airspace`.
@@ -156,8 +157,16 @@ impl TerrainLookup for One {
 
 /// A 40 × 40 m UTM raster and a request over it with start and goal at opposite corners.
 fn geo_request(airspace: Value) -> (One, PlanRequest) {
-    let t = uavplan_core::dem::tests::TestTiff::utm32(21, 21, |_, _| 300.0);
-    let dem = uavplan_core::dem::read_dem(&t.bytes(), &Default::default()).unwrap();
+    // 21 × 21 cells of 2 m at 300 m, top-left corner at UTM 32N (500 000, 5 300 000)
+    let grid = format!(
+        "ncols 21\nnrows 21\nxllcorner 500000\nyllcorner 5299958\ncellsize 2\n{}",
+        "300 ".repeat(21 * 21)
+    );
+    let options = ReadOptions {
+        crs: Some(Crs::from_epsg(32632).unwrap()),
+        ..Default::default()
+    };
+    let dem = read_dem(grid.as_bytes(), &options).unwrap();
     let raster = Arc::new(Raster::new(dem, 1000.0).unwrap());
     let req = json!({
         "terrain": {"kind": "stored", "id": "t"},
