@@ -65,15 +65,7 @@ pub fn run(args: &ExperimentArgs) -> Result<(), String> {
         } else {
             figures::scenarios(dir, s, &recs, &m, &pnames, &problems)?;
         }
-        report.suite(
-            &s.name,
-            s.functions,
-            &m,
-            &s.algs,
-            &pnames,
-            &straight,
-            &fig_rel,
-        );
+        report.suite(s, &m, &pnames, &straight, &fig_rel);
         if !s.functions {
             by_mode.push((s.name.clone(), s.mode, m, s.algs.clone(), pnames));
         }

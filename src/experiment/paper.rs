@@ -4,10 +4,10 @@
 //! 8.63e−1); those are shown as printed with `e?`. Table 7 lost its separators; its rows are quoted.
 
 use super::stats;
+use super::suites::Suite;
 use super::summary::{sci, Cell};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
-use uavplan_optim::Algorithm;
 
 const ALGS6: [&str; 6] = ["hmsdbo", "acgwo", "dbo", "woa", "coa", "hhwoa"];
 
@@ -179,14 +179,13 @@ impl Report {
 
     pub(super) fn suite(
         &mut self,
-        suite: &str,
-        functions: bool,
+        s: &Suite,
         m: &BTreeMap<(String, &'static str), Cell>,
-        algs: &[Algorithm],
         problems: &[String],
         straight: &BTreeMap<String, f64>,
         figs: &str,
     ) {
+        let (suite, functions, algs) = (s.name.as_str(), s.functions, &s.algs[..]);
         let b = &mut self.body;
         let _ = writeln!(b, "## Suite `{suite}`\n");
         let pcol = |a: &str| ALGS6.iter().position(|x| *x == a);

@@ -100,6 +100,8 @@ mod tests {
     // Reference values computed here with SciPy 1.17.1:
     //   scipy.stats.mannwhitneyu(A, B, alternative="two-sided", method="asymptotic", use_continuity=False)
     const A: [f64; 9] = [1.83, 0.50, 1.62, 2.48, 1.68, 1.88, 1.55, 3.06, 1.30];
+    // 3.14 is a sample value, not an approximation of π.
+    #[allow(clippy::approx_constant)]
     const B: [f64; 9] = [0.878, 0.647, 0.598, 2.05, 1.06, 1.29, 1.06, 3.14, 1.29];
 
     #[test]

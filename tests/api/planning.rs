@@ -103,7 +103,7 @@ async fn a_submitted_scenario_streams_monotone_progress_then_a_result_whose_poly
     );
     assert!((length - res["length_m"].as_f64().unwrap()).abs() < 1e-6);
     assert!(
-        length >= 160.312 && length < 160.312 * 1.02,
+        (160.312..160.312 * 1.02).contains(&length),
         "length {length}"
     );
     for k in ["length", "terrain", "boundary", "energy", "total"] {

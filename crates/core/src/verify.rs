@@ -76,6 +76,12 @@ struct Probe<'a> {
     max_agl: f64,
 }
 
+/// `(g_clear, g_ceiling)` at a point: both must be ≥ 0.
+type Margins = (f64, f64);
+
+/// A piece `[s0, s1]` of a segment still to check, with the margins at its two ends.
+type Piece = (f64, f64, Margins, Margins);
+
 impl Probe<'_> {
     /// `(g_clear, g_ceiling)` at a point; both must be ≥ 0.
     fn g(&mut self, p: [f64; 3]) -> (f64, f64) {
@@ -128,7 +134,7 @@ pub fn verify_band(
     };
     let mut feasible = inside_box;
     let bad = |g: (f64, f64)| g.0 < -TOLERANCE_M || g.1 < -TOLERANCE_M;
-    let mut stack: Vec<(f64, f64, (f64, f64), (f64, f64))> = Vec::with_capacity(64);
+    let mut stack: Vec<Piece> = Vec::with_capacity(64);
     let mut ga = probe.g(pts[0]);
     if bad(ga) {
         feasible = false;

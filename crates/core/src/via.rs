@@ -80,10 +80,10 @@ impl Joints {
         n >= 2
             && self
                 .start
-                .map_or(true, |t| angle_deg(t, sub(w[1], w[0])) <= half)
+                .is_none_or(|t| angle_deg(t, sub(w[1], w[0])) <= half)
             && self
                 .end
-                .map_or(true, |t| angle_deg(t, sub(w[n - 1], w[n - 2])) <= half)
+                .is_none_or(|t| angle_deg(t, sub(w[n - 1], w[n - 2])) <= half)
     }
 
     /// True when there is no constraint.

@@ -8,14 +8,17 @@ use std::sync::{Arc, Mutex};
 /// One record: upload order, metadata, file, when it was deleted (ms since the epoch).
 type Record = (u64, Value, Arc<Vec<u8>>, Option<u64>);
 
+/// The upload counter and the records by (owner, id).
+type Rows = (u64, BTreeMap<(String, String), Record>);
+
 /// The in-memory backend.
 #[derive(Default)]
 pub struct Memory {
-    rows: Mutex<(u64, BTreeMap<(String, String), Record>)>,
+    rows: Mutex<Rows>,
 }
 
 impl Memory {
-    fn with<T>(&self, f: impl FnOnce(&mut (u64, BTreeMap<(String, String), Record>)) -> T) -> T {
+    fn with<T>(&self, f: impl FnOnce(&mut Rows) -> T) -> T {
         f(&mut self.rows.lock().unwrap_or_else(|p| p.into_inner()))
     }
 }

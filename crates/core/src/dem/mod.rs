@@ -205,7 +205,7 @@ fn finish(
         )));
     }
     let ok = |v: f64| v.is_finite() && v != 0.0;
-    if !(ok(raw.step[0]) && ok(raw.step[1])) || !raw.first_centre.iter().all(|v| v.is_finite()) {
+    if !(ok(raw.step[0]) && ok(raw.step[1]) && raw.first_centre.iter().all(|v| v.is_finite())) {
         return Err(DemError::Raster(format!(
             "pixel spacing {:?} / origin {:?} must be finite and non-zero",
             raw.step, raw.first_centre

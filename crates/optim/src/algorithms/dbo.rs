@@ -35,6 +35,7 @@
 //!    Lb*, Ub*, Lbb, Ubb (Eqs. 24, 25, 27, 28); ranks over pFit; ω(t). 4. Brood (Eq. 26/37) clamped to
 //!    [Lb*, Ub*]; small beetles (Eq. 29); thieves (Eq. 30/39); each evaluated. 5. XX = pX; greedy memory;
 //!    global best.
+//!
 //! Partition for N beetles: round(0.2N) rollers, round(0.2N) brood, round(7N/30) small, the rest thieves
 //! (6/6/7/11 at N = 30, as hard-coded in DBO.m). Roles belong to the index; the population is never sorted.
 //!

@@ -179,9 +179,11 @@ fn zone_placemarks(o: &dyn Georef, scene: &Scene, out: &mut String) {
             roof
         };
         let data = |k: &str, v: f64| {
-            (v.is_finite())
-                .then(|| format!("<Data name=\"{k}\"><value>{v}</value></Data>"))
-                .unwrap_or_default()
+            if v.is_finite() {
+                format!("<Data name=\"{k}\"><value>{v}</value></Data>")
+            } else {
+                String::new()
+            }
         };
         let _ = writeln!(
             out,

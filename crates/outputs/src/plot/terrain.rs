@@ -61,9 +61,15 @@ impl Sampling {
     }
 }
 
+/// One contour segment: its height and its two ends.
+type ContourSegment = (f64, [(f64, f64); 2]);
+
+/// The contour levels: lowest, highest and spacing.
+type Levels = (f64, f64, f64);
+
 /// Contour segments at `levels` heights evenly between the lowest and highest sampled ground, by
 /// marching squares (cells without data are skipped); with the levels' range and spacing.
-fn contours(s: &Sampling, levels: usize) -> (Vec<(f64, [(f64, f64); 2])>, Option<(f64, f64, f64)>) {
+fn contours(s: &Sampling, levels: usize) -> (Vec<ContourSegment>, Option<Levels>) {
     let Some((lo, hi)) = s.range().filter(|(lo, hi)| hi > lo) else {
         return (Vec::new(), None);
     };

@@ -139,7 +139,7 @@ fn log_uniform(rng: &mut Rng, lo: f64, hi: f64) -> f64 {
 
 /// Scenario `seed` of the family: peaks for about half of the seeds, fractal terrain for the rest.
 pub fn scenario(seed: u64) -> Generated {
-    let mut rng = Rng::seed_from_u64(seed ^ 0x5eed_0f_70b0_57u64);
+    let mut rng = Rng::seed_from_u64(seed ^ 0x5eed_0f70_b057_u64);
     let clearance = (rng.random::<f64>() * 30.0 * 10.0).round() / 10.0;
     if rng.random::<bool>() {
         peak_field(seed, &mut rng, clearance)

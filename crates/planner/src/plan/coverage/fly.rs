@@ -56,17 +56,20 @@ impl Assembly {
     }
 }
 
+/// A transit leg: its polyline and whether it verified; None when there is nothing to fly.
+pub(super) type Leg = Result<Option<(Vec<[f64; 3]>, bool)>, String>;
+
 /// How transit legs are made.
 pub(super) trait Transits {
     /// The polyline `a → b` and whether it verified; None when there is nothing to fly.
-    fn leg(&mut self, a: [f64; 3], b: [f64; 3]) -> Result<Option<(Vec<[f64; 3]>, bool)>, String>;
+    fn leg(&mut self, a: [f64; 3], b: [f64; 3]) -> Leg;
 }
 
 /// Straight lines (for the energy estimate only).
 pub(super) struct Straight;
 
 impl Transits for Straight {
-    fn leg(&mut self, a: [f64; 3], b: [f64; 3]) -> Result<Option<(Vec<[f64; 3]>, bool)>, String> {
+    fn leg(&mut self, a: [f64; 3], b: [f64; 3]) -> Leg {
         Ok((uavplan_core::geom::dist(&a, &b) >= 1e-6).then(|| (vec![a, b], true)))
     }
 }
@@ -80,7 +83,7 @@ pub(super) struct Planned<'a> {
 }
 
 impl Transits for Planned<'_> {
-    fn leg(&mut self, a: [f64; 3], b: [f64; 3]) -> Result<Option<(Vec<[f64; 3]>, bool)>, String> {
+    fn leg(&mut self, a: [f64; 3], b: [f64; 3]) -> Leg {
         if uavplan_core::geom::dist(&a, &b) < 1e-6 {
             return Ok(None);
         }

@@ -70,7 +70,7 @@ impl<'a> FreeSpace<'a> {
     #[inline(never)]
     fn clear_of_zones(&self, p: [f64; 3]) -> bool {
         self.zones
-            .map_or(true, |(a, m)| a.zones.iter().all(|z| z.depth(p, m) <= 0.0))
+            .is_none_or(|(a, m)| a.zones.iter().all(|z| z.depth(p, m) <= 0.0))
     }
     /// `p` when it is free; otherwise (an end point nearer the ground than the lattice's clearance)
     /// the point straight above it at the free height, when that is inside the box and the climb
