@@ -9,6 +9,8 @@ COPY Cargo.toml Cargo.lock ./
 COPY .cargo ./.cargo
 ARG UAVPLAN_RUSTFLAGS=
 COPY src ./src
+# the layers below the service (docs/design.md, "Layout")
+COPY crates ./crates
 COPY examples ./examples
 COPY openapi ./openapi
 COPY config ./config

@@ -235,7 +235,7 @@ def check_ascii(base_path, name):
 
 def lzw_partial_tiles():
     """LZW tiles cut by the raster edge, which tiff 0.11 refuses (image-rs/image-tiff#395) and
-    src/dem/lzw_tiles.rs decodes instead: every sample type and predictor, both byte orders, must
+    crates/core/src/dem/lzw_tiles.rs decodes instead: every sample type and predictor, both byte orders, must
     read exactly as GDAL reads them."""
     for dtype in ("int16", "uint16", "int32", "float32", "float64"):
         preds = (1, 2, 3) if dtype.startswith("float") else (1, 2)
