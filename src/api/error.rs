@@ -57,6 +57,8 @@ pub enum ApiError {
     NotFound(String),
     /// 409: the job is in a state that does not allow this.
     Conflict(String),
+    /// 405: a known route asked with a method it does not have; the `Allow` header lists those it has.
+    MethodNotAllowed(String),
     /// 429: the client's submit rate is exceeded.
     RateLimited {
         /// What was exceeded.
@@ -125,6 +127,11 @@ impl ApiError {
             ),
             Self::NotFound(_) => (StatusCode::NOT_FOUND, "not_found", "Not found"),
             Self::Conflict(_) => (StatusCode::CONFLICT, "conflict", "Conflict"),
+            Self::MethodNotAllowed(_) => (
+                StatusCode::METHOD_NOT_ALLOWED,
+                "method_not_allowed",
+                "Method not allowed",
+            ),
             Self::RateLimited { .. } => (
                 StatusCode::TOO_MANY_REQUESTS,
                 "rate_limited",
@@ -174,7 +181,8 @@ impl ApiError {
             | Self::IdempotencyKeyReused(d)
             | Self::NotFound(d)
             | Self::Unauthorized(d)
-            | Self::Conflict(d) => (d.clone(), vec![]),
+            | Self::Conflict(d)
+            | Self::MethodNotAllowed(d) => (d.clone(), vec![]),
             Self::Unavailable { detail, .. } | Self::RateLimited { detail, .. } => {
                 (detail.clone(), vec![])
             }

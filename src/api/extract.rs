@@ -73,6 +73,12 @@ impl<S: Send + Sync, T: DeserializeOwned> FromRequestParts<S> for ApiQuery<T> {
     }
 }
 
+/// The query of a `/v1` route that takes no parameters: any parameter is a 400 `bad_parameter`
+/// naming it, the rule every other route's query follows (docs/api.md).
+#[derive(Debug, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NoQuery {}
+
 /// Path parameters whose rejections are 400 problems.
 pub struct ApiPath<T>(pub T);
 

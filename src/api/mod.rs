@@ -229,6 +229,29 @@ async fn fallback() -> error::ApiError {
     error::ApiError::NotFound("no such route; see /openapi.json".into())
 }
 
+/// axum answers a known route asked with a method it lacks by an empty 405 with `Allow`; this gives
+/// that answer the problem body every other error has, and keeps `Allow`.
+async fn method_not_allowed(req: Request, next: Next) -> Response {
+    let (method, path) = (req.method().clone(), req.uri().path().to_string());
+    let res = next.run(req).await;
+    if res.status() != StatusCode::METHOD_NOT_ALLOWED
+        || res.headers().contains_key(header::CONTENT_TYPE)
+    {
+        return res;
+    }
+    let allow = res.headers().get(header::ALLOW).cloned();
+    let allowed = allow
+        .as_ref()
+        .and_then(|a| a.to_str().ok())
+        .unwrap_or("none");
+    let detail = format!("{method} is not allowed on {path}; allowed: {allowed}");
+    let mut problem = error::ApiError::MethodNotAllowed(detail).into_response();
+    if let Some(a) = allow {
+        problem.headers_mut().insert(header::ALLOW, a);
+    }
+    problem
+}
+
 /// The router with every route and middleware.
 pub fn app(state: AppState) -> Router {
     let s = state.jobs.settings().clone();
@@ -317,6 +340,7 @@ pub fn app(state: AppState) -> Router {
     let router = api
         .merge(streaming)
         .fallback(fallback)
+        .layer(middleware::from_fn(method_not_allowed))
         .layer(DefaultBodyLimit::max(s.max_body_bytes))
         .layer(middleware::from_fn_with_state(
             state.clone(),
@@ -353,6 +377,7 @@ pub fn admin_app(state: AppState) -> Router {
         .route("/livez", get(routes::meta::livez))
         .route("/readyz", get(routes::meta::readyz))
         .fallback(fallback)
+        .layer(middleware::from_fn(method_not_allowed))
         .with_state(state)
 }
 

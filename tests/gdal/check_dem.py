@@ -53,6 +53,8 @@ def surface(rows, cols, dtype):
     z = 800 + 40 * np.sin(x / 7.0) * np.cos(y / 5.0) + RNG.normal(0, 2, (rows, cols))
     if np.issubdtype(np.dtype(dtype), np.integer):
         z = np.round(z)
+    if np.dtype(dtype) == np.uint8:
+        z = z - 700  # whole metres 0–255: the range a UInt8 DEM can hold
     return z.astype(dtype)
 
 
@@ -209,6 +211,8 @@ def cases():
                 k += 1
                 c = dict(UTM, dtype=dtype, compress=compress, predictor=pred, tiled=k % 2 == 1)
                 yield f"{dtype}-{compress or 'none'}-pred{pred or 1}-{'tiled' if k % 2 else 'strips'}", c
+    yield "uint8-none-strips", dict(UTM, dtype="uint8")
+    yield "uint8-deflate-pred2-tiled", dict(UTM, dtype="uint8", compress="deflate", predictor=2, tiled=True)
     yield "bigtiff-float32-deflate-tiled", dict(UTM, dtype="float32", compress="deflate", predictor=3,
                                                 tiled=True, bigtiff=True)
     yield "pixel-is-point", dict(UTM, dtype="float32", point=True)

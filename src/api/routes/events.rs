@@ -13,7 +13,7 @@
 
 use crate::api::auth::Caller;
 use crate::api::error::{ApiError, Problem};
-use crate::api::extract::ApiPath;
+use crate::api::extract::{ApiPath, ApiQuery};
 use crate::api::jobs::sse::{self, Kind};
 use crate::api::jobs::{Job, JobStatus, Jobs};
 use crate::api::AppState;
@@ -92,6 +92,16 @@ impl Stream {
     }
 }
 
+/// The query of the event stream: only the API key, which the auth layer reads (`auth.rs`).
+#[derive(Debug, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EventsQuery {
+    /// The API key, for `EventSource` clients that cannot set `Authorization` (the auth layer reads
+    /// it from the raw query; declared here so that it is allowed).
+    #[serde(rename = "access_token")]
+    _access_token: Option<String>,
+}
+
 /// Stream a job's status, progress and final result as Server-Sent Events.
 #[utoipa::path(get, path = "/v1/plans/{id}/events", tag = "plans",
     params(("id" = String, Path, description = "Job id"), ("Last-Event-ID" = Option<String>, Header, description = "Resume after this event id"),
@@ -99,11 +109,13 @@ impl Stream {
     responses(
         (status = 200, description = "`text/event-stream` of `status`, `progress`, then `result` or `error` events", content_type = "text/event-stream", body = String),
         (status = 204, description = "The job finished before the given Last-Event-ID: nothing more to send"),
+        (status = 400, description = "A query parameter other than `access_token`", body = Problem, content_type = "application/problem+json"),
         (status = 404, body = Problem, content_type = "application/problem+json")))]
 pub async fn events(
     State(st): State<AppState>,
     caller: Caller,
     ApiPath(id): ApiPath<String>,
+    _: ApiQuery<EventsQuery>,
     headers: HeaderMap,
 ) -> Result<Response, ApiError> {
     let job = super::find(&st, &id, &caller).await?;

@@ -1,5 +1,7 @@
 //! Discovery and operations: algorithms, limits, health, metrics.
 
+use crate::api::error::Problem;
+use crate::api::extract::{ApiQuery, NoQuery};
 use crate::api::jobs::JobStatus;
 use crate::api::AppState;
 use axum::extract::State;
@@ -28,8 +30,8 @@ pub struct AlgorithmInfo {
 }
 
 /// List the algorithms with their parameters, defaults and ranges.
-#[utoipa::path(get, path = "/v1/algorithms", tag = "meta", responses((status = 200, body = [AlgorithmInfo])))]
-pub async fn algorithms() -> Json<Vec<AlgorithmInfo>> {
+#[utoipa::path(get, path = "/v1/algorithms", tag = "meta", responses((status = 200, body = [AlgorithmInfo]), (status = 400, description = "A query parameter: this route takes none", body = Problem, content_type = "application/problem+json")))]
+pub async fn algorithms(_: ApiQuery<NoQuery>) -> Json<Vec<AlgorithmInfo>> {
     Json(
         Algorithm::ALL
             .iter()
@@ -63,8 +65,8 @@ pub struct LimitsView {
 }
 
 /// The limits requests are checked against.
-#[utoipa::path(get, path = "/v1/limits", tag = "meta", responses((status = 200, body = LimitsView)))]
-pub async fn limits(State(st): State<AppState>) -> Json<LimitsView> {
+#[utoipa::path(get, path = "/v1/limits", tag = "meta", responses((status = 200, body = LimitsView), (status = 400, description = "A query parameter: this route takes none", body = Problem, content_type = "application/problem+json")))]
+pub async fn limits(State(st): State<AppState>, _: ApiQuery<NoQuery>) -> Json<LimitsView> {
     let s = st.jobs.settings();
     Json(LimitsView {
         limits: s.limits,
@@ -137,8 +139,8 @@ pub async fn viewer() -> impl IntoResponse {
 }
 
 /// The bundled example scenarios, by name, for the viewer.
-#[utoipa::path(get, path = "/v1/examples", tag = "meta", responses((status = 200, description = "Example requests by name", body = Object)))]
-pub async fn examples() -> Json<serde_json::Map<String, serde_json::Value>> {
+#[utoipa::path(get, path = "/v1/examples", tag = "meta", responses((status = 200, description = "Example requests by name", body = Object), (status = 400, description = "A query parameter: this route takes none", body = Problem, content_type = "application/problem+json")))]
+pub async fn examples(_: ApiQuery<NoQuery>) -> Json<serde_json::Map<String, serde_json::Value>> {
     let mut m = serde_json::Map::new();
     for (name, text) in uavplan_planner::scenario::PAPER_SCENARIOS
         .iter()

@@ -4,7 +4,7 @@ use super::find;
 use crate::api::auth::Caller;
 use crate::api::error::{ApiError, Problem};
 use crate::api::extract::ApiJson;
-use crate::api::extract::{ApiPath, ApiQuery};
+use crate::api::extract::{ApiPath, ApiQuery, NoQuery};
 use crate::api::jobs::JobView;
 use crate::api::AppState;
 use axum::extract::State;
@@ -205,11 +205,12 @@ fn idempotency_key(
 
 /// Read a job: status, progress and, when finished, the result.
 #[utoipa::path(get, path = "/v1/plans/{id}", tag = "plans", params(("id" = String, Path, description = "Job id")),
-    responses((status = 200, body = JobView), (status = 404, body = Problem, content_type = "application/problem+json")))]
+    responses((status = 200, body = JobView), (status = 400, description = "A query parameter: this route takes none", body = Problem, content_type = "application/problem+json"), (status = 404, body = Problem, content_type = "application/problem+json")))]
 pub async fn get(
     State(st): State<AppState>,
     caller: Caller,
     ApiPath(id): ApiPath<String>,
+    _: ApiQuery<NoQuery>,
 ) -> Result<Json<JobView>, ApiError> {
     Ok(Json(find(&st, &id, &caller).await?.view()))
 }
@@ -217,11 +218,12 @@ pub async fn get(
 /// Cancel a job (best effort, idempotent). A queued job ends `cancelled` at once; a running one within
 /// one iteration, keeping its best path so far (`result.stop_reason = "cancelled"`). `DELETE` does the same.
 #[utoipa::path(post, path = "/v1/plans/{id}/cancel", tag = "plans", params(("id" = String, Path, description = "Job id")),
-    responses((status = 202, description = "Cancellation requested; the record as it is now", body = JobView), (status = 404, body = Problem, content_type = "application/problem+json")))]
+    responses((status = 202, description = "Cancellation requested; the record as it is now", body = JobView), (status = 400, description = "A query parameter: this route takes none", body = Problem, content_type = "application/problem+json"), (status = 404, body = Problem, content_type = "application/problem+json")))]
 pub async fn cancel(
     State(st): State<AppState>,
     caller: Caller,
     ApiPath(id): ApiPath<String>,
+    _: ApiQuery<NoQuery>,
 ) -> Result<(StatusCode, Json<JobView>), ApiError> {
     find(&st, &id, &caller).await?;
     let job = st
@@ -234,13 +236,14 @@ pub async fn cancel(
 
 /// Same as `POST /v1/plans/{id}/cancel`.
 #[utoipa::path(delete, path = "/v1/plans/{id}", tag = "plans", params(("id" = String, Path, description = "Job id")),
-    responses((status = 202, body = JobView), (status = 404, body = Problem, content_type = "application/problem+json")))]
+    responses((status = 202, body = JobView), (status = 400, description = "A query parameter: this route takes none", body = Problem, content_type = "application/problem+json"), (status = 404, body = Problem, content_type = "application/problem+json")))]
 pub async fn delete(
     st: State<AppState>,
     caller: Caller,
     id: ApiPath<String>,
+    q: ApiQuery<NoQuery>,
 ) -> Result<(StatusCode, Json<JobView>), ApiError> {
-    cancel(st, caller, id).await
+    cancel(st, caller, id, q).await
 }
 
 /// Replan from the vehicle's current position.
@@ -251,10 +254,11 @@ pub async fn delete(
 /// (one `buffer_m` for all: the larger). The same rules as a submit: the caller's tenant only,
 /// `Idempotency-Key`, limits; problems in `from` or the new zones point into this body.
 #[utoipa::path(post, path = "/v1/plans/{id}/replan", tag = "plans", request_body = uavplan_planner::scenario::replan::ReplanRequest,
-    params(("id" = String, Path, description = "Job id of the path being flown"), ("Idempotency-Key" = Option<String>, Header, description = "Retry-safe replans")),
+    params(("id" = String, Path, description = "Job id of the path being flown"), SubmitQuery, ("Idempotency-Key" = Option<String>, Header, description = "Retry-safe replans")),
     responses(
         (status = 202, description = "Queued", body = JobView),
-        (status = 200, description = "The same Idempotency-Key and request again: the existing job", body = JobView),
+        (status = 200, description = "Finished within `wait`, or the same Idempotency-Key and request again: the job", body = JobView),
+        (status = 400, description = "Malformed JSON (`malformed_json`), or a bad or unknown query parameter or header (`bad_parameter`)", body = Problem, content_type = "application/problem+json"),
         (status = 404, description = "No such job (or another tenant's)", body = Problem, content_type = "application/problem+json"),
         (status = 409, description = "The job has no finished path to replan from", body = Problem, content_type = "application/problem+json"),
         (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
@@ -267,10 +271,12 @@ pub async fn replan(
     State(st): State<AppState>,
     caller: Caller,
     ApiPath(id): ApiPath<String>,
+    ApiQuery(q): ApiQuery<SubmitQuery>,
     headers: HeaderMap,
     ApiJson(body): ApiJson<uavplan_planner::scenario::replan::ReplanRequest>,
 ) -> Result<Response, ApiError> {
     use uavplan_planner::scenario::replan::{body_pointer, finish, replanned};
+    let wait = wait_from(&q, &headers, st.jobs.settings().max_wait_s)?;
     let job = super::find(&st, &id, &caller).await?;
     let result = job.view().result.ok_or_else(|| {
         ApiError::Conflict(format!("job {id} has no finished path yet to replan from"))
@@ -285,7 +291,7 @@ pub async fn replan(
     let parsed = parse(&st, &all, &caller).await?;
     let old_zones = job.spec.airspace.zones.len();
     let checked = finish(all, parsed, &result.waypoints, &job.spec.via);
-    queue(&st, caller, &headers, checked, None, |p| {
+    queue(&st, caller, &headers, checked, wait, |p| {
         body_pointer(p, old_zones)
     })
     .await

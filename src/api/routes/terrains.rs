@@ -3,7 +3,7 @@
 
 use crate::api::auth::Caller;
 use crate::api::error::{ApiError, Problem};
-use crate::api::extract::{ApiPath, ApiQuery};
+use crate::api::extract::{ApiPath, ApiQuery, NoQuery};
 use crate::api::terrains::{StoreError, TerrainError};
 use crate::api::AppState;
 use axum::body::Bytes;
@@ -56,6 +56,9 @@ fn map_error(e: TerrainError) -> ApiError {
         TerrainError::Dem(DemError::TooManyBytes { limit, .. }) => ApiError::TerrainTooLarge(limit),
         TerrainError::Dem(d @ DemError::TooManyNodes { .. }) => {
             ApiError::LimitExceeded(body(d.to_string()))
+        }
+        TerrainError::Dem(d @ DemError::CrsGivenForGeoTiff(_)) => {
+            ApiError::BadParameter(format!("crs: {d}"))
         }
         TerrainError::Dem(d) => ApiError::Invalid(body(d.to_string())),
         TerrainError::BadCrs(d) => ApiError::BadParameter(format!("crs: {d}")),
@@ -137,12 +140,14 @@ pub async fn upload(
 #[utoipa::path(get, path = "/v1/terrains/{id}", tag = "terrains", operation_id = "get_terrain", params(("id" = String, Path, description = "Terrain id")),
     responses(
         (status = 200, description = "Metadata: id, format, crs, rows, cols, pixel_size, cell_size_m, bounds_wgs84, height_range_m, nodata_cells, bytes, frame, extent_m", body = Object),
+        (status = 400, description = "A query parameter: this route takes none", body = Problem, content_type = "application/problem+json"),
         (status = 404, description = "No such terrain for this tenant", body = Problem, content_type = "application/problem+json"),
     ))]
 pub async fn get(
     State(st): State<AppState>,
     caller: Caller,
     ApiPath(id): ApiPath<String>,
+    _: ApiQuery<NoQuery>,
 ) -> Result<Json<Value>, ApiError> {
     let terrains = st.terrains.clone();
     let (who, key) = (owner(&caller), id.clone());
@@ -155,8 +160,12 @@ pub async fn get(
 
 /// The caller's stored terrains, oldest first.
 #[utoipa::path(get, path = "/v1/terrains", tag = "terrains", operation_id = "list_terrains",
-    responses((status = 200, description = "`{\"terrains\": [metadata, …]}`", body = Object)))]
-pub async fn list(State(st): State<AppState>, caller: Caller) -> Result<Json<Value>, ApiError> {
+    responses((status = 200, description = "`{\"terrains\": [metadata, …]}`", body = Object), (status = 400, description = "A query parameter: this route takes none", body = Problem, content_type = "application/problem+json")))]
+pub async fn list(
+    State(st): State<AppState>,
+    caller: Caller,
+    _: ApiQuery<NoQuery>,
+) -> Result<Json<Value>, ApiError> {
     let terrains = st.terrains.clone();
     let who = owner(&caller);
     let all = blocking(move || terrains.store().list(&who))
@@ -169,12 +178,14 @@ pub async fn list(State(st): State<AppState>, caller: Caller) -> Result<Json<Val
 #[utoipa::path(delete, path = "/v1/terrains/{id}", tag = "terrains", operation_id = "delete_terrain", params(("id" = String, Path, description = "Terrain id")),
     responses(
         (status = 204, description = "Deleted"),
+        (status = 400, description = "A query parameter: this route takes none", body = Problem, content_type = "application/problem+json"),
         (status = 404, description = "No such terrain for this tenant", body = Problem, content_type = "application/problem+json"),
     ))]
 pub async fn delete(
     State(st): State<AppState>,
     caller: Caller,
     ApiPath(id): ApiPath<String>,
+    _: ApiQuery<NoQuery>,
 ) -> Result<StatusCode, ApiError> {
     let terrains = st.terrains.clone();
     let (who, key) = (owner(&caller), id.clone());
@@ -193,12 +204,14 @@ pub async fn delete(
 #[utoipa::path(get, path = "/v1/terrains/{id}/plot.svg", tag = "terrains", operation_id = "plot_terrain", params(("id" = String, Path, description = "Terrain id")),
     responses(
         (status = 200, description = "SVG image", content_type = "image/svg+xml", body = String),
+        (status = 400, description = "A query parameter: this route takes none", body = Problem, content_type = "application/problem+json"),
         (status = 404, description = "No such terrain for this tenant", body = Problem, content_type = "application/problem+json"),
     ))]
 pub async fn plot(
     State(st): State<AppState>,
     caller: Caller,
     ApiPath(id): ApiPath<String>,
+    _: ApiQuery<NoQuery>,
 ) -> Result<Response, ApiError> {
     let terrains = st.terrains.clone();
     let (who, key) = (owner(&caller), id.clone());

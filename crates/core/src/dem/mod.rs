@@ -79,6 +79,9 @@ pub enum DemError {
     /// A CRS other than WGS 84 lat/lon or WGS 84 / UTM.
     #[error("unsupported CRS {0}: supported are EPSG:4326 (WGS 84 lat/lon) and WGS 84 / UTM (EPSG:32601–32660, 32701–32760)")]
     UnsupportedCrs(String),
+    /// A CRS given with a GeoTIFF, which carries its own (the CRS as `EPSG:NNNN`).
+    #[error("{0} was given, but a GeoTIFF carries its own CRS in its GeoKeys: leave crs out")]
+    CrsGivenForGeoTiff(String),
     /// A raster that reads but cannot be planned on (shape, spacing, extent).
     #[error("terrain raster: {0}")]
     Raster(String),
@@ -180,9 +183,10 @@ pub fn read_dem(bytes: &[u8], opts: &ReadOptions) -> Result<Dem, DemError> {
     let raw = match format {
         Format::GeoTiff | Format::BigTiff => {
             if let Some(c) = opts.crs {
-                return Err(DemError::Tiff(format!(
-                    "crs = {c:?} was given, but a GeoTIFF carries its own CRS in its GeoKeys"
-                )));
+                let name = c
+                    .epsg()
+                    .map_or("a local CRS".into(), |e| format!("EPSG:{e}"));
+                return Err(DemError::CrsGivenForGeoTiff(name));
             }
             geotiff::read(bytes, limits)?
         }
