@@ -12,10 +12,15 @@ mod http_client;
 mod scratch_db;
 #[path = "common/server.rs"]
 mod server;
+#[path = "common/service.rs"]
+mod service;
+#[path = "common/sse.rs"]
+mod sse;
 
 use scratch_db::ScratchDb;
 use serde_json::Value;
-use server::{free_port, status_of, Server};
+use server::{free_port, Server};
+use service::{accepted_id, scenario_with_planner, Service};
 use std::process::Command;
 use std::time::{Duration, Instant};
 
@@ -53,20 +58,14 @@ async fn replica(db: &str) -> Server {
 }
 
 fn job(seed: u64) -> Value {
-    let path =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenarios/paper-s4.json");
-    let mut b: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
-    b["planner"] = serde_json::json!({ "iterations": 1500, "population": 100, "pipeline": "paper", "seed": seed });
-    b
+    scenario_with_planner(
+        "paper-s4",
+        serde_json::json!({ "iterations": 1500, "population": 100, "pipeline": "paper", "seed": seed }),
+    )
 }
 
-async fn submit(base: &str, seed: u64) -> http_client::Response {
-    http_client::Client::new()
-        .post(format!("{base}/v1/plans"))
-        .json(&job(seed))
-        .send()
-        .await
-        .expect("request")
+async fn submit(r: &Service, seed: u64) -> http_client::Response {
+    r.submit(&job(seed)).await
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -84,20 +83,14 @@ async fn a_database_restart_under_load_gives_503s_then_recovers_without_losing_a
     let (a, b) = (replica(&db).await, replica(&db).await);
     let mut ids = Vec::new();
     for seed in 0..4 {
-        let r = submit(if seed % 2 == 0 { &a.base } else { &b.base }, seed).await;
-        assert_eq!(r.status().as_u16(), 202);
-        ids.push(
-            r.json::<Value>().await.unwrap()["id"]
-                .as_str()
-                .unwrap()
-                .to_string(),
-        );
+        let r = submit(if seed % 2 == 0 { &a } else { &b }, seed).await;
+        ids.push(accepted_id(r).await);
     }
     tokio::time::sleep(Duration::from_millis(500)).await;
     pg_ctl(&cluster, "stop");
     let down = Instant::now();
     for r in [&a, &b] {
-        let refused = submit(&r.base, 9).await;
+        let refused = submit(r, 9).await;
         assert_eq!(
             refused.status().as_u16(),
             503,
@@ -112,10 +105,7 @@ async fn a_database_restart_under_load_gives_503s_then_recovers_without_losing_a
                 .contains("job store"),
             "{p}"
         );
-        assert_eq!(
-            status_of(http_client::Client::new().get(format!("{}/readyz", r.base))).await,
-            503
-        );
+        assert_eq!(server::status_of(r.get("/readyz")).await, 503);
     }
     tokio::time::sleep(Duration::from_secs(2)).await;
     pg_ctl(&cluster, "start");
@@ -123,33 +113,11 @@ async fn a_database_restart_under_load_gives_503s_then_recovers_without_losing_a
     for r in [&a, &b] {
         r.wait_for("/readyz", Duration::from_secs(30)).await;
     }
-    let r = submit(&b.base, 5).await;
+    let r = submit(&b, 5).await;
     assert_eq!(r.status().as_u16(), 202, "submits are accepted again");
-    ids.push(
-        r.json::<Value>().await.unwrap()["id"]
-            .as_str()
-            .unwrap()
-            .to_string(),
-    );
-    let t = Instant::now();
-    for id in &ids {
-        loop {
-            let v: Value = http_client::get(format!("{}/v1/plans/{id}", a.base))
-                .await
-                .unwrap()
-                .json()
-                .await
-                .unwrap_or(Value::Null);
-            if v["done"] == true {
-                assert_eq!(v["status"], "succeeded", "{v}");
-                break;
-            }
-            assert!(
-                t.elapsed() < Duration::from_secs(120),
-                "job {id} did not finish after the restart: {v}"
-            );
-            tokio::time::sleep(Duration::from_millis(100)).await;
-        }
+    ids.push(accepted_id(r).await);
+    for v in a.wait_all_done(&ids, Duration::from_secs(120)).await {
+        assert_eq!(v["status"], "succeeded", "{v}");
     }
     eprintln!(
         "database down for {outage:?}; all {} accepted jobs succeeded",

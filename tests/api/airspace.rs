@@ -8,14 +8,7 @@ use std::time::Duration;
 
 /// Plans `body` and returns the finished job's result.
 async fn result(app: &TestApp, body: &Value) -> Value {
-    let r = app.submit(body).await;
-    assert_eq!(r.status().as_u16(), 202);
-    let job: Value = r.json().await.unwrap();
-    let done = app
-        .wait_done(job["id"].as_str().unwrap(), Duration::from_secs(120))
-        .await;
-    assert_eq!(done["status"], "succeeded", "{done}");
-    done["result"].clone()
+    app.plan(body).await["result"].clone()
 }
 
 fn xyz(v: &Value) -> [f64; 3] {
@@ -192,7 +185,7 @@ async fn every_bad_zone_is_a_422_naming_its_field() {
     for (airspace, pointer, detail) in cases {
         let mut body = scenario("paper-s1");
         body["airspace"] = airspace.clone();
-        let (s, v) = status_json(app.client.post(app.url("/v1/plans")).json(&body)).await;
+        let (s, v) = status_json(app.post("/v1/plans").json(&body)).await;
         assert_eq!(s, 422, "{airspace}: {v}");
         let e = &v["errors"][0];
         assert!(
@@ -210,33 +203,25 @@ async fn every_bad_zone_is_a_422_naming_its_field() {
 async fn a_replan_from_one_third_along_a_finished_path_avoids_a_new_zone_across_the_rest() {
     let app = spawn().await;
     let old = scenario("paper-s1");
-    let r = app.submit(&old).await;
-    let id = r.json::<Value>().await.unwrap()["id"]
-        .as_str()
-        .unwrap()
-        .to_string();
-    let done = app.wait_done(&id, Duration::from_secs(120)).await;
+    let done = app.plan(&old).await;
+    let id = id_of(&done);
     let w = done["result"]["waypoints"].as_array().unwrap().clone();
     let from = xyz(&w[w.len() / 3]);
     let ahead = xyz(&w[2 * w.len() / 3]);
     let zone =
         json!({"kind": "cylinder", "center": [ahead[0], ahead[1]], "radius_m": 5, "name": "crane"});
     let body = json!({"from": from, "airspace": {"no_fly": [zone]}});
-    let url = app.url(&format!("/v1/plans/{id}/replan"));
-    let send = |b: &Value, key: &str| app.client.post(&url).header("Idempotency-Key", key).json(b);
+    let replan = format!("/v1/plans/{id}/replan");
+    let send = |b: &Value, key: &str| app.post(&replan).header("Idempotency-Key", key).json(b);
     let r = send(&body, "replan-1").send().await.unwrap();
-    assert_eq!(r.status().as_u16(), 202);
     let loc = r.headers()["location"].to_str().unwrap().to_string();
-    let job: Value = r.json().await.unwrap();
-    let new_id = job["id"].as_str().unwrap().to_string();
+    let new_id = accepted_id(r).await;
     assert_eq!(loc, format!("/v1/plans/{new_id}"));
     assert_ne!(new_id, id);
     // the same key and body again: the same job
     let (_, again) = status_json(send(&body, "replan-1")).await;
     assert_eq!(again["id"], new_id.as_str());
-    let done = app.wait_done(&new_id, Duration::from_secs(120)).await;
-    let res = &done["result"];
-    assert_eq!(res["feasible"], true, "{}", res["infeasible_reason"]);
+    let res = &feasible_result(&app.wait_succeeded(&new_id).await);
     assert_eq!(xyz(&res["waypoints"][0]), from);
     let last = res["waypoints"].as_array().unwrap().last().unwrap().clone();
     assert_eq!(xyz(&last), xyz(&old["mission"]["goal"]));
@@ -246,13 +231,9 @@ async fn a_replan_from_one_third_along_a_finished_path_avoids_a_new_zone_across_
 #[tokio::test]
 async fn a_bad_replan_names_the_field_of_its_own_body() {
     let app = spawn().await;
-    let r = app.submit(&quick_s1(5)).await;
-    let id = r.json::<Value>().await.unwrap()["id"]
-        .as_str()
-        .unwrap()
-        .to_string();
-    app.wait_done(&id, Duration::from_secs(60)).await;
-    let url = app.url(&format!("/v1/plans/{id}/replan"));
+    let id = app.submit_id(&quick_s1(5)).await;
+    app.wait_done(&id, PATIENCE).await;
+    let replan = format!("/v1/plans/{id}/replan");
     let cases = [
         (json!({"from": [30, 30, 500]}), "#/from/2"),
         (
@@ -265,13 +246,12 @@ async fn a_bad_replan_names_the_field_of_its_own_body() {
         ),
     ];
     for (body, pointer) in cases {
-        let (s, v) = status_json(app.client.post(&url).json(&body)).await;
+        let (s, v) = status_json(app.post(&replan).json(&body)).await;
         assert_eq!(s, 422, "{body}: {v}");
         assert_eq!(v["errors"][0]["pointer"], pointer, "{body}: {v}");
     }
     let (s, _) = status_json(
-        app.client
-            .post(app.url("/v1/plans/no-such-job/replan"))
+        app.post("/v1/plans/no-such-job/replan")
             .json(&json!({"from": [30, 30, 300]})),
     )
     .await;
@@ -300,19 +280,6 @@ fn via_vertices(w: &[[f64; 3]], via: &[[f64; 3]]) -> Vec<usize> {
         .collect()
 }
 
-/// The job `r` queued (202): its id and its finished result, which must be feasible.
-async fn feasible(app: &TestApp, r: crate::http_client::Response) -> (String, Value) {
-    assert_eq!(r.status().as_u16(), 202);
-    let id = r.json::<Value>().await.unwrap()["id"]
-        .as_str()
-        .unwrap()
-        .to_string();
-    let done = app.wait_done(&id, Duration::from_secs(120)).await;
-    let res = done["result"].clone();
-    assert_eq!(res["feasible"], true, "{}", res["infeasible_reason"]);
-    (id, res)
-}
-
 fn points(v: &Value) -> Vec<[f64; 3]> {
     v.as_array().unwrap().iter().map(xyz).collect()
 }
@@ -323,7 +290,7 @@ async fn a_via_mission_passes_every_via_point_exactly_in_order_within_the_turn_g
     let mut body = scenario("paper-s1");
     let via = [[20.0, 60.0, 150.0], [55.0, 85.0, 200.0]];
     body["mission"]["via"] = json!(via);
-    let (id, res) = feasible(&app, app.submit(&body).await).await;
+    let (id, res) = app.plan_feasible(&body).await;
     let w = points(&res["waypoints"]);
     assert_eq!(w[0], xyz(&body["mission"]["start"]));
     assert_eq!(*w.last().unwrap(), xyz(&body["mission"]["goal"]));
@@ -353,9 +320,10 @@ async fn a_via_mission_passes_every_via_point_exactly_in_order_within_the_turn_g
         .filter(|(_, &i)| i > w.len() / 3)
         .map(|(p, _)| *p)
         .collect();
-    let url = app.url(&format!("/v1/plans/{id}/replan"));
-    let r = app.client.post(&url).json(&json!({"from": from})).send();
-    let (_, res) = feasible(&app, r.await.unwrap()).await;
+    let r = (app.post(&format!("/v1/plans/{id}/replan")))
+        .json(&json!({"from": from}))
+        .send();
+    let (_, res) = app.follow_feasible(r.await.unwrap()).await;
     let w2 = points(&res["waypoints"]);
     assert_eq!(w2[0], from);
     let at2 = via_vertices(&w2, &ahead);

@@ -3,24 +3,14 @@
 
 use crate::helpers::*;
 use serde_json::Value;
-use uavplan::api::auth::{digest_hex, ApiKeyEntry};
 
 const KEY_A: &str = "uvp_test_key_of_farm_a_0123456789";
 const KEY_B: &str = "uvp_test_key_of_farm_b_0123456789";
 
+/// The app with API keys for farm-a (KEY_A) and farm-b (KEY_B), and settings changed by `f`.
 async fn spawn_with_keys(f: impl FnOnce(&mut uavplan::api::config::Settings)) -> TestApp {
     spawn_with(|s| {
-        s.auth = "api_key".into();
-        s.api_keys = vec![
-            ApiKeyEntry {
-                tenant: "farm-a".into(),
-                sha256: digest_hex(KEY_A),
-            },
-            ApiKeyEntry {
-                tenant: "farm-b".into(),
-                sha256: digest_hex(KEY_B),
-            },
-        ];
+        with_api_keys(s, &[("farm-a", KEY_A), ("farm-b", KEY_B)]);
         f(s);
     })
     .await
@@ -54,13 +44,12 @@ async fn with_auth_on_every_v1_route_needs_a_valid_key_and_health_stays_open() {
             assert_eq!(v["code"], "unauthorized");
         }
     }
-    let (s, v) = status_json(c.post(app.url("/v1/plans")).json(&quick_s1(5))).await;
+    let (s, v) = status_json(app.post("/v1/plans").json(&quick_s1(5))).await;
     assert_eq!((s, v["code"].as_str()), (401, Some("unauthorized")));
     for open in ["/livez", "/readyz", "/openapi.json", "/"] {
-        let r = c.get(app.url(open)).send().await.unwrap();
-        assert_eq!(r.status().as_u16(), 200, "{open} stays open");
+        assert_eq!(app.status_of(open).await, 200, "{open} stays open");
     }
-    let (s, _) = status_json(c.get(app.url("/v1/limits")).bearer_auth(KEY_A)).await;
+    let (s, _) = status_json(app.get("/v1/limits").bearer_auth(KEY_A)).await;
     assert_eq!(s, 200);
     app.shutdown().await.unwrap();
 }
@@ -68,16 +57,9 @@ async fn with_auth_on_every_v1_route_needs_a_valid_key_and_health_stays_open() {
 #[tokio::test]
 async fn one_tenant_gets_404_for_another_tenants_job_on_every_route() {
     let app = spawn_with_keys(|_| {}).await;
-    let c = &app.client;
-    let mut body = scenario("paper-s1");
-    body["planner"] = serde_json::json!({ "iterations": 10, "population": 20 });
+    let mut body = quick_s1(10);
     body["mission"]["origin"] = serde_json::json!({ "lat": 47.0, "lon": 8.5, "alt_m": 450.0 });
-    let (s, job) = status_json(
-        c.post(app.url("/v1/plans?wait=30"))
-            .bearer_auth(KEY_A)
-            .json(&body),
-    )
-    .await;
+    let (s, job) = status_json(app.post("/v1/plans?wait=30").bearer_auth(KEY_A).json(&body)).await;
     assert_eq!((s, job["status"].as_str()), (200, Some("succeeded")));
     let id = job["id"].as_str().unwrap();
     let reads = [
@@ -90,50 +72,35 @@ async fn one_tenant_gets_404_for_another_tenants_job_on_every_route() {
         format!("/v1/plans/{id}/plot.svg"),
     ];
     for p in &reads {
-        let own = c.get(app.url(p)).bearer_auth(KEY_A).send().await.unwrap();
+        let own = app.get(p).bearer_auth(KEY_A).send().await.unwrap();
         assert_eq!(own.status().as_u16(), 200, "the owner reads {p}");
-        let (s, v) = status_json(c.get(app.url(p)).bearer_auth(KEY_B)).await;
+        let (s, v) = status_json(app.get(p).bearer_auth(KEY_B)).await;
         assert_eq!((s, v["code"].as_str()), (404, Some("not_found")), "{p}");
     }
-    let by_query = c
-        .get(app.url(&format!("/v1/plans/{id}/events?access_token={KEY_B}")))
-        .send()
-        .await
-        .unwrap();
+    let events = format!("/v1/plans/{id}/events");
     assert_eq!(
-        by_query.status().as_u16(),
+        app.status_of(&format!("{events}?access_token={KEY_B}"))
+            .await,
         404,
         "events with B's key in the query"
     );
-    let own_query = c
-        .get(app.url(&format!("/v1/plans/{id}/events?access_token={KEY_A}")))
-        .send()
-        .await
-        .unwrap();
+    let own_query = app.fetch(&format!("{events}?access_token={KEY_A}")).await;
     assert_eq!(own_query.status().as_u16(), 200);
     assert!(own_query.text().await.unwrap().contains("event: result"));
-    let not_by_query = c
-        .get(app.url(&format!("/v1/plans/{id}?access_token={KEY_A}")))
-        .send()
-        .await
-        .unwrap();
     assert_eq!(
-        not_by_query.status().as_u16(),
+        app.status_of(&format!("/v1/plans/{id}?access_token={KEY_A}"))
+            .await,
         401,
         "only the event stream takes the key in the URL"
     );
     for req in [
-        c.post(app.url(&format!("/v1/plans/{id}/cancel"))),
-        c.delete(app.url(&format!("/v1/plans/{id}"))),
+        app.post(&format!("/v1/plans/{id}/cancel")),
+        app.delete(&format!("/v1/plans/{id}")),
     ] {
         let (s, _) = status_json(req.bearer_auth(KEY_B)).await;
         assert_eq!(s, 404, "B cannot cancel A's job");
     }
-    let (_, still) = status_json(
-        c.get(app.url(&format!("/v1/plans/{id}")))
-            .bearer_auth(KEY_A),
-    )
-    .await;
+    let (_, still) = status_json(app.get(&format!("/v1/plans/{id}")).bearer_auth(KEY_A)).await;
     assert_eq!(still["status"], "succeeded");
     app.shutdown().await.unwrap();
 }
@@ -141,9 +108,8 @@ async fn one_tenant_gets_404_for_another_tenants_job_on_every_route() {
 #[tokio::test]
 async fn idempotency_keys_are_scoped_to_the_tenant() {
     let app = spawn_with_keys(|_| {}).await;
-    let c = &app.client;
     let submit = |key: &'static str, body: Value| {
-        c.post(app.url("/v1/plans"))
+        app.post("/v1/plans")
             .bearer_auth(key)
             .header("idempotency-key", "order-42")
             .json(&body)
@@ -175,12 +141,7 @@ async fn the_submit_rate_limit_counts_per_key_not_per_address() {
         s.queue_capacity = 16;
     })
     .await;
-    let c = &app.client;
-    let post = |key: &'static str| {
-        c.post(app.url("/v1/plans"))
-            .bearer_auth(key)
-            .json(&quick_s1(3))
-    };
+    let post = |key: &'static str| app.post("/v1/plans").bearer_auth(key).json(&quick_s1(3));
     for _ in 0..2 {
         assert_eq!(status_json(post(KEY_A)).await.0, 202);
     }
@@ -206,21 +167,16 @@ async fn the_submit_rate_limit_counts_per_key_not_per_address() {
 async fn metrics_move_to_the_admin_bind_when_one_is_configured() {
     let app = spawn_with_keys(|s| s.admin_bind = "127.0.0.1:0".into()).await;
     let admin = app.admin.clone().expect("admin bind");
-    let r = app
-        .client
-        .get(format!("{admin}/metrics"))
-        .send()
-        .await
-        .unwrap();
+    let admin = Service::at(admin);
+    let r = admin.fetch("/metrics").await;
     assert_eq!(r.status().as_u16(), 200, "no key on the admin bind");
     assert!(r.text().await.unwrap().contains("uavplan_"));
     for p in ["/livez", "/readyz"] {
-        let r = app.client.get(format!("{admin}{p}")).send().await.unwrap();
-        assert_eq!(r.status().as_u16(), 200);
+        assert_eq!(admin.status_of(p).await, 200);
     }
-    let (s, _) = status_json(app.client.get(app.url("/metrics")).bearer_auth(KEY_A)).await;
+    let (s, _) = status_json(app.get("/metrics").bearer_auth(KEY_A)).await;
     assert_eq!(s, 404, "not on the API bind");
-    let (s, _) = status_json(app.client.get(format!("{admin}/v1/limits"))).await;
+    let (s, _) = admin.get_json("/v1/limits").await;
     assert_eq!(s, 404, "the API is not on the admin bind");
     app.shutdown().await.unwrap();
 }

@@ -30,13 +30,8 @@ async fn problem(r: http_client::Response) -> (u16, Value) {
 async fn malformed_json_is_400() {
     let app = spawn().await;
     let r = app
-        .client
-        .post(app.url("/v1/plans"))
-        .header("content-type", "application/json")
-        .body("{not json")
-        .send()
-        .await
-        .unwrap();
+        .post_raw("/v1/plans", "application/json", "{not json")
+        .await;
     let (s, v) = problem(r).await;
     assert_eq!((s, v["code"].as_str()), (400, Some("malformed_json")));
 }
@@ -44,14 +39,7 @@ async fn malformed_json_is_400() {
 #[tokio::test]
 async fn a_wrong_content_type_is_415() {
     let app = spawn().await;
-    let r = app
-        .client
-        .post(app.url("/v1/plans"))
-        .header("content-type", "text/plain")
-        .body("{}")
-        .send()
-        .await
-        .unwrap();
+    let r = app.post_raw("/v1/plans", "text/plain", "{}").await;
     assert_eq!(problem(r).await.0, 415);
 }
 
@@ -59,14 +47,7 @@ async fn a_wrong_content_type_is_415() {
 async fn curl_dash_d_with_its_default_form_content_type_is_accepted_as_json() {
     let app = spawn().await;
     let body = serde_json::to_vec(&quick_s1(5)).unwrap();
-    let r = app
-        .client
-        .post(app.url("/v1/plans"))
-        .header("content-type", "application/x-www-form-urlencoded")
-        .body(body)
-        .send()
-        .await
-        .unwrap();
+    let r = (app.post_raw("/v1/plans", "application/x-www-form-urlencoded", body)).await;
     assert_eq!(r.status().as_u16(), 202);
 }
 
@@ -125,13 +106,12 @@ async fn hostile_values_are_422_never_500() {
     }
     // 1e400 does not even parse as a JSON number: malformed.
     let r = app
-        .client
-        .post(app.url("/v1/plans"))
-        .header("content-type", "application/json")
-        .body(r#"{"terrain": {"kind": "peaks", "size": [1e400, 1, 1], "peaks": []}}"#)
-        .send()
-        .await
-        .unwrap();
+        .post_raw(
+            "/v1/plans",
+            "application/json",
+            r#"{"terrain": {"kind": "peaks", "size": [1e400, 1, 1], "peaks": []}}"#,
+        )
+        .await;
     let (s, _) = problem(r).await;
     assert!(s == 400 || s == 422, "{s}");
 }
@@ -161,9 +141,7 @@ async fn an_unknown_job_is_404_in_every_endpoint() {
         ("POST", "/v1/plans/nope/cancel"),
         ("DELETE", "/v1/plans/nope"),
     ] {
-        let r = app
-            .client
-            .request(m.parse().unwrap(), app.url(p))
+        let r = (app.client.request(m.parse().unwrap(), app.url(p)))
             .send()
             .await
             .unwrap();
@@ -174,42 +152,15 @@ async fn an_unknown_job_is_404_in_every_endpoint() {
 #[tokio::test]
 async fn discovery_and_operations_endpoints_answer() {
     let app = spawn().await;
-    assert_eq!(
-        app.client
-            .get(app.url("/livez"))
-            .send()
-            .await
-            .unwrap()
-            .status()
-            .as_u16(),
-        200
-    );
-    assert_eq!(
-        app.client
-            .get(app.url("/readyz"))
-            .send()
-            .await
-            .unwrap()
-            .status()
-            .as_u16(),
-        200
-    );
+    assert_eq!(app.status_of("/livez").await, 200);
+    assert_eq!(app.status_of("/readyz").await, 200);
     let (_, l) = app.get_json("/v1/limits").await;
     assert_eq!(l["limits"]["max_iterations"], 20000);
     let (_, o) = app.get_json("/openapi.json").await;
     assert!(o["paths"]["/v1/plans"].is_object());
-    let docs = app.client.get(app.url("/docs/")).send().await.unwrap();
-    assert_eq!(docs.status().as_u16(), 200);
+    assert_eq!(app.status_of("/docs/").await, 200);
     app.submit(&quick_s1(5)).await;
-    let m = app
-        .client
-        .get(app.url("/metrics"))
-        .send()
-        .await
-        .unwrap()
-        .text()
-        .await
-        .unwrap();
+    let m = app.metrics().await;
     for k in [
         "uavplan_jobs{status=\"queued\"}",
         "uavplan_queue_depth",
@@ -235,13 +186,7 @@ async fn submits_beyond_the_per_client_rate_get_429_with_retry_after() {
     let (s, v) = problem(r).await;
     assert_eq!((s, v["code"].as_str()), (429, Some("rate_limited")));
     assert_eq!(
-        app.client
-            .get(app.url("/livez"))
-            .send()
-            .await
-            .unwrap()
-            .status()
-            .as_u16(),
+        app.status_of("/livez").await,
         200,
         "only submits are limited"
     );
@@ -274,45 +219,22 @@ async fn a_compressed_problem_is_still_a_valid_problem_with_its_request_id() {
 #[tokio::test]
 async fn a_query_or_path_parameter_that_does_not_parse_is_a_400_problem_naming_it() {
     let app = spawn().await;
-    let r = app
-        .client
-        .post(app.url("/v1/plans?wait=soon"))
-        .json(&quick_s1(3))
-        .send()
-        .await
-        .unwrap();
-    let (s, v) = problem(r).await;
+    let r = app.post("/v1/plans?wait=soon").json(&quick_s1(3)).send();
+    let (s, v) = problem(r.await.unwrap()).await;
     assert_eq!((s, v["code"].as_str()), (400, Some("bad_parameter")));
     assert!(v["detail"].as_str().unwrap().contains("wait"), "{v}");
-    let r = app
-        .client
-        .get(app.url("/v1/plans/x/path.kml?tolerance_m=null"))
-        .send()
-        .await
-        .unwrap();
+    let r = app.fetch("/v1/plans/x/path.kml?tolerance_m=null").await;
     let (s, v) = problem(r).await;
     assert_eq!(s, 400);
     assert!(v["detail"].as_str().unwrap().contains("tolerance_m"), "{v}");
-    let r = app
-        .client
-        .get(app.url("/v1/plans/%FF"))
-        .send()
-        .await
-        .unwrap();
+    let r = app.fetch("/v1/plans/%FF").await;
     assert_eq!(problem(r).await.0, 400, "a path that is not UTF-8");
     app.shutdown().await.unwrap();
 }
 
 /// Posts `body` as JSON text: the problem's status, the whole document, and its one field error.
 async fn body_problem(app: &TestApp, body: &str) -> (u16, Value, (String, String)) {
-    let r = app
-        .client
-        .post(app.url("/v1/plans"))
-        .header("content-type", "application/json")
-        .body(body.to_string())
-        .send()
-        .await
-        .unwrap();
+    let r = app.post_raw("/v1/plans", "application/json", body).await;
     let (s, v) = problem(r).await;
     let errors = v["errors"].as_array().cloned().unwrap_or_default();
     assert_eq!(errors.len(), 1, "one {{pointer, detail}}: {v}");
@@ -402,9 +324,9 @@ async fn malformed_and_oversized_bodies_carry_the_errors_list_too() {
 /// GET or POST `path`: (status, code, detail).
 async fn query_problem(app: &TestApp, post: bool, path: &str) -> (u16, String, String) {
     let req = if post {
-        app.client.post(app.url(path)).json(&quick_s1(3))
+        app.post(path).json(&quick_s1(3))
     } else {
-        app.client.get(app.url(path))
+        app.get(path)
     };
     let (s, v) = problem(req.send().await.unwrap()).await;
     (
@@ -417,18 +339,10 @@ async fn query_problem(app: &TestApp, post: bool, path: &str) -> (u16, String, S
 #[tokio::test]
 async fn every_query_parameter_out_of_range_or_unparseable_is_400_bad_parameter_naming_it() {
     let app = spawn_with(|s| s.max_wait_s = 5.0).await;
-    let r = app
-        .client
-        .post(app.url("/v1/plans?wait=5"))
-        .json(&quick_s1(3))
-        .send()
-        .await
-        .unwrap();
-    let id = r.json::<Value>().await.unwrap()["id"]
-        .as_str()
-        .unwrap()
-        .to_string();
-    app.wait_done(&id, std::time::Duration::from_secs(60)).await;
+    // wait = max_wait_s is allowed
+    let (_, job) = status_json(app.post("/v1/plans?wait=5").json(&quick_s1(3))).await;
+    let id = id_of(&job);
+    app.wait_done(&id, PATIENCE).await;
     let (geo, plot) = (
         format!("/v1/plans/{id}/path.geojson"),
         format!("/v1/plans/{id}/plot.svg"),

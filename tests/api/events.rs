@@ -1,161 +1,24 @@
 //! Server-Sent Events ids: strictly increasing within a job and across reconnects, nothing after the
-//! terminal event, `Last-Event-ID` resumes without a duplicate.
+//! terminal event, `Last-Event-ID` resumes without a duplicate. (Reading streams: tests/common/sse.rs.)
 
 use crate::helpers::*;
-use crate::http_client;
 use serde_json::Value;
 use std::time::{Duration, Instant};
-
-/// One event of a stream.
-#[derive(Clone, Debug)]
-pub struct Ev {
-    pub name: String,
-    pub id: u64,
-    pub data: Value,
-}
-
-/// An event stream read incrementally.
-pub struct SseReader {
-    resp: http_client::Response,
-    buf: String,
-}
-
-impl SseReader {
-    /// Opens `base/v1/plans/{id}/events`: the status code, and the reader when it is 200.
-    pub async fn open(base: &str, id: &str, last: Option<u64>) -> (u16, Option<Self>) {
-        let mut req = http_client::Client::new().get(format!("{base}/v1/plans/{id}/events"));
-        if let Some(n) = last {
-            req = req.header("Last-Event-ID", n.to_string());
-        }
-        let resp = tokio::time::timeout(Duration::from_secs(30), req.send())
-            .await
-            .expect("stream opens in time")
-            .expect("request");
-        let code = resp.status().as_u16();
-        let reader = (code == 200).then(|| Self {
-            resp,
-            buf: String::new(),
-        });
-        (code, reader)
-    }
-
-    /// The next event with a name (keep-alive comments skipped); None at the end of the stream.
-    /// Panics on an event without a numeric id, except the id-less `shutting_down` status.
-    pub async fn next(&mut self) -> Option<Ev> {
-        loop {
-            if let Some(end) = self.buf.find("\n\n") {
-                let block: String = self.buf.drain(..end + 2).collect();
-                if let Some(ev) = parse_block(&block) {
-                    return Some(ev);
-                }
-                continue;
-            }
-            let chunk = tokio::time::timeout(Duration::from_secs(60), self.resp.chunk())
-                .await
-                .expect("an event or the end within 60 s")
-                .expect("stream read");
-            match chunk {
-                Some(b) => self.buf.push_str(&String::from_utf8_lossy(&b)),
-                None => return None,
-            }
-        }
-    }
-
-    /// Every remaining event, to the end of the stream.
-    pub async fn rest(&mut self) -> Vec<Ev> {
-        let mut v = Vec::new();
-        while let Some(e) = self.next().await {
-            v.push(e);
-        }
-        v
-    }
-}
-
-fn parse_block(block: &str) -> Option<Ev> {
-    let (mut name, mut id, mut data) = (None, None, String::new());
-    for line in block.lines() {
-        if let Some(v) = line.strip_prefix("event:") {
-            name = Some(v.trim().to_string());
-        } else if let Some(v) = line.strip_prefix("id:") {
-            id = Some(v.trim().to_string());
-        } else if let Some(v) = line.strip_prefix("data:") {
-            data.push_str(v.trim());
-        }
-    }
-    let name = name?;
-    let id = id
-        .unwrap_or_else(|| panic!("event {name} without an id: {block:?}"))
-        .parse()
-        .unwrap_or_else(|e| panic!("event id is not a number ({e}): {block:?}"));
-    let data = serde_json::from_str(&data).unwrap_or(Value::Null);
-    Some(Ev { name, id, data })
-}
-
-/// Checks the rules every stream keeps: ids strictly increase, are above `after`, and a stream ends
-/// with exactly one terminal event, right after the terminal status.
-pub fn assert_well_formed(evs: &[Ev], after: u64) {
-    let ids: Vec<u64> = evs.iter().map(|e| e.id).collect();
-    assert!(
-        ids.windows(2).all(|w| w[0] < w[1]),
-        "ids not strictly increasing: {ids:?}"
-    );
-    assert!(
-        ids.iter().all(|&i| i > after),
-        "an id ≤ Last-Event-ID {after}: {ids:?}"
-    );
-    let names: Vec<&str> = evs.iter().map(|e| e.name.as_str()).collect();
-    let terminal = names
-        .iter()
-        .filter(|n| matches!(**n, "result" | "error"))
-        .count();
-    assert_eq!(terminal, 1, "one terminal event, at the end: {names:?}");
-    assert!(
-        matches!(names.last(), Some(&"result" | &"error")),
-        "{names:?}"
-    );
-    if let Some(i) = names.iter().rposition(|n| *n == "status") {
-        let st = evs[i].data["status"].as_str().unwrap_or_default();
-        assert!(
-            ["succeeded", "failed", "cancelled"].contains(&st),
-            "the last status is terminal: {names:?}"
-        );
-        assert_eq!(
-            i + 2,
-            names.len(),
-            "only the result follows the terminal status: {names:?}"
-        );
-    }
-}
-
-/// paper-s4 with a population of 200 for `iterations` (the shape of job the issue reported).
-fn s4(iterations: u64) -> Value {
-    let mut b = scenario("paper-s4");
-    b["planner"] =
-        serde_json::json!({ "iterations": iterations, "population": 200, "pipeline": "paper" });
-    b
-}
-
-async fn submit_id(app: &TestApp, body: &Value) -> String {
-    let v: Value = app.submit(body).await.json().await.unwrap();
-    v["id"].as_str().expect("job id").to_string()
-}
 
 #[tokio::test]
 async fn event_ids_of_a_long_job_strictly_increase_and_nothing_follows_the_result() {
     let app = spawn().await;
     // Progress is sent at most twice a second; 8000 iterations run for seconds even on a fast core.
-    let id = submit_id(&app, &s4(8000)).await;
-    let (code, r) = SseReader::open(&app.base, &id, None).await;
+    let id = app.submit_id(&paper_s4(8000, Some(200), None)).await;
+    let (code, evs) = app.events(&id, None).await;
     assert_eq!(code, 200);
-    let evs = r.unwrap().rest().await;
     assert_well_formed(&evs, 0);
-    let progress = evs.iter().filter(|e| e.name == "progress").count();
     assert!(
-        progress >= 3,
+        progress_count(&evs) >= 3,
         "a long job reports progress: {} events",
         evs.len()
     );
-    let (_, v) = app.get_json(&format!("/v1/plans/{id}")).await;
+    let v = app.job(&id).await;
     assert_eq!(v["status"], "succeeded");
     assert_eq!(evs.last().unwrap().data["result"], v["result"]);
     app.shutdown().await.unwrap();
@@ -166,19 +29,18 @@ async fn a_reconnect_mid_run_gets_only_later_events_and_the_terminal_one() {
     let app = spawn().await;
     // Long enough to be still running after three progress events (≥ 1 s at 2 Hz) and the pause
     // below on a fast quiet core: 3000 iterations (1.4 s there) ended before the reconnect.
-    let id = submit_id(&app, &s4(10000)).await;
-    let (_, r) = SseReader::open(&app.base, &id, None).await;
+    let id = app.submit_id(&paper_s4(10000, Some(200), None)).await;
+    let (_, r) = app.open_events(&id, None).await;
     let mut r = r.unwrap();
     let mut first = Vec::new();
-    while first.iter().filter(|e: &&Ev| e.name == "progress").count() < 3 {
+    while progress_count(&first) < 3 {
         first.push(r.next().await.expect("progress before the end"));
     }
     drop(r);
     let n = first.last().unwrap().id;
     tokio::time::sleep(Duration::from_millis(300)).await;
-    let (code, r) = SseReader::open(&app.base, &id, Some(n)).await;
+    let (code, evs) = app.events(&id, Some(n)).await;
     assert_eq!(code, 200, "the job is still running");
-    let evs = r.unwrap().rest().await;
     assert_well_formed(&evs, n);
     assert_eq!(
         evs[0].name, "progress",
@@ -196,24 +58,17 @@ async fn a_reconnect_mid_run_gets_only_later_events_and_the_terminal_one() {
 #[tokio::test]
 async fn a_reconnect_after_the_end_gets_exactly_the_events_it_missed_then_204() {
     let app = spawn().await;
-    let id = submit_id(&app, &quick_s1(30)).await;
-    app.wait_done(&id, Duration::from_secs(60)).await;
-    let (_, r) = SseReader::open(&app.base, &id, None).await;
-    let all = r.unwrap().rest().await;
-    let names: Vec<&str> = all.iter().map(|e| e.name.as_str()).collect();
-    assert_eq!(names, ["progress", "status", "result"]);
+    let id = app.submit_id(&quick_s1(30)).await;
+    app.wait_done(&id, PATIENCE).await;
+    let (_, all) = app.events(&id, None).await;
+    assert_eq!(names(&all), ["progress", "status", "result"]);
     assert_well_formed(&all, 0);
     for (i, seen) in all.iter().enumerate() {
-        let (code, r) = SseReader::open(&app.base, &id, Some(seen.id)).await;
-        let tail: Vec<String> = match r {
-            Some(mut r) => r
-                .rest()
-                .await
-                .iter()
-                .map(|e| format!("{}:{}", e.name, e.id))
-                .collect(),
-            None => vec![],
-        };
+        let (code, rest) = app.events(&id, Some(seen.id)).await;
+        let tail: Vec<String> = rest
+            .iter()
+            .map(|e| format!("{}:{}", e.name, e.id))
+            .collect();
         let want: Vec<String> = all[i + 1..]
             .iter()
             .map(|e| format!("{}:{}", e.name, e.id))
@@ -222,7 +77,7 @@ async fn a_reconnect_after_the_end_gets_exactly_the_events_it_missed_then_204() 
         assert_eq!(code, if want.is_empty() { 204 } else { 200 });
     }
     let t = Instant::now();
-    let (code, _) = SseReader::open(&app.base, &id, Some(all[2].id + 1000)).await;
+    let (code, _) = app.open_events(&id, Some(all[2].id + 1000)).await;
     assert_eq!(code, 204, "an id past the end of a finished job");
     assert!(t.elapsed() < Duration::from_secs(5));
     app.shutdown().await.unwrap();
@@ -231,10 +86,9 @@ async fn a_reconnect_after_the_end_gets_exactly_the_events_it_missed_then_204() 
 /// Plans `body` and checks that the last progress and the last `stage_convergence` point are
 /// `chosen` with the result's `cost.total`, `length_m` and `feasible`; returns the result.
 async fn plan_ending_at_the_result_cost(app: &TestApp, body: &Value) -> Value {
-    let id = submit_id(app, body).await;
-    let (_, r) = SseReader::open(&app.base, &id, None).await;
-    let evs = r.unwrap().rest().await;
-    let (_, v) = app.get_json(&format!("/v1/plans/{id}")).await;
+    let id = app.submit_id(body).await;
+    let (_, evs) = app.events(&id, None).await;
+    let v = app.job(&id).await;
     assert_eq!(v["status"], "succeeded");
     let res = v["result"].clone();
     let last = evs

@@ -3,32 +3,16 @@
 use crate::helpers::*;
 use serde_json::Value;
 
-async fn finished(app: &TestApp, body: &Value) -> String {
-    let v = app.plan_now(body).await;
-    assert_eq!(
-        v["result"]["feasible"], true,
-        "{}",
-        v["result"]["verification"]
-    );
-    v["id"].as_str().unwrap().to_string()
-}
-
 #[tokio::test]
 async fn a_geo_referenced_plan_exports_to_qgc_plan_wpl_geojson_and_kml_with_absolute_altitudes() {
     let app = spawn().await;
     let body = scenario("farm-grid");
-    let id = finished(&app, &body).await;
+    let (id, result) = app.plan_feasible(&body).await;
     let origin = &body["mission"]["origin"];
     let alt0 = origin["alt_m"].as_f64().unwrap();
-    let (_, job) = app.get_json(&format!("/v1/plans/{id}")).await;
-    let wps = job["result"]["waypoints"].as_array().unwrap().clone();
+    let wps = result["waypoints"].as_array().unwrap().clone();
 
-    let r = app
-        .client
-        .get(app.url(&format!("/v1/plans/{id}/mission.plan")))
-        .send()
-        .await
-        .unwrap();
+    let r = app.export(&id, "mission.plan").await;
     assert_eq!(r.status().as_u16(), 200);
     assert_eq!(r.headers()["x-uavplan-feasible"], "true");
     let plan: Value = r.json().await.unwrap();
@@ -74,15 +58,7 @@ async fn a_geo_referenced_plan_exports_to_qgc_plan_wpl_geojson_and_kml_with_abso
             && (home[1].as_f64().unwrap() - 8.5).abs() < 0.01
     );
 
-    let text = app
-        .client
-        .get(app.url(&format!("/v1/plans/{id}/mission.waypoints")))
-        .send()
-        .await
-        .unwrap()
-        .text()
-        .await
-        .unwrap();
+    let text = app.export_text(&id, "mission.waypoints").await;
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines[0], "QGC WPL 110");
     assert_eq!(
@@ -103,15 +79,7 @@ async fn a_geo_referenced_plan_exports_to_qgc_plan_wpl_geojson_and_kml_with_abso
     );
     assert!(lines.last().unwrap().contains("\t0\t0\t21\t"), "land last");
 
-    let g: Value = app
-        .client
-        .get(app.url(&format!("/v1/plans/{id}/path.geojson")))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let g = app.export_json(&id, "path.geojson").await;
     assert_eq!(g["geometry"]["type"], "LineString");
     let c = g["geometry"]["coordinates"].as_array().unwrap();
     assert_eq!(c.len(), wps.len());
@@ -123,15 +91,7 @@ async fn a_geo_referenced_plan_exports_to_qgc_plan_wpl_geojson_and_kml_with_abso
             && g["properties"]["energy"]["total_wh"].is_number()
     );
 
-    let k = app
-        .client
-        .get(app.url(&format!("/v1/plans/{id}/path.kml")))
-        .send()
-        .await
-        .unwrap()
-        .text()
-        .await
-        .unwrap();
+    let k = app.export_text(&id, "path.kml").await;
     assert!(k.starts_with("<?xml") && k.contains("<altitudeMode>absolute</altitudeMode>"));
     assert_eq!(
         k.split("<coordinates>")
@@ -150,13 +110,8 @@ async fn a_geo_referenced_plan_exports_to_qgc_plan_wpl_geojson_and_kml_with_abso
 #[tokio::test]
 async fn simplified_exports_stay_verified_and_an_impossible_simplification_is_refused() {
     let app = spawn().await;
-    let id = finished(&app, &scenario("farm-grid")).await;
-    let r = app
-        .client
-        .get(app.url(&format!("/v1/plans/{id}/mission.plan?max_waypoints=25")))
-        .send()
-        .await
-        .unwrap();
+    let (id, _) = app.plan_feasible(&scenario("farm-grid")).await;
+    let r = app.export(&id, "mission.plan?max_waypoints=25").await;
     assert_eq!(r.status().as_u16(), 200);
     assert_eq!(r.headers()["x-uavplan-feasible"], "true");
     let n: usize = r.headers()["x-uavplan-waypoints"]
@@ -171,25 +126,15 @@ async fn simplified_exports_stay_verified_and_an_impossible_simplification_is_re
         n + 2,
         "takeoff + {n} waypoints + land"
     );
-    let r = app
-        .client
-        .get(app.url(&format!("/v1/plans/{id}/path.geojson?tolerance_m=50")))
-        .send()
-        .await
-        .unwrap();
+    let r = app.export(&id, "path.geojson?tolerance_m=50").await;
     assert_eq!(
         r.headers()["x-uavplan-feasible"],
         "true",
         "a tolerance that breaks feasibility is tightened"
     );
     // paper-s1's straight line is blocked: two waypoints cannot be verified.
-    let id1 = finished(&app, &quick_s1(30)).await;
-    let r = app
-        .client
-        .get(app.url(&format!("/v1/plans/{id1}/path.geojson?max_waypoints=2")))
-        .send()
-        .await
-        .unwrap();
+    let (id1, _) = app.plan_feasible(&quick_s1(30)).await;
+    let r = app.export(&id1, "path.geojson?max_waypoints=2").await;
     assert_eq!(r.status().as_u16(), 422);
     app.shutdown().await.unwrap();
 }
@@ -197,17 +142,11 @@ async fn simplified_exports_stay_verified_and_an_impossible_simplification_is_re
 #[tokio::test]
 async fn mission_exports_end_as_asked_target_the_chosen_firmware_and_refuse_unknown_options() {
     let app = spawn().await;
-    let id = finished(&app, &scenario("farm-grid")).await;
-    let get = |q: String| {
-        let c = app.client.get(app.url(&format!("/v1/plans/{id}/{q}")));
-        async move { c.send().await.unwrap() }
-    };
+    let (id, _) = app.plan_feasible(&scenario("farm-grid")).await;
     for (end, last) in [("none", "16"), ("land", "21"), ("rtl", "20")] {
-        let text = get(format!("mission.waypoints?end={end}"))
-            .await
-            .text()
-            .await
-            .unwrap();
+        let text = app
+            .export_text(&id, &format!("mission.waypoints?end={end}"))
+            .await;
         let row: Vec<&str> = text.lines().last().unwrap().split('\t').collect();
         assert_eq!(row[3], last, "end={end}");
         assert_eq!(
@@ -215,21 +154,17 @@ async fn mission_exports_end_as_asked_target_the_chosen_firmware_and_refuse_unkn
             if end == "rtl" { "2" } else { "0" },
             "frame of {end}"
         );
-        let plan: Value = get(format!("mission.plan?end={end}"))
-            .await
-            .json()
-            .await
-            .unwrap();
+        let plan = app
+            .export_json(&id, &format!("mission.plan?end={end}"))
+            .await;
         let items = plan["mission"]["items"].as_array().unwrap();
         assert_eq!(items.last().unwrap()["command"].to_string(), last);
         assert_eq!(items[0]["command"], 22);
     }
     for (fw, code) in [("px4", 12), ("ardupilot", 3)] {
-        let plan: Value = get(format!("mission.plan?firmware={fw}"))
-            .await
-            .json()
-            .await
-            .unwrap();
+        let plan = app
+            .export_json(&id, &format!("mission.plan?firmware={fw}"))
+            .await;
         assert_eq!(plan["mission"]["firmwareType"], code, "{fw}");
         assert_eq!(plan["mission"]["vehicleType"], 2);
     }
@@ -239,7 +174,7 @@ async fn mission_exports_end_as_asked_target_the_chosen_firmware_and_refuse_unkn
         ("mission.waypoints?firmware=px4", "firmware"),
         ("path.geojson?end=land", "end"),
     ] {
-        let r = get(q.to_string()).await;
+        let r = app.export(&id, q).await;
         assert_eq!(r.status().as_u16(), 400, "{q}");
         let p: Value = r.json().await.unwrap();
         assert!(p["detail"].as_str().unwrap().contains(field), "{q}: {p}");
@@ -251,27 +186,14 @@ async fn mission_exports_end_as_asked_target_the_chosen_firmware_and_refuse_unkn
 async fn exports_that_need_an_origin_answer_409_and_geojson_falls_back_to_marked_local_coordinates()
 {
     let app = spawn().await;
-    let id = finished(&app, &quick_s1(30)).await;
+    let (id, _) = app.plan_feasible(&quick_s1(30)).await;
     for f in ["mission.plan", "mission.waypoints", "path.kml"] {
-        let r = app
-            .client
-            .get(app.url(&format!("/v1/plans/{id}/{f}")))
-            .send()
-            .await
-            .unwrap();
+        let r = app.export(&id, f).await;
         assert_eq!(r.status().as_u16(), 409, "{f}");
         let p: Value = r.json().await.unwrap();
         assert!(p["detail"].as_str().unwrap().contains("mission.origin"));
     }
-    let g: Value = app
-        .client
-        .get(app.url(&format!("/v1/plans/{id}/path.geojson")))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let g = app.export_json(&id, "path.geojson").await;
     assert!(g["properties"]["coordinates_reference"]
         .as_str()
         .unwrap()
@@ -282,35 +204,17 @@ async fn exports_that_need_an_origin_answer_409_and_geojson_falls_back_to_marked
 #[tokio::test]
 async fn plots_render_as_svg_for_every_view_and_the_viewer_page_is_served() {
     let app = spawn().await;
-    let id = finished(&app, &quick_s1(30)).await;
+    let (id, _) = app.plan_feasible(&quick_s1(30)).await;
     for view in ["top", "profile", "convergence"] {
-        let r = app
-            .client
-            .get(app.url(&format!("/v1/plans/{id}/plot.svg?view={view}")))
-            .send()
-            .await
-            .unwrap();
+        let r = app.export(&id, &format!("plot.svg?view={view}")).await;
         assert_eq!(r.status().as_u16(), 200, "{view}");
         assert_eq!(r.headers()["content-type"], "image/svg+xml");
         let s = r.text().await.unwrap();
         assert!(s.contains("<svg") && s.len() > 2000, "{view}");
     }
-    let r = app
-        .client
-        .get(app.url(&format!("/v1/plans/{id}/plot.svg?view=side")))
-        .send()
-        .await
-        .unwrap();
+    let r = app.export(&id, "plot.svg?view=side").await;
     assert_eq!(r.status().as_u16(), 400);
-    let page = app
-        .client
-        .get(app.url("/"))
-        .send()
-        .await
-        .unwrap()
-        .text()
-        .await
-        .unwrap();
+    let page = app.get_text("/").await;
     assert!(
         page.contains("<title>uavplan viewer</title>")
             && !page.contains("http://")

@@ -13,31 +13,9 @@ const ORIGIN: Origin = Origin {
     alt_m: 400.0,
 };
 
-async fn finished(app: &TestApp, body: &Value) -> (String, Value) {
-    let r = app.submit(body).await;
-    assert!(matches!(r.status().as_u16(), 200 | 202));
-    let v: Value = r.json().await.unwrap();
-    let id = v["id"].as_str().unwrap().to_string();
-    let job = app
-        .wait_done(&id, std::time::Duration::from_secs(300))
-        .await;
-    assert_eq!(job["status"], "succeeded", "{job}");
-    assert_eq!(
-        job["result"]["feasible"], true,
-        "{}",
-        job["result"]["verification"]
-    );
-    (id, job["result"].clone())
-}
-
 /// Status, the `X-Uavplan-Fence-Omitted` header and the body of an export.
 async fn get(app: &TestApp, id: &str, q: &str) -> (u16, Option<String>, String) {
-    let r = app
-        .client
-        .get(app.url(&format!("/v1/plans/{id}/{q}")))
-        .send()
-        .await
-        .unwrap();
+    let r = app.export(id, q).await;
     let omitted =
         (r.headers().get("x-uavplan-fence-omitted")).map(|v| v.to_str().unwrap().to_string());
     (r.status().as_u16(), omitted, r.text().await.unwrap())
@@ -86,7 +64,7 @@ async fn a_plan_with_zones_exports_them_as_a_qgc_fence_geojson_features_kml_fold
 ) {
     let app = spawn().await;
     let body = airspace_body();
-    let (id, res) = finished(&app, &body).await;
+    let (id, res) = app.plan_feasible(&body).await;
     let path: Vec<[f64; 2]> = res["waypoints"]
         .as_array()
         .unwrap()
@@ -227,7 +205,7 @@ async fn a_coverage_plan_switches_the_sprayer_around_every_spray_segment_in_ever
     let app = spawn().await;
     let mut body = scenario("coverage-ridge");
     body["mission"]["origin"] = json!(ORIGIN);
-    let (id, res) = finished(&app, &body).await;
+    let (id, res) = app.plan_feasible(&body).await;
     let wps = res["waypoints"].as_array().unwrap();
     let spray: Vec<(usize, usize)> = (res["segments"].as_array().unwrap().iter())
         .filter(|s| s["kind"] == "spray")
@@ -273,10 +251,7 @@ async fn a_coverage_plan_switches_the_sprayer_around_every_spray_segment_in_ever
     }
 
     for q in ["mission.waypoints", "mission.plan?max_waypoints=400"] {
-        let r = (app.client.get(app.url(&format!("/v1/plans/{id}/{q}"))))
-            .send()
-            .await
-            .unwrap();
+        let r = app.export(&id, q).await;
         assert_eq!(
             r.headers()["x-uavplan-feasible"],
             "true",

@@ -1,35 +1,33 @@
-//! `TestApp`: the real router served on 127.0.0.1:0 with test settings.
+//! The tests' set-ups, each named as the step it is: `TestApp` (the real router served in-process on
+//! 127.0.0.1:0 with test settings, or with these settings), a clean run's waypoints, API keys, the
+//! bodies the tests send. The calls on a running service are [`Service`]'s (tests/common/service.rs).
 
-use crate::http_client;
+pub use crate::server::{DataDir, OnDisk, Server};
+pub use crate::service::*;
+pub use crate::sse::{assert_well_formed, names, progress_count};
 use serde_json::Value;
 use std::time::Duration;
+use uavplan::api::auth::{digest_hex, ApiKeyEntry};
 use uavplan::api::config::Settings;
 use uavplan::api::AppState;
 
+/// The app served in-process; it derefs to the [`Service`] it serves (`app.base`, `app.submit(…)`).
 pub struct TestApp {
-    pub base: String,
+    pub api: Service,
     /// The admin bind's base URL, when the settings asked for one (`admin_bind = "127.0.0.1:0"`).
     pub admin: Option<String>,
-    pub client: http_client::Client,
     pub stop: Option<tokio::sync::oneshot::Sender<()>>,
     pub server: tokio::task::JoinHandle<std::io::Result<()>>,
 }
 
-pub fn scenario(name: &str) -> Value {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("examples/scenarios")
-        .join(format!("{name}.json"));
-    serde_json::from_str(&std::fs::read_to_string(path).expect("scenario file"))
-        .expect("scenario json")
+impl std::ops::Deref for TestApp {
+    type Target = Service;
+    fn deref(&self) -> &Service {
+        &self.api
+    }
 }
 
-/// paper-s1 with a small budget, for tests that only need a job to run.
-pub fn quick_s1(iterations: u64) -> Value {
-    let mut v = scenario("paper-s1");
-    v["planner"] = serde_json::json!({ "iterations": iterations, "population": 20 });
-    v
-}
-
+/// Starts the app with the test settings (2 workers, a queue of 8, 5 s grace) changed by `f`.
 pub async fn spawn_with(f: impl FnOnce(&mut Settings)) -> TestApp {
     let mut s = Settings {
         bind: "127.0.0.1:0".into(),
@@ -65,102 +63,20 @@ pub async fn spawn_with(f: impl FnOnce(&mut Settings)) -> TestApp {
         },
     ));
     TestApp {
-        base,
+        api: Service::at(base),
         admin: admin_base,
-        client: http_client::Client::new(),
         stop: Some(tx),
         server,
     }
 }
 
-/// Sends `req`: its status and JSON body (Null when the body is not JSON).
-pub async fn status_json(req: http_client::RequestBuilder) -> (u16, Value) {
-    let r = req.send().await.expect("request");
-    let s = r.status().as_u16();
-    (s, r.json().await.unwrap_or(Value::Null))
-}
-
+/// Starts the app with the test settings.
 pub async fn spawn() -> TestApp {
     spawn_with(|_| {}).await
 }
 
 impl TestApp {
-    pub fn url(&self, p: &str) -> String {
-        format!("{}{}", self.base, p)
-    }
-    pub async fn submit(&self, body: &Value) -> http_client::Response {
-        self.client
-            .post(self.url("/v1/plans"))
-            .json(body)
-            .send()
-            .await
-            .expect("request")
-    }
-    /// Submits `body` with `?wait=60` and returns the job, which must have finished (200).
-    pub async fn plan_now(&self, body: &Value) -> Value {
-        let r = (self.client.post(self.url("/v1/plans?wait=60")))
-            .json(body)
-            .send()
-            .await
-            .expect("request");
-        assert_eq!(r.status().as_u16(), 200, "finished within the wait");
-        r.json().await.expect("a job")
-    }
-    pub async fn get_json(&self, p: &str) -> (u16, Value) {
-        status_json(self.client.get(self.url(p))).await
-    }
-    /// Polls a job until it is done (panics after `limit`).
-    pub async fn wait_done(&self, id: &str, limit: Duration) -> Value {
-        let t = std::time::Instant::now();
-        loop {
-            let (_, v) = self.get_json(&format!("/v1/plans/{id}")).await;
-            if v["done"] == true {
-                return v;
-            }
-            assert!(
-                t.elapsed() < limit,
-                "job {id} not done after {limit:?}: {v}"
-            );
-            tokio::time::sleep(Duration::from_millis(20)).await;
-        }
-    }
-    /// Reads an SSE stream to its end: (event, id, data) triples.
-    pub async fn events(
-        &self,
-        id: &str,
-        last_event_id: Option<&str>,
-    ) -> (u16, Vec<(String, String, Value)>) {
-        let mut req = self.client.get(self.url(&format!("/v1/plans/{id}/events")));
-        if let Some(l) = last_event_id {
-            req = req.header("Last-Event-ID", l);
-        }
-        let r = tokio::time::timeout(Duration::from_secs(60), req.send())
-            .await
-            .expect("events in time")
-            .expect("request");
-        let status = r.status().as_u16();
-        let text = tokio::time::timeout(Duration::from_secs(120), r.text())
-            .await
-            .expect("stream ends")
-            .unwrap_or_default();
-        let mut out = Vec::new();
-        for block in text.split("\n\n") {
-            let (mut ev, mut eid, mut data) = (String::new(), String::new(), String::new());
-            for line in block.lines() {
-                if let Some(v) = line.strip_prefix("event:") {
-                    ev = v.trim().into();
-                } else if let Some(v) = line.strip_prefix("id:") {
-                    eid = v.trim().into();
-                } else if let Some(v) = line.strip_prefix("data:") {
-                    data.push_str(v.trim());
-                }
-            }
-            if !ev.is_empty() {
-                out.push((ev, eid, serde_json::from_str(&data).unwrap_or(Value::Null)));
-            }
-        }
-        (status, out)
-    }
+    /// Asks the app to stop and waits for it (within 30 s).
     pub async fn shutdown(mut self) -> std::io::Result<()> {
         if let Some(tx) = self.stop.take() {
             let _ = tx.send(());
@@ -170,4 +86,43 @@ impl TestApp {
             .expect("server stops in time")
             .expect("join")
     }
+}
+
+/// Settings for `auth = "api_key"` with one key per `(tenant, key)`.
+pub fn with_api_keys(s: &mut Settings, keys: &[(&str, &str)]) {
+    s.auth = "api_key".into();
+    s.api_keys = keys
+        .iter()
+        .map(|(tenant, key)| ApiKeyEntry {
+            tenant: tenant.to_string(),
+            sha256: digest_hex(key),
+        })
+        .collect();
+}
+
+/// The waypoints a clean run (in-process, memory store, nothing else running) gives for `body`.
+pub async fn clean_run_waypoints(body: &Value) -> Value {
+    let app = spawn().await;
+    let v = app.plan_now(body).await;
+    app.shutdown().await.unwrap();
+    v["result"]["waypoints"].clone()
+}
+
+/// paper-s4 with the `paper` pipeline, `iterations` × `population` (None: the example's) and a seed
+/// (None: the default one): the tests' long job, seconds to minutes of planning.
+pub fn paper_s4(iterations: u64, population: Option<u64>, seed: Option<u64>) -> Value {
+    let mut planner = serde_json::json!({ "pipeline": "paper", "iterations": iterations });
+    if let Some(p) = population {
+        planner["population"] = p.into();
+    }
+    if let Some(s) = seed {
+        planner["seed"] = s.into();
+    }
+    scenario_with_planner("paper-s4", planner)
+}
+
+/// A job that runs until it is cancelled (or 60 s, the default job timeout): paper-s4 with the
+/// largest budget the limits allow, 20 000 iterations × 200, minutes of planning on any machine.
+pub fn job_that_runs_until_cancelled() -> Value {
+    paper_s4(20_000, Some(200), None)
 }

@@ -4,38 +4,13 @@ use crate::helpers::*;
 use serde_json::Value;
 use std::time::Duration;
 
-fn long_job() -> Value {
-    let mut b = scenario("paper-s4");
-    b["planner"] =
-        serde_json::json!({ "iterations": 20000, "population": 200, "pipeline": "paper" });
-    b
-}
-
 #[tokio::test]
 async fn cancelling_a_running_job_ends_it_cancelled_with_its_best_path_so_far() {
     let app = spawn().await;
-    let v: Value = app.submit(&long_job()).await.json().await.unwrap();
-    let id = v["id"].as_str().unwrap().to_string();
-    let t = std::time::Instant::now();
-    loop {
-        let (_, v) = app.get_json(&format!("/v1/plans/{id}")).await;
-        if v["progress"]["iteration"].as_u64().unwrap_or(0) >= 3 {
-            break;
-        }
-        assert!(
-            t.elapsed() < Duration::from_secs(20),
-            "job never progressed: {v}"
-        );
-        tokio::time::sleep(Duration::from_millis(10)).await;
-    }
-    let r = app
-        .client
-        .post(app.url(&format!("/v1/plans/{id}/cancel")))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status().as_u16(), 202);
-    let done = app.wait_done(&id, Duration::from_secs(20)).await;
+    let id = app.submit_id(&job_that_runs_until_cancelled()).await;
+    app.wait_until_iteration(&id, 3).await;
+    assert_eq!(app.cancel(&id).await.status().as_u16(), 202);
+    let done = app.wait_done(&id, PATIENCE).await;
     assert_eq!(done["status"], "cancelled");
     assert_eq!(done["result"]["stop_reason"], "cancelled");
     assert!(done["result"]["iterations"].as_u64().unwrap() < 20000);
@@ -50,10 +25,10 @@ async fn a_full_queue_answers_503_with_retry_after_and_recovers() {
         s.queue_capacity = 1;
     })
     .await;
-    let a: Value = app.submit(&long_job()).await.json().await.unwrap(); // runs
+    let a = app.submit_id(&job_that_runs_until_cancelled()).await; // runs
     tokio::time::sleep(Duration::from_millis(200)).await;
-    let b: Value = app.submit(&long_job()).await.json().await.unwrap(); // queued
-    let r = app.submit(&long_job()).await;
+    let b = app.submit_id(&job_that_runs_until_cancelled()).await; // queued
+    let r = app.submit(&job_that_runs_until_cancelled()).await;
     assert_eq!(r.status().as_u16(), 503);
     assert!(r.headers().get("retry-after").is_some());
     assert_eq!(
@@ -64,24 +39,11 @@ async fn a_full_queue_answers_503_with_retry_after_and_recovers() {
     assert_eq!(p["code"], "unavailable");
     assert!(p["request_id"].is_string());
     // a queued job cancels at once
-    let r = app
-        .client
-        .delete(app.url(&format!("/v1/plans/{}", b["id"].as_str().unwrap())))
-        .send()
-        .await
-        .unwrap();
+    let r = app.delete(&format!("/v1/plans/{b}")).send().await.unwrap();
     assert_eq!(r.status().as_u16(), 202);
-    let (_, bv) = app
-        .get_json(&format!("/v1/plans/{}", b["id"].as_str().unwrap()))
-        .await;
-    assert_eq!(bv["status"], "cancelled");
-    app.client
-        .post(app.url(&format!("/v1/plans/{}/cancel", a["id"].as_str().unwrap())))
-        .send()
-        .await
-        .unwrap();
-    app.wait_done(a["id"].as_str().unwrap(), Duration::from_secs(20))
-        .await;
+    assert_eq!(app.job(&b).await["status"], "cancelled");
+    app.cancel(&a).await;
+    app.wait_done(&a, PATIENCE).await;
     let r = app.submit(&quick_s1(5)).await;
     assert_eq!(r.status().as_u16(), 202, "the queue recovers");
     app.shutdown().await.unwrap();
@@ -90,22 +52,13 @@ async fn a_full_queue_answers_503_with_retry_after_and_recovers() {
 #[tokio::test]
 async fn a_late_subscriber_gets_the_current_state_and_result_and_a_resume_after_the_end_gets_204() {
     let app = spawn().await;
-    let r = app
-        .client
-        .post(app.url("/v1/plans?wait=60"))
-        .json(&quick_s1(20))
-        .send()
-        .await
-        .unwrap();
-    let v: Value = r.json().await.unwrap();
-    let id = v["id"].as_str().unwrap();
-    let (status, ev) = app.events(id, None).await;
+    let id = id_of(&app.plan_now(&quick_s1(20)).await);
+    let (status, ev) = app.events(&id, None).await;
     assert_eq!(status, 200);
-    let names: Vec<&str> = ev.iter().map(|e| e.0.as_str()).collect();
-    assert_eq!(names, vec!["progress", "status", "result"]);
-    assert_eq!(ev[1].2["status"], "succeeded");
-    let last = ev.last().unwrap().1.clone();
-    let (status, _) = app.events(id, Some(&last)).await;
+    assert_eq!(names(&ev), vec!["progress", "status", "result"]);
+    assert_eq!(ev[1].data["status"], "succeeded");
+    let last = ev.last().unwrap().id;
+    let (status, _) = app.events(&id, Some(last)).await;
     assert_eq!(status, 204);
     app.shutdown().await.unwrap();
 }
@@ -113,56 +66,26 @@ async fn a_late_subscriber_gets_the_current_state_and_result_and_a_resume_after_
 #[tokio::test]
 async fn finished_jobs_are_evicted_after_their_time_to_live() {
     let app = spawn_with(|s| s.job_ttl_s = 1).await;
-    let v: Value = app
-        .client
-        .post(app.url("/v1/plans?wait=60"))
-        .json(&quick_s1(5))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
-    let id = v["id"].as_str().unwrap();
-    let t = std::time::Instant::now();
-    loop {
-        let (code, _) = app.get_json(&format!("/v1/plans/{id}")).await;
-        if code == 404 {
-            break;
-        }
-        assert!(t.elapsed() < Duration::from_secs(10), "not evicted");
-        tokio::time::sleep(Duration::from_millis(100)).await;
-    }
+    let id = id_of(&app.plan_now(&quick_s1(5)).await);
+    app.wait_until_gone(&id, Duration::from_secs(10)).await;
     app.shutdown().await.unwrap();
 }
 
 #[tokio::test]
 async fn shutdown_refuses_new_jobs_ends_event_streams_and_cancels_jobs_past_the_grace_period() {
     let app = spawn_with(|s| s.shutdown_grace_s = 0.5).await;
-    let v: Value = app.submit(&long_job()).await.json().await.unwrap();
-    let id = v["id"].as_str().unwrap().to_string();
+    let id = app.submit_id(&job_that_runs_until_cancelled()).await;
     let stream = {
-        let client = app.client.clone();
-        let url = app.url(&format!("/v1/plans/{id}/events"));
-        tokio::spawn(async move {
-            client
-                .get(url)
-                .send()
-                .await
-                .unwrap()
-                .text()
-                .await
-                .unwrap_or_default()
-        })
+        let req = app.get(&format!("/v1/plans/{id}/events"));
+        tokio::spawn(async move { req.send().await.unwrap().text().await.unwrap_or_default() })
     };
     tokio::time::sleep(Duration::from_millis(300)).await;
-    let base = app.base.clone();
+    let readyz = app.url("/readyz");
     let client = app.client.clone();
     let t = std::time::Instant::now();
     let stopping = tokio::spawn(app.shutdown());
     tokio::time::sleep(Duration::from_millis(100)).await;
-    let r = client.get(format!("{base}/readyz")).send().await;
-    if let Ok(r) = r {
+    if let Ok(r) = client.get(readyz).send().await {
         assert_eq!(r.status().as_u16(), 503);
     }
     let text = tokio::time::timeout(Duration::from_secs(20), stream)
@@ -180,16 +103,11 @@ async fn an_idempotency_key_returns_the_same_job_for_the_same_request_and_refuse
     let app = spawn().await;
     let body = quick_s1(20);
     let post = |b: Value, key: &'static str| {
-        let (client, url) = (app.client.clone(), app.url("/v1/plans"));
-        async move {
-            client
-                .post(url)
-                .header("Idempotency-Key", key)
-                .json(&b)
-                .send()
-                .await
-                .unwrap()
-        }
+        let req = app
+            .post("/v1/plans")
+            .header("Idempotency-Key", key)
+            .json(&b);
+        async move { req.send().await.unwrap() }
     };
     let first = post(body.clone(), "mission-42").await;
     assert_eq!(first.status().as_u16(), 202);

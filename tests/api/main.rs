@@ -21,4 +21,8 @@ mod scaleout;
 mod scratch_db;
 #[path = "../common/server.rs"]
 mod server;
+#[path = "../common/service.rs"]
+mod service;
+#[path = "../common/sse.rs"]
+mod sse;
 mod terrains;

@@ -2,7 +2,6 @@
 
 use crate::helpers::*;
 use serde_json::Value;
-use std::time::Duration;
 
 /// Exact Eq. 1 from the scenario JSON, independent of the crate.
 fn ground(terrain: &Value, x: f64, y: f64) -> f64 {
@@ -41,23 +40,23 @@ async fn a_submitted_scenario_streams_monotone_progress_then_a_result_whose_poly
         .to_string();
     let job: Value = r.json().await.unwrap();
     assert_eq!(loc, format!("/v1/plans/{}", job["id"].as_str().unwrap()));
-    let id = job["id"].as_str().unwrap().to_string();
+    let id = id_of(&job);
     let (status, events) = app.events(&id, None).await;
     assert_eq!(status, 200);
-    let names: Vec<&str> = events.iter().map(|e| e.0.as_str()).collect();
+    let names = names(&events);
     assert_eq!(names.first(), Some(&"status"), "{names:?}");
     assert_eq!(names.last(), Some(&"result"), "{names:?}");
     let best: Vec<f64> = events
         .iter()
-        .filter(|e| e.0 == "progress")
-        .filter_map(|e| e.2["best_cost"].as_f64())
+        .filter(|e| e.name == "progress")
+        .filter_map(|e| e.data["best_cost"].as_f64())
         .collect();
     assert!(!best.is_empty(), "no progress events: {names:?}");
     assert!(
         best.windows(2).all(|w| w[1] <= w[0]),
         "best cost increased: {best:?}"
     );
-    let ids: Vec<u64> = events.iter().map(|e| e.1.parse().unwrap()).collect();
+    let ids: Vec<u64> = events.iter().map(|e| e.id).collect();
     assert!(
         ids.windows(2).all(|w| w[1] > w[0]),
         "event ids not strictly increasing: {ids:?}"
@@ -140,10 +139,7 @@ async fn the_same_request_and_seed_return_the_same_path_bit_for_bit() {
 #[tokio::test]
 async fn prefer_wait_returns_the_finished_job_in_one_call() {
     let app = spawn().await;
-    let r = app
-        .client
-        .post(app.url("/v1/plans"))
-        .header("Prefer", "wait=60")
+    let r = (app.post("/v1/plans").header("Prefer", "wait=60"))
         .json(&quick_s1(30))
         .send()
         .await
@@ -170,17 +166,9 @@ async fn every_algorithm_runs_through_the_service() {
         let mut b = quick_s1(10);
         b["planner"]["algorithm"] = name.clone().into();
         b["planner"]["pipeline"] = "paper".into();
-        let r = app
-            .client
-            .post(app.url("/v1/plans?wait=60"))
-            .json(&b)
-            .send()
-            .await
-            .unwrap();
-        assert_eq!(r.status().as_u16(), 200, "{name}");
-        let v: Value = r.json().await.unwrap();
+        let (s, v) = status_json(app.post("/v1/plans?wait=60").json(&b)).await;
+        assert_eq!(s, 200, "{name}");
         assert_eq!(v["result"]["algorithm"], name.as_str());
     }
     app.shutdown().await.unwrap();
-    let _ = Duration::from_secs(0);
 }

@@ -10,8 +10,6 @@ use crate::http_client;
 use crate::replicas::{replica, s4, scratch_db, Replica};
 use crate::terrains::{ascii_grid, geo, ground};
 use serde_json::{json, Value};
-use std::path::PathBuf;
-use std::time::{Duration, Instant};
 
 const KEYS: &str = "farm-a:uvp_replica_key_a_0123456789,farm-b:uvp_replica_key_b_0123456789";
 
@@ -26,29 +24,12 @@ fn as_tenant(tenant: &str) -> http_client::Client {
         .unwrap()
 }
 
-/// A data directory of its own for one replica (removed when dropped).
-struct DataDir(PathBuf);
-
-impl DataDir {
-    fn new() -> Self {
-        let d = std::env::temp_dir().join(format!("uavplan-replica-{}", uuid::Uuid::new_v4()));
-        std::fs::create_dir_all(&d).unwrap();
-        Self(d)
-    }
-}
-
-impl Drop for DataDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
-
 /// A replica with API keys, its own data directory and `extra` settings.
 async fn keyed_replica(db: &str, dir: &DataDir, extra: &[(&str, &str)]) -> Replica {
     let mut env = vec![
         ("UAVPLAN_AUTH", "api_key"),
         ("UAVPLAN_API_KEYS", KEYS),
-        ("UAVPLAN_DATA_DIR", dir.0.to_str().unwrap()),
+        ("UAVPLAN_DATA_DIR", dir.path().to_str().unwrap()),
     ];
     env.extend_from_slice(extra);
     replica(db, 1, &env).await
@@ -56,7 +37,7 @@ async fn keyed_replica(db: &str, dir: &DataDir, extra: &[(&str, &str)]) -> Repli
 
 /// Two keyed replicas with `extra` settings, each with its own data directory.
 async fn two_replicas(db: &str, extra: &[(&str, &str)]) -> ([DataDir; 2], Replica, Replica) {
-    let dirs = [DataDir::new(), DataDir::new()];
+    let dirs = [DataDir::new("replica"), DataDir::new("replica")];
     let a = keyed_replica(db, &dirs[0], extra).await;
     let b = keyed_replica(db, &dirs[1], extra).await;
     (dirs, a, b)
@@ -70,23 +51,15 @@ async fn upload(c: &http_client::Client, base: &str, body: String) -> (u16, Valu
     status_json(r).await
 }
 
-async fn wait_done(c: &http_client::Client, base: &str, id: &str) -> Value {
-    let t = Instant::now();
-    loop {
-        let (_, v) = status_json(c.get(format!("{base}/v1/plans/{id}"))).await;
-        if v["done"] == true {
-            return v;
-        }
-        assert!(t.elapsed() < Duration::from_secs(60), "job {id}: {v}");
-        tokio::time::sleep(Duration::from_millis(50)).await;
-    }
-}
-
 #[tokio::test]
 async fn a_terrain_uploaded_on_one_replica_is_planned_on_a_second_and_read_listed_deleted_on_a_third(
 ) {
     let Some(db) = scratch_db().await else { return };
-    let dirs = [DataDir::new(), DataDir::new(), DataDir::new()];
+    let dirs = [
+        DataDir::new("replica"),
+        DataDir::new("replica"),
+        DataDir::new("replica"),
+    ];
     let a = keyed_replica(&db, &dirs[0], &[]).await;
     let b = keyed_replica(&db, &dirs[1], &[]).await;
     let c = keyed_replica(&db, &dirs[2], &[]).await;
@@ -110,8 +83,8 @@ async fn a_terrain_uploaded_on_one_replica_is_planned_on_a_second_and_read_liste
     });
     let (s, job) = status_json(fa.post(format!("{}/v1/plans", b.base)).json(&body)).await;
     assert_eq!(s, 202, "{job}");
-    let job_id = job["id"].as_str().unwrap().to_string();
-    let done = wait_done(&fa, &c.base, &job_id).await;
+    let job_id = id_of(&job);
+    let done = (c.with_client(fa.clone()).wait_done(&job_id, PATIENCE)).await;
     assert_eq!(done["status"], "succeeded", "{done}");
     assert_eq!(done["result"]["feasible"], true, "{done}");
     // The path is over the uploaded ground: its start is 20 m above this test's own ground model.
@@ -162,9 +135,9 @@ async fn a_terrain_uploaded_on_one_replica_is_planned_on_a_second_and_read_liste
     assert_eq!((s, v["status"].as_str()), (200, Some("succeeded")), "{v}");
     for d in &dirs {
         assert!(
-            !d.0.join("terrains.sqlite").exists(),
+            !d.path().join("terrains.sqlite").exists(),
             "a replica kept terrains in its own file {}",
-            d.0.display()
+            d.path().display()
         );
     }
 }
@@ -275,16 +248,8 @@ async fn two_replicas_together_never_queue_more_than_queue_capacity() {
         assert_eq!(s, 202, "{j}");
         long.push(j["id"].as_str().unwrap().to_string());
     }
-    let t = Instant::now();
     for id in &long {
-        loop {
-            let (_, v) = status_json(fa.get(format!("{}/v1/plans/{id}", a.base))).await;
-            if v["status"] == "running" {
-                break;
-            }
-            assert!(t.elapsed() < Duration::from_secs(20), "{v}");
-            tokio::time::sleep(Duration::from_millis(50)).await;
-        }
+        a.with_client(fa.clone()).wait_until_running(id).await;
     }
     let sends = (0..12).map(|i| {
         let base = if i % 2 == 0 { &a.base } else { &b.base };

@@ -3,11 +3,9 @@
 //! SIGKILLed replica's running and queued jobs finish on the others with the clean result.
 //! Skipped (and said so) without `UAVPLAN_TEST_DATABASE_URL`.
 
-use crate::events::{assert_well_formed, SseReader};
 use crate::helpers::*;
-use crate::http_client;
 use crate::scratch_db::ScratchDb;
-use crate::server::{free_port, Server};
+use crate::server::free_port;
 use serde_json::Value;
 use std::time::{Duration, Instant};
 
@@ -43,41 +41,17 @@ pub async fn replica(db: &str, workers: usize, env: &[(&str, &str)]) -> Replica 
 }
 
 pub fn s4(iterations: u64, seed: u64) -> Value {
-    let mut b = scenario("paper-s4");
-    b["planner"] = serde_json::json!({ "iterations": iterations, "population": 100, "pipeline": "paper", "seed": seed });
-    b
+    paper_s4(iterations, Some(100), Some(seed))
 }
 
-pub async fn post(base: &str, body: &Value, key: Option<&str>) -> (u16, Value) {
-    let mut r = http_client::Client::new()
-        .post(format!("{base}/v1/plans"))
-        .json(body);
-    if let Some(k) = key {
-        r = r.header("Idempotency-Key", k);
-    }
-    status_json(r).await
-}
-
-pub async fn get(base: &str, id: &str) -> Value {
-    status_json(http_client::Client::new().get(format!("{base}/v1/plans/{id}")))
-        .await
-        .1
-}
-
-/// Polls `base` until job `id` is done (panics after `limit`).
-pub async fn wait_done_at(base: &str, id: &str, limit: Duration) -> Value {
-    let t = Instant::now();
-    loop {
-        let v = get(base, id).await;
-        if v["done"] == true {
-            return v;
-        }
-        assert!(
-            t.elapsed() < limit,
-            "job {id} not done after {limit:?}: {v}"
-        );
-        tokio::time::sleep(Duration::from_millis(50)).await;
-    }
+/// Submits `body` to `r` under the Idempotency-Key `key`: the status and the body.
+pub async fn post_keyed(r: &Service, body: &Value, key: &str) -> (u16, Value) {
+    status_json(
+        r.post("/v1/plans")
+            .header("Idempotency-Key", key)
+            .json(body),
+    )
+    .await
 }
 
 #[tokio::test]
@@ -89,38 +63,31 @@ async fn a_job_submitted_to_one_replica_is_read_from_a_second_and_streamed_from_
         replica(&db, 1, &[]).await,
     );
     // Long enough (seconds even on a fast core) for several progress rows at ≤ 2 Hz.
-    let (code, job) = post(&a.base, &s4(8000, 5), None).await;
-    assert_eq!(code, 202, "{job}");
-    let id = job["id"].as_str().unwrap().to_string();
-    let seen = get(&b.base, &id).await;
-    assert_eq!(seen["id"], job["id"], "B reads A's job: {seen}");
-    let (code, r) = SseReader::open(&c.base, &id, None).await;
+    let id = a.submit_id(&s4(8000, 5)).await;
+    let seen = b.job(&id).await;
+    assert_eq!(seen["id"], id.as_str(), "B reads A's job: {seen}");
+    let (code, evs) = c.events(&id, None).await;
     assert_eq!(code, 200);
-    let evs = r.unwrap().rest().await;
     assert_well_formed(&evs, 0);
-    let progress = evs.iter().filter(|e| e.name == "progress").count();
     assert!(
-        progress >= 2,
+        progress_count(&evs) >= 2,
         "C streams the progress of a job running elsewhere: {} events",
         evs.len()
     );
-    let done = get(&b.base, &id).await;
+    let done = b.job(&id).await;
     assert_eq!(done["status"], "succeeded");
     assert_eq!(evs.last().unwrap().data["result"], done["result"]);
     assert_eq!(
-        get(&c.base, &id).await["result"],
+        c.job(&id).await["result"],
         done["result"],
         "every replica gives the same result"
     );
-    let geo = http_client::get(format!("{}/v1/plans/{id}/path.geojson", c.base))
-        .await
-        .unwrap();
+    let geo = c.export(&id, "path.geojson").await;
     assert_eq!(geo.status().as_u16(), 200, "exports from any replica");
     // A resume on another replica, after the end, with the id of the progress before the result.
     let n = evs[evs.len() - 3].id;
-    let (code, r) = SseReader::open(&a.base, &id, Some(n)).await;
+    let (code, tail) = a.events(&id, Some(n)).await;
     assert_eq!(code, 200);
-    let tail = r.unwrap().rest().await;
     assert_eq!(
         tail.iter().map(|e| e.id).collect::<Vec<_>>(),
         evs[evs.len() - 2..]
@@ -128,7 +95,7 @@ async fn a_job_submitted_to_one_replica_is_read_from_a_second_and_streamed_from_
             .map(|e| e.id)
             .collect::<Vec<_>>()
     );
-    let (code, _) = SseReader::open(&b.base, &id, Some(evs.last().unwrap().id)).await;
+    let (code, _) = b.open_events(&id, Some(evs.last().unwrap().id)).await;
     assert_eq!(code, 204);
 }
 
@@ -137,30 +104,13 @@ async fn a_running_job_is_cancelled_through_another_replica_within_a_second() {
     let Some(db) = scratch_db().await else { return };
     // A is the only replica when the job is submitted, so A's worker runs it; B comes up after.
     let a = replica(&db, 1, &[]).await;
-    let (_, job) = post(&a.base, &s4(20000, 1), None).await;
-    let id = job["id"].as_str().unwrap().to_string();
-    let t = Instant::now();
-    while get(&a.base, &id).await["progress"]["iteration"]
-        .as_u64()
-        .unwrap_or(0)
-        < 2
-    {
-        assert!(
-            t.elapsed() < Duration::from_secs(30),
-            "the job never progressed"
-        );
-        tokio::time::sleep(Duration::from_millis(50)).await;
-    }
+    let id = a.submit_id(&s4(20000, 1)).await;
+    a.wait_until_iteration(&id, 2).await;
     let b = replica(&db, 1, &[]).await;
-    assert_eq!(get(&b.base, &id).await["status"], "running");
+    assert_eq!(b.job(&id).await["status"], "running");
     let asked = Instant::now();
-    let r = http_client::Client::new()
-        .post(format!("{}/v1/plans/{id}/cancel", b.base))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status().as_u16(), 202);
-    let done = wait_done_at(&b.base, &id, Duration::from_secs(10)).await;
+    assert_eq!(b.cancel(&id).await.status().as_u16(), 202);
+    let done = b.wait_done(&id, Duration::from_secs(10)).await;
     let took = asked.elapsed();
     assert_eq!(done["status"], "cancelled", "{done}");
     assert_eq!(done["result"]["stop_reason"], "cancelled");
@@ -179,8 +129,8 @@ async fn an_idempotency_key_names_one_job_across_replicas() {
         replica(&db, 1, &[]).await,
     ];
     let body = quick_s1(10);
-    let (c1, first) = post(&reps[0].base, &body, Some("field-9")).await;
-    let (c2, again) = post(&reps[1].base, &body, Some("field-9")).await;
+    let (c1, first) = post_keyed(&reps[0], &body, "field-9").await;
+    let (c2, again) = post_keyed(&reps[1], &body, "field-9").await;
     assert_eq!(
         (c1, first["id"].clone()),
         (202, again["id"].clone()),
@@ -188,7 +138,7 @@ async fn an_idempotency_key_names_one_job_across_replicas() {
     );
     let mut other = body.clone();
     other["planner"]["seed"] = 77.into();
-    let (c3, p) = post(&reps[2].base, &other, Some("field-9")).await;
+    let (c3, p) = post_keyed(&reps[2], &other, "field-9").await;
     assert_eq!(
         (c3, p["code"].as_str()),
         (422, Some("idempotency_key_reused")),
@@ -201,32 +151,12 @@ async fn a_sigkilled_replicas_running_and_queued_jobs_finish_on_the_others_with_
     let Some(db) = scratch_db().await else { return };
     let mut a = replica(&db, 2, &[]).await;
     let bodies: Vec<Value> = (0..5).map(|i| s4(1500, 10 + i % 2)).collect();
-    let mut ids = Vec::new();
-    for b in &bodies {
-        let (code, v) = post(&a.base, b, None).await;
-        assert_eq!(code, 202, "{v}");
-        ids.push(v["id"].as_str().unwrap().to_string());
-    }
-    let t = Instant::now();
-    while get(&a.base, &ids[1]).await["status"] != "running" {
-        assert!(t.elapsed() < Duration::from_secs(30));
-        tokio::time::sleep(Duration::from_millis(20)).await;
-    }
-    a.child.kill().unwrap(); // SIGKILL: two running (leases lost), three queued
-    a.child.wait().unwrap();
+    let ids = a.submit_all(&bodies).await;
+    a.wait_until_running(&ids[1]).await;
+    a.kill(); // SIGKILL: two running (leases lost), three queued
     let killed = Instant::now();
     let (b, c) = (replica(&db, 1, &[]).await, replica(&db, 1, &[]).await);
-    let mut finished = Vec::new();
-    for id in &ids {
-        finished.push(
-            wait_done_at(
-                &c.base,
-                id,
-                Duration::from_secs(45).saturating_sub(killed.elapsed()),
-            )
-            .await,
-        );
-    }
+    let finished = (c.wait_all_done(&ids, Duration::from_secs(45))).await;
     assert!(killed.elapsed() < Duration::from_secs(45));
     assert!(
         finished.iter().all(|v| v["status"] == "succeeded"),
@@ -240,22 +170,15 @@ async fn a_sigkilled_replicas_running_and_queued_jobs_finish_on_the_others_with_
     assert_eq!(finished[4]["attempts"], 1, "a queued job ran once");
     // Same seed ⇒ same path, bit for bit, whichever replica and attempt produced it.
     let clean = [
-        get(&b.base, &ids[0]).await["result"]["waypoints"].clone(),
-        get(&b.base, &ids[1]).await["result"]["waypoints"].clone(),
+        b.job(&ids[0]).await["result"]["waypoints"].clone(),
+        b.job(&ids[1]).await["result"]["waypoints"].clone(),
     ];
     for (i, v) in finished.iter().enumerate() {
         assert_eq!(v["result"]["waypoints"], clean[i % 2], "job {i}");
     }
-    let app = spawn().await; // a clean in-process run of seed 10
-    let (_, local) = status_json(
-        app.client
-            .post(app.url("/v1/plans?wait=60"))
-            .json(&bodies[0]),
-    )
-    .await;
     assert_eq!(
-        local["result"]["waypoints"], clean[0],
+        clean_run_waypoints(&bodies[0]).await, // a clean in-process run of seed 10
+        clean[0],
         "a re-run gives the clean run's result"
     );
-    app.shutdown().await.unwrap();
 }

@@ -4,10 +4,8 @@
 //! 2. progress write → SSE event delay across replicas (p50/p99/max);
 //! 3. jobs/s of the real binaries with trivial planning jobs, 1, 2 and 3 replicas.
 
-use crate::events::SseReader;
 use crate::helpers::*;
-use crate::http_client;
-use crate::replicas::{post, replica, s4, scratch_db, wait_done_at};
+use crate::replicas::{replica, s4, scratch_db};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 use uavplan::api::jobs::store::postgres::Postgres;
@@ -98,13 +96,8 @@ fn pct(v: &mut [f64], p: f64) -> f64 {
 /// Progress written by a worker outside replica B, as seen on B's event stream.
 async fn sse_delay(db: &str, samples: u64) -> Vec<f64> {
     let b = replica(db, 1, &[("UAVPLAN_SSE_PROGRESS_INTERVAL_MS", "0")]).await;
-    let (_, busy) = post(&b.base, &s4(20_000, 1), None).await; // keeps B's only worker busy
-    let busy_id = busy["id"].as_str().unwrap().to_string();
-    let t = Instant::now();
-    while crate::replicas::get(&b.base, &busy_id).await["status"] != "running" {
-        assert!(t.elapsed() < Duration::from_secs(20));
-        tokio::time::sleep(Duration::from_millis(20)).await;
-    }
+    let busy_id = b.submit_id(&s4(20_000, 1)).await; // keeps B's only worker busy
+    b.wait_until_running(&busy_id).await;
     let store = Postgres::connect(db, 2).await.unwrap();
     let request = serde_json::to_string(&quick_s1(5)).unwrap();
     store
@@ -122,7 +115,7 @@ async fn sse_delay(db: &str, samples: u64) -> Vec<f64> {
         attempt: rec.attempts,
         owner: "bench-worker".into(),
     };
-    let (_, r) = SseReader::open(&b.base, "probe", None).await;
+    let (_, r) = b.open_events("probe", None).await;
     let mut r = r.expect("stream");
     let mut out = Vec::new();
     for i in 1..=samples {
@@ -148,10 +141,7 @@ async fn sse_delay(db: &str, samples: u64) -> Vec<f64> {
         out.push(t0.elapsed().as_secs_f64() * 1e3);
         tokio::time::sleep(Duration::from_millis(20)).await;
     }
-    let _ = http_client::Client::new()
-        .post(format!("{}/v1/plans/{busy_id}/cancel", b.base))
-        .send()
-        .await;
+    b.cancel(&busy_id).await;
     out
 }
 
@@ -165,12 +155,10 @@ async fn binary_rate(db: &str, n: usize, jobs: usize) -> f64 {
     let t = Instant::now();
     let mut ids = Vec::new();
     for i in 0..jobs {
-        let (code, v) = post(&reps[i % n].base, &body, None).await;
-        assert_eq!(code, 202, "{v}");
-        ids.push(v["id"].as_str().unwrap().to_string());
+        ids.push(reps[i % n].submit_id(&body).await);
     }
     for (i, id) in ids.iter().enumerate() {
-        wait_done_at(&reps[i % n].base, id, Duration::from_secs(300)).await;
+        reps[i % n].wait_done(id, Duration::from_secs(300)).await;
     }
     jobs as f64 / t.elapsed().as_secs_f64()
 }

@@ -5,7 +5,6 @@
 use crate::helpers::*;
 use crate::http_client;
 use serde_json::{json, Value};
-use std::time::Duration;
 
 /// A 60 × 60 Esri ASCII grid at 10 m in UTM 32N (EPSG:32632) near 8.5 E, 47 N: a hill in the middle
 /// and, with `nodata_column`, a column of nodata on the east edge.
@@ -38,13 +37,8 @@ pub(crate) fn ascii_grid(nodata_column: bool) -> (String, Vec<Vec<f64>>) {
 
 async fn upload(app: &TestApp, body: &str, query: &str) -> (u16, Option<String>, Value) {
     let r = app
-        .client
-        .post(app.url(&format!("/v1/terrains{query}")))
-        .header("Content-Type", "text/plain")
-        .body(body.to_string())
-        .send()
-        .await
-        .expect("upload");
+        .post_raw(&format!("/v1/terrains{query}"), "text/plain", body)
+        .await;
     let status = r.status().as_u16();
     let loc = r
         .headers()
@@ -127,16 +121,8 @@ async fn a_plan_from_lat_lon_points_over_a_stored_terrain_clears_the_raster_ever
                     "min_clearance_m": clearance},
         "planner": {"iterations": 60, "population": 20}
     });
-    let r = app.submit(&body).await;
-    assert_eq!(r.status(), 202, "{}", r.text().await.unwrap());
-    let id = r.json::<Value>().await.unwrap()["id"]
-        .as_str()
-        .unwrap()
-        .to_string();
-    let job = app.wait_done(&id, Duration::from_secs(60)).await;
-    let res = &job["result"];
-    assert_eq!(job["status"], "succeeded", "{job}");
-    assert_eq!(res["feasible"], true, "{res}");
+    let (id, res) = app.plan_feasible(&body).await;
+    let res = &res;
     let wps = res["waypoints"].as_array().unwrap();
     let wgs = res["waypoints_wgs84"].as_array().expect("waypoints_wgs84");
     assert_eq!(wgs.len(), wps.len());
@@ -166,15 +152,8 @@ async fn a_plan_from_lat_lon_points_over_a_stored_terrain_clears_the_raster_ever
         }
     }
     // The geo-referenced exports need no mission.origin.
-    let (s, _) = app.get_json(&format!("/v1/plans/{id}/path.geojson")).await;
-    assert_eq!(s, 200);
-    let r = app
-        .client
-        .get(app.url(&format!("/v1/plans/{id}/mission.waypoints")))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status(), 200);
+    assert_eq!(app.export(&id, "path.geojson").await.status(), 200);
+    assert_eq!(app.export(&id, "mission.waypoints").await.status(), 200);
     // The profile's heights are the DEM's (its vertical datum), and its axis says so.
     let profile = svg(&app, &format!("/v1/plans/{id}/plot.svg?view=profile")).await;
     assert!(profile.contains("DEM vertical datum"), "{profile:.300}");
@@ -183,7 +162,7 @@ async fn a_plan_from_lat_lon_points_over_a_stored_terrain_clears_the_raster_ever
 
 /// The text of an SVG the app serves at `p` (asserting 200 and the SVG content type).
 async fn svg(app: &TestApp, p: &str) -> String {
-    let r = app.client.get(app.url(p)).send().await.unwrap();
+    let r = app.fetch(p).await;
     assert_eq!(r.status(), 200, "{p}");
     assert_eq!(r.headers()["content-type"], "image/svg+xml");
     r.text().await.unwrap()
@@ -220,13 +199,8 @@ async fn a_tiled_lzw_geotiff_with_cut_edge_tiles_uploads_with_gdals_heights() {
     let file = include_bytes!("fixtures/lzw-cut-tiles-int32.tif");
     let app = spawn().await;
     let r = app
-        .client
-        .post(app.url("/v1/terrains"))
-        .header("Content-Type", "image/tiff")
-        .body(file.to_vec())
-        .send()
-        .await
-        .unwrap();
+        .post_raw("/v1/terrains", "image/tiff", file.to_vec())
+        .await;
     assert_eq!(r.status(), 201);
     let m: Value = r.json().await.unwrap();
     assert_eq!(
@@ -282,13 +256,8 @@ async fn terrains_count_toward_the_tenant_quota_and_a_deletion_frees_it() {
     // the same file again is no new byte: still 200
     let (s, _, _) = upload(&app, &a, "").await;
     assert_eq!(s, 200);
-    let r = app
-        .client
-        .delete(app.url(&format!("/v1/terrains/{}", first["id"].as_str().unwrap())))
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status(), 204);
+    let r = app.delete(&format!("/v1/terrains/{}", id_of(&first)));
+    assert_eq!(r.send().await.unwrap().status(), 204);
     let (s, _, p) = upload(&app, &b, "").await;
     assert_eq!(s, 201, "{p}");
 }
@@ -320,7 +289,7 @@ async fn bad_terrain_files_and_points_are_clear_4xx() {
     start["alt_m"] = json!(600.0);
     let body = json!({"terrain": {"kind": "stored", "id": meta["id"]},
                       "mission": {"start": start, "goal": geo(&meta, 0.3, 0.3, 20.0)}});
-    let (s, p) = status_json(app.client.post(app.url("/v1/plans")).json(&body)).await;
+    let (s, p) = status_json(app.post("/v1/plans").json(&body)).await;
     assert_eq!(s, 422, "{p}");
     assert!(
         p["errors"]
@@ -333,14 +302,14 @@ async fn bad_terrain_files_and_points_are_clear_4xx() {
     // Geo points over a terrain without a geo-reference, and an unknown id.
     let mut local = scenario("paper-s1");
     local["mission"]["start"] = json!({"lon": 8.5, "lat": 47.0, "agl_m": 10});
-    let (s, p) = status_json(app.client.post(app.url("/v1/plans")).json(&local)).await;
+    let (s, p) = status_json(app.post("/v1/plans").json(&local)).await;
     assert_eq!(
         (s, p["errors"][0]["pointer"].as_str()),
         (422, Some("#/mission/start")),
         "{p}"
     );
     let body = json!({"terrain": {"kind": "stored", "id": "no-such"}, "mission": {"start": [0, 0, 1], "goal": [1, 1, 1]}});
-    let (s, p) = status_json(app.client.post(app.url("/v1/plans")).json(&body)).await;
+    let (s, p) = status_json(app.post("/v1/plans").json(&body)).await;
     assert_eq!(
         (s, p["errors"][0]["pointer"].as_str()),
         (422, Some("#/terrain/id")),
@@ -357,19 +326,17 @@ async fn a_deleted_terrain_is_gone_for_new_plans_but_its_jobs_stay_readable() {
     let body = json!({"terrain": {"kind": "stored", "id": id},
                       "mission": {"start": geo(&meta, 0.2, 0.2, 20.0), "goal": geo(&meta, 0.8, 0.8, 20.0)},
                       "planner": {"iterations": 10, "population": 10}});
-    let (s, v) = status_json(app.client.post(app.url("/v1/plans?wait=30")).json(&body)).await;
+    let (s, v) = status_json(app.post("/v1/plans?wait=30").json(&body)).await;
     assert_eq!(s, 200, "{v}");
     let job = v["id"].as_str().unwrap();
     let r = app
-        .client
-        .delete(app.url(&format!("/v1/terrains/{id}")))
+        .delete(&format!("/v1/terrains/{id}"))
         .send()
         .await
         .unwrap();
     assert_eq!(r.status(), 204);
-    let (s, _) = app.get_json(&format!("/v1/terrains/{id}")).await;
-    assert_eq!(s, 404);
-    let (s, p) = status_json(app.client.post(app.url("/v1/plans")).json(&body)).await;
+    assert_eq!(app.status_of(&format!("/v1/terrains/{id}")).await, 404);
+    let (s, p) = status_json(app.post("/v1/plans").json(&body)).await;
     assert_eq!(s, 422, "{p}");
     let (s, v) = app.get_json(&format!("/v1/plans/{job}")).await;
     assert_eq!((s, v["status"].as_str()), (200, Some("succeeded")), "{v}");
@@ -377,23 +344,14 @@ async fn a_deleted_terrain_is_gone_for_new_plans_but_its_jobs_stay_readable() {
 
 #[tokio::test]
 async fn another_tenant_cannot_see_use_or_delete_a_terrain() {
-    use uavplan::api::auth::{digest_hex, ApiKeyEntry};
-    let app = spawn_with(|s| {
-        s.auth = "api_key".into();
-        s.api_keys = ["a", "b"]
-            .iter()
-            .map(|t| ApiKeyEntry {
-                tenant: format!("farm-{t}"),
-                sha256: digest_hex(&format!("uvp_terrain_key_{t}_0123456789")),
-            })
-            .collect();
-    })
-    .await;
+    let (ka, kb) = (
+        "uvp_terrain_key_a_0123456789",
+        "uvp_terrain_key_b_0123456789",
+    );
+    let app = spawn_with(|s| with_api_keys(s, &[("farm-a", ka), ("farm-b", kb)])).await;
     let key = |t: &str| format!("Bearer uvp_terrain_key_{t}_0123456789");
     let (text, _) = ascii_grid(false);
-    let r = app
-        .client
-        .post(app.url("/v1/terrains?crs=EPSG:32632"))
+    let r = (app.post("/v1/terrains?crs=EPSG:32632"))
         .header("Authorization", key("a"))
         .body(text)
         .send()
@@ -403,25 +361,24 @@ async fn another_tenant_cannot_see_use_or_delete_a_terrain() {
     let meta: Value = r.json().await.unwrap();
     let id = meta["id"].as_str().unwrap();
     let as_b = |req: http_client::RequestBuilder| req.header("Authorization", key("b"));
-    let (s, _) = status_json(as_b(app.client.get(app.url(&format!("/v1/terrains/{id}"))))).await;
+    let (s, _) = status_json(as_b(app.get(&format!("/v1/terrains/{id}")))).await;
     assert_eq!(s, 404);
-    let (_, list) = status_json(as_b(app.client.get(app.url("/v1/terrains")))).await;
+    let (_, list) = status_json(as_b(app.get("/v1/terrains"))).await;
     assert_eq!(list["terrains"], json!([]));
     let body = json!({"terrain": {"kind": "stored", "id": id}, "mission": {"start": geo(&meta, 0.2, 0.2, 20.0), "goal": geo(&meta, 0.8, 0.8, 20.0)}});
-    let (s, p) = status_json(as_b(app.client.post(app.url("/v1/plans")).json(&body))).await;
+    let (s, p) = status_json(as_b(app.post("/v1/plans").json(&body))).await;
     assert_eq!(
         (s, p["errors"][0]["pointer"].as_str()),
         (422, Some("#/terrain/id")),
         "{p}"
     );
-    let r = as_b(app.client.delete(app.url(&format!("/v1/terrains/{id}"))))
+    let r = as_b(app.delete(&format!("/v1/terrains/{id}")))
         .send()
         .await
         .unwrap();
     assert_eq!(r.status(), 404);
     let (s, _) = status_json(
-        app.client
-            .get(app.url(&format!("/v1/terrains/{id}")))
+        app.get(&format!("/v1/terrains/{id}"))
             .header("Authorization", key("a")),
     )
     .await;
@@ -430,12 +387,11 @@ async fn another_tenant_cannot_see_use_or_delete_a_terrain() {
 
 #[tokio::test]
 async fn terrains_survive_a_restart_of_an_sqlite_backed_service() {
-    let dir =
-        std::env::temp_dir().join(format!("uavplan-terrain-restart-{}", uuid::Uuid::new_v4()));
+    let dir = DataDir::new("terrain-restart");
     let settings = || uavplan::api::config::Settings {
         bind: "127.0.0.1:0".into(),
         store: "sqlite".into(),
-        data_dir: dir.display().to_string(),
+        data_dir: dir.path().display().to_string(),
         ..Default::default()
     };
     let (text, _) = ascii_grid(false);
@@ -462,5 +418,4 @@ async fn terrains_survive_a_restart_of_an_sqlite_backed_service() {
             .unwrap()
             .created
     );
-    let _ = std::fs::remove_dir_all(dir);
 }
