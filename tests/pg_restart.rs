@@ -86,7 +86,16 @@ async fn a_database_restart_under_load_gives_503s_then_recovers_without_losing_a
         let r = submit(if seed % 2 == 0 { &a } else { &b }, seed).await;
         ids.push(accepted_id(r).await);
     }
-    tokio::time::sleep(Duration::from_millis(500)).await;
+    // under load: the first job has left the queue when the database goes
+    service::eventually("the first job started", Duration::from_secs(60), || async {
+        let v = a.job(&ids[0]).await;
+        if v["status"] == "queued" {
+            Err(v.to_string())
+        } else {
+            Ok(())
+        }
+    })
+    .await;
     pg_ctl(&cluster, "stop");
     let down = Instant::now();
     for r in [&a, &b] {

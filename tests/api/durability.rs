@@ -93,7 +93,7 @@ async fn after_sigkill_and_restart_every_accepted_job_succeeds_with_the_clean_re
 async fn sigterm_during_load_loses_no_accepted_job_and_exits_zero() {
     let mut s = OnDisk::start(&[]).await;
     let ids = s.submit_all(&[slow_job(4), slow_job(5), quick_s1(5)]).await;
-    tokio::time::sleep(std::time::Duration::from_millis(300)).await;
+    s.wait_until_running(&ids[0]).await;
     let status = s.terminate();
     assert!(status.success(), "exit status {status:?}");
     s.restart().await;

@@ -8,8 +8,8 @@ use std::time::{Duration, Instant};
 #[tokio::test]
 async fn event_ids_of_a_long_job_strictly_increase_and_nothing_follows_the_result() {
     let app = spawn().await;
-    // Progress is sent at most twice a second; 8000 iterations run for seconds even on a fast core.
-    let id = app.submit_id(&paper_s4(8000, Some(200), None)).await;
+    // Progress is sent at most twice a second; this job plans for 4 s however fast the machine is.
+    let id = app.submit_id(&running_for(4.0, 200)).await;
     let (code, evs) = app.events(&id, None).await;
     assert_eq!(code, 200);
     assert_well_formed(&evs, 0);
@@ -27,9 +27,9 @@ async fn event_ids_of_a_long_job_strictly_increase_and_nothing_follows_the_resul
 #[tokio::test]
 async fn a_reconnect_mid_run_gets_only_later_events_and_the_terminal_one() {
     let app = spawn().await;
-    // Long enough to be still running after three progress events (≥ 1 s at 2 Hz) and the pause
-    // below on a fast quiet core: 3000 iterations (1.4 s there) ended before the reconnect.
-    let id = app.submit_id(&paper_s4(10000, Some(200), None)).await;
+    // The job runs until it is cancelled below, so it is still running at the reconnect however
+    // fast or slow the machine is; the cancel ends it.
+    let id = app.submit_id(&job_that_runs_until_cancelled()).await;
     let (_, r) = app.open_events(&id, None).await;
     let mut r = r.unwrap();
     let mut first = Vec::new();
@@ -38,20 +38,24 @@ async fn a_reconnect_mid_run_gets_only_later_events_and_the_terminal_one() {
     }
     drop(r);
     let n = first.last().unwrap().id;
-    tokio::time::sleep(Duration::from_millis(300)).await;
-    let (code, evs) = app.events(&id, Some(n)).await;
+    let (code, r) = app.open_events(&id, Some(n)).await;
     assert_eq!(code, 200, "the job is still running");
-    assert_well_formed(&evs, n);
+    let mut r = r.unwrap();
+    // Nothing changed but the progress: the next event is a later progress, not a status again.
+    let next = r.next().await.expect("an event while the job runs");
     assert_eq!(
-        evs[0].name, "progress",
-        "the status did not change since {n}, the progress did: {evs:?}"
+        next.name, "progress",
+        "the status did not change since {n}, the progress did: {next:?}"
     );
+    assert_eq!(app.cancel(&id).await.status().as_u16(), 202);
+    let evs: Vec<Ev> = std::iter::once(next).chain(r.rest().await).collect();
+    assert_well_formed(&evs, n);
     let statuses: Vec<&Value> = evs
         .iter()
         .filter(|e| e.name == "status")
         .map(|e| &e.data["status"])
         .collect();
-    assert_eq!(statuses, ["succeeded"], "no status the client had again");
+    assert_eq!(statuses, ["cancelled"], "no status the client had again");
     app.shutdown().await.unwrap();
 }
 

@@ -4,7 +4,7 @@
 
 pub use crate::server::{DataDir, OnDisk, Server};
 pub use crate::service::*;
-pub use crate::sse::{assert_well_formed, names, progress_count};
+pub use crate::sse::{assert_well_formed, names, progress_count, Ev};
 use serde_json::Value;
 use std::time::Duration;
 use uavplan::api::auth::{digest_hex, ApiKeyEntry};
@@ -125,4 +125,14 @@ pub fn paper_s4(iterations: u64, population: Option<u64>, seed: Option<u64>) -> 
 /// largest budget the limits allow, 20 000 iterations × 200, minutes of planning on any machine.
 pub fn job_that_runs_until_cancelled() -> Value {
     paper_s4(20_000, Some(200), None)
+}
+
+/// A job that plans for `seconds` of wall-clock time on any machine, then succeeds: paper-s4 with
+/// `population` and the largest budget the limits allow (20 000 iterations, which no machine
+/// finishes that soon), stopped by `max_duration_s`. It reports progress at ≤ 2 Hz all along,
+/// however fast or loaded the machine is.
+pub fn running_for(seconds: f64, population: u64) -> Value {
+    let mut job = paper_s4(20_000, Some(population), None);
+    job["planner"]["max_duration_s"] = seconds.into();
+    job
 }

@@ -25,8 +25,8 @@ async fn a_full_queue_answers_503_with_retry_after_and_recovers() {
         s.queue_capacity = 1;
     })
     .await;
-    let a = app.submit_id(&job_that_runs_until_cancelled()).await; // runs
-    tokio::time::sleep(Duration::from_millis(200)).await;
+    let a = app.submit_id(&job_that_runs_until_cancelled()).await;
+    app.wait_until_running(&a).await; // the only worker is busy
     let b = app.submit_id(&job_that_runs_until_cancelled()).await; // queued
     let r = app.submit(&job_that_runs_until_cancelled()).await;
     assert_eq!(r.status().as_u16(), 503);
@@ -75,24 +75,25 @@ async fn finished_jobs_are_evicted_after_their_time_to_live() {
 async fn shutdown_refuses_new_jobs_ends_event_streams_and_cancels_jobs_past_the_grace_period() {
     let app = spawn_with(|s| s.shutdown_grace_s = 0.5).await;
     let id = app.submit_id(&job_that_runs_until_cancelled()).await;
-    let stream = {
-        let req = app.get(&format!("/v1/plans/{id}/events"));
-        tokio::spawn(async move { req.send().await.unwrap().text().await.unwrap_or_default() })
-    };
-    tokio::time::sleep(Duration::from_millis(300)).await;
+    app.wait_until_running(&id).await;
+    // The stream is open (it has sent the job's state) before the shutdown begins.
+    let (code, stream) = app.open_events(&id, None).await;
+    assert_eq!(code, 200);
+    let mut stream = stream.unwrap();
+    stream.next().await.expect("the job's state");
     let readyz = app.url("/readyz");
     let client = app.client.clone();
     let t = std::time::Instant::now();
     let stopping = tokio::spawn(app.shutdown());
-    tokio::time::sleep(Duration::from_millis(100)).await;
+    let rest = tokio::time::timeout(Duration::from_secs(20), stream.rest())
+        .await
+        .expect("stream closed");
+    let said: Vec<&Value> = rest.iter().map(|e| &e.data["status"]).collect();
+    assert!(said.contains(&&Value::from("shutting_down")), "{rest:?}");
+    // The shutdown has begun (the stream said so): while it drains, the service is not ready.
     if let Ok(r) = client.get(readyz).send().await {
         assert_eq!(r.status().as_u16(), 503);
     }
-    let text = tokio::time::timeout(Duration::from_secs(20), stream)
-        .await
-        .expect("stream closed")
-        .unwrap();
-    assert!(text.contains("shutting_down"), "{text}");
     stopping.await.unwrap().unwrap();
     assert!(t.elapsed() < Duration::from_secs(20));
 }

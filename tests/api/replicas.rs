@@ -62,8 +62,8 @@ async fn a_job_submitted_to_one_replica_is_read_from_a_second_and_streamed_from_
         replica(&db, 1, &[]).await,
         replica(&db, 1, &[]).await,
     );
-    // Long enough (seconds even on a fast core) for several progress rows at ≤ 2 Hz.
-    let id = a.submit_id(&s4(8000, 5)).await;
+    // Plans for 4 s on any machine: several progress rows at ≤ 2 Hz.
+    let id = a.submit_id(&running_for(4.0, 200)).await;
     let seen = b.job(&id).await;
     assert_eq!(seen["id"], id.as_str(), "B reads A's job: {seen}");
     let (code, evs) = c.events(&id, None).await;
