@@ -63,7 +63,9 @@ pub struct Settings {
     /// Directory of the SQLite job file (`uavplan.sqlite`); also `--data-dir` / `UAVPLAN_DATA_DIR`.
     pub data_dir: String,
     /// Largest SQLite job file (MiB); 0 = no limit. When full, submits get 503 and `readyz` fails
-    /// until eviction frees room, as on a full disk. The WAL beside it adds up to ~4 MiB between checkpoints.
+    /// until eviction frees room, as on a full disk; "full" already when the room left is what the
+    /// jobs queued or running still need to finish (their results, a row copy per update), so that
+    /// every accepted job can. The WAL beside it adds up to ~4 MiB between checkpoints.
     pub store_max_mb: u64,
     /// `none` (no keys; the local default) or `api_key` (`Authorization: Bearer`; see [`super::auth`]).
     pub auth: String,

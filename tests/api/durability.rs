@@ -108,6 +108,10 @@ async fn sigterm_during_load_loses_no_accepted_job_and_exits_zero() {
 #[tokio::test]
 async fn a_full_store_answers_503_fails_readiness_and_recovers_after_eviction() {
     let s = OnDisk::start(&[("UAVPLAN_STORE_MAX_MB", "2"), ("UAVPLAN_JOB_TTL_S", "3")]).await;
+    // The only worker is busy while the store fills, so every accepted job is still to run when
+    // the store refuses more (on a loaded machine that happened by itself, and the jobs never ran).
+    let blocker = s.submit_id(&job_that_runs_until_cancelled()).await;
+    s.wait_until_running(&blocker).await;
     let (accepted, refused) = fill_the_store(&s).await;
     assert_eq!(refused["code"], "unavailable");
     assert!(
@@ -124,10 +128,12 @@ async fn a_full_store_answers_503_fails_readiness_and_recovers_after_eviction() 
     assert!(metrics.contains("uavplan_store_ok 0\n"), "{metrics}");
     let bytes = gauge(&metrics, "uavplan_store_file_bytes");
     assert!(
-        bytes > 1.5 * 1024.0 * 1024.0,
-        "the file is near its 2 MiB cap: {bytes}"
+        bytes > accepted.len() as f64 * 250_000.0,
+        "the file holds the {} accepted requests of 250 kB: {bytes}",
+        accepted.len()
     );
     assert_eq!(s.status_of("/livez").await, 200, "the process lives");
+    assert_eq!(s.cancel(&blocker).await.status().as_u16(), 202);
     let done = s.wait_all_done(&accepted, PATIENCE).await;
     assert!(
         done.iter().all(|v| v["status"] == "succeeded"),
@@ -135,6 +141,9 @@ async fn a_full_store_answers_503_fails_readiness_and_recovers_after_eviction() 
         statuses(&done)
     );
     // Finished jobs are evicted after job_ttl_s = 3 s; that frees room and readiness comes back.
+    for id in &accepted {
+        s.wait_until_gone(id, PATIENCE).await;
+    }
     s.wait_until_status("/readyz", 200, PATIENCE).await;
     assert_eq!(
         s.submit(&big_job(99)).await.status().as_u16(),

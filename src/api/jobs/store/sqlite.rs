@@ -60,6 +60,14 @@ const BUSY_TIMEOUT_MS: u64 = 500;
 /// Bytes the readiness probe writes (and deletes again) when a write has failed.
 const PROBE_BYTES: i64 = 64 * 1024;
 
+/// With a `store_max_mb` cap, room a queued or running job may still need for its result (waypoints,
+/// stages, verification: 10–40 KB measured) …
+const RESULT_ROOM: i64 = 64 * 1024;
+/// … and for its convergence curve, one number an iteration (≈ 23 B measured).
+const RESULT_ROOM_PER_ITERATION: i64 = 32;
+/// The iteration budget the readiness probe assumes for the submit it stands for (the default).
+const PROBE_ITERATIONS: u64 = 200;
+
 /// Columns of a [`Record`], in [`record`]'s order.
 const COLS: &str = "id, owner, idempotency_key, fingerprint, status, attempts, seq, status_seq, progress_seq, progress, result, error, cancel_requested, submitted_at_ms, started_at_ms, finished_at_ms";
 
@@ -71,6 +79,8 @@ pub struct Sqlite {
     conn: Mutex<Connection>,
     /// The data directory (None in memory).
     dir: Option<PathBuf>,
+    /// `max_page_count` when `store_max_mb` caps the file.
+    max_pages: Option<i64>,
 }
 
 fn e(x: rusqlite::Error) -> StoreError {
@@ -153,6 +163,7 @@ impl Sqlite {
         conn.pragma_update(None, "synchronous", "NORMAL")
             .map_err(s)?;
         migrate(&conn)?;
+        let mut max_pages = None;
         if max_mb > 0 {
             let page: i64 = conn
                 .pragma_query_value(None, "page_size", |r| r.get(0))
@@ -160,10 +171,12 @@ impl Sqlite {
             let pages = (max_mb as i64).saturating_mul(1 << 20) / page.max(512);
             conn.pragma_update(None, "max_page_count", pages)
                 .map_err(s)?;
+            max_pages = Some(pages);
         }
         Ok(Self {
             conn: Mutex::new(conn),
             dir: Some(dir.to_path_buf()),
+            max_pages,
         })
     }
 
@@ -174,7 +187,55 @@ impl Sqlite {
         Self {
             conn: Mutex::new(conn),
             dir: None,
+            max_pages: None,
         }
+    }
+
+    /// With a `store_max_mb` cap: fails as a full store unless the file has room for a new row of
+    /// `bytes` (a job planning `iterations`) and, after it, for every write the jobs queued or running
+    /// (and the new one) still make until they are done. SQLite writes the new version of an updated
+    /// row before it frees the old one, so a claim, heartbeat, finish or re-queue of a job needs room
+    /// for a second copy of its row (its request is in it) for a moment, and a finish keeps its result.
+    /// Without this room an accepted job could never be claimed or finished in a full file, nothing
+    /// could be evicted, and the store stayed full: the service stalled (issue #29).
+    fn room_for(&self, c: &Connection, bytes: usize, iterations: u64) -> rusqlite::Result<()> {
+        let Some(max) = self.max_pages else {
+            return Ok(());
+        };
+        let pragma = |name: &str| c.pragma_query_value(None, name, |r| r.get::<_, i64>(0));
+        let (page, pages, free) = (
+            pragma("page_size")?,
+            pragma("page_count")?,
+            pragma("freelist_count")?,
+        );
+        let (open, largest, budget): (i64, i64, i64) = c.query_row(
+            "SELECT count(*), coalesce(max(octet_length(request)), 0),
+                coalesce(sum(json_extract(progress, '$.of')), 0)
+             FROM jobs WHERE status IN ('queued', 'running')",
+            [],
+            |r| Ok((r.get(0)?, r.get(1)?, r.get(2)?)),
+        )?;
+        let (bytes, open) = (bytes as i64, open + 1);
+        let need = bytes
+            + largest.max(bytes)
+            + open * RESULT_ROOM
+            + (budget + iterations as i64) * RESULT_ROOM_PER_ITERATION;
+        // A page holds page_size − 4 bytes of an overflowing row; a few more pages a job for the
+        // leaf and index pages its rows split.
+        let need_pages = need / (page - 64).max(64) + 4 * (open + 1);
+        let room = max - pages + free;
+        if room >= need_pages {
+            return Ok(());
+        }
+        Err(rusqlite::Error::SqliteFailure(
+            rusqlite::ffi::Error::new(rusqlite::ffi::SQLITE_FULL),
+            Some(format!(
+                "database or disk is full: store_max_mb leaves {} KiB, and {} KiB are kept for the {} job(s) queued or running and this one to finish",
+                room * page / 1024,
+                need_pages * page / 1024,
+                open
+            )),
+        ))
     }
 
     fn with<R>(&self, f: impl FnOnce(&Connection) -> rusqlite::Result<R>) -> StoreResult<R> {
@@ -230,6 +291,7 @@ impl JobStore for Sqlite {
                     return Ok(Inserted::Existing(r));
                 }
             }
+            self.room_for(c, j.request.len(), j.progress.of)?;
             let n = c.execute(
                 "INSERT INTO jobs (id, owner, request, idempotency_key, fingerprint, status, attempts, progress, submitted_at_ms)
                  SELECT ?1, ?2, ?3, ?4, ?5, 'queued', 1, ?6, ?7
@@ -406,10 +468,12 @@ impl JobStore for Sqlite {
     }
 
     /// Writes and deletes a row of at least 64 KiB (or `bytes`), which fails on a full disk, a full
-    /// `store_max_mb` quota or a lock held elsewhere.
+    /// `store_max_mb` quota (also one whose room is kept for the jobs queued or running: a submit of
+    /// `bytes` would be refused) or a lock held elsewhere.
     async fn healthy(&self, bytes: usize) -> bool {
         let n = PROBE_BYTES.max(bytes as i64);
         self.with(|c| {
+            self.room_for(c, n as usize, PROBE_ITERATIONS)?;
             c.execute(
                 "INSERT OR REPLACE INTO health (k, pad) VALUES (1, zeroblob(?1))",
                 params![n],

@@ -1,4 +1,5 @@
-//! SQLite-only behaviour: migrations of old files, recovery at start-up, compaction.
+//! SQLite-only behaviour: migrations of old files, recovery at start-up, compaction, the room a
+//! capped file keeps for the jobs it accepted.
 
 use super::*;
 
@@ -100,5 +101,78 @@ async fn compacting_after_evicting_every_job_returns_the_space_to_the_file_syste
         after < empty + 200_000,
         "file {after} B after deleting everything (empty {empty} B, full {full} B)"
     );
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[tokio::test]
+async fn a_capped_store_refuses_submits_before_the_jobs_it_accepted_could_no_longer_finish() {
+    let d = dir("cap");
+    let s = Sqlite::open(&d, 2).unwrap();
+    let big = format!("{{\"pad\": \"{}\"}}", "x".repeat(250_000));
+    let job = |i: usize| NewJob {
+        id: format!("j{i}"),
+        owner: None,
+        request: big.clone(),
+        key: None,
+        progress: Progress {
+            of: 5,
+            ..Progress::default()
+        },
+        submitted_at_ms: i as f64,
+    };
+    // Nothing runs: every accepted job stays queued until the store refuses one.
+    let mut accepted = 0;
+    let refusal = loop {
+        match s.insert(&job(accepted), 100).await {
+            Ok(Inserted::New(_)) => accepted += 1,
+            Ok(other) => panic!("{other:?}"),
+            Err(e) => break e,
+        }
+        assert!(accepted < 20, "a 2 MiB store takes 20 rows of 250 kB");
+    };
+    assert!(refusal.0.contains("full"), "{refusal}");
+    assert!(accepted >= 3, "{accepted}: {refusal}");
+    assert!(!s.healthy(big.len()).await, "readiness fails with it");
+    // Every accepted job can still be claimed, report progress and finish with a result.
+    let result = "r".repeat(30_000);
+    for _ in 0..accepted {
+        let (rec, _) = s
+            .claim("w", Duration::from_secs(60))
+            .await
+            .unwrap()
+            .expect("a queued job");
+        let l = Lease {
+            id: rec.id.clone(),
+            attempt: rec.attempts,
+            owner: "w".into(),
+        };
+        let p = Progress {
+            iteration: 3,
+            of: 5,
+            best_cost: Some(123.456789),
+            ..Progress::default()
+        };
+        assert_eq!(
+            s.heartbeat(&l, Duration::from_secs(60), Some(&p))
+                .await
+                .unwrap(),
+            Beat::Held { cancel: false }
+        );
+        let end = Finish {
+            status: JobStatus::Succeeded,
+            result: Some(result.clone()),
+            error: None,
+            progress: Progress { iteration: 5, ..p },
+        };
+        assert!(s.finish(&l, &end).await.unwrap().is_some(), "{}", rec.id);
+    }
+    // Evicting the finished jobs gives the room back.
+    assert_eq!(s.evict(now_ms() + 1000.0).await.unwrap(), accepted);
+    s.compact().await.unwrap();
+    assert!(s.healthy(big.len()).await);
+    assert!(matches!(
+        s.insert(&job(99), 100).await,
+        Ok(Inserted::New(_))
+    ));
     std::fs::remove_dir_all(&d).ok();
 }
