@@ -4,7 +4,7 @@
 # quiet one (issue #29). Prints the elapsed time; exits with cargo's status.
 #
 #   bash tests/load/under_stress.sh            # from anywhere in the repository
-#   bash tests/load/under_stress.sh -- api     # extra arguments go to cargo test
+#   bash tests/load/under_stress.sh --test api # extra arguments go to cargo test
 #
 # Installs stress-ng from Debian when it is missing. stress-ng is stopped on every exit (a trap),
 # also when the tests fail or the script is interrupted.
