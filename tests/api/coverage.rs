@@ -104,9 +104,10 @@ fn check_band(body: &Value, wps: &[[f64; 3]], spray: &[(usize, usize)]) {
     }
 }
 
-async fn plan_now(body: &Value) -> Value {
+/// Plans `body` on an app of its own until it succeeded: the result.
+async fn planned(body: &Value) -> Value {
     let app = spawn().await;
-    let v = app.plan_now(body).await;
+    let v = app.plan(body).await;
     app.shutdown().await.unwrap();
     v["result"].clone()
 }
@@ -119,7 +120,7 @@ async fn a_field_over_a_slope_is_sprayed_inside_the_agl_band() {
     body["mission"]["coverage"]["field"] =
         serde_json::json!([[150, 150], [450, 160], [440, 400], [160, 420]]);
     body["mission"]["coverage"]["exclusions"] = serde_json::json!([]);
-    let res = plan_now(&body).await;
+    let res = planned(&body).await;
     assert_eq!(res["feasible"], true, "{}", res["coverage"]);
     let wps = pts(&res["waypoints"]);
     let spray = ranges(&res, "spray");
@@ -141,7 +142,7 @@ async fn a_field_behind_a_no_fly_zone_is_reached_around_it() {
     let (c, r) = ([150.0, 150.0], 45.0);
     body["airspace"] =
         serde_json::json!({"no_fly": [{"kind": "cylinder", "center": c, "radius_m": r}]});
-    let res = plan_now(&body).await;
+    let res = planned(&body).await;
     assert_eq!(res["feasible"], true, "{}", res["infeasible_reason"]);
     let wps = pts(&res["waypoints"]);
     for w in wps.windows(2) {
@@ -161,7 +162,7 @@ async fn a_field_behind_a_no_fly_zone_is_reached_around_it() {
 async fn a_concave_field_with_an_exclusion_over_a_ridge_is_covered_and_flown_inside_the_agl_band() {
     let app = spawn().await;
     let body = scenario("coverage-ridge");
-    let v = app.plan_now(&body).await;
+    let v = app.plan(&body).await;
     let res = &v["result"];
     assert_eq!(res["feasible"], true, "{}", res["coverage"]);
     let wps = pts(&res["waypoints"]);

@@ -103,7 +103,7 @@ pub fn with_api_keys(s: &mut Settings, keys: &[(&str, &str)]) {
 /// The waypoints a clean run (in-process, memory store, nothing else running) gives for `body`.
 pub async fn clean_run_waypoints(body: &Value) -> Value {
     let app = spawn().await;
-    let v = app.plan_now(body).await;
+    let v = app.plan(body).await;
     app.shutdown().await.unwrap();
     v["result"]["waypoints"].clone()
 }
