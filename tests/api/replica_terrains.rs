@@ -13,15 +13,17 @@ use serde_json::{json, Value};
 
 const KEYS: &str = "farm-a:uvp_replica_key_a_0123456789,farm-b:uvp_replica_key_b_0123456789";
 
-/// A client that sends `tenant`'s API key (`a` or `b`).
-fn as_tenant(tenant: &str) -> http_client::Client {
+/// Replica `r` as `tenant` (`a` or `b`) sees it: every request sends the tenant's API key.
+fn as_tenant(r: &Replica, tenant: &str) -> Service {
     let mut h = http_client::HeaderMap::new();
     let key = format!("Bearer uvp_replica_key_{tenant}_0123456789");
     h.insert("authorization", key.parse().unwrap());
-    http_client::Client::builder()
-        .default_headers(h)
-        .build()
-        .unwrap()
+    r.with_client(
+        http_client::Client::builder()
+            .default_headers(h)
+            .build()
+            .unwrap(),
+    )
 }
 
 /// A replica with API keys, its own data directory and `extra` settings.
@@ -43,12 +45,12 @@ async fn two_replicas(db: &str, extra: &[(&str, &str)]) -> ([DataDir; 2], Replic
     (dirs, a, b)
 }
 
-async fn upload(c: &http_client::Client, base: &str, body: String) -> (u16, Value) {
-    let r = c
-        .post(format!("{base}/v1/terrains?crs=EPSG:32632"))
-        .header("Content-Type", "text/plain")
-        .body(body);
-    status_json(r).await
+/// Uploads an ASCII grid in UTM 32N: the status and the body.
+async fn upload(s: &Service, body: String) -> (u16, Value) {
+    let r = s.post_raw("/v1/terrains?crs=EPSG:32632", "text/plain", body);
+    let r = r.await;
+    let status = r.status().as_u16();
+    (status, r.json().await.unwrap_or(Value::Null))
 }
 
 #[tokio::test]
@@ -63,12 +65,14 @@ async fn a_terrain_uploaded_on_one_replica_is_planned_on_a_second_and_read_liste
     let a = keyed_replica(&db, &dirs[0], &[]).await;
     let b = keyed_replica(&db, &dirs[1], &[]).await;
     let c = keyed_replica(&db, &dirs[2], &[]).await;
-    let (fa, fb) = (as_tenant("a"), as_tenant("b"));
+    let [a_fa, b_fa, c_fa] = [&a, &b, &c].map(|r| as_tenant(r, "a"));
+    let [a_fb, b_fb, c_fb] = [&a, &b, &c].map(|r| as_tenant(r, "b"));
     let (text, rows) = ascii_grid(false);
-    let (s, meta) = upload(&fa, &a.base, text.clone()).await;
+    let (s, meta) = upload(&a_fa, text.clone()).await;
     assert_eq!(s, 201, "{meta}");
-    let id = meta["id"].as_str().unwrap().to_string();
-    let (s, again) = upload(&fa, &b.base, text.clone()).await;
+    let id = id_of(&meta);
+    let terrain = format!("/v1/terrains/{id}");
+    let (s, again) = upload(&b_fa, text.clone()).await;
     assert_eq!(
         (s, &again["id"]),
         (200, &meta["id"]),
@@ -81,11 +85,8 @@ async fn a_terrain_uploaded_on_one_replica_is_planned_on_a_second_and_read_liste
                     "min_clearance_m": 10.0},
         "planner": {"iterations": 30, "population": 20, "seed": 3}
     });
-    let (s, job) = status_json(fa.post(format!("{}/v1/plans", b.base)).json(&body)).await;
-    assert_eq!(s, 202, "{job}");
-    let job_id = id_of(&job);
-    let done = (c.with_client(fa.clone()).wait_done(&job_id, PATIENCE)).await;
-    assert_eq!(done["status"], "succeeded", "{done}");
+    let job_id = b_fa.submit_id(&body).await;
+    let done = c_fa.wait_succeeded(&job_id).await;
     assert_eq!(done["result"]["feasible"], true, "{done}");
     // The path is over the uploaded ground: its start is 20 m above this test's own ground model.
     let res = &done["result"];
@@ -98,40 +99,33 @@ async fn a_terrain_uploaded_on_one_replica_is_planned_on_a_second_and_read_liste
     );
     assert!((p0[2] - g - 20.0).abs() < 1e-6, "{p0:?} over {g}");
 
-    let (s, got) = status_json(fa.get(format!("{}/v1/terrains/{id}", c.base))).await;
-    assert_eq!((s, &got), (200, &meta));
-    let (_, list) = status_json(fa.get(format!("{}/v1/terrains", c.base))).await;
+    assert_eq!(c_fa.get_json(&terrain).await, (200, meta.clone()));
+    let (_, list) = c_fa.get_json("/v1/terrains").await;
     assert_eq!(list["terrains"], json!([meta]));
 
     // Another tenant, on any replica, sees nothing of it and cannot use or delete it.
-    let (s, _) = status_json(fb.get(format!("{}/v1/terrains/{id}", c.base))).await;
-    assert_eq!(s, 404);
-    let (_, list) = status_json(fb.get(format!("{}/v1/terrains", a.base))).await;
+    assert_eq!(c_fb.status_of(&terrain).await, 404);
+    let (_, list) = a_fb.get_json("/v1/terrains").await;
     assert_eq!(list["terrains"], json!([]));
-    let (s, p) = status_json(fb.post(format!("{}/v1/plans", a.base)).json(&body)).await;
+    let (s, p) = status_json(a_fb.post("/v1/plans").json(&body)).await;
     assert_eq!(
         (s, p["errors"][0]["pointer"].as_str()),
         (422, Some("#/terrain/id")),
         "{p}"
     );
-    let r = fb
-        .delete(format!("{}/v1/terrains/{id}", b.base))
-        .send()
-        .await
-        .unwrap();
+    let r = b_fb.delete(&terrain).send().await.unwrap();
     assert_eq!(r.status().as_u16(), 404);
 
-    let r = fa
-        .delete(format!("{}/v1/terrains/{id}", c.base))
-        .send()
-        .await
-        .unwrap();
+    let r = c_fa.delete(&terrain).send().await.unwrap();
     assert_eq!(r.status().as_u16(), 204);
-    let (s, _) = status_json(fa.get(format!("{}/v1/terrains/{id}", a.base))).await;
-    assert_eq!(s, 404, "deleted for every replica");
-    let (s, _) = status_json(fa.post(format!("{}/v1/plans", b.base)).json(&body)).await;
+    assert_eq!(
+        a_fa.status_of(&terrain).await,
+        404,
+        "deleted for every replica"
+    );
+    let (s, _) = status_json(b_fa.post("/v1/plans").json(&body)).await;
     assert_eq!(s, 422, "no new plans over a deleted terrain");
-    let (s, v) = status_json(fa.get(format!("{}/v1/plans/{job_id}", a.base))).await;
+    let (s, v) = a_fa.get_json(&format!("/v1/plans/{job_id}")).await;
     assert_eq!((s, v["status"].as_str()), (200, Some("succeeded")), "{v}");
     for d in &dirs {
         assert!(
@@ -163,17 +157,17 @@ fn big_grid(k: u32) -> String {
 async fn two_replicas_together_keep_a_tenant_within_its_terrain_quota() {
     let Some(db) = scratch_db().await else { return };
     let (_dirs, a, b) = two_replicas(&db, &[("UAVPLAN_TERRAIN_QUOTA_MB", "1")]).await;
-    let fa = as_tenant("a");
+    let (a_fa, b_fa) = (as_tenant(&a, "a"), as_tenant(&b, "a"));
     // Each round: two files that do not fit together, uploaded at once, one to each replica.
     for round in 0..6 {
         let (x, y) = (big_grid(2 * round), big_grid(2 * round + 1));
-        let ((sx, mx), (sy, my)) = tokio::join!(upload(&fa, &a.base, x), upload(&fa, &b.base, y));
+        let ((sx, mx), (sy, my)) = tokio::join!(upload(&a_fa, x), upload(&b_fa, y));
         let mut codes = [sx, sy];
         codes.sort();
         assert_eq!(codes, [201, 422], "round {round}: {mx} {my}");
         let (winner, loser) = if sx == 201 { (&mx, &my) } else { (&my, &mx) };
         assert_eq!(loser["code"], "limit_exceeded", "{loser}");
-        let (_, list) = status_json(fa.get(format!("{}/v1/terrains", a.base))).await;
+        let (_, list) = a_fa.get_json("/v1/terrains").await;
         let kept: u64 = list["terrains"]
             .as_array()
             .unwrap()
@@ -181,16 +175,11 @@ async fn two_replicas_together_keep_a_tenant_within_its_terrain_quota() {
             .map(|t| t["bytes"].as_u64().unwrap())
             .sum();
         assert!(kept <= 1 << 20, "{kept} bytes kept, over 1 MiB");
-        let id = winner["id"].as_str().unwrap();
-        let r = fa
-            .delete(format!("{}/v1/terrains/{id}", b.base))
-            .send()
-            .await
-            .unwrap();
-        assert_eq!(r.status().as_u16(), 204);
+        let r = b_fa.delete(&format!("/v1/terrains/{}", id_of(winner)));
+        assert_eq!(r.send().await.unwrap().status().as_u16(), 204);
     }
     // Another tenant's quota is its own.
-    let (s, _) = upload(&as_tenant("b"), &b.base, big_grid(99)).await;
+    let (s, _) = upload(&as_tenant(&b, "b"), big_grid(99)).await;
     assert_eq!(s, 201);
 }
 
@@ -202,20 +191,14 @@ async fn the_submit_rate_limit_of_a_key_holds_across_replicas() {
         ("UAVPLAN_RATE_LIMIT_BURST", "2"),
     ];
     let (_dirs, a, b) = two_replicas(&db, &rate).await;
-    let fa = as_tenant("a");
-    let submit =
-        |c: &http_client::Client, base: &str| c.post(format!("{base}/v1/plans")).json(&quick_s1(5));
+    let (a_fa, b_fa) = (as_tenant(&a, "a"), as_tenant(&b, "a"));
+    let body = quick_s1(5);
     // The burst of 2 is spent across both replicas: a per-replica bucket would let A take a second.
-    assert_eq!(
-        submit(&fa, &a.base).send().await.unwrap().status().as_u16(),
-        202
-    );
-    assert_eq!(
-        submit(&fa, &b.base).send().await.unwrap().status().as_u16(),
-        202
-    );
-    for base in [&a.base, &b.base] {
-        let r = submit(&fa, base).send().await.unwrap();
+    assert_eq!(a_fa.submit(&body).await.status().as_u16(), 202);
+    assert_eq!(b_fa.submit(&body).await.status().as_u16(), 202);
+    for r in [&a_fa, &b_fa] {
+        let base = &r.base;
+        let r = r.submit(&body).await;
         assert_eq!(r.status().as_u16(), 429, "{base}");
         let retry: u64 = r.headers()["retry-after"]
             .to_str()
@@ -224,9 +207,8 @@ async fn the_submit_rate_limit_of_a_key_holds_across_replicas() {
             .unwrap();
         assert!((1..=10).contains(&retry), "Retry-After {retry}");
     }
-    let fb = as_tenant("b");
     assert_eq!(
-        submit(&fb, &a.base).send().await.unwrap().status().as_u16(),
+        as_tenant(&a, "b").submit(&body).await.status().as_u16(),
         202,
         "other keys are unaffected"
     );
@@ -236,25 +218,17 @@ async fn the_submit_rate_limit_of_a_key_holds_across_replicas() {
 async fn two_replicas_together_never_queue_more_than_queue_capacity() {
     let Some(db) = scratch_db().await else { return };
     let (_dirs, a, b) = two_replicas(&db, &[("UAVPLAN_QUEUE_CAPACITY", "3")]).await;
-    let fa = as_tenant("a");
+    let fa = [as_tenant(&a, "a"), as_tenant(&b, "a")];
     // Both workers busy with long jobs, so nothing leaves the queue while it fills.
     let mut long = vec![];
-    for (i, base) in [&a.base, &b.base].into_iter().enumerate() {
-        let (s, j) = status_json(
-            fa.post(format!("{base}/v1/plans"))
-                .json(&s4(20_000, i as u64)),
-        )
-        .await;
-        assert_eq!(s, 202, "{j}");
-        long.push(j["id"].as_str().unwrap().to_string());
+    for (i, r) in fa.iter().enumerate() {
+        long.push(r.submit_id(&s4(20_000, i as u64)).await);
     }
     for id in &long {
-        a.with_client(fa.clone()).wait_until_running(id).await;
+        fa[0].wait_until_running(id).await;
     }
-    let sends = (0..12).map(|i| {
-        let base = if i % 2 == 0 { &a.base } else { &b.base };
-        status_json(fa.post(format!("{base}/v1/plans")).json(&quick_s1(5 + i)))
-    });
+    let sends =
+        (0..12).map(|i| status_json(fa[i % 2].post("/v1/plans").json(&quick_s1(5 + i as u64))));
     let codes: Vec<u16> = futures_util::future::join_all(sends)
         .await
         .into_iter()
