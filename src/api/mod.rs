@@ -229,8 +229,8 @@ async fn fallback() -> error::ApiError {
     error::ApiError::NotFound("no such route; see /openapi.json".into())
 }
 
-/// axum answers a known route asked with a method it lacks by an empty 405 with `Allow`; this gives
-/// that answer the problem body every other error has, and keeps `Allow`.
+/// axum answers a known route asked with a method it lacks by an empty 405; this gives that answer
+/// the problem body every other error has (axum's method router adds `Allow` outside this layer).
 async fn method_not_allowed(req: Request, next: Next) -> Response {
     let (method, path) = (req.method().clone(), req.uri().path().to_string());
     let res = next.run(req).await;
@@ -239,17 +239,9 @@ async fn method_not_allowed(req: Request, next: Next) -> Response {
     {
         return res;
     }
-    let allow = res.headers().get(header::ALLOW).cloned();
-    let allowed = allow
-        .as_ref()
-        .and_then(|a| a.to_str().ok())
-        .unwrap_or("none");
-    let detail = format!("{method} is not allowed on {path}; allowed: {allowed}");
-    let mut problem = error::ApiError::MethodNotAllowed(detail).into_response();
-    if let Some(a) = allow {
-        problem.headers_mut().insert(header::ALLOW, a);
-    }
-    problem
+    let detail =
+        format!("{method} is not allowed on {path}; the Allow header lists the methods it has");
+    error::ApiError::MethodNotAllowed(detail).into_response()
 }
 
 /// The router with every route and middleware.

@@ -390,3 +390,86 @@ async fn an_unknown_collision_mode_is_422_at_cost_collision() {
     assert!(e.1.contains("samples") && e.1.contains("segments"), "{e:?}");
     app.shutdown().await.unwrap();
 }
+
+#[tokio::test]
+async fn a_known_route_with_a_method_it_lacks_is_a_405_problem_listing_the_allowed_methods() {
+    let app = spawn().await;
+    for (method, path) in [
+        ("PUT", "/v1/plans"),
+        ("GET", "/v1/plans"),
+        ("POST", "/v1/limits"),
+    ] {
+        let req = app
+            .api
+            .client
+            .request(method.parse().unwrap(), app.url(path));
+        let r = req.send().await.unwrap();
+        let allow = r
+            .headers()
+            .get("allow")
+            .map(|v| v.to_str().unwrap().to_string());
+        let (s, v) = problem(r).await;
+        assert_eq!(
+            (s, v["code"].as_str()),
+            (405, Some("method_not_allowed")),
+            "{method} {path}"
+        );
+        let allow = allow.expect("an Allow header");
+        assert!(
+            !allow.is_empty() && !allow.contains(method),
+            "{method} {path}: Allow: {allow}"
+        );
+        let detail = v["detail"].as_str().unwrap();
+        assert!(detail.contains(method) && detail.contains(path), "{v}");
+    }
+}
+
+#[tokio::test]
+async fn every_v1_route_that_takes_no_query_parameters_answers_one_with_a_400_naming_it() {
+    let app = spawn().await;
+    let id = app.submit_id(&quick_s1(5)).await;
+    app.wait_done(&id, PATIENCE).await;
+    let routes = [
+        ("GET", format!("/v1/plans/{id}?verbose=1")),
+        ("POST", format!("/v1/plans/{id}/cancel?verbose=1")),
+        ("DELETE", format!("/v1/plans/{id}?verbose=1")),
+        ("GET", format!("/v1/plans/{id}/events?verbose=1")),
+        ("GET", "/v1/terrains?verbose=1".to_string()),
+        ("GET", "/v1/algorithms?verbose=1".to_string()),
+        ("GET", "/v1/limits?verbose=1".to_string()),
+        ("GET", "/v1/examples?verbose=1".to_string()),
+    ];
+    for (method, path) in routes {
+        let req = app
+            .api
+            .client
+            .request(method.parse().unwrap(), app.url(&path));
+        let (s, v) = problem(req.send().await.unwrap()).await;
+        assert_eq!(
+            (s, v["code"].as_str()),
+            (400, Some("bad_parameter")),
+            "{method} {path}"
+        );
+        assert!(
+            v["detail"].as_str().unwrap().contains("verbose"),
+            "{method} {path}: {v}"
+        );
+    }
+}
+
+#[tokio::test]
+async fn a_replan_waits_like_a_submit_and_refuses_an_unknown_parameter() {
+    let app = spawn().await;
+    let done = app.plan(&quick_s1(5)).await;
+    let w = done["result"]["waypoints"].as_array().unwrap();
+    let body = serde_json::json!({"from": w[w.len() / 2]});
+    let replan = format!("/v1/plans/{}/replan", id_of(&done));
+    let (s, job) = status_json(app.post(&format!("{replan}?wait=30")).json(&body)).await;
+    assert_eq!(
+        (s, job["status"].as_str()),
+        (200, Some("succeeded")),
+        "{job}"
+    );
+    let (s, v) = status_json(app.post(&format!("{replan}?verbose=1")).json(&body)).await;
+    assert_eq!((s, v["code"].as_str()), (400, Some("bad_parameter")), "{v}");
+}

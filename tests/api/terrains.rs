@@ -195,7 +195,7 @@ async fn a_stored_terrain_is_drawn_with_contours_over_its_own_heights_and_its_no
 #[tokio::test]
 async fn a_tiled_lzw_geotiff_with_cut_edge_tiles_uploads_with_gdals_heights() {
     // tests/api/fixtures/README.md: written by GDAL; tiff 0.11 refuses its edge tiles
-    // (image-rs/image-tiff#395), which src/dem/lzw_tiles.rs decodes instead
+    // (image-rs/image-tiff#395), which crates/core/src/dem/lzw_tiles.rs decodes instead
     let file = include_bytes!("fixtures/lzw-cut-tiles-int32.tif");
     let app = spawn().await;
     let r = app
@@ -210,6 +210,24 @@ async fn a_tiled_lzw_geotiff_with_cut_edge_tiles_uploads_with_gdals_heights() {
     // rasterio reads min 754, max 843
     assert_eq!(m["height_range_m"], json!([754.0, 843.0]), "{m}");
     assert_eq!(m["crs"], "EPSG:32632");
+}
+
+#[tokio::test]
+async fn a_crs_given_with_a_geotiff_is_a_400_bad_parameter_in_plain_words() {
+    let file = include_bytes!("fixtures/lzw-cut-tiles-int32.tif");
+    let app = spawn().await;
+    let r = app
+        .post_raw("/v1/terrains?crs=EPSG:32632", "image/tiff", file.to_vec())
+        .await;
+    assert_eq!(r.status(), 400);
+    let p: Value = r.json().await.unwrap();
+    assert_eq!(p["code"], "bad_parameter", "{p}");
+    let detail = p["detail"].as_str().unwrap();
+    assert!(
+        detail.contains("EPSG:32632") && detail.contains("GeoKeys"),
+        "{p}"
+    );
+    assert!(!detail.contains("Utm {"), "no Rust debug text: {p}");
 }
 
 /// A local ASCII grid of `n` × `n` heights written with 6 decimals (≈ 11 bytes a node), `k` making
