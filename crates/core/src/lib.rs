@@ -4,8 +4,9 @@
 //! ([`terrain`], [`dem`]: GeoTIFF, Esri ASCII grids and their CRSs), clamped B-spline paths
 //! ([`path`]), the paper's cost ([`cost`], [`cost_segments`]), the exact verification of a waypoint
 //! polyline ([`verify`]), the energy model ([`energy`]), airspace and coverage geometry
-//! ([`airspace`], [`coverage`]), and the validated mission and via-point rules ([`mission`],
-//! [`via`], [`invalid`]).
+//! ([`airspace`], [`coverage`]; [`crossings`], the segment grid that ring validation and the
+//! fence offset share), and the validated mission and via-point rules ([`mission`], [`via`],
+//! [`invalid`]).
 //!
 //! May use: `uavplan-optim` (the [`cost`] is an `Objective`), nalgebra, rand, serde, utoipa's
 //! schema derives, and the file-format crates DEM reading needs (tiff, weezl, proj4rs, sha2).
@@ -19,6 +20,7 @@ pub mod airspace;
 pub mod cost;
 pub mod cost_segments;
 pub mod coverage;
+pub mod crossings;
 pub mod dem;
 pub mod energy;
 pub mod geo;

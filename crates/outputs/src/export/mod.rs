@@ -15,7 +15,6 @@ use uavplan_core::mission::Mission;
 use uavplan_core::terrain::Terrain;
 use uavplan_core::verify::{verify_banded, Band, Verification};
 
-mod crossings;
 pub mod mission;
 mod offset;
 pub mod scene;

@@ -12,14 +12,14 @@
 //!
 //! Cost: raw segments that lie deep inside the widened shape are left out first ([`inside`]), and
 //! of the rest only pairs that share a cell of a grid are tested for crossings
-//! ([`super::crossings`]); the outline is the same as testing every pair of the whole raw ring.
+//! ([`uavplan_core::crossings`]); the outline is the same as testing every pair of the whole raw ring.
 
-use super::crossings::Grid;
 use super::zones::DISC_VERTICES;
 use std::collections::HashMap;
 use std::f64::consts::TAU;
 use std::hash::{BuildHasherDefault, Hasher};
 use uavplan_core::airspace::P2;
+use uavplan_core::crossings::Grid;
 
 /// The outward unit normal of the counter-clockwise edge `a → b`.
 fn normal(a: P2, b: P2) -> P2 {

@@ -2,8 +2,13 @@
 //! in the cells its thickened self passes through (column by column, so a long diagonal takes
 //! `O(length / cell)` cells, not its box's area). Two segments that come within `margin` of each
 //! other share a cell; only such pairs are candidates.
+//!
+//! Users: the `.plan` fence offset (uavplan-outputs, `export/offset`: the crossings of the raw
+//! offset ring, and the polygon's edges near a point) and ring validation ([`Grid::of_rings`]: a
+//! coverage field's [`crate::coverage::Region::new`], the request's no-fly polygons), which find
+//! with it the same first touching pair of edges as a loop over every pair.
 
-use uavplan_core::airspace::P2;
+use crate::airspace::P2;
 
 /// The cells of a grid of `nx × ny` squares of side `h` from `origin`, each segment's list of the
 /// cells it was entered in (compressed rows: `start[c]..start[c + 1]` index `ids`).
