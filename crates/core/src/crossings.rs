@@ -10,6 +10,10 @@
 
 use crate::airspace::P2;
 
+/// Below this many pairs of segments, testing every pair is faster than building a [`Grid`] (a
+/// ring of 32 edges, on this VM, costs about 5 µs either way).
+pub const GRID_MIN_PAIRS: usize = 1024;
+
 /// The cells of a grid of `nx × ny` squares of side `h` from `origin`, each segment's list of the
 /// cells it was entered in (compressed rows: `start[c]..start[c + 1]` index `ids`).
 pub struct Grid {
@@ -117,6 +121,26 @@ impl Grid {
             cells_of,
             frame,
         }
+    }
+
+    /// The grid of the edges of the closed `rings`, numbered ring after ring (edge `k` of a ring of
+    /// `n` vertices runs from its vertex `k` to vertex `(k + 1) % n`), for exact touch tests: the
+    /// margin is 1e-9 of the largest |coordinate| (at least 1e-9), some ten million times the
+    /// rounding of an orientation test on such coordinates. Edges that touch share a cell, so a
+    /// touch test over the candidates finds what it finds over every pair. The one way it could
+    /// not: a pair farther apart than the margin that the test calls touching by rounding alone,
+    /// which needs four vertices within about one rounding unit of a common line (none among the
+    /// validators' random test rings, nor in 2 million nearly collinear trials).
+    pub fn of_rings(rings: &[&[P2]]) -> Grid {
+        let mut segs = Vec::with_capacity(rings.iter().map(|r| r.len()).sum());
+        let mut size = 1.0f64;
+        for r in rings {
+            for (k, &a) in r.iter().enumerate() {
+                segs.push((a, r[(k + 1) % r.len()]));
+                size = size.max(a[0].abs()).max(a[1].abs());
+            }
+        }
+        Grid::new(&segs, 1e-9 * size)
     }
 
     /// The segments entered in the cell of the point `p` (every segment within the margin of `p`

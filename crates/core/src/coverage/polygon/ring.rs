@@ -1,4 +1,8 @@
 //! Rings: the point type, the orientation and crossing tests, and the validation of one ring.
+//! Which pairs of edges touch is found with the candidates of a [`Grid`] (a loop over every pair
+//! for small rings): the same first pair as that loop, in about linear time.
+
+use crate::crossings::{Grid, GRID_MIN_PAIRS};
 
 /// A point `[x, y]` of the local frame (m).
 pub type P2 = [f64; 2];
@@ -111,24 +115,16 @@ pub(super) fn clean_ring(ring: Ring, mut r: Vec<P2>) -> Result<Vec<P2>, PolygonE
         }
     }
     let n = r.len();
-    for i in 0..n {
-        for j in i + 1..n {
-            // adjacent edges share a vertex by construction; skip them
-            if j == i + 1 || (i == 0 && j == n - 1) {
-                continue;
-            }
-            if segments_touch(r[i], r[(i + 1) % n], r[j], r[(j + 1) % n]) {
-                return Err(err(
-                    ring,
-                    Some(j),
-                    format!(
-                        "edge {j}→{} crosses or touches edge {i}→{}: the ring must be simple",
-                        (j + 1) % n,
-                        (i + 1) % n
-                    ),
-                ));
-            }
-        }
+    if let Some((i, j)) = first_touch(&r) {
+        return Err(err(
+            ring,
+            Some(j),
+            format!(
+                "edge {j}→{} crosses or touches edge {i}→{}: the ring must be simple",
+                (j + 1) % n,
+                (i + 1) % n
+            ),
+        ));
     }
     if signed_area2(&r).abs() < 1e-6 {
         return Err(err(ring, None, "the polygon has no area"));
@@ -136,8 +132,71 @@ pub(super) fn clean_ring(ring: Ring, mut r: Vec<P2>) -> Result<Vec<P2>, PolygonE
     Ok(r)
 }
 
+/// The first pair of edges `(i, j)`, `i + 1 < j`, not neighbours through the closing vertex, of
+/// the ring `r` (no repeated vertex) that touch, in the order of a loop over `i` and then `j`.
+pub(super) fn first_touch(r: &[P2]) -> Option<(usize, usize)> {
+    if r.len() * r.len() < GRID_MIN_PAIRS {
+        first_touch_every_pair(r)
+    } else {
+        first_touch_grid(r)
+    }
+}
+
+/// [`first_touch`] testing only the pairs that share a cell of a [`Grid`], in the same order.
+pub(super) fn first_touch_grid(r: &[P2]) -> Option<(usize, usize)> {
+    let n = r.len();
+    let grid = Grid::of_rings(&[r]);
+    let mut near = Vec::new();
+    (0..n).find_map(|i| {
+        grid.near(i, &mut near);
+        near.iter()
+            .filter(|&&j| j > i + 1 && !(i == 0 && j == n - 1))
+            .find(|&&j| segments_touch(r[i], r[(i + 1) % n], r[j], r[(j + 1) % n]))
+            .map(|&j| (i, j))
+    })
+}
+
+/// [`first_touch`] testing every pair.
+pub(super) fn first_touch_every_pair(r: &[P2]) -> Option<(usize, usize)> {
+    let n = r.len();
+    for i in 0..n {
+        for j in i + 1..n {
+            // adjacent edges share a vertex by construction; skip them
+            if j == i + 1 || (i == 0 && j == n - 1) {
+                continue;
+            }
+            if segments_touch(r[i], r[(i + 1) % n], r[j], r[(j + 1) % n]) {
+                return Some((i, j));
+            }
+        }
+    }
+    None
+}
+
 /// True when some edge of `a` touches some edge of `b`.
 pub(super) fn rings_touch(a: &[P2], b: &[P2]) -> bool {
+    if a.len() * b.len() < GRID_MIN_PAIRS {
+        rings_touch_every_pair(a, b)
+    } else {
+        rings_touch_grid(a, b)
+    }
+}
+
+/// [`rings_touch`] testing only the pairs that share a cell of a [`Grid`].
+pub(super) fn rings_touch_grid(a: &[P2], b: &[P2]) -> bool {
+    let grid = Grid::of_rings(&[a, b]);
+    let mut near = Vec::new();
+    (0..a.len()).any(|i| {
+        grid.near(i, &mut near);
+        near.iter().filter(|&&j| j >= a.len()).any(|&j| {
+            let j = j - a.len();
+            segments_touch(a[i], a[(i + 1) % a.len()], b[j], b[(j + 1) % b.len()])
+        })
+    })
+}
+
+/// [`rings_touch`] testing every pair.
+pub(super) fn rings_touch_every_pair(a: &[P2], b: &[P2]) -> bool {
     (0..a.len()).any(|i| {
         (0..b.len()).any(|j| segments_touch(a[i], a[(i + 1) % a.len()], b[j], b[(j + 1) % b.len()]))
     })

@@ -72,3 +72,84 @@ fn rotating_and_mapping_back_is_the_identity() {
         assert!((b[0] - p[0]).abs() < 1e-12 && (b[1] - p[1]).abs() < 1e-12);
     }
 }
+
+/// Random rings for the grid tests, `k` choosing the kind and size: 4–30 vertices, every 50th one
+/// 100–400; a third at sorted angles on a 1 m lattice (stars with collinear edges, vertices on
+/// edges; the big ones wider, so that many are simple), a third anywhere on a 10 m lattice
+/// (repeated vertices, overlapping edges), a third free; some scaled down to centimetres or moved
+/// a thousand kilometres out.
+fn random_ring(k: usize, rnd: &mut impl FnMut() -> f64) -> Vec<P2> {
+    let n = if k % 50 == 49 {
+        100 + k % 301
+    } else {
+        4 + k % 27
+    };
+    let mut ring: Vec<P2> = match k % 3 {
+        0 => {
+            let mut a: Vec<f64> = (0..n).map(|_| std::f64::consts::TAU * rnd()).collect();
+            a.sort_by(f64::total_cmp);
+            let w = if n > 30 { 10.0 * n as f64 } else { 20.0 };
+            a.iter()
+                .map(|&t| {
+                    let r = 5.0 + w * rnd();
+                    [(r * t.cos()).round(), (r * t.sin()).round()]
+                })
+                .collect()
+        }
+        1 => (0..n)
+            .map(|_| [(10.0 * rnd()).round(), (10.0 * rnd()).round()])
+            .collect(),
+        _ => (0..n).map(|_| [100.0 * rnd(), 100.0 * rnd()]).collect(),
+    };
+    let (scale, shift) = match k % 7 {
+        0 => (0.01, 0.0),
+        1 => (1.0, 1e6),
+        _ => (1.0, 0.0),
+    };
+    ring.iter_mut()
+        .for_each(|p| *p = [p[0] * scale + shift, p[1] * scale - shift]);
+    ring
+}
+
+fn lcg(mut s: u64) -> impl FnMut() -> f64 {
+    move || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+#[test]
+fn the_grid_finds_the_same_first_touching_pair_as_every_pair() {
+    use super::ring::{first_touch, first_touch_every_pair, first_touch_grid};
+    let mut rnd = lcg(99);
+    let (mut touching, mut big) = (0, 0);
+    for k in 0..20_000 {
+        let r = random_ring(k, &mut rnd);
+        let want = first_touch_every_pair(&r);
+        assert_eq!(first_touch_grid(&r), want, "ring {k}: {r:?}");
+        assert_eq!(first_touch(&r), want, "ring {k}");
+        touching += usize::from(want.is_some());
+        big += usize::from(r.len() >= 100 && want.is_none());
+    }
+    // both answers are common: most random rings touch somewhere, every star does not
+    assert!((8_000..19_000).contains(&touching), "{touching}");
+    assert!(big > 50, "{big}");
+}
+
+#[test]
+fn the_grid_finds_the_same_touching_rings_as_every_pair() {
+    use super::ring::{rings_touch, rings_touch_every_pair, rings_touch_grid};
+    let mut rnd = lcg(7);
+    let mut touching = 0;
+    for k in 0..10_000 {
+        let a = random_ring(k, &mut rnd);
+        let b = random_ring(k + 3, &mut rnd);
+        let want = rings_touch_every_pair(&a, &b);
+        assert_eq!(rings_touch_grid(&a, &b), want, "pair {k}: {a:?} {b:?}");
+        assert_eq!(rings_touch(&a, &b), want, "pair {k}");
+        touching += usize::from(want);
+    }
+    assert!((1_000..9_000).contains(&touching), "{touching}");
+}

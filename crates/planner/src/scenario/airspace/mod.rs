@@ -10,6 +10,7 @@ use super::checks::Errors;
 use super::mission::geo_to_local;
 use serde::{Deserialize, Serialize};
 use uavplan_core::airspace::{Airspace, Shape, Zone, P2};
+use uavplan_core::crossings::{Grid, GRID_MIN_PAIRS};
 use uavplan_core::terrain::TerrainModel;
 use utoipa::ToSchema;
 
@@ -387,8 +388,51 @@ fn segments_touch(a: P2, b: P2, c: P2, d: P2) -> bool {
         || (d4 == 0.0 && on_segment(a, b, d))
 }
 
-/// The first pair of edges `(i, j)` that makes the ring non-simple (a zero-length edge is its own pair).
+/// The first pair of edges `(i, j)` that makes the ring non-simple (a zero-length edge is its own
+/// pair), in the order of a loop over `i` and then `j`. The pairs tested are those that share a
+/// cell of a [`Grid`] (every pair for small rings): the same first pair in about linear time.
 fn self_intersection(v: &[P2]) -> Option<(usize, usize)> {
+    if v.len() * v.len() < GRID_MIN_PAIRS {
+        self_intersection_every_pair(v)
+    } else {
+        self_intersection_grid(v)
+    }
+}
+
+/// [`self_intersection`] testing only the pairs that share a cell of a [`Grid`], in the same order.
+fn self_intersection_grid(v: &[P2]) -> Option<(usize, usize)> {
+    let n = v.len();
+    let e = |i: usize| (v[i], v[(i + 1) % n]);
+    let grid = Grid::of_rings(&[v]);
+    let mut near = Vec::new();
+    for i in 0..n {
+        let (a, b) = e(i);
+        if a == b {
+            return Some((i, i));
+        }
+        // the next edge may only share b: it must not fold back over this one
+        let (_, c) = e((i + 1) % n);
+        if orient(a, b, c) == 0.0
+            && (c[0] - b[0]) * (a[0] - b[0]) + (c[1] - b[1]) * (a[1] - b[1]) > 0.0
+        {
+            return Some((i, (i + 1) % n));
+        }
+        grid.near(i, &mut near);
+        for &j in near.iter().filter(|&&j| j >= i + 2) {
+            if i == 0 && j == n - 1 {
+                continue; // neighbours through the closing vertex
+            }
+            let (c, d) = e(j);
+            if segments_touch(a, b, c, d) {
+                return Some((i, j));
+            }
+        }
+    }
+    zero_area(v)
+}
+
+/// [`self_intersection`] testing every pair.
+fn self_intersection_every_pair(v: &[P2]) -> Option<(usize, usize)> {
     let n = v.len();
     let e = |i: usize| (v[i], v[(i + 1) % n]);
     for i in 0..n {
@@ -413,9 +457,15 @@ fn self_intersection(v: &[P2]) -> Option<(usize, usize)> {
             }
         }
     }
+    zero_area(v)
+}
+
+/// `Some((0, 0))` when the ring's signed area is exactly zero.
+fn zero_area(v: &[P2]) -> Option<(usize, usize)> {
+    let n = v.len();
     let area: f64 = (0..n)
         .map(|i| {
-            let (a, b) = e(i);
+            let (a, b) = (v[i], v[(i + 1) % n]);
             a[0] * b[1] - a[1] * b[0]
         })
         .sum();

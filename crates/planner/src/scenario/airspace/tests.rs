@@ -274,3 +274,63 @@ fn polygon_vertices_beyond_the_request_budget_are_refused_naming_the_limit() {
     );
     assert!(r.errors[0].detail.contains(&want), "{}", r.errors[0].detail);
 }
+
+/// Random rings, `k` choosing the kind and size (as the field tests' `random_ring` in
+/// crates/core/src/coverage/polygon/tests.rs): 4–30 vertices, every 50th one 100–400; a third
+/// lattice stars (collinear edges, vertices on edges), a third on a 10 m lattice (repeated
+/// vertices, folds), a third free; some at centimetre scale or a thousand kilometres out.
+fn random_ring(k: usize, rnd: &mut impl FnMut() -> f64) -> Vec<[f64; 2]> {
+    let n = if k % 50 == 49 {
+        100 + k % 301
+    } else {
+        4 + k % 27
+    };
+    let mut ring: Vec<[f64; 2]> = match k % 3 {
+        0 => {
+            let mut a: Vec<f64> = (0..n).map(|_| std::f64::consts::TAU * rnd()).collect();
+            a.sort_by(f64::total_cmp);
+            let w = if n > 30 { 10.0 * n as f64 } else { 20.0 };
+            a.iter()
+                .map(|&t| {
+                    let r = 5.0 + w * rnd();
+                    [(r * t.cos()).round(), (r * t.sin()).round()]
+                })
+                .collect()
+        }
+        1 => (0..n)
+            .map(|_| [(10.0 * rnd()).round(), (10.0 * rnd()).round()])
+            .collect(),
+        _ => (0..n).map(|_| [100.0 * rnd(), 100.0 * rnd()]).collect(),
+    };
+    let (scale, shift) = match k % 7 {
+        0 => (0.01, 0.0),
+        1 => (1.0, 1e6),
+        _ => (1.0, 0.0),
+    };
+    ring.iter_mut()
+        .for_each(|p| *p = [p[0] * scale + shift, p[1] * scale - shift]);
+    ring
+}
+
+#[test]
+fn the_grid_finds_the_same_first_pair_as_every_pair() {
+    use super::{self_intersection, self_intersection_every_pair, self_intersection_grid};
+    let mut s = 99u64;
+    let mut rnd = || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut rejected, mut big) = (0, 0);
+    for k in 0..20_000 {
+        let r = random_ring(k, &mut rnd);
+        let want = self_intersection_every_pair(&r);
+        assert_eq!(self_intersection_grid(&r), want, "ring {k}: {r:?}");
+        assert_eq!(self_intersection(&r), want, "ring {k}");
+        rejected += usize::from(want.is_some());
+        big += usize::from(r.len() >= 100 && want.is_none());
+    }
+    assert!((8_000..19_000).contains(&rejected), "{rejected}");
+    assert!(big > 50, "{big}");
+}
