@@ -31,8 +31,36 @@ fn normal(a: P2, b: P2) -> P2 {
 /// The counter-clockwise ring `v` offset outwards by `b > 0`, simple and counter-clockwise.
 pub fn offset(v: &[P2], b: f64) -> Vec<P2> {
     let (raw, from) = raw_offset_from(v, b);
-    let (nodes, adj, _) = arrangement(&raw, &inside(&raw, &from, v, b));
+    // a convex polygon's raw ring has no segment deep inside: [`inside`] would find none (at the
+    // cost of COVER_TRIES edges per segment), so the skip list is its answer
+    let skip = if convex(v) {
+        vec![false; raw.len()]
+    } else {
+        inside(&raw, &from, v, b)
+    };
+    let (nodes, adj, _) = arrangement(&raw, &skip);
     trace(&nodes, &adj)
+}
+
+/// True when the counter-clockwise ring `v` is convex: every vertex takes [`raw_offset_from`]'s
+/// convex branch (a left turn) and the turns add up to one full turn (not a star polygon winding
+/// twice). Then every point of the raw offset ring lies at distance `b` from `v` (it is
+/// `c + b·u` with `u` between the normals of the edges at `c`, so `c` is the nearest point of
+/// `v`), farther than the radius [`inside`] tests against, `b · cos(π / DISC_VERTICES)` less a
+/// margin of 1e-6 of the size, far above rounding: `inside` marks no segment.
+fn convex(v: &[P2]) -> bool {
+    let n = v.len();
+    let mut turn = 0.0;
+    for i in 0..n {
+        let (p, c, q) = (v[(i + n - 1) % n], v[i], v[(i + 1) % n]);
+        let (n1, n2) = (normal(p, c), normal(c, q));
+        let cross = n1[0] * n2[1] - n1[1] * n2[0];
+        if cross <= 1e-12 {
+            return false;
+        }
+        turn += cross.atan2(n1[0] * n2[0] + n1[1] * n2[1]);
+    }
+    turn < 1.5 * TAU
 }
 
 /// Edges of `v` [`inside`] tries per raw segment, nearest in the ring to the one it came from first:

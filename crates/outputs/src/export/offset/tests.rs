@@ -153,3 +153,73 @@ fn segments_deep_inside_a_dense_comb_are_left_out_of_its_arrangement() {
     let (all_nodes, all_adj, _) = arrangement(&raw, &[]);
     assert_eq!(trace(&nodes, &adj), trace(&all_nodes, &all_adj));
 }
+
+#[test]
+fn a_convex_zone_skips_the_deep_segment_search_which_would_find_none() {
+    // regular polygons (the 2000-gon of the fence benchmark among them), random convex hulls,
+    // thin rectangles and far-out triangles, under small and large buffers
+    let regular = |n: usize, r: f64, c: P2| -> Vec<P2> {
+        (0..n)
+            .map(|k| {
+                let a = TAU * k as f64 / n as f64;
+                [c[0] + r * a.cos(), c[1] + r * a.sin()]
+            })
+            .collect()
+    };
+    let mut zones = vec![
+        regular(2000, 10.0, [0.0, 0.0]),
+        regular(3, 4.0, [5e5, -3e5]),
+        regular(64, 100.0, [0.0, 0.0]),
+        vec![[0.0, 0.0], [100.0, 0.0], [100.0, 0.01], [0.0, 0.01]],
+    ];
+    for k in 0..30u64 {
+        // the convex hull of a star's vertices (gift wrapping), counter-clockwise
+        let pts = star(8 + k as usize, 100 + k);
+        let start = (0..pts.len())
+            .min_by(|&a, &b| pts[a].partial_cmp(&pts[b]).unwrap())
+            .unwrap();
+        let mut hull = vec![start];
+        loop {
+            let at = *hull.last().unwrap();
+            let mut next = (at + 1) % pts.len();
+            for j in 0..pts.len() {
+                if cross(sub(pts[next], pts[at]), sub(pts[j], pts[at])) < 0.0 {
+                    next = j;
+                }
+            }
+            if next == start {
+                break;
+            }
+            hull.push(next);
+        }
+        zones.push(hull.into_iter().map(|i| pts[i]).collect());
+    }
+    for v in &zones {
+        assert!(convex(v), "{v:?}");
+        for b in [0.05, 3.0, 30.0, 400.0] {
+            let (raw, from) = raw_offset_from(v, b);
+            let skip = inside(&raw, &from, v, b);
+            assert!(skip.iter().all(|&s| !s), "{v:?} by {b}");
+            let (nodes, adj, _) = arrangement(&raw, &skip);
+            assert_eq!(offset(v, b), trace(&nodes, &adj), "{v:?} by {b}");
+        }
+    }
+    // not convex: a reflex vertex, a straight one, and a pentagram (left turns only, twice round)
+    let notched = [
+        [0.0, 0.0],
+        [10.0, 0.0],
+        [5.0, 2.0],
+        [10.0, 10.0],
+        [0.0, 10.0],
+    ];
+    let straight = [[0.0, 0.0], [5.0, 0.0], [10.0, 0.0], [10.0, 10.0]];
+    let pentagram: Vec<P2> = (0..5)
+        .map(|k| {
+            let a = TAU * (2 * k) as f64 / 5.0;
+            [a.cos(), a.sin()]
+        })
+        .collect();
+    for v in [&notched[..], &straight[..], &pentagram[..]] {
+        assert!(!convex(v), "{v:?}");
+    }
+}
