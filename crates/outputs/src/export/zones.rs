@@ -4,10 +4,13 @@
 //! - [`outline`]: the shape a zone forbids, `buffer_m` applied. A cylinder is a polygon of
 //!   [`DISC_VERTICES`] vertices on the widened circle; a polygon is offset outwards by the buffer
 //!   ([`super::offset`]: round corners at convex vertices, [`DISC_VERTICES`] chords per full turn;
-//!   straight edges meeting where the offset edges cross). The vertices lie on the exact widened
-//!   boundary, so the outline is inside the zone: the verified path, which keeps out of the zone,
-//!   never crosses it; and it holds every point within `buffer_m · cos(π / DISC_VERTICES)` of the
-//!   polygon (the chords' depth). A buffer wider than a concave notch or a thin part of the polygon
+//!   straight edges meeting where the offset edges cross). The arcs' vertices, and the corners
+//!   where two offset edges meet, lie on the exact widened boundary; where chords or offset edges
+//!   cross in a filled notch the vertex lies a little inside it, up to
+//!   `buffer_m · (1 − cos(π / DISC_VERTICES))` (0.12 % of the buffer: 2 cm on the fence benchmark's
+//!   combs under 30 m). So the whole outline is inside the widened zone: the verified path, which
+//!   keeps out of the zone, never crosses it; and it holds every point within
+//!   `buffer_m · cos(π / DISC_VERTICES)` of the polygon (the chords' depth). A buffer wider than a concave notch or a thin part of the polygon
 //!   fills the notch: the outline is the outer boundary of the widened shape, a simple ring (a hole
 //!   the buffer closes off, like the inside of a C, is filled with it).
 //! - [`geofence`]: QGroundControl's fence is two-dimensional (each polygon or circle is a column
