@@ -16,6 +16,8 @@ use uavplan_outputs::export::zones::comb;
 use uavplan_planner::scenario::{Limits, PlanRequest};
 
 type P2 = [f64; 2];
+/// A named field: its outer ring and its holes.
+type Field = (&'static str, Vec<P2>, Vec<Vec<P2>>);
 
 fn regular(n: usize, r: f64, c: P2) -> Vec<P2> {
     (0..n)
@@ -61,7 +63,7 @@ fn main() {
     let num = |i: usize, d: usize| args.get(i).map_or(d, |s| s.parse().expect("a number"));
     let (n, repeat) = (num(0, 2000), num(1, 5).max(1));
 
-    let fields: Vec<(&str, Vec<P2>, Vec<Vec<P2>>)> = vec![
+    let fields: Vec<Field> = vec![
         ("comb", comb(n / 4, 2.0), vec![]),
         ("regular", regular(n, 100.0, [0.0, 0.0]), vec![]),
         ("star", star(n), vec![]),

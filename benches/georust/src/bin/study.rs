@@ -6,6 +6,9 @@
 use serde_json::{json, Value};
 use std::hint::black_box;
 use std::time::Instant;
+
+/// A named field: its outer ring and its holes.
+type Field = (&'static str, Vec<P2>, Vec<Vec<P2>>);
 use uavplan_georust_bench::airspace::{polygon_signed_distance, Shape, Zone, P2};
 use uavplan_georust_bench::coverage::polygon::{inside_ring, Region};
 use uavplan_georust_bench::crossings::Grid;
@@ -486,7 +489,7 @@ fn fields() -> Vec<(String, Vec<P2>, Vec<Vec<P2>>)> {
 fn run_region() {
     println!("## Field validation (coverage/polygon `Region::new`, scenario `check_ring`) vs geo `Validation`\n");
     let q = 20.0 + 0.0;
-    let cases: Vec<(&str, Vec<P2>, Vec<Vec<P2>>)> = vec![
+    let cases: Vec<Field> = vec![
         (
             "valid square + hole",
             square(0.0, 0.0, 10.0),
