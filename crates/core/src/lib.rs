@@ -8,7 +8,7 @@
 //! fence offset share), and the validated mission and via-point rules ([`mission`], [`via`],
 //! [`invalid`]).
 //!
-//! May use: `uavplan-optim` (the [`cost`] is an `Objective`), nalgebra, rand, serde, utoipa's
+//! May use: `uavplan-optim` (the [`cost`] is an `Objective`), nalgebra, serde, thiserror, utoipa's
 //! schema derives, and the file-format crates DEM reading needs (tiff, weezl, proj4rs, sha2).
 //! Never HTTP, async runtimes or databases: no axum, tower, tokio, rusqlite or postgres here.
 //!

@@ -4,8 +4,8 @@
 //! the geofence offset that stays inside a zone, the 3D scene) and the SVG plots ([`plot`]: top
 //! view, profile, convergence).
 //!
-//! May use: `uavplan-planner` (its results), `uavplan-core`, `uavplan-optim`, serde_json and
-//! plotters. Never HTTP, async runtimes or databases: the service above decides how a file is served.
+//! May use: `uavplan-planner` (its results), `uavplan-core`, serde_json and plotters. Never HTTP,
+//! async runtimes or databases: the service above decides how a file is served.
 #![warn(missing_docs)]
 
 pub mod export;
