@@ -166,6 +166,43 @@ impl Grid {
     }
 }
 
+/// The segment pairs a ring check tests: every pair, or those sharing a cell of a [`Grid`] (the
+/// same first touching pair, in about linear time). [`Candidates::of_rings`] picks by size.
+pub enum Candidates {
+    /// Every pair of the `n` segments.
+    Every(usize),
+    /// The pairs that share a cell.
+    Grid(Grid),
+}
+
+impl Candidates {
+    /// For the edges of `rings` (numbered ring after ring, as [`Grid::of_rings`] does): every pair
+    /// below [`GRID_MIN_PAIRS`] pairs of `pairs`, else a grid.
+    pub fn of_rings(rings: &[&[P2]], pairs: usize) -> Self {
+        if pairs < GRID_MIN_PAIRS {
+            Self::every(rings)
+        } else {
+            Self::Grid(Grid::of_rings(rings))
+        }
+    }
+
+    /// Every pair of the edges of `rings`.
+    pub fn every(rings: &[&[P2]]) -> Self {
+        Self::Every(rings.iter().map(|r| r.len()).sum())
+    }
+
+    /// The edges that may touch edge `i`, ascending, without `i`, into `out`.
+    pub fn near(&self, i: usize, out: &mut Vec<usize>) {
+        match self {
+            Self::Every(n) => {
+                out.clear();
+                out.extend((0..*n).filter(|&j| j != i));
+            }
+            Self::Grid(g) => g.near(i, out),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -2,7 +2,7 @@
 //! Which pairs of edges touch is found with the candidates of a [`Grid`] (a loop over every pair
 //! for small rings): the same first pair as that loop, in about linear time.
 
-use crate::crossings::{Grid, GRID_MIN_PAIRS};
+use crate::crossings::Candidates;
 
 /// A point `[x, y]` of the local frame (m).
 pub type P2 = [f64; 2];
@@ -135,69 +135,36 @@ pub(super) fn clean_ring(ring: Ring, mut r: Vec<P2>) -> Result<Vec<P2>, PolygonE
 /// The first pair of edges `(i, j)`, `i + 1 < j`, not neighbours through the closing vertex, of
 /// the ring `r` (no repeated vertex) that touch, in the order of a loop over `i` and then `j`.
 pub(super) fn first_touch(r: &[P2]) -> Option<(usize, usize)> {
-    if r.len() * r.len() < GRID_MIN_PAIRS {
-        first_touch_every_pair(r)
-    } else {
-        first_touch_grid(r)
-    }
+    first_touch_among(r, &Candidates::of_rings(&[r], r.len() * r.len()))
 }
 
-/// [`first_touch`] testing only the pairs that share a cell of a [`Grid`], in the same order.
-pub(super) fn first_touch_grid(r: &[P2]) -> Option<(usize, usize)> {
+/// [`first_touch`] testing the pairs `candidates` gives.
+pub(super) fn first_touch_among(r: &[P2], candidates: &Candidates) -> Option<(usize, usize)> {
     let n = r.len();
-    let grid = Grid::of_rings(&[r]);
     let mut near = Vec::new();
     (0..n).find_map(|i| {
-        grid.near(i, &mut near);
+        candidates.near(i, &mut near);
         near.iter()
+            // adjacent edges share a vertex by construction; skip them
             .filter(|&&j| j > i + 1 && !(i == 0 && j == n - 1))
             .find(|&&j| segments_touch(r[i], r[(i + 1) % n], r[j], r[(j + 1) % n]))
             .map(|&j| (i, j))
     })
 }
 
-/// [`first_touch`] testing every pair.
-pub(super) fn first_touch_every_pair(r: &[P2]) -> Option<(usize, usize)> {
-    let n = r.len();
-    for i in 0..n {
-        for j in i + 1..n {
-            // adjacent edges share a vertex by construction; skip them
-            if j == i + 1 || (i == 0 && j == n - 1) {
-                continue;
-            }
-            if segments_touch(r[i], r[(i + 1) % n], r[j], r[(j + 1) % n]) {
-                return Some((i, j));
-            }
-        }
-    }
-    None
-}
-
 /// True when some edge of `a` touches some edge of `b`.
 pub(super) fn rings_touch(a: &[P2], b: &[P2]) -> bool {
-    if a.len() * b.len() < GRID_MIN_PAIRS {
-        rings_touch_every_pair(a, b)
-    } else {
-        rings_touch_grid(a, b)
-    }
+    rings_touch_among(a, b, &Candidates::of_rings(&[a, b], a.len() * b.len()))
 }
 
-/// [`rings_touch`] testing only the pairs that share a cell of a [`Grid`].
-pub(super) fn rings_touch_grid(a: &[P2], b: &[P2]) -> bool {
-    let grid = Grid::of_rings(&[a, b]);
+/// [`rings_touch`] testing the pairs `candidates` gives (edges of `b` numbered after `a`'s).
+pub(super) fn rings_touch_among(a: &[P2], b: &[P2], candidates: &Candidates) -> bool {
     let mut near = Vec::new();
     (0..a.len()).any(|i| {
-        grid.near(i, &mut near);
+        candidates.near(i, &mut near);
         near.iter().filter(|&&j| j >= a.len()).any(|&j| {
             let j = j - a.len();
             segments_touch(a[i], a[(i + 1) % a.len()], b[j], b[(j + 1) % b.len()])
         })
-    })
-}
-
-/// [`rings_touch`] testing every pair.
-pub(super) fn rings_touch_every_pair(a: &[P2], b: &[P2]) -> bool {
-    (0..a.len()).any(|i| {
-        (0..b.len()).any(|j| segments_touch(a[i], a[(i + 1) % a.len()], b[j], b[(j + 1) % b.len()]))
     })
 }

@@ -122,13 +122,15 @@ fn lcg(mut s: u64) -> impl FnMut() -> f64 {
 
 #[test]
 fn the_grid_finds_the_same_first_touching_pair_as_every_pair() {
-    use super::ring::{first_touch, first_touch_every_pair, first_touch_grid};
+    use super::ring::{first_touch, first_touch_among};
+    use crate::crossings::{Candidates, Grid};
     let mut rnd = lcg(99);
     let (mut touching, mut big) = (0, 0);
     for k in 0..20_000 {
         let r = random_ring(k, &mut rnd);
-        let want = first_touch_every_pair(&r);
-        assert_eq!(first_touch_grid(&r), want, "ring {k}: {r:?}");
+        let want = first_touch_among(&r, &Candidates::every(&[&r]));
+        let grid = Candidates::Grid(Grid::of_rings(&[&r]));
+        assert_eq!(first_touch_among(&r, &grid), want, "ring {k}: {r:?}");
         assert_eq!(first_touch(&r), want, "ring {k}");
         touching += usize::from(want.is_some());
         big += usize::from(r.len() >= 100 && want.is_none());
@@ -140,14 +142,20 @@ fn the_grid_finds_the_same_first_touching_pair_as_every_pair() {
 
 #[test]
 fn the_grid_finds_the_same_touching_rings_as_every_pair() {
-    use super::ring::{rings_touch, rings_touch_every_pair, rings_touch_grid};
+    use super::ring::{rings_touch, rings_touch_among};
+    use crate::crossings::{Candidates, Grid};
     let mut rnd = lcg(7);
     let mut touching = 0;
     for k in 0..10_000 {
         let a = random_ring(k, &mut rnd);
         let b = random_ring(k + 3, &mut rnd);
-        let want = rings_touch_every_pair(&a, &b);
-        assert_eq!(rings_touch_grid(&a, &b), want, "pair {k}: {a:?} {b:?}");
+        let want = rings_touch_among(&a, &b, &Candidates::every(&[&a, &b]));
+        let grid = Candidates::Grid(Grid::of_rings(&[&a, &b]));
+        assert_eq!(
+            rings_touch_among(&a, &b, &grid),
+            want,
+            "pair {k}: {a:?} {b:?}"
+        );
         assert_eq!(rings_touch(&a, &b), want, "pair {k}");
         touching += usize::from(want);
     }

@@ -10,7 +10,7 @@ use super::checks::Errors;
 use super::mission::geo_to_local;
 use serde::{Deserialize, Serialize};
 use uavplan_core::airspace::{Airspace, Shape, Zone, P2};
-use uavplan_core::crossings::{Grid, GRID_MIN_PAIRS};
+use uavplan_core::crossings::Candidates;
 use uavplan_core::terrain::TerrainModel;
 use utoipa::ToSchema;
 
@@ -392,18 +392,13 @@ fn segments_touch(a: P2, b: P2, c: P2, d: P2) -> bool {
 /// pair), in the order of a loop over `i` and then `j`. The pairs tested are those that share a
 /// cell of a [`Grid`] (every pair for small rings): the same first pair in about linear time.
 fn self_intersection(v: &[P2]) -> Option<(usize, usize)> {
-    if v.len() * v.len() < GRID_MIN_PAIRS {
-        self_intersection_every_pair(v)
-    } else {
-        self_intersection_grid(v)
-    }
+    self_intersection_among(v, &Candidates::of_rings(&[v], v.len() * v.len()))
 }
 
-/// [`self_intersection`] testing only the pairs that share a cell of a [`Grid`], in the same order.
-fn self_intersection_grid(v: &[P2]) -> Option<(usize, usize)> {
+/// [`self_intersection`] testing the pairs `candidates` gives, in the same order.
+fn self_intersection_among(v: &[P2], candidates: &Candidates) -> Option<(usize, usize)> {
     let n = v.len();
     let e = |i: usize| (v[i], v[(i + 1) % n]);
-    let grid = Grid::of_rings(&[v]);
     let mut near = Vec::new();
     for i in 0..n {
         let (a, b) = e(i);
@@ -417,37 +412,8 @@ fn self_intersection_grid(v: &[P2]) -> Option<(usize, usize)> {
         {
             return Some((i, (i + 1) % n));
         }
-        grid.near(i, &mut near);
+        candidates.near(i, &mut near);
         for &j in near.iter().filter(|&&j| j >= i + 2) {
-            if i == 0 && j == n - 1 {
-                continue; // neighbours through the closing vertex
-            }
-            let (c, d) = e(j);
-            if segments_touch(a, b, c, d) {
-                return Some((i, j));
-            }
-        }
-    }
-    zero_area(v)
-}
-
-/// [`self_intersection`] testing every pair.
-fn self_intersection_every_pair(v: &[P2]) -> Option<(usize, usize)> {
-    let n = v.len();
-    let e = |i: usize| (v[i], v[(i + 1) % n]);
-    for i in 0..n {
-        let (a, b) = e(i);
-        if a == b {
-            return Some((i, i));
-        }
-        // the next edge may only share b: it must not fold back over this one
-        let (_, c) = e((i + 1) % n);
-        if orient(a, b, c) == 0.0
-            && (c[0] - b[0]) * (a[0] - b[0]) + (c[1] - b[1]) * (a[1] - b[1]) > 0.0
-        {
-            return Some((i, (i + 1) % n));
-        }
-        for j in i + 2..n {
             if i == 0 && j == n - 1 {
                 continue; // neighbours through the closing vertex
             }

@@ -314,7 +314,8 @@ fn random_ring(k: usize, rnd: &mut impl FnMut() -> f64) -> Vec<[f64; 2]> {
 
 #[test]
 fn the_grid_finds_the_same_first_pair_as_every_pair() {
-    use super::{self_intersection, self_intersection_every_pair, self_intersection_grid};
+    use super::{self_intersection, self_intersection_among};
+    use uavplan_core::crossings::{Candidates, Grid};
     let mut s = 99u64;
     let mut rnd = || {
         s = s
@@ -325,8 +326,9 @@ fn the_grid_finds_the_same_first_pair_as_every_pair() {
     let (mut rejected, mut big) = (0, 0);
     for k in 0..20_000 {
         let r = random_ring(k, &mut rnd);
-        let want = self_intersection_every_pair(&r);
-        assert_eq!(self_intersection_grid(&r), want, "ring {k}: {r:?}");
+        let want = self_intersection_among(&r, &Candidates::every(&[&r]));
+        let grid = Candidates::Grid(Grid::of_rings(&[&r]));
+        assert_eq!(self_intersection_among(&r, &grid), want, "ring {k}: {r:?}");
         assert_eq!(self_intersection(&r), want, "ring {k}");
         rejected += usize::from(want.is_some());
         big += usize::from(r.len() >= 100 && want.is_none());
