@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Two builds return the same plans: every bundled scenario × seeds 1–3, `plan FILE --seed S --json`
+# Two builds return the same plans: every bundled scenario × both pipelines × seeds 1–3,
+# `plan FILE --pipeline P --seed S --json`
 # with the fields whose names contain "elapsed" or end in "_ms" removed, compared byte for byte.
 # For a change that must not move any output (e.g. a faster validation): build the old commit,
 # copy its binary aside, build the new one.
@@ -20,13 +21,15 @@ print(json.dumps(strip(json.load(sys.stdin)), sort_keys=True))
 '
 compared=0
 for s in examples/scenarios/*.json; do
-  for seed in 1 2 3; do
-    a=$("$old" plan "$s" --seed "$seed" --json | python3 -c "$strip")
-    b=$("$new" plan "$s" --seed "$seed" --json | python3 -c "$strip")
-    if [ "$a" != "$b" ]; then
-      echo "DIFFERENT: $s --seed $seed"; exit 1
-    fi
-    compared=$((compared + 1))
+  for pipeline in paper default; do
+    for seed in 1 2 3; do
+      a=$("$old" plan "$s" --pipeline "$pipeline" --seed "$seed" --json | python3 -c "$strip")
+      b=$("$new" plan "$s" --pipeline "$pipeline" --seed "$seed" --json | python3 -c "$strip")
+      if [ "$a" != "$b" ]; then
+        echo "DIFFERENT: $s --pipeline $pipeline --seed $seed"; exit 1
+      fi
+      compared=$((compared + 1))
+    done
   done
 done
 echo "same plans from both builds: $compared requests"
