@@ -150,7 +150,7 @@ fn serve(f: ServeFlags) -> Result<(), String> {
         .enable_all()
         .build()
         .map_err(|e| e.to_string())?;
-    rt.block_on(async move {
+    let served = rt.block_on(async move {
         let listener = tokio::net::TcpListener::bind(&s.bind).await.map_err(|e| format!("cannot listen on {}: {e}", s.bind))?;
         tracing::info!(addr = %listener.local_addr().map_err(|e| e.to_string())?, workers = s.worker_count(), "uavplan listening");
         let admin = if s.admin_bind.is_empty() {
@@ -162,7 +162,12 @@ fn serve(f: ServeFlags) -> Result<(), String> {
         };
         let state = uavplan::api::AppState::build(s).await?;
         uavplan::api::serve(state, listener, admin, uavplan::api::shutdown_signal()).await.map_err(|e| e.to_string())
-    })
+    });
+    // The jobs were drained (finished, or cancelled and given back to the queue); what may still
+    // run on the blocking pool (an export of a large plan, a plot) has no one left to answer, so
+    // the process does not wait for it.
+    rt.shutdown_timeout(std::time::Duration::from_millis(500));
+    served
 }
 
 /// GET /livez at `addr` over hyper's HTTP/1.1 client (the one the integration tests use), 3 s at most.

@@ -21,7 +21,9 @@ pub struct Settings {
     pub queue_capacity: usize,
     /// Seconds a finished job stays readable; 404 after.
     pub job_ttl_s: u64,
-    /// Default and largest wall-clock budget of one job's optimizer (s).
+    /// Wall-clock budget of a whole job (s): every leg, transit and sortie together. The optimizers
+    /// stop by 90 % of it (the rest is for the stages after them); a job still running at 100 % is
+    /// stopped and ends `failed`, saying so. Also the cap of `limits.max_duration_s`.
     pub job_timeout_s: f64,
     /// Largest request body (bytes); larger bodies get 413.
     pub max_body_bytes: usize,
@@ -80,6 +82,10 @@ pub struct Settings {
     pub max_terrain_nodes: usize,
     /// Most MiB of DEM files one tenant may keep (0 = no limit; 422 `limit_exceeded` beyond).
     pub terrain_quota_mb: u64,
+    /// Jobs of one tenant this replica runs at once (0 = no cap). Unset: no cap with
+    /// `auth = "none"` (one tenant, who may keep every worker busy), half the workers (at least 1)
+    /// with `auth = "api_key"`. Counted per replica: with R replicas a tenant runs at most R × this.
+    pub max_running_per_tenant: Option<usize>,
     /// Request limits.
     pub limits: Limits,
 }
@@ -116,6 +122,7 @@ impl Default for Settings {
             max_terrain_bytes: uavplan_core::dem::DEFAULT_MAX_TERRAIN_BYTES,
             max_terrain_nodes: uavplan_core::dem::DEFAULT_MAX_TERRAIN_NODES,
             terrain_quota_mb: 1024,
+            max_running_per_tenant: None,
             limits: Limits::default(),
         }
     }
@@ -157,10 +164,10 @@ impl Settings {
         if self.queue_capacity == 0 {
             return Err("queue_capacity must be at least 1".into());
         }
-        if !(self.job_timeout_s > 0.0 && self.job_timeout_s <= self.limits.max_duration_s) {
+        if !(self.job_timeout_s.is_finite() && self.job_timeout_s > 0.0) {
             return Err(format!(
-                "job_timeout_s = {} must be in (0, limits.max_duration_s = {}]",
-                self.job_timeout_s, self.limits.max_duration_s
+                "job_timeout_s = {} must be a positive number of seconds",
+                self.job_timeout_s
             ));
         }
         if !(self.max_wait_s >= 0.0 && self.max_wait_s < self.request_timeout_s) {
@@ -214,6 +221,24 @@ impl Settings {
         ApiKeys::new(self.auth == "api_key", &self.api_keys)
     }
 
+    /// The request limits as served: `limits.max_duration_s` capped at `job_timeout_s`, the whole
+    /// job's budget (a request may not ask its optimizer for more time than the job may take).
+    pub fn limits(&self) -> Limits {
+        Limits {
+            max_duration_s: self.limits.max_duration_s.min(self.job_timeout_s),
+            ..self.limits
+        }
+    }
+
+    /// `max_running_per_tenant` in force (0 = no cap).
+    pub fn running_per_tenant(&self) -> usize {
+        match self.max_running_per_tenant {
+            Some(n) => n,
+            None if self.auth == "api_key" => (self.worker_count() / 2).max(1),
+            None => 0,
+        }
+    }
+
     /// Workers after resolving 0 to the number of cores.
     pub fn worker_count(&self) -> usize {
         if self.workers == 0 {
@@ -237,5 +262,17 @@ mod tests {
             .extract()
             .expect("config/default.toml parses");
         assert_eq!(from_file, Settings::default());
+    }
+
+    #[test]
+    fn the_served_optimizer_budget_limit_is_capped_at_the_job_timeout() {
+        let s = Settings::default();
+        assert!(s.limits.max_duration_s > s.job_timeout_s);
+        assert_eq!(s.limits().max_duration_s, s.job_timeout_s);
+        let long = Settings {
+            job_timeout_s: 900.0,
+            ..Settings::default()
+        };
+        assert_eq!(long.limits().max_duration_s, s.limits.max_duration_s);
     }
 }

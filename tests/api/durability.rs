@@ -106,6 +106,48 @@ async fn sigterm_during_load_loses_no_accepted_job_and_exits_zero() {
 }
 
 #[tokio::test]
+async fn an_idle_server_exits_within_two_seconds_of_sigterm_with_a_connection_open() {
+    let mut s = OnDisk::start(&[]).await;
+    let id = s.submit_id(&quick_s1(10)).await;
+    s.wait_done(&id, PATIENCE).await; // the client keeps its connection open
+    let (code, _events) = s.open_events(&id, None).await;
+    assert_eq!(code, 200);
+    let t = std::time::Instant::now();
+    let status = s.terminate();
+    let took = t.elapsed();
+    assert!(status.success(), "exit status {status:?}");
+    assert!(
+        took < std::time::Duration::from_secs(2),
+        "exited {took:?} after SIGTERM"
+    );
+}
+
+#[tokio::test]
+async fn sigterm_gives_a_running_job_its_grace_then_hands_it_back_and_the_restart_finishes_it() {
+    let grace = 2.0;
+    let mut s = OnDisk::start(&[("UAVPLAN_SHUTDOWN_GRACE_S", "2")]).await;
+    let id = s.submit_id(&running_for(8.0, 40)).await;
+    s.wait_until_running(&id).await;
+    let t = std::time::Instant::now();
+    let status = s.terminate();
+    let took = t.elapsed().as_secs_f64();
+    assert!(status.success(), "exit status {status:?}");
+    assert!(
+        took >= grace,
+        "the running job had its {grace} s of grace: {took:.2} s"
+    );
+    // then it is cancelled within an iteration and given back (at most 5 s), and connections close
+    assert!(took < grace + 10.0, "exited {took:.2} s after SIGTERM");
+    s.restart().await;
+    let job = s.wait_done(&id, PATIENCE).await;
+    assert_eq!(
+        (job["status"].as_str(), job["attempts"].as_u64()),
+        (Some("succeeded"), Some(2)),
+        "handed back, not lost: {job}"
+    );
+}
+
+#[tokio::test]
 async fn a_full_store_answers_503_fails_readiness_and_recovers_after_eviction() {
     let s = OnDisk::start(&[("UAVPLAN_STORE_MAX_MB", "2"), ("UAVPLAN_JOB_TTL_S", "3")]).await;
     // The only worker is busy while the store fills, so every accepted job is still to run when

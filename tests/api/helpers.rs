@@ -100,6 +100,16 @@ pub fn with_api_keys(s: &mut Settings, keys: &[(&str, &str)]) {
         .collect();
 }
 
+/// A client that sends `Authorization: Bearer {key}` with every request.
+pub fn keyed_client(key: &str) -> crate::http_client::Client {
+    let mut h = crate::http_client::HeaderMap::new();
+    h.insert("authorization", format!("Bearer {key}").parse().unwrap());
+    crate::http_client::Client::builder()
+        .default_headers(h)
+        .build()
+        .unwrap()
+}
+
 /// The waypoints a clean run (in-process, memory store, nothing else running) gives for `body`.
 pub async fn clean_run_waypoints(body: &Value) -> Value {
     let app = spawn().await;

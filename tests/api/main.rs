@@ -2,6 +2,7 @@
 
 mod airspace;
 mod auth;
+mod bounds;
 mod cli;
 mod coverage;
 mod durability;

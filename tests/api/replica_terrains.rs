@@ -6,7 +6,6 @@
 //! without `UAVPLAN_TEST_DATABASE_URL`.
 
 use crate::helpers::*;
-use crate::http_client;
 use crate::replicas::{replica, s4, scratch_db, Replica};
 use crate::terrains::{ascii_grid, geo, ground};
 use serde_json::{json, Value};
@@ -15,15 +14,9 @@ const KEYS: &str = "farm-a:uvp_replica_key_a_0123456789,farm-b:uvp_replica_key_b
 
 /// Replica `r` as `tenant` (`a` or `b`) sees it: every request sends the tenant's API key.
 fn as_tenant(r: &Replica, tenant: &str) -> Service {
-    let mut h = http_client::HeaderMap::new();
-    let key = format!("Bearer uvp_replica_key_{tenant}_0123456789");
-    h.insert("authorization", key.parse().unwrap());
-    r.with_client(
-        http_client::Client::builder()
-            .default_headers(h)
-            .build()
-            .unwrap(),
-    )
+    r.with_client(keyed_client(&format!(
+        "uvp_replica_key_{tenant}_0123456789"
+    )))
 }
 
 /// A replica with API keys, its own data directory and `extra` settings.

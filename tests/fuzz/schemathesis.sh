@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fuzzes the running service against its own OpenAPI document (openapi/openapi.json) with schemathesis:
-# every operation but the SSE stream, positive and negative examples, and the checks
+# every operation, positive and negative examples, and the checks
 #   not_a_server_error, status_code_conformance, content_type_conformance, response_schema_conformance
 # (no 5xx; every status, content type and body as the spec documents them).
 #
@@ -40,14 +40,14 @@ done
 
 CHECKS=not_a_server_error,status_code_conformance,content_type_conformance,response_schema_conformance
 run() {
-  python3 -m schemathesis.cli "$@" --url "$BASE" --checks "$CHECKS" \
-    --exclude-path '/v1/plans/{id}/events' --phases examples,coverage,fuzzing \
+  python3 -m schemathesis.cli "$@" --url "$BASE" --checks "$CHECKS" --phases examples,coverage,fuzzing \
     --max-examples "$EXAMPLES" --seed 20261213 --workers 1 --request-timeout 10 --no-color
 }
-# Pass 1: every operation, ids as generated (mostly 404s on the job routes).
+# Pass 1: every operation, ids as generated (mostly 404s on the job and terrain routes).
 run run openapi/openapi.json --report junit --report-dir "$OUT/pass1"
-# Pass 2: the job routes on a real finished, geo-referenced job.
-UAVPLAN_FUZZ_JOB_ID=$(python3 - "$BASE" <<'PY'
+# Pass 2: the job routes on a real finished, geo-referenced job (its event stream replays the
+# finished job's events and ends, so it is fuzzed like any other route).
+UAVPLAN_FUZZ_ID=$(python3 - "$BASE" <<'PY'
 import json, sys, urllib.request
 body = json.load(open("examples/scenarios/paper-s1.json"))
 body["planner"] = {"iterations": 20, "population": 20}
@@ -59,9 +59,15 @@ assert job["status"] == "succeeded", job
 print(job["id"])
 PY
 )
-export UAVPLAN_FUZZ_JOB_ID
+export UAVPLAN_FUZZ_ID
 run --config-file tests/fuzz/schemathesis.toml run openapi/openapi.json \
   --include-path-regex '^/v1/plans/\{id\}' --report junit,ndjson --report-dir "$OUT/pass2"
+# Pass 3: the terrain routes on a real stored DEM (the README's UTM hill).
+UAVPLAN_FUZZ_ID=$(curl -fs --data-binary @examples/terrain/hill-utm32n.asc \
+  "$BASE/v1/terrains?crs=EPSG:32632" | python3 -c 'import json, sys; print(json.load(sys.stdin)["id"])')
+export UAVPLAN_FUZZ_ID
+run --config-file tests/fuzz/schemathesis.toml run openapi/openapi.json \
+  --include-path-regex '^/v1/terrains/\{id\}' --report junit,ndjson --report-dir "$OUT/pass3"
 
 # The server must still be up and ready after the run.
 curl -fs "$BASE/readyz" >/dev/null

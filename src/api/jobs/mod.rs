@@ -10,6 +10,7 @@ pub mod runner;
 pub mod service;
 pub mod sse;
 pub mod store;
+pub mod tenants;
 pub mod worker;
 
 use serde::Serialize;

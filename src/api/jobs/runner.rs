@@ -2,7 +2,7 @@
 //! driver of one attempt (heartbeat, progress writes ≤ 2 Hz, cancel flag), and housekeeping (the
 //! reaper of expired leases, eviction of finished jobs).
 
-use super::store::{Beat, Finish, Lease};
+use super::store::{Beat, Finish, Lease, Record, StoreResult};
 use super::worker::{self, Outcome};
 use super::{JobStatus, Jobs, Progress};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -30,7 +30,7 @@ pub async fn worker_loop(jobs: Arc<Jobs>) {
         let wake = jobs.hub.queue.notified();
         tokio::pin!(wake);
         wake.as_mut().enable();
-        match jobs.store.claim(&jobs.worker_id, jobs.lease()).await {
+        match claim(&jobs).await {
             Ok(Some((rec, request))) => {
                 jobs.hub.changed(&rec.id);
                 let lease = Lease {
@@ -39,6 +39,9 @@ pub async fn worker_loop(jobs: Arc<Jobs>) {
                     owner: jobs.worker_id.clone(),
                 };
                 run_attempt(&jobs, lease, &request, rec.cancel_requested).await;
+                if jobs.tenants.finished(rec.owner.as_deref()) {
+                    jobs.hub.queue_changed();
+                }
                 continue;
             }
             Ok(None) => {}
@@ -50,6 +53,20 @@ pub async fn worker_loop(jobs: Arc<Jobs>) {
             _ = shutdown.wait_for(|v| *v) => return,
         }
     }
+}
+
+/// Claims the oldest queued job whose tenant is below `max_running_per_tenant` here (claims on
+/// this replica take turns, so the count is exact).
+async fn claim(jobs: &Jobs) -> StoreResult<Option<(Record, String)>> {
+    let _turn = jobs.tenants.turn().await;
+    let full = jobs.tenants.full();
+    let r = (jobs.store)
+        .claim_skipping(&jobs.worker_id, jobs.lease(), &full)
+        .await?;
+    if let Some((rec, _)) = &r {
+        jobs.tenants.started(rec.owner.as_deref());
+    }
+    Ok(r)
 }
 
 /// Runs one claimed attempt to its end and records it (fenced by the lease).
@@ -75,10 +92,43 @@ async fn run_attempt(jobs: &Arc<Jobs>, lease: Lease, request: &str, cancel_reque
     let span = tracing::info_span!("job", job_id = %lease.id, attempt = lease.attempt,
         algorithm = spec.planner.algorithm.algorithm.name(), seed = spec.planner.seed);
     let c = cancel.clone();
-    let handle = tokio::task::spawn_blocking(move || span.in_scope(|| worker::run(&spec, &c, &tx)));
-    let (outcome, user_cancel, lost) = drive(jobs, &lease, handle, rx, &cancel).await;
-    record(jobs, &lease, outcome, user_cancel || lost, lost, started).await;
+    let budget = Duration::from_secs_f64(jobs.settings().job_timeout_s);
+    let mut spec = (*spec).clone();
+    spec.planner.deadline = Some(started + budget.mul_f64(OPTIMIZER_SHARE));
+    let max_waypoints = jobs.settings().limits.max_result_waypoints;
+    let handle = tokio::task::spawn_blocking(move || {
+        span.in_scope(|| worker::run(&spec, &c, &tx, max_waypoints))
+    });
+    let d = drive(jobs, &lease, handle, rx, &cancel, started + budget).await;
+    let outcome = if d.timed_out && !d.user_cancel && !d.lost {
+        tracing::warn!(job_id = %lease.id, "job ran past job_timeout_s: stopped");
+        worker::failed(&timed_out(budget), d.outcome.progress)
+    } else {
+        d.outcome
+    };
+    record(
+        jobs,
+        &lease,
+        outcome,
+        d.user_cancel || d.lost,
+        d.lost,
+        started,
+    )
+    .await;
     jobs.local_finished(&lease.id);
+}
+
+/// The share of `job_timeout_s` the optimizers of a job may use together (each leg's optimizer
+/// gets what is left of it); the rest is for the stages after them (refine, polish, verify).
+pub const OPTIMIZER_SHARE: f64 = 0.9;
+
+/// Why a job stopped by its budget failed.
+fn timed_out(budget: Duration) -> String {
+    format!(
+        "the job ran past job_timeout_s = {} s (every leg, transit and sortie together; the optimizers stop at {:.0} % of it) and was stopped; no partial result is kept: plan fewer via points, a smaller field or fewer iterations",
+        budget.as_secs_f64(),
+        OPTIMIZER_SHARE * 100.0
+    )
 }
 
 /// Writes the end of an attempt: nothing when the lease was lost; back to the queue when this
@@ -106,22 +156,41 @@ async fn record(
     end(jobs, lease, o, started).await;
 }
 
-/// Heartbeats while the planner runs: (outcome, cancelled by a client, lease lost).
+/// How an attempt's run ended, as its driver saw it.
+struct Driven {
+    outcome: Outcome,
+    /// A client cancelled it.
+    user_cancel: bool,
+    /// Its lease was lost to another replica.
+    lost: bool,
+    /// It ran past `job_timeout_s` and was stopped.
+    timed_out: bool,
+}
+
+/// Heartbeats while the planner runs, and stops it at `hard` (the job's budget).
 async fn drive(
     jobs: &Arc<Jobs>,
     lease: &Lease,
     mut handle: tokio::task::JoinHandle<Outcome>,
     mut rx: watch::Receiver<Option<Progress>>,
     cancel: &AtomicBool,
-) -> (Outcome, bool, bool) {
+    hard: Instant,
+) -> Driven {
     let (mut user_cancel, mut lost) = (cancel.load(Ordering::SeqCst), false);
+    let mut timed_out = false;
     let mut tick = tokio::time::interval(HEARTBEAT);
     tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+    let budget = tokio::time::sleep_until(tokio::time::Instant::from_std(hard));
+    tokio::pin!(budget);
     loop {
         tokio::select! {
             r = &mut handle => {
-                let o = r.unwrap_or_else(|_| worker::failed("the planner stopped unexpectedly", Progress::default()));
-                return (o, user_cancel, lost);
+                let outcome = r.unwrap_or_else(|_| worker::failed("the planner stopped unexpectedly", Progress::default()));
+                return Driven { outcome, user_cancel, lost, timed_out };
+            }
+            _ = &mut budget, if !timed_out => {
+                timed_out = true;
+                cancel.store(true, Ordering::SeqCst);
             }
             _ = tick.tick(), if !lost => {
                 let p = rx.has_changed().unwrap_or(false).then(|| *rx.borrow_and_update()).flatten();

@@ -26,6 +26,8 @@ pub struct Jobs {
     /// This replica's id: the lease owner of the attempts it runs.
     pub(super) worker_id: String,
     pub(super) hub: Arc<Hub>,
+    /// Running jobs per tenant on this replica, for `max_running_per_tenant`.
+    pub(super) tenants: super::tenants::TenantSlots,
     /// PostgreSQL connection settings for the LISTEN connection (None: a local store).
     listen: Option<tokio_postgres::Config>,
     specs: Mutex<HashMap<String, Arc<PlanSpec>>>,
@@ -98,6 +100,7 @@ impl Jobs {
         Arc::new(Self {
             store,
             worker_count: settings.worker_count(),
+            tenants: super::tenants::TenantSlots::new(settings.running_per_tenant()),
             settings,
             worker_id: format!("{}-{}", std::process::id(), uuid::Uuid::new_v4()),
             hub: Arc::new(Hub::default()),
@@ -239,7 +242,7 @@ impl Jobs {
         if let Some(s) = self.specs.lock().expect("spec cache lock").get(id) {
             return Ok(s.clone());
         }
-        let (limits, timeout_s) = (self.settings.limits, self.settings.job_timeout_s);
+        let (limits, timeout_s) = (self.settings.limits(), self.settings.job_timeout_s);
         let terrains = self.terrains.get().cloned();
         let request = request.to_string();
         let spec = tokio::task::spawn_blocking(move || {

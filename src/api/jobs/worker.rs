@@ -26,8 +26,14 @@ pub struct Outcome {
 }
 
 /// Plans `spec` to completion, cancellation (`cancel`) or failure, publishing progress on `tx`.
-/// Panics in the planner are caught and reported as a failed job.
-pub fn run(spec: &PlanSpec, cancel: &AtomicBool, tx: &watch::Sender<Option<Progress>>) -> Outcome {
+/// Panics in the planner are caught and reported as a failed job, and so is a result of more than
+/// `max_waypoints` waypoints (`limits.max_result_waypoints`: it is not stored).
+pub fn run(
+    spec: &PlanSpec,
+    cancel: &AtomicBool,
+    tx: &watch::Sender<Option<Progress>>,
+    max_waypoints: u64,
+) -> Outcome {
     tracing::info!("job started");
     let mut observer = Publisher {
         tx,
@@ -42,6 +48,17 @@ pub fn run(spec: &PlanSpec, cancel: &AtomicBool, tx: &watch::Sender<Option<Progr
     }));
     let latest = observer.latest;
     match outcome {
+        Ok(r) if r.waypoints.len() as u64 > max_waypoints => {
+            tracing::warn!(
+                waypoints = r.waypoints.len(),
+                "result too large: not stored"
+            );
+            let why = format!(
+                "the result has {} waypoints, more than the limit max_result_waypoints = {max_waypoints}, and was not stored: give a larger planner.waypoint_spacing_m, fewer via points or a smaller field",
+                r.waypoints.len()
+            );
+            failed(&why, latest)
+        }
         Ok(r) => {
             let cancelled = cancel.load(Ordering::SeqCst);
             tracing::info!(

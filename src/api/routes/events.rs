@@ -102,12 +102,31 @@ pub struct EventsQuery {
     _access_token: Option<String>,
 }
 
+/// One event of the stream as an SSE parser hands it over (the `text/event-stream` framing:
+/// `event:`, `id:`, `retry:` and `data:` lines, a blank line between events). Documents the stream
+/// for OpenAPI 3.1, where a `text/event-stream` schema describes each event.
+#[derive(utoipa::ToSchema)]
+#[schema(as = StreamEvent)]
+#[allow(dead_code)] // a schema only: the stream is written by axum's `Event`
+pub struct StreamEvent {
+    /// `status` (`{"status", "seq"}`; `{"status": "shutting_down"}` with `retry` when the server
+    /// drains), `progress` (a [`crate::api::jobs::Progress`]), then `result` or `error` (the job view).
+    #[schema(pattern = "^(status|progress|result|error)$")]
+    event: String,
+    /// The event's id (the job's change sequence number), to resume with `Last-Event-ID`.
+    id: Option<String>,
+    /// Reconnect after this many ms (sent with the shutting-down status).
+    retry: Option<u64>,
+    /// The event's JSON document.
+    data: String,
+}
+
 /// Stream a job's status, progress and final result as Server-Sent Events.
 #[utoipa::path(get, path = "/v1/plans/{id}/events", tag = "plans",
     params(("id" = String, Path, description = "Job id"), ("Last-Event-ID" = Option<String>, Header, description = "Resume after this event id"),
         ("access_token" = Option<String>, Query, description = "The API key, for `EventSource` clients that cannot set `Authorization` (it can end up in access logs; prefer the header)")),
     responses(
-        (status = 200, description = "`text/event-stream` of `status`, `progress`, then `result` or `error` events", content_type = "text/event-stream", body = String),
+        (status = 200, description = "`text/event-stream` of `status`, `progress`, then `result` or `error` events", content_type = "text/event-stream", body = StreamEvent),
         (status = 204, description = "The job finished before the given Last-Event-ID: nothing more to send"),
         (status = 400, description = "A query parameter other than `access_token`", body = Problem, content_type = "application/problem+json"),
         (status = 404, body = Problem, content_type = "application/problem+json")))]

@@ -56,8 +56,11 @@ pub struct LimitsView {
     pub queue_capacity: usize,
     /// Jobs that run at once.
     pub workers: usize,
-    /// Default and largest optimizer wall-clock budget per job (s).
+    /// Wall-clock budget of a whole job (s): every leg, transit and sortie together; the
+    /// optimizers stop by 90 % of it, and a job still running at 100 % ends `failed`.
     pub job_timeout_s: f64,
+    /// Jobs of one tenant a replica runs at once (0 = no cap); the others wait in the queue.
+    pub max_running_per_tenant: usize,
     /// Longest `wait` on submit (s).
     pub max_wait_s: f64,
     /// Seconds a finished job stays readable.
@@ -69,11 +72,12 @@ pub struct LimitsView {
 pub async fn limits(State(st): State<AppState>, _: ApiQuery<NoQuery>) -> Json<LimitsView> {
     let s = st.jobs.settings();
     Json(LimitsView {
-        limits: s.limits,
+        limits: s.limits(),
         max_body_bytes: s.max_body_bytes,
         queue_capacity: s.queue_capacity,
         workers: st.jobs.worker_count(),
         job_timeout_s: s.job_timeout_s,
+        max_running_per_tenant: s.running_per_tenant(),
         max_wait_s: s.max_wait_s,
         job_ttl_s: s.job_ttl_s,
     })

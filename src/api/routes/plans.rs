@@ -59,7 +59,7 @@ async fn parse(
     Result<uavplan_planner::scenario::PlanSpec, uavplan_planner::scenario::Rejection>,
     ApiError,
 > {
-    let limits = st.jobs.settings().limits;
+    let limits = st.jobs.settings().limits();
     if !matches!(
         req.terrain,
         uavplan_planner::scenario::TerrainDto::Stored { .. }

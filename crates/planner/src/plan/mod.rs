@@ -380,7 +380,7 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
         budget: Budget {
             max_iters: if walled { 0 } else { cfg.iterations },
             max_evals: cfg.max_evaluations,
-            max_time: cfg.max_duration,
+            max_time: cfg.time_left(),
         },
         seed: cfg.seed,
         initial,

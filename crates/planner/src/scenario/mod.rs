@@ -159,9 +159,17 @@ impl PlanRequest {
             dto.parse(t, &mut errs)
         });
         let via = match (&terrain, &mission) {
-            (Some(t), Some(m)) => self.mission.parse_via(t, m, &mut errs),
+            (Some(t), Some(m)) if limits.check_via_count(self.mission.via.len(), &mut errs) => {
+                self.mission.parse_via(t, m, &mut errs)
+            }
             _ => None,
         };
+        if let (Some(m), Some(p), Some(via)) = (&mission, &planner, &via) {
+            let mut pts = vec![m.start()];
+            pts.extend(via.iter().copied());
+            pts.push(m.goal());
+            limits.check_result_size(&pts, p.waypoint_spacing_m, &mut errs);
+        }
         if let (Some(m), Some(z), Some(via)) = (&mission, &zones, &via) {
             let mut named = vec![("#/mission/start".to_string(), m.start())];
             named.extend(

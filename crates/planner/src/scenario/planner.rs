@@ -5,7 +5,7 @@ use super::checks::Errors;
 use super::Limits;
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 use uavplan_core::cost::{Collision, CostWeights, PenaltyMode};
 use uavplan_core::energy::Vehicle;
 use uavplan_core::path::MAX_CONTROL_POINTS;
@@ -125,6 +125,9 @@ pub struct PlannerConfig {
     pub samples: Option<usize>,
     /// Optimizer wall-clock budget.
     pub max_duration: Option<Duration>,
+    /// When the whole job's optimizers must have stopped (the service sets it from `job_timeout_s`):
+    /// every leg, transit and sortie shares it, each optimizer run getting what is left.
+    pub deadline: Option<Instant>,
     /// Optimizer evaluation budget.
     pub max_evaluations: Option<u64>,
     /// Stages.
@@ -133,6 +136,20 @@ pub struct PlannerConfig {
     pub waypoint_spacing_m: f64,
     /// A polyline to seed the search with (`planner.warm_start`).
     pub warm_start: Option<Vec<[f64; 3]>>,
+}
+
+impl PlannerConfig {
+    /// The wall-clock budget of the next optimizer run: `max_duration`, cut to what is left
+    /// before `deadline` (zero once it has passed).
+    pub fn time_left(&self) -> Option<Duration> {
+        let left = self
+            .deadline
+            .map(|d| d.saturating_duration_since(Instant::now()));
+        match (self.max_duration, left) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    }
 }
 
 impl PlannerDto {
@@ -191,6 +208,7 @@ impl PlannerDto {
             control_points: n as usize,
             samples: samples.map(|s| s as usize),
             max_duration,
+            deadline: None,
             max_evaluations: self.max_evaluations,
             stages: Stages {
                 route_seed: self.route_seed.unwrap_or(on),

@@ -179,6 +179,46 @@ pub async fn claims_take_the_oldest_queued_job_and_each_job_once_even_when_concu
     );
 }
 
+pub async fn a_claim_passes_over_the_tenants_it_is_told_to_skip_and_keeps_their_order(
+    s: Arc<dyn JobStore>,
+) {
+    for (id, at, owner) in [
+        ("a1", 1.0, Some("farm-a")),
+        ("n1", 2.0, None),
+        ("a2", 3.0, Some("farm-a")),
+        ("b1", 4.0, Some("farm-b")),
+    ] {
+        s.insert(&new_job(id, at, None, owner), 1000).await.unwrap();
+    }
+    let skip = |t: &[&str]| t.iter().map(|t| t.to_string()).collect::<Vec<_>>();
+    let next = |t: Vec<String>| {
+        let s = s.clone();
+        async move {
+            s.claim_skipping("w", LONG, &t)
+                .await
+                .unwrap()
+                .map(|(r, _)| r.id)
+        }
+    };
+    assert_eq!(next(skip(&["farm-a", ""])).await.as_deref(), Some("b1"));
+    assert_eq!(
+        next(skip(&["farm-a"])).await.as_deref(),
+        Some("n1"),
+        "\"\" is the job without a tenant"
+    );
+    assert_eq!(
+        next(skip(&["farm-a"])).await,
+        None,
+        "only farm-a's jobs are left"
+    );
+    assert_eq!(
+        next(skip(&[])).await.as_deref(),
+        Some("a1"),
+        "oldest first again"
+    );
+    assert_eq!(next(skip(&["farm-b"])).await.as_deref(), Some("a2"));
+}
+
 pub async fn heartbeats_renew_the_lease_record_progress_and_report_cancel_requests(
     s: Arc<dyn JobStore>,
 ) {
@@ -443,6 +483,7 @@ macro_rules! job_store_conformance {
             an_owners_idempotency_key_finds_its_job_and_another_owner_may_reuse_it,
             a_full_queue_refuses_new_jobs_but_still_finds_an_existing_key,
             claims_take_the_oldest_queued_job_and_each_job_once_even_when_concurrent,
+            a_claim_passes_over_the_tenants_it_is_told_to_skip_and_keeps_their_order,
             heartbeats_renew_the_lease_record_progress_and_report_cancel_requests,
             an_expired_lease_is_reaped_to_the_queue_and_the_old_attempt_is_fenced_out,
             a_job_that_lost_its_lease_max_attempts_times_fails_and_a_cancelled_one_ends_cancelled,

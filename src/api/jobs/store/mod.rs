@@ -149,7 +149,17 @@ pub trait JobStore: Send + Sync {
     /// The request JSON of a job.
     async fn request(&self, id: &str) -> StoreResult<Option<String>>;
     /// Claims the oldest queued job for `owner` with a lease of `lease`: (record, request).
-    async fn claim(&self, owner: &str, lease: Duration) -> StoreResult<Option<(Record, String)>>;
+    async fn claim(&self, owner: &str, lease: Duration) -> StoreResult<Option<(Record, String)>> {
+        self.claim_skipping(owner, lease, &[]).await
+    }
+    /// [`JobStore::claim`], passing over the jobs of the tenants in `skip` (those at their
+    /// `max_running_per_tenant` on this replica; `""` is the job without a tenant).
+    async fn claim_skipping(
+        &self,
+        owner: &str,
+        lease: Duration,
+        skip: &[String],
+    ) -> StoreResult<Option<(Record, String)>>;
     /// Renews the lease and, if given, records progress (bumping `seq`); fenced.
     async fn heartbeat(
         &self,

@@ -308,19 +308,24 @@ impl JobStore for Postgres {
         r.map(|r| r.try_get(0).map_err(pe)).transpose()
     }
 
-    async fn claim(&self, owner: &str, lease: Duration) -> StoreResult<Option<(Record, String)>> {
+    async fn claim_skipping(
+        &self,
+        owner: &str,
+        lease: Duration,
+        skip: &[String],
+    ) -> StoreResult<Option<(Record, String)>> {
         let sql = format!(
             "UPDATE jobs j SET status = 'running', lease_owner = $1,
                 lease_expires_at = now() + make_interval(secs => $2), started_at_ms = $3,
                 seq = j.seq + 1, status_seq = j.seq + 1
-             FROM (SELECT id FROM jobs WHERE status = 'queued' ORDER BY submitted_at_ms, id
-                   LIMIT 1 FOR UPDATE SKIP LOCKED) next
+             FROM (SELECT id FROM jobs WHERE status = 'queued' AND coalesce(owner, '') <> ALL($4::text[])
+                   ORDER BY submitted_at_ms, id LIMIT 1 FOR UPDATE SKIP LOCKED) next
              WHERE j.id = next.id
              RETURNING {}, j.request, pg_notify('{JOB_CHANNEL}', j.id || ':' || j.seq)::text",
             cols("j.")
         );
         let row = self
-            .query_opt(&sql, &[&owner, &secs(lease), &now_ms()])
+            .query_opt(&sql, &[&owner, &secs(lease), &now_ms(), &skip])
             .await?;
         match row {
             Some(r) => Ok(Some((record(&r)?, r.try_get(16).map_err(pe)?))),

@@ -316,22 +316,33 @@ impl JobStore for Sqlite {
         })
     }
 
-    async fn claim(&self, owner: &str, lease: Duration) -> StoreResult<Option<(Record, String)>> {
+    async fn claim_skipping(
+        &self,
+        owner: &str,
+        lease: Duration,
+        skip: &[String],
+    ) -> StoreResult<Option<(Record, String)>> {
         let now = now_ms();
+        let skip = serde_json::to_string(skip).unwrap_or_else(|_| "[]".into());
         self.with(|c| {
             let id: Option<String> = c
                 .query_row(
                     "UPDATE jobs SET status = 'running', lease_owner = ?1, lease_expires_at_ms = ?2,
                         started_at_ms = ?3, seq = seq + 1, status_seq = seq + 1
-                     WHERE id = (SELECT id FROM jobs WHERE status = 'queued' ORDER BY submitted_at_ms, id LIMIT 1)
+                     WHERE id = (SELECT id FROM jobs WHERE status = 'queued'
+                                   AND coalesce(owner, '') NOT IN (SELECT value FROM json_each(?4))
+                                 ORDER BY submitted_at_ms, id LIMIT 1)
                      RETURNING id",
-                    params![owner, now + ms(lease), now],
+                    params![owner, now + ms(lease), now, skip],
                     |r| r.get(0),
                 )
                 .optional()?;
             let Some(id) = id else { return Ok(None) };
             let rec = self.get_sync(c, &id)?;
-            let req: String = c.query_row("SELECT request FROM jobs WHERE id = ?1", [&id], |r| r.get(0))?;
+            let req: String =
+                c.query_row("SELECT request FROM jobs WHERE id = ?1", [&id], |r| {
+                    r.get(0)
+                })?;
             Ok(rec.map(|r| (r, req)))
         })
     }
