@@ -7,7 +7,7 @@ use super::jobs::{JobLinks, JobStatus, JobView, Progress};
 use super::routes::{events, exports, meta, plans, terrains};
 use axum::Json;
 use uavplan_core::cost::{CostTerms, PenaltyMode};
-use uavplan_core::energy::{Energy, Vehicle};
+use uavplan_core::energy::Energy;
 use uavplan_core::geo::Origin;
 use uavplan_core::invalid::FieldError;
 use uavplan_core::verify::Verification;
@@ -15,7 +15,7 @@ use uavplan_planner::plan::{PlanResult, StageReport};
 use uavplan_planner::scenario::airspace::LonLat;
 use uavplan_planner::scenario::{
     AirspaceDto, CostDto, GeoPoint, Limits, MissionDto, MissionPoint, PeakDto, PipelineDto,
-    PlanRequest, PlanePoint, PlannerDto, TerrainDto, ZoneDto, ZoneKind,
+    PlanRequest, PlanePoint, PlannerDto, TerrainDto, VehicleDto, VehicleKind, ZoneDto, ZoneKind,
 };
 use utoipa::openapi::extensions::Extensions;
 use utoipa::openapi::link::LinkBuilder;
@@ -140,7 +140,7 @@ impl Modify for Links {
 #[openapi(
     info(title = "uavplan", description = "3D path planning for agricultural UAVs over terrain: submit a mission, watch the optimizer converge, fetch a verified waypoint polyline with its cost and energy.", license(name = "MIT OR Apache-2.0")),
     paths(plans::submit, plans::get, plans::cancel, plans::replan, plans::delete, events::events, exports::qgc_plan, exports::waypoints, exports::geojson, exports::kml, exports::plot, terrains::upload, terrains::list, terrains::get, terrains::delete, terrains::plot, meta::viewer, meta::examples, meta::algorithms, meta::limits, meta::livez, meta::readyz, meta::metrics),
-    components(schemas(Origin, PlanRequest, TerrainDto, PeakDto, MissionDto, MissionPoint, GeoPoint, AirspaceDto, ZoneDto, ZoneKind, PlanePoint, LonLat, uavplan_planner::scenario::replan::ReplanRequest, uavplan_core::verify::ZoneViolation, PlannerDto, PipelineDto, CostDto, PenaltyMode, uavplan_core::cost::Collision, Vehicle, JobView, JobStatus, JobLinks, Progress, super::jobs::ProgressStage, PlanResult, StageReport, uavplan_planner::plan::StagePoint, CostTerms, Energy, Verification, Problem, FieldError, Limits, meta::AlgorithmInfo, meta::LimitsView, uavplan_planner::scenario::coverage::CoverageDto, uavplan_planner::scenario::coverage::PolygonDto, uavplan_planner::scenario::coverage::LonLat, uavplan_planner::scenario::coverage::GeoJsonPolygon, uavplan_core::coverage::Pattern, uavplan_planner::plan::coverage::Segment, uavplan_planner::plan::coverage::SegmentKind, uavplan_planner::plan::coverage::CoverageReport, uavplan_planner::plan::coverage::Sortie, uavplan_planner::plan::coverage::SortieReport)),
+    components(schemas(Origin, PlanRequest, TerrainDto, PeakDto, MissionDto, MissionPoint, GeoPoint, AirspaceDto, ZoneDto, ZoneKind, PlanePoint, LonLat, uavplan_planner::scenario::replan::ReplanRequest, uavplan_core::verify::ZoneViolation, PlannerDto, PipelineDto, CostDto, PenaltyMode, uavplan_core::cost::Collision, VehicleDto, VehicleKind, JobView, JobStatus, JobLinks, Progress, super::jobs::ProgressStage, PlanResult, StageReport, uavplan_planner::plan::StagePoint, CostTerms, Energy, Verification, Problem, FieldError, Limits, meta::AlgorithmInfo, meta::LimitsView, uavplan_planner::scenario::coverage::CoverageDto, uavplan_planner::scenario::coverage::PolygonDto, uavplan_planner::scenario::coverage::LonLat, uavplan_planner::scenario::coverage::GeoJsonPolygon, uavplan_core::coverage::Pattern, uavplan_planner::plan::coverage::Segment, uavplan_planner::plan::coverage::SegmentKind, uavplan_planner::plan::coverage::CoverageReport, uavplan_planner::plan::coverage::Sortie, uavplan_planner::plan::coverage::SortieReport)),
     modifiers(&Security, &Links),
     tags((name = "plans", description = "Planning jobs"), (name = "exports", description = "Ground-station missions, GeoJSON/KML and plots of a finished plan"), (name = "terrains", description = "Stored DEM files (GeoTIFF, Esri ASCII) to plan over"), (name = "meta", description = "Discovery and operations"))
 )]

@@ -246,7 +246,7 @@ pub async fn qgc_plan(
     let plan = export::mission::qgc_plan(
         &m,
         q.firmware.unwrap_or_default(),
-        job.spec.vehicle.speed_mps,
+        job.spec.vehicle.cruise_speed_mps(),
         fence,
     );
     let body =

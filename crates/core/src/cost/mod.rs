@@ -154,7 +154,7 @@ impl PathProblem {
         let g = mission.goal();
         let start_agl = s[2] - terrain.height(s[0], s[1]);
         let goal_agl = g[2] - terrain.height(g[0], g[1]);
-        let vertical_j = vehicle.estimate(0.0, 0.0, start_agl, goal_agl).vertical_j;
+        let vertical_j = vehicle.vertical_j(start_agl, goal_agl);
         let height_range = field.height_range();
         let scale = 1.0 + height_range[0].abs() + height_range[1].abs() + extent.z.abs();
         let segment_slope = (weights.collision == Collision::Segments)
@@ -371,7 +371,7 @@ impl PathProblem {
             price((e > 0.0) as u32, e)
         };
         let length = t.length;
-        let energy_j = self.vehicle.cruise_power_w() * length / self.vehicle.speed_mps
+        let energy_j = self.vehicle.cruise_power_w() * length / self.vehicle.cruise_speed_mps()
             + self.vertical_j
             + self.vehicle.weight_n() * t.climb;
         let energy = self.weights.energy_per_j * energy_j;

@@ -434,15 +434,9 @@ fn plan_leg(spec: &PlanSpec, obs: &mut dyn Observer, cancel: &AtomicBool) -> Pla
     let c = candidates.swap_remove(chosen);
     let terms = terms_of(&problem, &build, &c);
     after.push(stage_point(terms.total, &c, "chosen", obs));
-    let climb: f64 = c
-        .waypoints
-        .windows(2)
-        .map(|w| (w[1][2] - w[0][2]).max(0.0))
-        .sum();
     let (s, g) = (spec.mission.start(), spec.mission.goal());
-    let energy = spec.vehicle.estimate(
-        c.length,
-        climb,
+    let energy = spec.vehicle.path_energy(
+        &c.waypoints,
         s[2] - spec.terrain.height(s[0], s[1]),
         g[2] - spec.terrain.height(g[0], g[1]),
     );

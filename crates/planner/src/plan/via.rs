@@ -228,14 +228,9 @@ fn join(spec: &PlanSpec, pts: &[[f64; 3]], legs: &[PlanResult], t0: Instant) -> 
         ));
     }
     let length = polyline_length(&waypoints);
-    let climb: f64 = waypoints
-        .windows(2)
-        .map(|w| (w[1][2] - w[0][2]).max(0.0))
-        .sum();
     let (s, g) = (spec.mission.start(), spec.mission.goal());
-    let energy = spec.vehicle.estimate(
-        length,
-        climb,
+    let energy = spec.vehicle.path_energy(
+        &waypoints,
         s[2] - spec.terrain.height(s[0], s[1]),
         g[2] - spec.terrain.height(g[0], g[1]),
     );

@@ -3,8 +3,8 @@
 //! every rejection names its field with a JSON pointer and the limit it broke.
 //!
 //! One module per concern: [`terrain`] (terrain sources), [`mission`] (mission points and the safety
-//! envelope), [`planner`] (planner, vehicle and cost settings), [`limits`]; `checks` is the error
-//! accumulator they share.
+//! envelope), [`planner`] (planner and cost settings), [`vehicle`] (the vehicle and its kind),
+//! [`limits`]; `checks` is the error accumulator they share.
 
 pub mod airspace;
 mod checks;
@@ -17,6 +17,7 @@ pub mod replan;
 pub mod terrain;
 #[cfg(test)]
 mod tests;
+pub mod vehicle;
 
 pub use airspace::{AirspaceDto, PlanePoint, ZoneDto, ZoneKind};
 pub use limits::Limits;
@@ -26,6 +27,7 @@ pub use planner::{
     DEFAULT_ITERATIONS, DEFAULT_POPULATION, DEFAULT_SEED, DEFAULT_SPACING_M, PAPER_CONTROL_POINTS,
 };
 pub use terrain::{NoStoredTerrains, PeakDto, TerrainDto, TerrainLookup};
+pub use vehicle::{VehicleDto, VehicleKind};
 
 use checks::Errors;
 use serde::{Deserialize, Serialize};
@@ -58,9 +60,9 @@ pub struct PlanRequest {
     /// Algorithm, budget and pipeline (all optional).
     #[serde(default)]
     pub planner: Option<PlannerDto>,
-    /// Vehicle for the energy model (default: the paper's 120 kg aircraft).
+    /// Vehicle for the energy model (default: the paper's 120 kg fixed-wing aircraft).
     #[serde(default)]
-    pub vehicle: Option<Vehicle>,
+    pub vehicle: Option<VehicleDto>,
     /// Cost weighting.
     #[serde(default)]
     pub cost: Option<CostDto>,
@@ -142,8 +144,7 @@ impl PlanRequest {
             .clone()
             .unwrap_or_default()
             .parse(limits, &mut errs);
-        let vehicle = self.vehicle.unwrap_or_default();
-        planner::check_vehicle(&vehicle, &mut errs);
+        let vehicle = self.vehicle.clone().unwrap_or_default().parse(&mut errs);
         let pipeline = self.planner.as_ref().and_then(|p| p.pipeline);
         let weights = self
             .cost

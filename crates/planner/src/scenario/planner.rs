@@ -1,5 +1,4 @@
-//! Planner, vehicle and cost settings of a request (`planner`, `vehicle`, `cost`) and their
-//! validated forms.
+//! Planner and cost settings of a request (`planner`, `cost`) and their validated forms.
 
 use super::checks::Errors;
 use super::Limits;
@@ -7,7 +6,6 @@ use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 use std::time::Duration;
 use uavplan_core::cost::{Collision, CostWeights, PenaltyMode};
-use uavplan_core::energy::Vehicle;
 use uavplan_core::path::MAX_CONTROL_POINTS;
 use uavplan_optim::{Algorithm, AlgorithmSpec};
 use utoipa::ToSchema;
@@ -271,25 +269,6 @@ fn check_work(population: u64, iterations: u64, n: u64, limits: &Limits, errs: &
         && iterations <= limits.max_iterations
     {
         errs.limit("#/planner", format!("population × iterations × dimension = {population} × {iterations} × {} = {work} exceeds the limit max_work = {}", 3 * n, limits.max_work));
-    }
-}
-
-/// The vehicle's parameters, each finite and in range.
-pub(crate) fn check_vehicle(vehicle: &Vehicle, errs: &mut Errors) {
-    for (name, v, lo) in [
-        ("mass_kg", vehicle.mass_kg, 1e-3),
-        ("drag_coefficient", vehicle.drag_coefficient, 0.0),
-        ("frontal_area_m2", vehicle.frontal_area_m2, 0.0),
-        ("air_density_kg_m3", vehicle.air_density_kg_m3, 1e-3),
-        ("span_m", vehicle.span_m, 1e-3),
-        ("speed_mps", vehicle.speed_mps, 1e-3),
-        ("rotor_area_m2", vehicle.rotor_area_m2, 1e-6),
-        ("vertical_speed_mps", vehicle.vertical_speed_mps, 1e-3),
-    ] {
-        errs.finite_in(&format!("#/vehicle/{name}"), v, lo, 1e6, name);
-    }
-    if let Some(b) = vehicle.battery_wh {
-        errs.finite_in("#/vehicle/battery_wh", b, 1e-3, 1e7, "battery_wh");
     }
 }
 

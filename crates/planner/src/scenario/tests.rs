@@ -129,7 +129,7 @@ mod properties {
                 terrain: TerrainDto::Peaks { size, peaks: vec![PeakDto { center: peak.0, height: peak.1, spread: peak.2 }] },
                 mission: MissionDto { start: start.into(), goal: Some(goal.into()), end: None, coverage: None, min_clearance_m: clearance, max_agl_m: agl, origin: None, via: vec![] },
                 planner: Some(PlannerDto { population, iterations, control_points, max_duration_s: duration, waypoint_spacing_m: spacing, ..Default::default() }),
-                vehicle: Some(Vehicle { speed_mps: speed, ..Vehicle::default() }),
+                vehicle: Some(VehicleDto { speed_mps: Some(speed), ..VehicleDto::default() }),
                 cost: Some(CostDto { energy_weight: energy, penalty: None, collision: None }),
                 airspace: None,
             };

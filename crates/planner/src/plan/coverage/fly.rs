@@ -9,7 +9,6 @@ use std::sync::atomic::AtomicBool;
 use uavplan_core::coverage::follow::Lifted;
 use uavplan_core::coverage::LegKind;
 use uavplan_core::energy::Energy;
-use uavplan_core::geom::polyline_length;
 use uavplan_core::mission::Mission;
 use uavplan_core::terrain::Terrain;
 use uavplan_core::verify::verify_band;
@@ -213,12 +212,9 @@ impl Field<'_> {
 
     /// The energy of flying `pts` (taking off under its first point, landing under its last).
     pub fn energy(&self, pts: &[[f64; 3]]) -> Energy {
-        let climb: f64 = pts.windows(2).map(|w| (w[1][2] - w[0][2]).max(0.0)).sum();
         let t = &self.spec.terrain;
         let agl = |p: &[f64; 3]| p[2] - t.height(p[0], p[1]);
         let (a, b) = (pts[0], pts[pts.len() - 1]);
-        self.spec
-            .vehicle
-            .estimate(polyline_length(pts), climb, agl(&a), agl(&b))
+        self.spec.vehicle.path_energy(pts, agl(&a), agl(&b))
     }
 }

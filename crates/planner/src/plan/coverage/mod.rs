@@ -206,7 +206,7 @@ fn fly_mission(
     if field.blocks.is_empty() {
         return Err("the layout has no spray line to fly".into());
     }
-    let flown = sorties::split(&field, spec.vehicle.battery_wh, obs, cancel)?;
+    let flown = sorties::split(&field, spec.vehicle.battery_wh(), obs, cancel)?;
     Ok(assemble(spec, &lay, &runs, flown, t0))
 }
 
@@ -321,7 +321,7 @@ fn assemble(
     r.infeasible_reason = reason(spec, &flown);
     r.sorties = spec
         .vehicle
-        .battery_wh
+        .battery_wh()
         .map(|b| sortie_report(spec, &flown, b));
     let pts = flown.asm.points;
     r.verification = verify_band(&spec.terrain, &pts, 0.0, None, 1);
@@ -370,7 +370,7 @@ fn failed(spec: &PlanSpec, why: String) -> PlanResult {
             joints: 0.0,
             total: 0.0,
         },
-        energy: spec.vehicle.estimate(0.0, 0.0, 0.0, 0.0),
+        energy: spec.vehicle.path_energy(&[s], 0.0, 0.0),
         convergence: Vec::new(),
         stage_convergence: Vec::new(),
         algorithm: spec.planner.algorithm.algorithm.name().into(),

@@ -5,6 +5,7 @@ use super::SegmentKind;
 use crate::plan::{plan, PlanResult};
 use crate::scenario::{parse_request, Limits, PlanSpec};
 use std::sync::atomic::AtomicBool;
+use uavplan_core::energy::Vehicle;
 use uavplan_core::terrain::Terrain;
 
 fn ridge_with(edit: impl FnOnce(&mut serde_json::Value)) -> PlanSpec {
@@ -116,7 +117,10 @@ fn a_small_battery_splits_the_field_into_sorties_that_each_return_to_base_within
             .sum();
         let climb: f64 = w.windows(2).map(|p| (p[1][2] - p[0][2]).max(0.0)).sum();
         let agl = base[2] - t.height(base[0], base[1]);
-        let e = spec.vehicle.estimate(len, climb, agl, agl).total_wh;
+        let Vehicle::FixedWing(v) = spec.vehicle else {
+            panic!("the ridge flies the paper's aircraft")
+        };
+        let e = v.estimate(len, climb, agl, agl).total_wh;
         assert!(e <= 0.8 * battery + 1e-9, "sortie {k}: {e} Wh");
         assert!((e - q.energy_wh).abs() < 1e-6 * e.max(1.0));
     }
@@ -128,6 +132,39 @@ fn a_small_battery_splits_the_field_into_sorties_that_each_return_to_base_within
     assert!((sprayed - want).abs() < 1e-6 * want, "{sprayed} vs {want}");
     let total: f64 = s.list.iter().map(|q| q.energy_wh).sum();
     assert!((total - r.energy.total_wh).abs() < 1e-6 * total);
+}
+
+#[test]
+fn a_multirotor_splits_the_field_by_its_own_energy_model_at_take_off_mass() {
+    let spec = ridge_with(|v| v["vehicle"] = serde_json::json!({"kind": "multirotor"}));
+    let Vehicle::Multirotor(m) = spec.vehicle else {
+        panic!("kind multirotor parses into a multirotor")
+    };
+    let r = run(&spec);
+    assert!(r.feasible, "{:?}", r.infeasible_reason);
+    let s = r.sorties.as_ref().unwrap();
+    assert_eq!(s.battery_wh, 1560.0);
+    assert!(
+        s.count >= 2,
+        "the default battery does not cover 7.7 ha: {s:?}"
+    );
+    let base = spec.mission.start();
+    let agl = base[2] - spec.terrain.height(base[0], base[1]);
+    for (k, q) in s.list.iter().enumerate() {
+        let w = &r.waypoints[q.from..=q.to];
+        let e = m.path_energy(w, m.cruise_speed_mps, m.takeoff_mass_kg(), [agl, agl]);
+        assert!(
+            (e.total_wh - q.energy_wh).abs() < 1e-9 * e.total_wh,
+            "sortie {k}"
+        );
+        assert!(
+            q.energy_wh <= 0.8 * 1560.0 + 1e-9,
+            "sortie {k}: {} Wh",
+            q.energy_wh
+        );
+    }
+    let hover = m.hover_power_w(m.takeoff_mass_kg());
+    assert_eq!(r.energy.vertical_power_w, hover);
 }
 
 #[test]
@@ -176,7 +213,7 @@ fn cost_and_energy_describe_the_whole_round_trip() {
         r.cost
     );
     assert!(
-        r.energy.cruise_time_s * spec.vehicle.speed_mps
+        r.energy.cruise_time_s * spec.vehicle.cruise_speed_mps()
             > r.coverage.as_ref().unwrap().spray_length_m
     );
 }

@@ -1,4 +1,4 @@
-//! Energy model (paper §3.1.4, Eqs. 14–15) and the flight-energy estimate of a path.
+//! The paper's aircraft (§3.1.4, Eqs. 14–15): `vehicle.kind = "fixed_wing"`, the default.
 //!
 //! - Cruise power (Eq. 14): `P = ½·C_D·S·ρ·v³ + W²/(ρ·b²·v)`.
 //!   DEVIATION: the paper prints the mass `m` in the induced term; physically it is the weight
@@ -10,15 +10,11 @@
 //!   (take-off from the ground under the start, landing on the ground under the goal), plus the climb
 //!   work `m·g·Σ max(0, Δz)` over the flown polyline, reported as its own term.
 
-use serde::{Deserialize, Serialize};
+use super::{Energy, G};
 
-/// Gravitational acceleration used by the paper (N/kg).
-pub const G: f64 = 9.8;
-
-/// Vehicle parameters; [`Vehicle::default`] is the paper's aircraft.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
-#[serde(default, deny_unknown_fields)]
-pub struct Vehicle {
+/// The paper's fixed-wing vehicle; [`FixedWing::default`] is its aircraft.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FixedWing {
     /// Mass m (kg). Paper: 120.
     pub mass_kg: f64,
     /// Drag coefficient C_D. Paper: 0.546.
@@ -33,19 +29,14 @@ pub struct Vehicle {
     pub speed_mps: f64,
     /// Rotor disc area s of Eq. 15 (m²). Not given by the paper; default 1.2 (its S).
     pub rotor_area_m2: f64,
-    /// Vertical speed during take-off and landing (m/s).
+    /// Vertical speed during take-off and landing (m/s). Default 3.
     pub vertical_speed_mps: f64,
-    /// Usable battery capacity (Wh), optional. With it a coverage mission is split into sorties
-    /// that each use at most (1 − [`BATTERY_RESERVE`]) of it.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    /// Battery capacity (Wh), optional. With it a coverage mission is split into sorties that each
+    /// use at most (1 − [`super::BATTERY_RESERVE`]) of it.
     pub battery_wh: Option<f64>,
 }
 
-/// Fraction of `battery_wh` kept in reserve (never planned): 20 %, the usual landing reserve of
-/// multirotor operations (and a margin for the estimate's wind-free model).
-pub const BATTERY_RESERVE: f64 = 0.2;
-
-impl Default for Vehicle {
+impl Default for FixedWing {
     fn default() -> Self {
         Self {
             mass_kg: 120.0,
@@ -61,49 +52,7 @@ impl Default for Vehicle {
     }
 }
 
-/// The energy estimate of one path.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
-pub struct Energy {
-    /// Cruise power (W).
-    pub cruise_power_w: f64,
-    /// Vertical take-off/landing power (W).
-    pub vertical_power_w: f64,
-    /// Cruise energy (J).
-    pub cruise_j: f64,
-    /// Take-off + landing energy (J).
-    pub vertical_j: f64,
-    /// Climb work m·g·Σ max(0, Δz) (J).
-    pub climb_j: f64,
-    /// Sum of the three terms (J).
-    pub total_j: f64,
-    /// The total in watt-hours.
-    pub total_wh: f64,
-    /// Cruise time (s).
-    pub cruise_time_s: f64,
-    /// Take-off + landing time (s).
-    pub vertical_time_s: f64,
-    /// Total flight time (s).
-    pub flight_time_s: f64,
-}
-
-impl Energy {
-    /// The energy of flying `self` and then `other` (powers are the vehicle's, taken from `self`).
-    pub fn plus(&self, other: &Energy) -> Energy {
-        Energy {
-            cruise_j: self.cruise_j + other.cruise_j,
-            vertical_j: self.vertical_j + other.vertical_j,
-            climb_j: self.climb_j + other.climb_j,
-            total_j: self.total_j + other.total_j,
-            total_wh: self.total_wh + other.total_wh,
-            cruise_time_s: self.cruise_time_s + other.cruise_time_s,
-            vertical_time_s: self.vertical_time_s + other.vertical_time_s,
-            flight_time_s: self.flight_time_s + other.flight_time_s,
-            ..*self
-        }
-    }
-}
-
-impl Vehicle {
+impl FixedWing {
     /// Weight W = m·g (N).
     pub fn weight_n(&self) -> f64 {
         self.mass_kg * G
@@ -157,7 +106,7 @@ mod tests {
     #[test]
     fn the_paper_vehicle_needs_about_three_kilowatts_in_cruise() {
         // ½·0.546·1.2·1.39·17³ = 2237.19 W parasitic; (120·9.8)²/(1.39·8.7²·17) = 773.21 W induced.
-        let v = Vehicle::default();
+        let v = FixedWing::default();
         assert!(
             (v.cruise_power_w() - 3010.40).abs() < 0.05,
             "{}",
@@ -168,7 +117,7 @@ mod tests {
     #[test]
     fn the_paper_vehicle_needs_about_twenty_two_kilowatts_to_hover() {
         // (1176 N)^1.5 / sqrt(2·1.39·1.2) = 40328.9 / 1.82647 = 22080.4 W
-        let v = Vehicle::default();
+        let v = FixedWing::default();
         assert!(
             (v.vertical_power_w() - 22080.4).abs() < 0.5,
             "{}",
@@ -178,7 +127,7 @@ mod tests {
 
     #[test]
     fn estimate_adds_cruise_vertical_and_climb_terms() {
-        let v = Vehicle::default();
+        let v = FixedWing::default();
         let e = v.estimate(170.0, 10.0, 30.0, 0.0);
         assert!((e.cruise_time_s - 10.0).abs() < 1e-12);
         assert!((e.vertical_time_s - 10.0).abs() < 1e-12);
