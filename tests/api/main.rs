@@ -13,6 +13,7 @@ mod helpers;
 #[path = "../common/http_client.rs"]
 mod http_client;
 mod jobs;
+mod multirotor;
 mod planning;
 mod replica_terrains;
 mod replicas;

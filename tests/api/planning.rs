@@ -4,7 +4,7 @@ use crate::helpers::*;
 use serde_json::Value;
 
 /// Exact Eq. 1 from the scenario JSON, independent of the crate.
-fn ground(terrain: &Value, x: f64, y: f64) -> f64 {
+pub(crate) fn ground(terrain: &Value, x: f64, y: f64) -> f64 {
     terrain["peaks"]
         .as_array()
         .unwrap()
