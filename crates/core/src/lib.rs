@@ -3,10 +3,10 @@
 //! Owns geometry ([`geom`]), geographic frames ([`geo`]), terrain models and DEM reading
 //! ([`terrain`], [`dem`]: GeoTIFF, Esri ASCII grids and their CRSs), clamped B-spline paths
 //! ([`path`]), the paper's cost ([`cost`], [`cost_segments`]), the exact verification of a waypoint
-//! polyline ([`verify`]), the energy model ([`energy`]), airspace and coverage geometry
-//! ([`airspace`], [`coverage`]; [`crossings`], the segment grid that ring validation and the
-//! fence offset share), and the validated mission and via-point rules ([`mission`], [`via`],
-//! [`invalid`]).
+//! polyline ([`verify`]), the energy models of both vehicle kinds ([`energy`]), airspace and
+//! coverage geometry ([`airspace`], [`coverage`]; [`crossings`], the segment grid that ring
+//! validation and the fence offset share), and the validated mission and via-point rules
+//! ([`mission`], [`via`], [`invalid`]).
 //!
 //! May use: `uavplan-optim` (the [`cost`] is an `Objective`), nalgebra, serde, thiserror, utoipa's
 //! schema derives, and the file-format crates DEM reading needs (tiff, weezl, proj4rs, sha2).
