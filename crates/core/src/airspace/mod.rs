@@ -11,7 +11,9 @@
 //!   the band. No sampling.
 //! - [`Airspace::first_violation`]: the first violation along a polyline.
 //! - [`walls::walled_off`]: a proof that full-height zones separate start from goal.
+//! - [`reach`]: how far a zone or ring stays from the terrain's box (a zone wholly outside is refused).
 
+pub mod reach;
 pub mod segment;
 #[cfg(test)]
 mod tests;
