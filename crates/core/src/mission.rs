@@ -83,7 +83,9 @@ impl Mission {
                     ));
                 }
             }
-            if inside && terrain.nodata_along([p[0], p[1]], [p[0], p[1]]).is_some() {
+            // over nodata whatever the height: a point placed with `agl_m` there lands on the wall
+            let over = (0..2).all(|k| p[k].is_finite() && (0.0..=lim[k]).contains(&p[k]));
+            if over && terrain.nodata_along([p[0], p[1]], [p[0], p[1]]).is_some() {
                 errs.push(FieldError::new(
                     format!("#/mission/{name}"),
                     format!(

@@ -203,6 +203,12 @@ fn the_verifier_refuses_a_path_over_nodata_and_the_mission_a_start_over_it() {
     let errs = Mission::new(&t, [20.0, 30.0, 100.0], [50.0, 45.0, 100.0], 5.0, None).unwrap_err();
     assert_eq!(errs[0].pointer, "#/mission/start");
     assert!(errs[0].detail.contains("start (20, 30)"), "{:?}", errs[0]);
+    // above the box too (where `agl_m` over the nodata wall puts a point): nodata is still said
+    let top = t.extent().z;
+    let errs =
+        Mission::new(&t, [20.0, 30.0, top + 9.0], [50.0, 45.0, 100.0], 5.0, None).unwrap_err();
+    let said: Vec<&str> = errs.iter().map(|e| e.detail.as_str()).collect();
+    assert!(said.iter().any(|d| d.contains("nodata")), "{said:?}");
 }
 
 #[test]
