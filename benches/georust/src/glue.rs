@@ -176,11 +176,11 @@ pub fn geo_keep_out(region: &Polygon<f64>, zones: &[Zone], standoff: f64) -> Mul
 // == piece: geojson (scenario/airspace/geojson: the FeatureCollection into zones)
 
 /// The collection's zones through the `geojson` crate, its positions through the same
-/// `geo_to_local` and rings through the same `check_ring` as ours; a problem is reported with the
+/// `Place::geo_to_local` and rings through the same `check_ring` as ours; a problem is reported with the
 /// pointer serde_path_to_error finds and geojson's message.
 pub fn geo_geojson(g: &serde_json::Value, buffer: f64) -> Result<Vec<Zone>, Vec<(String, String)>> {
     use crate::scenario::checks::Errors;
-    use crate::scenario::mission::geo_to_local;
+    use crate::scenario::place::Place;
     use geojson::GeometryValue as G;
     const ROOT: &str = "#/airspace/geojson";
     let fc: geojson::FeatureCollection = serde_path_to_error::deserialize(g).map_err(|e| {
@@ -198,13 +198,14 @@ pub fn geo_geojson(g: &serde_json::Value, buffer: f64) -> Result<Vec<Zone>, Vec<
         vec![(format!("{ROOT}{ptr}"), e.into_inner().to_string())]
     })?;
     let terrain = crate::scenario::terrain();
+    let place = Place { terrain: &terrain };
     // geojson 1.0 accepts a position of any length, even 0 or 1 numbers: checked here
     let position = |ptr: &str, p: &geojson::Position, errs: &mut Errors| {
         if !(2..=3).contains(&p.len()) {
             errs.push(ptr, "a position is [lon, lat] (degrees, WGS 84)");
             return None;
         }
-        geo_to_local(ptr, p[0], p[1], &terrain, errs)
+        place.geo_to_local(ptr, ["0", "1"], (p[0], p[1]), errs)
     };
     let mut errs = Errors::default();
     let mut zones = Vec::new();

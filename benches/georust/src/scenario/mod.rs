@@ -1,8 +1,9 @@
 //! The request's zone checks and GeoJSON reader as the planner compiles them: crates/planner's
-//! `scenario/checks.rs` and `scenario/airspace/` (with its `geojson.rs`) are `#[path]` modules here,
-//! word for word, for their crate-private `check_ring`, `band` and `Errors`. Of the rest of the
-//! planner they import only `mission::{geo_to_local, projector}`, shimmed below with a plain
-//! projection so that no geo-referenced DEM is needed.
+//! `scenario/checks.rs`, `scenario/airspace/` (with its `geojson.rs`) and `scenario/misread/` are
+//! `#[path]` modules here, word for word, for their crate-private `check_ring`, `band` and
+//! `Errors`. Of the rest of the planner they import only `place::Place` (where points land), shimmed
+//! below with a plain projection so that no geo-referenced DEM is needed; the glue uses the same
+//! `Place`.
 
 #[path = "../../../../crates/planner/src/scenario/checks.rs"]
 pub mod checks;
@@ -10,33 +11,16 @@ pub mod checks;
 #[path = "../../../../crates/planner/src/scenario/airspace/mod.rs"]
 pub mod airspace;
 
+#[path = "../../../../crates/planner/src/scenario/misread/mod.rs"]
+pub mod misread;
+
 pub mod mission {
-    //! Shim of the planner's `scenario::mission` for the GeoJSON reader: the same checks and
-    //! messages, an equirectangular projection about (LON0, LAT0) in place of the DEM's CRS.
-    use super::checks::Errors;
-    use uavplan_core::terrain::TerrainModel;
+    //! The shim's projection: an equirectangular projection about (LON0, LAT0) in place of the
+    //! DEM's CRS.
 
     pub const LON0: f64 = 8.5;
     pub const LAT0: f64 = 47.0;
     const R: f64 = 6_371_000.0;
-
-    /// Every terrain counts as geo-referenced here.
-    pub fn projector(_: &TerrainModel) -> Option<()> {
-        Some(())
-    }
-
-    /// The planner's `geo_to_local` checks (same messages), with [`to_local`] as the projection.
-    pub(crate) fn geo_to_local(
-        ptr: &str,
-        lon: f64,
-        lat: f64,
-        _terrain: &TerrainModel,
-        errs: &mut Errors,
-    ) -> Option<[f64; 2]> {
-        let lon_ok = errs.finite_in(&format!("{ptr}/lon"), lon, -180.0, 180.0, "lon");
-        let lat_ok = errs.finite_in(&format!("{ptr}/lat"), lat, -89.0, 89.0, "lat");
-        (lon_ok && lat_ok).then(|| to_local(lon, lat))
-    }
 
     pub fn to_local(lon: f64, lat: f64) -> [f64; 2] {
         let k = std::f64::consts::PI / 180.0;
@@ -52,6 +36,57 @@ pub mod mission {
             LON0 + p[0] / (R * k * (LAT0 * k).cos()),
             LAT0 + p[1] / (R * k),
         ]
+    }
+}
+
+pub mod place {
+    //! Shim of the planner's `scenario::place`: every terrain is geo-referenced by the shim's
+    //! projection ([`super::mission::to_local`]); the checks and messages of `geo_to_local` are the
+    //! planner's.
+    use super::checks::Errors;
+    use super::mission::{to_local, to_lonlat};
+    use uavplan_core::terrain::{Terrain, TerrainModel};
+
+    pub type P2 = [f64; 2];
+
+    pub struct Place<'a> {
+        pub terrain: &'a TerrainModel,
+    }
+
+    impl Place<'_> {
+        pub fn is_geo(&self) -> bool {
+            true
+        }
+        pub fn local_of(&self, lon: f64, lat: f64) -> Option<P2> {
+            Some(to_local(lon, lat))
+        }
+        pub fn lonlat_of(&self, p: P2) -> Option<(f64, f64)> {
+            let q = to_lonlat(p);
+            Some((q[0], q[1]))
+        }
+        pub fn bbox(&self) -> [f64; 4] {
+            let e = self.terrain.extent();
+            [0.0, e.x, 0.0, e.y]
+        }
+        pub fn inside(&self, p: P2) -> bool {
+            let b = self.bbox();
+            (b[0]..=b[1]).contains(&p[0]) && (b[2]..=b[3]).contains(&p[1])
+        }
+        pub fn extent_text(&self) -> String {
+            let b = self.bbox();
+            format!("[0, {}] × [0, {}] m", b[1], b[3])
+        }
+        pub(crate) fn geo_to_local(
+            &self,
+            ptr: &str,
+            keys: [&str; 2],
+            (lon, lat): (f64, f64),
+            errs: &mut Errors,
+        ) -> Option<P2> {
+            let lon_ok = errs.finite_in(&format!("{ptr}/{}", keys[0]), lon, -180.0, 180.0, "lon");
+            let lat_ok = errs.finite_in(&format!("{ptr}/{}", keys[1]), lat, -89.0, 89.0, "lat");
+            (lon_ok && lat_ok).then(|| to_local(lon, lat))
+        }
     }
 }
 
@@ -80,7 +115,8 @@ pub fn parse_geojson(
         geojson: Some(g.clone()),
     };
     let mut errs = checks::Errors::default();
-    match dto.parse(&terrain(), &mut errs) {
+    let terrain = terrain();
+    match dto.parse(&place::Place { terrain: &terrain }, &mut errs) {
         Some(p) if errs.list.is_empty() => Ok(p.airspace),
         _ => Err(errs
             .list

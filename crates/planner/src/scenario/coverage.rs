@@ -2,12 +2,15 @@
 //! layout and band parameters. Every rejection names its field under `#/mission/coverage`.
 
 use super::checks::Errors;
+use super::misread::{outside_text, refuse_lonlat};
+use super::place::Place;
 use serde::{Deserialize, Serialize};
+use uavplan_core::airspace::reach::polygon_box_gap;
 use uavplan_core::coverage::follow::Band;
 use uavplan_core::coverage::{
     Params, Pattern, PolygonError, Region, Ring, DEFAULT_TURN_COST_M, P2,
 };
-use uavplan_core::terrain::{Terrain, TerrainModel};
+use uavplan_core::terrain::Terrain;
 use utoipa::ToSchema;
 
 /// Most vertices of the field and its exclusions together (ring validation is quadratic).
@@ -39,7 +42,7 @@ pub struct GeoJsonPolygon {
 }
 
 /// A polygon: `[[x, y], …]` in the local frame, `[{"lon", "lat"}, …]`, or a GeoJSON Polygon (the
-/// geographic forms need a geo-referenced terrain).
+/// geographic forms need a geo-referenced terrain or `mission.origin`).
 #[derive(Clone, Debug, PartialEq, Deserialize, Serialize, ToSchema)]
 #[serde(untagged)]
 pub enum PolygonDto {
@@ -95,55 +98,104 @@ pub struct CoverageSpec {
 
 const PTR: &str = "#/mission/coverage";
 
-/// The local rings of `p` (boundary first) with the pointer of each ring's vertex list.
+/// One ring as the client gave it: its pointer, name for messages, local vertices and, for a
+/// geographic ring, the lon/lat as sent.
+struct GivenRing {
+    ptr: String,
+    what: String,
+    local: Vec<P2>,
+    lonlat: Option<Vec<P2>>,
+}
+
+/// What the client gives instead of bare vertices that look like lon/lat.
+const LONLAT_FORM: &str = " vertices, or a GeoJSON Polygon";
+
+/// The rings of `p` (boundary first), or None with the problems recorded.
 fn rings(
     p: &PolygonDto,
-    ptr: &str,
-    terrain: &TerrainModel,
+    (ptr, what): (&str, &str),
+    place: &Place,
     errs: &mut Errors,
-) -> Option<Vec<(String, Vec<P2>)>> {
-    let local = |lon: f64, lat: f64, at: &str, errs: &mut Errors| -> Option<P2> {
-        match terrain {
-            TerrainModel::Raster(r) if r.projector().frame().crs.epsg().is_some() => {
-                let ok = errs.finite_in(at, lon, -180.0, 180.0, "lon")
-                    && errs.finite_in(at, lat, -89.0, 89.0, "lat");
-                ok.then(|| r.projector().wgs84_to_local(lat, lon)).flatten()
-            }
-            _ => {
-                errs.push(at, "a geographic polygon needs a geo-referenced terrain (terrain.kind = \"stored\" with a CRS); give [[x, y], …] instead");
-                None
-            }
-        }
+) -> Option<Vec<GivenRing>> {
+    let ring = |ptr: &str, what: &str, local, lonlat| GivenRing {
+        ptr: ptr.to_string(),
+        what: what.to_string(),
+        local,
+        lonlat,
     };
     match p {
-        PolygonDto::Local(v) => Some(vec![(ptr.to_string(), v.clone())]),
+        PolygonDto::Local(v) => (!refuse_lonlat(place, (ptr, what), v, LONLAT_FORM, errs))
+            .then(|| vec![ring(ptr, what, v.clone(), None)]),
         PolygonDto::Geo(v) => {
-            let pts: Option<Vec<P2>> = v
-                .iter()
-                .enumerate()
-                .map(|(i, q)| local(q.lon, q.lat, &format!("{ptr}/{i}"), errs))
-                .collect();
-            Some(vec![(ptr.to_string(), pts?)])
+            let ll: Vec<P2> = v.iter().map(|q| [q.lon, q.lat]).collect();
+            let local = geo_ring(ptr, ["lon", "lat"], &ll, place, errs)?;
+            Some(vec![ring(ptr, what, local, Some(ll))])
         }
         PolygonDto::GeoJson(g) => {
             if g.kind != "Polygon" || g.coordinates.is_empty() {
                 errs.push(format!("{ptr}/type"), format!("a GeoJSON geometry of type \"Polygon\" with at least one ring is needed, got \"{}\"", g.kind));
                 return None;
             }
-            g.coordinates
+            let rings: Vec<Option<GivenRing>> = g
+                .coordinates
                 .iter()
                 .enumerate()
-                .map(|(k, ring)| {
+                .map(|(k, ll)| {
                     let at = format!("{ptr}/coordinates/{k}");
-                    let pts: Option<Vec<P2>> = ring
-                        .iter()
-                        .enumerate()
-                        .map(|(i, q)| local(q[0], q[1], &format!("{at}/{i}"), errs))
-                        .collect();
-                    Some((at, pts?))
+                    let name = match k {
+                        0 => what.to_string(),
+                        _ => format!("hole {k} of {what}"),
+                    };
+                    let local = geo_ring(&at, ["0", "1"], ll, place, errs)?;
+                    Some(ring(&at, &name, local, Some(ll.clone())))
                 })
-                .collect()
+                .collect();
+            rings.into_iter().collect()
         }
+    }
+}
+
+/// The local vertices of the lon/lat ring `ll` at `ptr`, each a `{lon, lat}` object or a
+/// `[lon, lat]` position (`keys`); None with the problems recorded.
+fn geo_ring(
+    ptr: &str,
+    keys: [&str; 2],
+    ll: &[P2],
+    place: &Place,
+    errs: &mut Errors,
+) -> Option<Vec<P2>> {
+    // stops at the first bad vertex: without a geo-reference every vertex would say the same
+    ll.iter()
+        .enumerate()
+        .map(|(i, q)| place.geo_to_local(&format!("{ptr}/{i}"), keys, (q[0], q[1]), errs))
+        .collect()
+}
+
+/// Refuses a ring wholly outside the terrain (once, naming it), else each vertex outside it, in
+/// lon/lat for a geographic ring.
+fn check_on_terrain(r: &GivenRing, place: &Place, errs: &mut Errors) {
+    if r.local.is_empty() {
+        return;
+    }
+    if polygon_box_gap(&r.local, place.bbox()) > 0.0 {
+        errs.push(r.ptr.clone(), outside_text(place, &r.what, &r.local));
+        return;
+    }
+    for (i, p) in r.local.iter().enumerate() {
+        if p[0].is_finite() && p[1].is_finite() && place.inside(*p) {
+            continue;
+        }
+        let said = match &r.lonlat {
+            Some(ll) => format!(
+                "vertex (lon {}, lat {}) is outside the terrain, which spans {} (local {:.1}, {:.1} m)",
+                ll[i][0], ll[i][1], place.extent_text(), p[0], p[1]
+            ),
+            None => format!(
+                "vertex ({}, {}) is outside the terrain, which spans {}",
+                p[0], p[1], place.extent_text()
+            ),
+        };
+        errs.push(format!("{}/{i}", r.ptr), said);
     }
 }
 
@@ -158,9 +210,9 @@ fn polygon_error(e: PolygonError, outer: &str, holes: &[String], errs: &mut Erro
 
 impl CoverageDto {
     /// The validated task over `terrain`, or None with every problem recorded in `errs`.
-    pub(crate) fn parse(&self, terrain: &TerrainModel, errs: &mut Errors) -> Option<CoverageSpec> {
+    pub(crate) fn parse(&self, place: &Place, errs: &mut Errors) -> Option<CoverageSpec> {
         let before = errs.len();
-        let e = terrain.extent();
+        let e = place.terrain.extent();
         let w = self.swath_width_m;
         errs.finite_in(
             &format!("{PTR}/swath_width_m"),
@@ -191,12 +243,17 @@ impl CoverageDto {
         if let Some(a) = self.angle_deg {
             errs.finite_in(&format!("{PTR}/angle_deg"), a, -360.0, 360.0, "angle_deg");
         }
-        let outer = rings(&self.field, &format!("{PTR}/field"), terrain, errs)?;
-        let mut all = outer;
+        let mut all = rings(
+            &self.field,
+            (&format!("{PTR}/field"), "the field"),
+            place,
+            errs,
+        )?;
         for (k, x) in self.exclusions.iter().enumerate() {
-            all.extend(rings(x, &format!("{PTR}/exclusions/{k}"), terrain, errs)?);
+            let at = (&format!("{PTR}/exclusions/{k}"), &format!("exclusion {k}"));
+            all.extend(rings(x, (at.0, at.1), place, errs)?);
         }
-        let n: usize = all.iter().map(|r| r.1.len()).sum();
+        let n: usize = all.iter().map(|r| r.local.len()).sum();
         if n > MAX_FIELD_VERTICES {
             errs.limit(
                 format!("{PTR}/field"),
@@ -204,26 +261,13 @@ impl CoverageDto {
             );
             return None;
         }
-        for (ptr, ring) in &all {
-            for (i, p) in ring.iter().enumerate() {
-                if !(p[0].is_finite()
-                    && p[1].is_finite()
-                    && (0.0..=e.x).contains(&p[0])
-                    && (0.0..=e.y).contains(&p[1]))
-                {
-                    errs.push(
-                        format!("{ptr}/{i}"),
-                        format!(
-                            "vertex ({}, {}) is outside the terrain [0, {}] × [0, {}]",
-                            p[0], p[1], e.x, e.y
-                        ),
-                    );
-                }
-            }
+        for r in &all {
+            check_on_terrain(r, place, errs);
         }
         if errs.len() > before {
             return None;
         }
+        let mut all: Vec<(String, Vec<P2>)> = all.into_iter().map(|r| (r.ptr, r.local)).collect();
         let (outer_ptr, outer) = all.remove(0);
         let hole_ptrs: Vec<String> = all.iter().map(|r| r.0.clone()).collect();
         let region = match Region::new(outer, all.into_iter().map(|r| r.1).collect()) {

@@ -1,15 +1,19 @@
 //! Mission points and the safety envelope of a request (`mission`).
 
 use super::checks::Errors;
+use super::misread::refuse_lonlat;
+use super::place::Place;
 use serde::{Deserialize, Serialize};
 use uavplan_core::geo::Origin;
+use uavplan_core::invalid::FieldError;
 use uavplan_core::mission::Mission;
-use uavplan_core::terrain::{Terrain, TerrainModel};
 use utoipa::ToSchema;
 
 /// A mission point: local `[x, y, z]` (m), or WGS 84 longitude/latitude with a height — `alt_m` in
-/// the DEM's vertical datum (AMSL for usual DEMs) or `agl_m` above the DEM there. Geo points need a
-/// geo-referenced terrain (`terrain.kind = "stored"` with a CRS).
+/// the DEM's vertical datum (AMSL for usual DEMs; with `mission.origin`, above mean sea level) or
+/// `agl_m` above the ground there. Geo points need a geo-referenced terrain (`terrain.kind =
+/// "stored"` with a CRS) or `mission.origin`; over one, bare points that look like lon/lat are
+/// refused (docs/terrain.md, "Points that cannot be misread").
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, ToSchema)]
 #[serde(untagged)]
 pub enum MissionPoint {
@@ -80,61 +84,62 @@ impl From<[f64; 3]> for MissionPoint {
 }
 
 impl MissionPoint {
-    /// The local `[x, y, z]` of this point over `terrain`, or None with the problem recorded at `ptr`.
+    /// The local `[x, y, z]` of this point (called `what` in messages) on `place`, or None with
+    /// the problem recorded at `ptr`.
     pub(crate) fn local(
         &self,
         ptr: &str,
-        terrain: &TerrainModel,
+        what: &str,
+        place: &Place,
         errs: &mut Errors,
     ) -> Option<[f64; 3]> {
-        let g = match self {
-            MissionPoint::Local(p) => return Some(*p),
-            MissionPoint::Geo(g) => g,
-        };
-        let [x, y] = geo_to_local(ptr, g.lon, g.lat, terrain, errs)?;
-        let height = match (g.alt_m, g.agl_m) {
-            (Some(h), None) => errs
-                .finite_in(&format!("{ptr}/alt_m"), h, -1e4, 1e5, "alt_m")
-                .then_some(h),
-            (None, Some(h)) => errs
-                .finite_in(&format!("{ptr}/agl_m"), h, -1e4, 1e5, "agl_m")
-                .then(|| terrain.height(x, y) + h),
-            _ => {
-                errs.push(ptr, "give exactly one of alt_m (height in the DEM's vertical datum) and agl_m (height above the ground)");
-                None
-            }
-        };
-        Some([x, y, height?])
-    }
-}
-
-/// The DEM's projector when `terrain` is a geo-referenced stored terrain.
-pub(crate) fn projector(terrain: &TerrainModel) -> Option<&uavplan_core::dem::crs::Projector> {
-    match terrain {
-        TerrainModel::Raster(r) if r.projector().frame().crs.epsg().is_some() => {
-            Some(r.projector())
+        match self {
+            MissionPoint::Local(p) => Some(*p),
+            MissionPoint::Geo(g) => place.geo_point(ptr, what, g, errs),
         }
-        _ => None,
     }
-}
 
-/// WGS 84 `lon`, `lat` as local `[x, y]` over `terrain`, or None with the problem recorded at `ptr`.
-pub(crate) fn geo_to_local(
-    ptr: &str,
-    lon: f64,
-    lat: f64,
-    terrain: &TerrainModel,
-    errs: &mut Errors,
-) -> Option<[f64; 2]> {
-    let Some(projector) = projector(terrain) else {
-        errs.push(ptr, "a {lon, lat} point needs a geo-referenced terrain (terrain.kind = \"stored\" with a CRS); give local coordinates instead");
-        return None;
-    };
-    let lon_ok = errs.finite_in(&format!("{ptr}/lon"), lon, -180.0, 180.0, "lon");
-    let lat_ok = errs.finite_in(&format!("{ptr}/lat"), lat, -89.0, 89.0, "lat");
-    projector
-        .wgs84_to_local(lat, lon)
-        .filter(|_| lon_ok && lat_ok)
+    /// The point as messages give it: `(x, y, z)` for a local point, the lon/lat as sent with the
+    /// local metres after it for a geo point at `local`.
+    pub(crate) fn label(&self, local: [f64; 3]) -> String {
+        let [x, y, z] = local;
+        match self {
+            MissionPoint::Local(_) => format!("({x:.3}, {y:.3}, {z:.3})"),
+            MissionPoint::Geo(g) => {
+                format!(
+                    "(lon {}, lat {}; local {x:.3}, {y:.3}, {z:.3} m)",
+                    g.lon, g.lat
+                )
+            }
+        }
+    }
+
+    /// The local `[x, y]` of a bare point (for the lon/lat look-alike rule).
+    fn bare(&self) -> Option<[f64; 2]> {
+        match self {
+            MissionPoint::Local(p) => Some([p[0], p[1]]),
+            MissionPoint::Geo(_) => None,
+        }
+    }
+
+    /// A core mission error about `core` (`#/mission/start` or `#/mission/goal`, named `core_name`)
+    /// moved to this point's pointer `ptr` and name `what`; for a geo point its height error goes to
+    /// the height member the client gave. Errors about other fields are None.
+    fn moved(
+        &self,
+        e: &FieldError,
+        (core, core_name): (&str, &str),
+        (ptr, what): (&str, &str),
+    ) -> Option<FieldError> {
+        let tail = e.pointer.strip_prefix(core)?;
+        let tail = match (self, tail) {
+            (MissionPoint::Geo(g), "/2") if g.agl_m.is_some() => "/agl_m",
+            (MissionPoint::Geo(_), "/2") => "/alt_m",
+            (_, t) => t,
+        };
+        let detail = e.detail.replacen(core_name, what, 1);
+        Some(FieldError::new(format!("{ptr}{tail}"), detail))
+    }
 }
 
 /// Start, goal and the safety envelope.
@@ -142,7 +147,7 @@ pub(crate) fn geo_to_local(
 #[serde(deny_unknown_fields)]
 pub struct MissionDto {
     /// Start: `[x, y, z]` (m, local frame: x east, y north, z up), or `{"lon", "lat", "alt_m" | "agl_m"}`
-    /// over a geo-referenced terrain.
+    /// over a geo-referenced terrain or with `origin`.
     pub start: MissionPoint,
     /// Goal, in the same forms as `start`; required unless `coverage` is given.
     #[serde(default)]
@@ -166,57 +171,91 @@ pub struct MissionDto {
     #[serde(default)]
     pub max_agl_m: Option<f64>,
     /// Optional WGS84 anchor of the local frame (x east, y north from it; z = 0 at `alt_m` AMSL),
-    /// needed for the QGroundControl, Mission Planner and KML exports.
+    /// needed for the QGroundControl, Mission Planner and KML exports; it also lets points be given
+    /// as lon/lat (a geo-referenced stored terrain's own frame wins over it).
     #[serde(default)]
     pub origin: Option<Origin>,
 }
 
 impl MissionDto {
-    /// The validated mission over `terrain`, or `None` with the problems recorded in `errs`.
-    pub(crate) fn parse(&self, terrain: &TerrainModel, errs: &mut Errors) -> Option<Mission> {
-        let clearance = self.min_clearance_m.unwrap_or(0.0);
-        let start = self.start.local("#/mission/start", terrain, errs);
-        let coverage = self.coverage.is_some();
-        let (ptr, goal) = match (coverage, self.end, self.goal) {
-            (true, Some(end), _) => ("#/mission/end", Some(end)),
-            (true, None, g) => ("#/mission/goal", g.or(Some(self.start))),
-            (false, Some(_), _) => {
-                errs.push(
-                    "#/mission/end",
-                    "end is only for coverage missions (mission.coverage); use goal",
-                );
-                return None;
-            }
-            (false, None, g) => ("#/mission/goal", g),
-        };
-        let Some(goal) = goal else {
-            errs.push(
+    /// The point the mission ends at, with its pointer and name: `end`, else `goal`, else
+    /// (coverage) back at `start`; or the pointer and text of why there is none.
+    fn ending(
+        &self,
+    ) -> Result<(&'static str, &'static str, MissionPoint), (&'static str, &'static str)> {
+        match (self.coverage.is_some(), self.end, self.goal) {
+            (true, Some(end), _) => Ok(("#/mission/end", "end", end)),
+            (true, None, g) => Ok(("#/mission/goal", "goal", g.unwrap_or(self.start))),
+            (false, Some(_), _) => Err((
+                "#/mission/end",
+                "end is only for coverage missions (mission.coverage); use goal",
+            )),
+            (false, None, Some(g)) => Ok(("#/mission/goal", "goal", g)),
+            (false, None, None) => Err((
                 "#/mission/goal",
                 "goal is required unless mission.coverage is given",
-            );
-            return None;
-        };
-        let goal = goal.local(ptr, terrain, errs);
-        let built = if coverage {
-            Mission::round_trip(terrain, start?, goal?, clearance, self.max_agl_m)
-        } else {
-            Mission::new(terrain, start?, goal?, clearance, self.max_agl_m)
-        };
-        match built {
-            Ok(m) => Some(m),
-            Err(es) => {
-                errs.list.extend(es);
-                None
-            }
+            )),
         }
     }
 
-    /// The validated via points over `terrain` for `mission` (inside the box, clear of the terrain
+    /// Refuses the bare points of start, goal, end and the via list that look like lon/lat
+    /// ([`super::misread`]); true when any did.
+    pub(crate) fn misread(&self, place: &Place, errs: &mut Errors) -> bool {
+        let form = " with \"alt_m\" or \"agl_m\"";
+        let mut any = false;
+        let ends = [
+            ("start", Some(self.start)),
+            ("goal", self.goal),
+            ("end", self.end),
+        ];
+        for (name, p) in ends {
+            if let Some(q) = p.and_then(|p| p.bare()) {
+                let ptr = format!("#/mission/{name}");
+                any |= refuse_lonlat(place, (&ptr, name), &[q], form, errs);
+            }
+        }
+        let via: Option<Vec<[f64; 2]>> = self.via.iter().map(MissionPoint::bare).collect();
+        if let Some(v) = via {
+            any |= refuse_lonlat(place, ("#/mission/via", "via"), &v, form, errs);
+        }
+        any
+    }
+
+    /// The validated mission on `place`, or `None` with the problems recorded in `errs`.
+    pub(crate) fn parse(&self, place: &Place, errs: &mut Errors) -> Option<Mission> {
+        let clearance = self.min_clearance_m.unwrap_or(0.0);
+        let start = self.start.local("#/mission/start", "start", place, errs);
+        let (ptr, name, last) = self
+            .ending()
+            .map_err(|(ptr, why)| errs.push(ptr, why))
+            .ok()?;
+        let goal = last.local(ptr, name, place, errs);
+        let built = if self.coverage.is_some() {
+            Mission::round_trip(place.terrain, start?, goal?, clearance, self.max_agl_m)
+        } else {
+            Mission::new(place.terrain, start?, goal?, clearance, self.max_agl_m)
+        };
+        let es = built.as_ref().err().cloned().unwrap_or_default();
+        for e in es {
+            let moved = self
+                .start
+                .moved(
+                    &e,
+                    ("#/mission/start", "start"),
+                    ("#/mission/start", "start"),
+                )
+                .or_else(|| last.moved(&e, ("#/mission/goal", "goal"), (ptr, name)));
+            errs.list.push(moved.unwrap_or(e));
+        }
+        built.ok()
+    }
+
+    /// The validated via points on `place` for `mission` (inside the box, clear of the terrain
     /// by the clearance, under the ceiling, none equal to its predecessor); None with the problems
     /// recorded.
     pub(crate) fn parse_via(
         &self,
-        terrain: &TerrainModel,
+        place: &Place,
         mission: &Mission,
         errs: &mut Errors,
     ) -> Option<Vec<[f64; 3]>> {
@@ -224,27 +263,21 @@ impl MissionDto {
         let mut out = Vec::with_capacity(self.via.len());
         let mut prev = mission.start();
         for (i, v) in self.via.iter().enumerate() {
-            let ptr = format!("#/mission/via/{i}");
-            let Some(p) = v.local(&ptr, terrain, errs) else {
+            let (ptr, what) = (format!("#/mission/via/{i}"), format!("via point {i}"));
+            let Some(p) = v.local(&ptr, &what, place, errs) else {
                 continue;
             };
             // the same checks as a start point, reported under this via point's pointer
             let (c, a) = (mission.min_clearance_m(), mission.max_agl_m());
-            if let Err(es) = Mission::new(terrain, p, mission.goal(), c, a) {
-                for e in es
-                    .into_iter()
-                    .filter(|e| e.pointer.starts_with("#/mission/start"))
-                {
-                    let tail = &e.pointer["#/mission/start".len()..];
-                    let detail = e.detail.replacen("start", &format!("via point {i}"), 1);
-                    errs.push(format!("{ptr}{tail}"), detail);
-                }
+            if let Err(es) = Mission::new(place.terrain, p, mission.goal(), c, a) {
+                let at = (ptr.as_str(), what.as_str());
+                let moved = es
+                    .iter()
+                    .filter_map(|e| v.moved(e, ("#/mission/start", "start"), at));
+                errs.list.extend(moved);
             }
             if uavplan_core::geom::dist(&p, &prev) < 1e-6 {
-                errs.push(
-                    ptr.clone(),
-                    format!("via point {i} equals the point before it"),
-                );
+                errs.push(ptr.clone(), format!("{what} equals the point before it"));
             }
             prev = p;
             out.push(p);
@@ -256,6 +289,30 @@ impl MissionDto {
             );
         }
         (errs.len() == n).then_some(out)
+    }
+
+    /// Start, via points and goal of `mission` with their pointers and labels, for messages.
+    pub(crate) fn named_points(
+        &self,
+        m: &Mission,
+        via: &[[f64; 3]],
+    ) -> Vec<(String, String, [f64; 3])> {
+        let mut named = vec![(
+            "#/mission/start".to_string(),
+            self.start.label(m.start()),
+            m.start(),
+        )];
+        named.extend(
+            self.via
+                .iter()
+                .zip(via)
+                .enumerate()
+                .map(|(i, (v, p))| (format!("#/mission/via/{i}"), v.label(*p), *p)),
+        );
+        if let Ok((ptr, _, last)) = self.ending() {
+            named.push((ptr.to_string(), last.label(m.goal()), m.goal()));
+        }
+        named
     }
 
     /// Checks the origin's coordinates, when there is one.

@@ -11,7 +11,9 @@ mod checks;
 pub mod coverage;
 pub mod generate;
 pub mod limits;
+mod misread;
 pub mod mission;
+mod place;
 pub mod planner;
 pub mod replan;
 pub mod terrain;
@@ -151,29 +153,27 @@ impl PlanRequest {
             .unwrap_or_default()
             .parse(pipeline, &mut errs);
         self.mission.check_origin(&mut errs);
-        let mission = terrain
+        let place = terrain
             .as_ref()
-            .and_then(|t| self.mission.parse(t, &mut errs));
-        let zones = terrain.as_ref().and_then(|t| {
+            .map(|t| place::Place::new(t, self.mission.origin));
+        let place = place.as_ref();
+        let misread = place.is_some_and(|p| self.mission.misread(p, &mut errs));
+        let mission = place
+            .filter(|_| !misread)
+            .and_then(|p| self.mission.parse(p, &mut errs));
+        let zones = place.and_then(|p| {
             let dto = self.airspace.clone().unwrap_or_default();
-            dto.parse(t, &mut errs)
+            dto.parse(p, &mut errs)
         });
-        let via = match (&terrain, &mission) {
-            (Some(t), Some(m)) => self.mission.parse_via(t, m, &mut errs),
+        let via = match (place, &mission) {
+            (Some(p), Some(m)) => self.mission.parse_via(p, m, &mut errs),
             _ => None,
         };
         if let (Some(m), Some(z), Some(via)) = (&mission, &zones, &via) {
-            let mut named = vec![("#/mission/start".to_string(), m.start())];
-            named.extend(
-                via.iter()
-                    .enumerate()
-                    .map(|(i, p)| (format!("#/mission/via/{i}"), *p)),
-            );
-            named.push(("#/mission/goal".to_string(), m.goal()));
-            z.check_points(&named, &mut errs);
+            z.check_points(&self.mission.named_points(m, via), &mut errs);
         }
-        let coverage = match (&terrain, &self.mission.coverage) {
-            (Some(t), Some(c)) => c.parse(t, &mut errs),
+        let coverage = match (place, &self.mission.coverage) {
+            (Some(p), Some(c)) => c.parse(p, &mut errs),
             _ => None,
         };
         if self.mission.coverage.is_some() && !self.mission.via.is_empty() {

@@ -11,23 +11,16 @@
 
 use super::{band, check_ring, Parsed};
 use crate::scenario::checks::Errors;
-use crate::scenario::mission::{geo_to_local, projector};
+use crate::scenario::place::Place;
 use serde_json::Value;
 use uavplan_core::airspace::{Shape, P2};
-use uavplan_core::terrain::TerrainModel;
 
 const ROOT: &str = "#/airspace/geojson";
 
 /// Appends the collection's zones to `out`.
-pub(super) fn parse(
-    g: &Value,
-    terrain: &TerrainModel,
-    buffer: f64,
-    out: &mut Parsed,
-    errs: &mut Errors,
-) {
-    if projector(terrain).is_none() {
-        errs.push(ROOT, "GeoJSON zones are lon/lat and need a geo-referenced terrain (terrain.kind = \"stored\" with a CRS); give no_fly zones in local coordinates instead");
+pub(super) fn parse(g: &Value, place: &Place, buffer: f64, out: &mut Parsed, errs: &mut Errors) {
+    if !place.is_geo() {
+        errs.push(ROOT, "GeoJSON zones are lon/lat and need a geo-referenced terrain (terrain.kind = \"stored\" with a CRS, or mission.origin); give no_fly zones in local coordinates instead");
         return;
     }
     if g.get("type").and_then(Value::as_str) != Some("FeatureCollection") {
@@ -42,25 +35,11 @@ pub(super) fn parse(
         return;
     };
     for (i, f) in features.iter().enumerate() {
-        feature(
-            &format!("{ROOT}/features/{i}"),
-            f,
-            terrain,
-            buffer,
-            out,
-            errs,
-        );
+        feature(&format!("{ROOT}/features/{i}"), f, place, buffer, out, errs);
     }
 }
 
-fn feature(
-    ptr: &str,
-    f: &Value,
-    terrain: &TerrainModel,
-    buffer: f64,
-    out: &mut Parsed,
-    errs: &mut Errors,
-) {
+fn feature(ptr: &str, f: &Value, place: &Place, buffer: f64, out: &mut Parsed, errs: &mut Errors) {
     let props = f.get("properties").filter(|p| !p.is_null());
     let number = |key: &str, errs: &mut Errors| match props.and_then(|p| p.get(key)) {
         None | Some(Value::Null) => None,
@@ -91,13 +70,13 @@ fn feature(
     let coords = geom.and_then(|g| g.get("coordinates"));
     let cptr = format!("{gptr}/coordinates");
     let shapes: Vec<Option<Shape>> = match (kind, coords) {
-        (Some("Polygon"), Some(c)) => vec![ring(&cptr, c, terrain, errs)],
+        (Some("Polygon"), Some(c)) => vec![ring(&cptr, c, place, errs)],
         (Some("MultiPolygon"), Some(Value::Array(ps))) => ps
             .iter()
             .enumerate()
-            .map(|(k, c)| ring(&format!("{cptr}/{k}"), c, terrain, errs))
+            .map(|(k, c)| ring(&format!("{cptr}/{k}"), c, place, errs))
             .collect(),
-        (Some("Point"), Some(c)) => vec![circle(ptr, &cptr, c, radius, terrain, errs)],
+        (Some("Point"), Some(c)) => vec![circle(ptr, &cptr, c, radius, place, errs)],
         _ => {
             errs.push(
                 gptr,
@@ -112,10 +91,10 @@ fn feature(
 }
 
 /// One `[lon, lat]` (a third number, an altitude, is ignored).
-fn position(ptr: &str, v: &Value, terrain: &TerrainModel, errs: &mut Errors) -> Option<P2> {
+fn position(ptr: &str, v: &Value, place: &Place, errs: &mut Errors) -> Option<P2> {
     let a = v.as_array().filter(|a| (2..=3).contains(&a.len()));
     match a.map(|a| (a[0].as_f64(), a[1].as_f64())) {
-        Some((Some(lon), Some(lat))) => geo_to_local(ptr, lon, lat, terrain, errs),
+        Some((Some(lon), Some(lat))) => place.geo_to_local(ptr, ["0", "1"], (lon, lat), errs),
         _ => {
             errs.push(ptr, "a position is [lon, lat] (degrees, WGS 84)");
             None
@@ -124,7 +103,7 @@ fn position(ptr: &str, v: &Value, terrain: &TerrainModel, errs: &mut Errors) -> 
 }
 
 /// The outer ring of a Polygon's coordinates.
-fn ring(ptr: &str, c: &Value, terrain: &TerrainModel, errs: &mut Errors) -> Option<Shape> {
+fn ring(ptr: &str, c: &Value, place: &Place, errs: &mut Errors) -> Option<Shape> {
     let Some(outer) = c.get(0).and_then(Value::as_array) else {
         errs.push(
             ptr,
@@ -136,7 +115,7 @@ fn ring(ptr: &str, c: &Value, terrain: &TerrainModel, errs: &mut Errors) -> Opti
     let pts: Vec<Option<P2>> = outer
         .iter()
         .enumerate()
-        .map(|(i, v)| position(&format!("{rptr}/{i}"), v, terrain, errs))
+        .map(|(i, v)| position(&format!("{rptr}/{i}"), v, place, errs))
         .collect();
     let mut vertices: Vec<P2> = pts.into_iter().collect::<Option<_>>()?;
     if vertices.len() > 1 && vertices.first() == vertices.last() {
@@ -150,10 +129,10 @@ fn circle(
     cptr: &str,
     c: &Value,
     radius: Option<f64>,
-    terrain: &TerrainModel,
+    place: &Place,
     errs: &mut Errors,
 ) -> Option<Shape> {
-    let center = position(cptr, c, terrain, errs);
+    let center = position(cptr, c, place, errs);
     let radius = match radius {
         Some(r) if r.is_finite() && r > 0.0 => Some(r),
         Some(r) if r.is_nan() => None, // already reported as not a number

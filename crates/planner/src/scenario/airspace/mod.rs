@@ -7,11 +7,11 @@ mod geojson;
 mod tests;
 
 use super::checks::Errors;
-use super::mission::geo_to_local;
+use super::misread::{refuse_lonlat, zones_outside};
+use super::place::Place;
 use serde::{Deserialize, Serialize};
 use uavplan_core::airspace::{Airspace, Shape, Zone, P2};
 use uavplan_core::crossings::Candidates;
-use uavplan_core::terrain::TerrainModel;
 use utoipa::ToSchema;
 
 /// Most zones in one request (no_fly and GeoJSON features together).
@@ -35,7 +35,8 @@ pub struct AirspaceDto {
     /// Horizontal widening of every zone (m, ≥ 0; default 0).
     #[serde(default)]
     pub buffer_m: Option<f64>,
-    /// More zones as a GeoJSON FeatureCollection (WGS 84 lon/lat; needs a geo-referenced terrain):
+    /// More zones as a GeoJSON FeatureCollection (WGS 84 lon/lat; needs a geo-referenced terrain
+    /// or `mission.origin`):
     /// `Polygon` / `MultiPolygon` features (outer rings; holes are filled, which is conservative) and
     /// `Point` features with a `radius_m` property; optional properties `floor_m`, `ceiling_m`, `name`.
     #[serde(default)]
@@ -82,7 +83,8 @@ pub struct ZoneDto {
     pub ceiling_m: Option<f64>,
 }
 
-/// A horizontal point: local `[x, y]` (m) or WGS 84 `{"lon", "lat"}` over a geo-referenced terrain.
+/// A horizontal point: local `[x, y]` (m) or WGS 84 `{"lon", "lat"}` over a geo-referenced terrain
+/// or with `mission.origin`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, ToSchema)]
 #[serde(untagged)]
 pub enum PlanePoint {
@@ -126,7 +128,7 @@ impl<'de> Deserialize<'de> for PlanePoint {
 }
 
 impl PlanePoint {
-    fn local(&self, ptr: &str, terrain: &TerrainModel, errs: &mut Errors) -> Option<P2> {
+    fn local(&self, ptr: &str, place: &Place, errs: &mut Errors) -> Option<P2> {
         match *self {
             PlanePoint::Local(p) => {
                 let ok = (0..2).all(|k| {
@@ -134,7 +136,7 @@ impl PlanePoint {
                 });
                 ok.then_some(p)
             }
-            PlanePoint::Geo(g) => geo_to_local(ptr, g.lon, g.lat, terrain, errs),
+            PlanePoint::Geo(g) => place.geo_to_local(ptr, ["lon", "lat"], (g.lon, g.lat), errs),
         }
     }
 }
@@ -151,8 +153,8 @@ impl AirspaceDto {
         self.no_fly.is_empty() && self.geojson.is_none()
     }
 
-    /// The validated zones over `terrain`, or None with the problems in `errs`.
-    pub(crate) fn parse(&self, terrain: &TerrainModel, errs: &mut Errors) -> Option<Parsed> {
+    /// The validated zones on `place`, or None with the problems in `errs`.
+    pub(crate) fn parse(&self, place: &Place, errs: &mut Errors) -> Option<Parsed> {
         let before = errs.len();
         let buffer = self.buffer_m.unwrap_or(0.0);
         errs.finite_in("#/airspace/buffer_m", buffer, 0.0, FAR_M, "buffer_m");
@@ -163,8 +165,8 @@ impl AirspaceDto {
         for (i, z) in self.no_fly.iter().enumerate() {
             let ptr = format!("#/airspace/no_fly/{i}");
             let shape = match z.kind {
-                ZoneKind::Cylinder => cylinder(&ptr, z, terrain, errs),
-                ZoneKind::Polygon => polygon(&ptr, z, terrain, errs),
+                ZoneKind::Cylinder => cylinder((&ptr, i), z, place, errs),
+                ZoneKind::Polygon => polygon((&ptr, i), z, place, errs),
             };
             let band = band(&ptr, z.floor_m, z.ceiling_m, errs);
             if let (Some(shape), Some((floor, ceiling))) = (shape, band) {
@@ -172,8 +174,9 @@ impl AirspaceDto {
             }
         }
         if let Some(g) = &self.geojson {
-            geojson::parse(g, terrain, buffer, &mut out, errs);
+            geojson::parse(g, place, buffer, &mut out, errs);
         }
+        zones_outside(place, &out, errs);
         if out.airspace.zones.len() > MAX_ZONES {
             errs.limit(
                 "#/airspace/no_fly",
@@ -224,17 +227,19 @@ impl Parsed {
         });
     }
 
-    /// Records an error for each of the named mission points that lies inside a zone.
-    pub(crate) fn check_points(&self, points: &[(String, [f64; 3])], errs: &mut Errors) {
-        for (ptr, p) in points {
+    /// Records an error for each of the named mission points (pointer, label for messages, local
+    /// point) that lies inside a zone.
+    pub(crate) fn check_points(&self, points: &[(String, String, [f64; 3])], errs: &mut Errors) {
+        for (ptr, label, p) in points {
             if let Some(k) = self.airspace.zone_containing(*p) {
                 let z = &self.airspace.zones[k];
-                let what = ptr.rsplit('/').next().unwrap_or("point");
+                let what = ptr.trim_start_matches("#/mission/").replace('/', " ");
                 errs.push(
                     ptr.clone(),
                     format!(
-                        "{what} ({:.3}, {:.3}, {:.3}) is inside {} ({}): plan from and to points outside every zone",
-                        p[0], p[1], p[2], z.label(k), self.pointers[k]
+                        "{what} {label} is inside {} ({}): plan from and to points outside every zone",
+                        z.label(k),
+                        self.pointers[k]
                     ),
                 );
             }
@@ -242,9 +247,32 @@ impl Parsed {
     }
 }
 
-fn cylinder(ptr: &str, z: &ZoneDto, terrain: &TerrainModel, errs: &mut Errors) -> Option<Shape> {
+/// What the client gives instead of bare points that look like lon/lat.
+const LONLAT_FORM: &str = " points, or airspace.geojson";
+
+/// `no-fly zone 2 "barn"`, as [`Zone::label`] says it.
+fn label(i: usize, z: &ZoneDto) -> String {
+    match &z.name {
+        Some(n) => format!("no-fly zone {i} \"{n}\""),
+        None => format!("no-fly zone {i}"),
+    }
+}
+
+fn cylinder(
+    (ptr, i): (&str, usize),
+    z: &ZoneDto,
+    place: &Place,
+    errs: &mut Errors,
+) -> Option<Shape> {
+    let cptr = format!("{ptr}/center");
+    let what = label(i, z);
     let center = match &z.center {
-        Some(c) => c.local(&format!("{ptr}/center"), terrain, errs),
+        Some(PlanePoint::Local(c))
+            if refuse_lonlat(place, (&cptr, &what), &[*c], LONLAT_FORM, errs) =>
+        {
+            None
+        }
+        Some(c) => c.local(&cptr, place, errs),
         None => required(errs, ptr, "center", "cylinder"),
     };
     let radius = match z.radius_m {
@@ -270,7 +298,12 @@ fn cylinder(ptr: &str, z: &ZoneDto, terrain: &TerrainModel, errs: &mut Errors) -
     })
 }
 
-fn polygon(ptr: &str, z: &ZoneDto, terrain: &TerrainModel, errs: &mut Errors) -> Option<Shape> {
+fn polygon(
+    (ptr, i): (&str, usize),
+    z: &ZoneDto,
+    place: &Place,
+    errs: &mut Errors,
+) -> Option<Shape> {
     if z.center.is_some() || z.radius_m.is_some() {
         errs.push(
             ptr.to_string(),
@@ -281,10 +314,22 @@ fn polygon(ptr: &str, z: &ZoneDto, terrain: &TerrainModel, errs: &mut Errors) ->
         return required(errs, ptr, "vertices", "polygon");
     };
     let vptr = format!("{ptr}/vertices");
+    let bare: Option<Vec<P2>> = vs
+        .iter()
+        .map(|v| match v {
+            PlanePoint::Local(p) => Some(*p),
+            PlanePoint::Geo(_) => None,
+        })
+        .collect();
+    if let Some(b) = bare {
+        if refuse_lonlat(place, (&vptr, &label(i, z)), &b, LONLAT_FORM, errs) {
+            return None;
+        }
+    }
     let pts: Option<Vec<P2>> = vs
         .iter()
         .enumerate()
-        .map(|(i, v)| v.local(&format!("{vptr}/{i}"), terrain, errs))
+        .map(|(i, v)| v.local(&format!("{vptr}/{i}"), place, errs))
         .collect::<Vec<_>>()
         .into_iter()
         .collect();
