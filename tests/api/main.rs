@@ -12,6 +12,7 @@ mod exports_scene;
 mod helpers;
 #[path = "../common/http_client.rs"]
 mod http_client;
+mod inputs;
 mod jobs;
 mod planning;
 mod replica_terrains;
