@@ -111,12 +111,27 @@ pub struct Sortie {
     /// Where it lands, `[x, y, z]` (the mission's end: `end`, else `start`).
     #[schema(value_type = Vec<f64>)]
     pub returns_to: [f64; 3],
+    /// `returns_to` on WGS 84, with the altitude the mission files give it (AMSL: `origin.alt_m + z`,
+    /// or a geo-referenced terrain's vertical datum); absent without a geo-reference.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub returns_to_wgs84: Option<GeoPosition>,
     /// Energy it uses by the energy model (Wh).
     pub energy_wh: f64,
     /// Its flight time (s).
     pub flight_time_s: f64,
     /// Horizontal length of its spray legs (m).
     pub spray_length_m: f64,
+}
+
+/// A position on WGS 84.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct GeoPosition {
+    /// Latitude (°).
+    pub lat: f64,
+    /// Longitude (°).
+    pub lon: f64,
+    /// Altitude (m above mean sea level, as in the mission files).
+    pub alt_m: f64,
 }
 
 /// The sorties of a coverage mission flown with `vehicle.battery_wh`.
@@ -236,13 +251,19 @@ fn report(lay: &Layout, runs: &[Lifted]) -> CoverageReport {
 /// The sortie report of a mission flown with a battery.
 fn sortie_report(spec: &PlanSpec, flown: &Flown, battery_wh: f64) -> SortieReport {
     let pts = &flown.asm.points;
+    let base = spec.mission.goal();
+    let base_wgs84 = spec.georef().map(|g| {
+        let (lat, lon, alt_m) = g.to_wgs84(base);
+        GeoPosition { lat, lon, alt_m }
+    });
     let list: Vec<Sortie> = flown
         .sorties
         .iter()
         .map(|&(from, to, e)| Sortie {
             from,
             to,
-            returns_to: spec.mission.goal(),
+            returns_to: base,
+            returns_to_wgs84: base_wgs84,
             energy_wh: e.total_wh,
             flight_time_s: e.flight_time_s,
             spray_length_m: flown

@@ -180,3 +180,34 @@ fn cost_and_energy_describe_the_whole_round_trip() {
             > r.coverage.as_ref().unwrap().spray_length_m
     );
 }
+
+#[test]
+fn each_sortie_names_its_base_on_wgs84_with_an_origin_and_no_position_without() {
+    let origin = uavplan_core::geo::Origin {
+        lat: 47.0,
+        lon: 8.5,
+        alt_m: 400.0,
+    };
+    let with = ridge_with(|v| v["mission"]["origin"] = serde_json::json!(origin));
+    for (spec, geo) in [(with, true), (ridge_with(|_| {}), false)] {
+        let base = spec.mission.goal();
+        let flown = super::sorties::Flown {
+            asm: super::fly::Assembly {
+                points: vec![base, [base[0] + 10.0, base[1], base[2]], base],
+                segments: Vec::new(),
+                infeasible: false,
+            },
+            sorties: vec![(0, 2, spec.vehicle.estimate(20.0, 0.0, 0.0, 0.0))],
+            transits: Vec::new(),
+        };
+        let q = &super::sortie_report(&spec, &flown, 600.0).list[0];
+        let Some(g) = q.returns_to_wgs84 else {
+            assert!(!geo, "a geo-referenced mission names its base on WGS 84");
+            continue;
+        };
+        assert!(geo, "no position without a geo-reference: {g:?}");
+        let (lat, lon, alt_m) = origin.to_wgs84(base);
+        assert_eq!((g.lat, g.lon, g.alt_m), (lat, lon, alt_m));
+        assert!((g.alt_m - (400.0 + base[2])).abs() < 1e-9, "AMSL: {g:?}");
+    }
+}
