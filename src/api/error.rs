@@ -57,6 +57,9 @@ pub enum ApiError {
     NotFound(String),
     /// 409: the job is in a state that does not allow this.
     Conflict(String),
+    /// 409: a mission export of a plan that is not verified (`feasible: false`, or its simplified
+    /// file does not verify); the detail says why and names `?allow_infeasible=true`.
+    InfeasiblePlan(String),
     /// 405: a known route asked with a method it does not have; the `Allow` header lists those it has.
     MethodNotAllowed(String),
     /// 429: the client's submit rate is exceeded.
@@ -127,6 +130,11 @@ impl ApiError {
             ),
             Self::NotFound(_) => (StatusCode::NOT_FOUND, "not_found", "Not found"),
             Self::Conflict(_) => (StatusCode::CONFLICT, "conflict", "Conflict"),
+            Self::InfeasiblePlan(_) => (
+                StatusCode::CONFLICT,
+                "infeasible_plan",
+                "The plan is not verified safe to fly",
+            ),
             Self::MethodNotAllowed(_) => (
                 StatusCode::METHOD_NOT_ALLOWED,
                 "method_not_allowed",
@@ -182,6 +190,7 @@ impl ApiError {
             | Self::NotFound(d)
             | Self::Unauthorized(d)
             | Self::Conflict(d)
+            | Self::InfeasiblePlan(d)
             | Self::MethodNotAllowed(d) => (d.clone(), vec![]),
             Self::Unavailable { detail, .. } | Self::RateLimited { detail, .. } => {
                 (detail.clone(), vec![])

@@ -282,15 +282,22 @@ pub fn app(state: AppState) -> Router {
         )
         .route(
             "/v1/plans/{id}/mission.plan",
-            get(routes::exports::qgc_plan),
+            get(routes::exports::missions::qgc_plan),
         )
         .route(
             "/v1/plans/{id}/mission.waypoints",
-            get(routes::exports::waypoints),
+            get(routes::exports::missions::waypoints),
         )
-        .route("/v1/plans/{id}/path.geojson", get(routes::exports::geojson))
-        .route("/v1/plans/{id}/path.kml", get(routes::exports::kml))
-        .route("/v1/plans/{id}/plot.svg", get(routes::exports::plot))
+        .route(
+            "/v1/plans/{id}/sorties.zip",
+            get(routes::exports::missions::sorties_zip),
+        )
+        .route(
+            "/v1/plans/{id}/path.geojson",
+            get(routes::exports::views::geojson),
+        )
+        .route("/v1/plans/{id}/path.kml", get(routes::exports::views::kml))
+        .route("/v1/plans/{id}/plot.svg", get(routes::exports::views::plot))
         .route("/v1/terrains", get(routes::terrains::list))
         .route(
             "/v1/terrains/{id}",

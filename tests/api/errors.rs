@@ -356,7 +356,17 @@ async fn every_query_parameter_out_of_range_or_unparseable_is_400_bad_parameter_
         (false, format!("{geo}?max_waypoints=1"), "max_waypoints"),
         (false, format!("{geo}?max_waypoints=-3"), "max_waypoints"),
         (false, format!("{geo}?max_waypoints=many"), "max_waypoints"),
-        (false, format!("{geo}?tolerance_m=0"), "tolerance_m"),
+        (false, format!("{geo}?tolerance_m=-0.001"), "tolerance_m"),
+        (
+            false,
+            format!("/v1/plans/{id}/mission.plan?sortie=first"),
+            "sortie",
+        ),
+        (
+            false,
+            format!("/v1/plans/{id}/sorties.zip?allow_infeasible=yes"),
+            "allow_infeasible",
+        ),
         (false, format!("{geo}?tolerance_m=-1"), "tolerance_m"),
         (false, format!("{geo}?tolerance_m=20000"), "tolerance_m"),
         (false, format!("{geo}?tolerance_m=inf"), "tolerance_m"),

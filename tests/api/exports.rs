@@ -1,7 +1,8 @@
 //! Exports of a finished plan, parsed back and checked against their formats' rules.
 
 use crate::helpers::*;
-use serde_json::Value;
+use serde_json::{json, Value};
+use uavplan_core::geo::Origin;
 
 #[tokio::test]
 async fn a_geo_referenced_plan_exports_to_qgc_plan_wpl_geojson_and_kml_with_absolute_altitudes() {
@@ -12,7 +13,8 @@ async fn a_geo_referenced_plan_exports_to_qgc_plan_wpl_geojson_and_kml_with_abso
     let alt0 = origin["alt_m"].as_f64().unwrap();
     let wps = result["waypoints"].as_array().unwrap().clone();
 
-    let r = app.export(&id, "mission.plan").await;
+    // tolerance_m=0: every waypoint (the default simplifies, see below)
+    let r = app.export(&id, "mission.plan?tolerance_m=0").await;
     assert_eq!(r.status().as_u16(), 200);
     assert_eq!(r.headers()["x-uavplan-feasible"], "true");
     let plan: Value = r.json().await.unwrap();
@@ -58,7 +60,9 @@ async fn a_geo_referenced_plan_exports_to_qgc_plan_wpl_geojson_and_kml_with_abso
             && (home[1].as_f64().unwrap() - 8.5).abs() < 0.01
     );
 
-    let text = app.export_text(&id, "mission.waypoints").await;
+    let text = app
+        .export_text(&id, "mission.waypoints?tolerance_m=0")
+        .await;
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines[0], "QGC WPL 110");
     assert_eq!(
@@ -223,5 +227,158 @@ async fn plots_render_as_svg_for_every_view_and_the_viewer_page_is_served() {
     );
     let (_, ex) = app.get_json("/v1/examples").await;
     assert!(ex["farm-grid"]["mission"]["origin"].is_object() && ex["paper-s1"].is_object());
+    app.shutdown().await.unwrap();
+}
+
+/// The local positions of a `.plan`'s NAV_WAYPOINT items, through `o`'s tangent plane.
+fn plan_waypoints(plan: &Value, o: &Origin) -> Vec<[f64; 3]> {
+    (plan["mission"]["items"].as_array().unwrap().iter())
+        .filter(|it| it["command"] == 16)
+        .map(|it| {
+            let [la, lo, al] = [4, 5, 6].map(|k| it["params"][k].as_f64().unwrap());
+            o.to_local(la, lo, al)
+        })
+        .collect()
+}
+
+/// Distance from `p` to the polyline `line` (exact per segment, in 3D).
+fn to_polyline(p: &[f64; 3], line: &[[f64; 3]]) -> f64 {
+    (line.windows(2))
+        .map(|w| {
+            let d = [0, 1, 2].map(|k| w[1][k] - w[0][k]);
+            let l2: f64 = d.iter().map(|x| x * x).sum();
+            let t = if l2 == 0.0 {
+                0.0
+            } else {
+                ((0..3).map(|k| (p[k] - w[0][k]) * d[k]).sum::<f64>() / l2).clamp(0.0, 1.0)
+            };
+            uavplan_core::geom::dist(p, &[0, 1, 2].map(|k| w[0][k] + t * d[k]))
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[tokio::test]
+async fn mission_files_are_simplified_to_half_a_metre_by_default_and_tolerance_zero_keeps_every_waypoint(
+) {
+    let app = spawn().await;
+    let body = scenario("farm-grid");
+    let o: Origin = serde_json::from_value(body["mission"]["origin"].clone()).unwrap();
+    let (id, res) = app.plan_feasible(&body).await;
+    let wps: Vec<[f64; 3]> = (res["waypoints"].as_array().unwrap().iter())
+        .map(|w| [0, 1, 2].map(|k| w[k].as_f64().unwrap()))
+        .collect();
+    let r = app.export(&id, "mission.plan").await;
+    let h = |k: &str| r.headers()[k].to_str().unwrap().to_string();
+    assert_eq!(h("x-uavplan-feasible"), "true");
+    // 0.5 m, halved until the file verifies
+    let t: f64 = h("x-uavplan-tolerance-m").parse().unwrap();
+    assert!(
+        t > 0.0 && t <= 0.5 && (0.5 / t).log2().fract() == 0.0,
+        "{t}"
+    );
+    let n: usize = h("x-uavplan-waypoints").parse().unwrap();
+    let lean = r.bytes().await.unwrap();
+    let plan: Value = serde_json::from_slice(&lean).unwrap();
+    let kept = plan_waypoints(&plan, &o);
+    assert_eq!(kept.len(), n);
+    assert!(2 * n < wps.len(), "{n} of {} waypoints", wps.len());
+    assert!(
+        crate::sorties::is_subsequence(&kept, &wps, 1e-6),
+        "the planned waypoints, some left out"
+    );
+    let worst = (wps.iter())
+        .map(|p| to_polyline(p, &kept))
+        .fold(0.0, f64::max);
+    assert!(
+        worst <= t + 1e-6,
+        "a left-out waypoint {worst} m off the file's path"
+    );
+    let same = app
+        .export(&id, "mission.plan?tolerance_m=0.5")
+        .await
+        .bytes()
+        .await
+        .unwrap();
+    assert_eq!(same, lean, "the default is tolerance_m=0.5");
+
+    let r = app.export(&id, "mission.plan?tolerance_m=0").await;
+    assert_eq!(r.headers()["x-uavplan-tolerance-m"], "0");
+    let all = plan_waypoints(&r.json().await.unwrap(), &o);
+    assert_eq!(all.len(), wps.len(), "tolerance_m=0 keeps every waypoint");
+    let text = app
+        .export_text(&id, "mission.waypoints?tolerance_m=0")
+        .await;
+    assert_eq!(text.lines().count(), 1 + 1 + 1 + wps.len() + 1);
+    let g = app.export_json(&id, "path.geojson").await;
+    let c = g["geometry"]["coordinates"].as_array().unwrap().len();
+    assert_eq!(c, wps.len(), "GeoJSON keeps every waypoint unless asked");
+    app.shutdown().await.unwrap();
+}
+
+/// paper-s1 with an origin and the goal walled off by four full-height bars: a finished job, at
+/// once, with `feasible: false`.
+fn walled_goal() -> Value {
+    let mut body = scenario("paper-s1");
+    body["mission"]["origin"] = json!({"lat": 47.0, "lon": 8.5, "alt_m": 400.0});
+    let rect = |x0: f64, y0: f64, x1: f64, y1: f64| json!({"kind": "polygon", "vertices": [[x0, y0], [x1, y0], [x1, y1], [x0, y1]]});
+    body["airspace"] = json!({ "no_fly": [
+        rect(66.0, 76.0, 74.0, 110.0),
+        rect(86.0, 76.0, 94.0, 110.0),
+        rect(66.0, 76.0, 94.0, 84.0),
+        rect(66.0, 96.0, 94.0, 110.0),
+    ]});
+    body
+}
+
+#[tokio::test]
+async fn a_mission_export_of_an_unverified_plan_is_409_infeasible_plan_unless_allow_infeasible_is_true(
+) {
+    let app = spawn().await;
+    let job = app.plan(&walled_goal()).await;
+    let id = id_of(&job);
+    assert_eq!(job["result"]["feasible"], false, "{}", job["result"]);
+    for f in ["mission.plan", "mission.waypoints", "sorties.zip"] {
+        let (s, p) = status_json(app.get(&format!("/v1/plans/{id}/{f}"))).await;
+        assert_eq!(
+            (s, p["code"].as_str()),
+            (409, Some("infeasible_plan")),
+            "{f}: {p}"
+        );
+        assert_eq!(p["type"], "https://uavplan.dev/problems/infeasible-plan");
+        let d = p["detail"].as_str().unwrap();
+        assert!(d.contains("wall the goal off"), "the reason: {d}");
+        assert!(d.contains("?allow_infeasible=true"), "the override: {d}");
+        let r = app.export(&id, &format!("{f}?allow_infeasible=true")).await;
+        assert_eq!(r.status().as_u16(), 200, "{f} with the override");
+        assert_eq!(r.headers()["x-uavplan-feasible"], "false", "{f} marked");
+        let r = app
+            .export(&id, &format!("{f}?allow_infeasible=false"))
+            .await;
+        assert_eq!(r.status().as_u16(), 409, "{f}");
+    }
+    let r = app.export(&id, "path.geojson").await;
+    assert_eq!(
+        (
+            r.status().as_u16(),
+            r.headers()["x-uavplan-feasible"].to_str().unwrap()
+        ),
+        (200, "false")
+    );
+    let g: Value = r.json().await.unwrap();
+    let props = &g["features"][0]["properties"];
+    assert_eq!(props["feasible"], false, "{props}");
+    assert!(props["infeasible_reason"]
+        .as_str()
+        .unwrap()
+        .contains("wall the goal off"));
+    let k = app.export_text(&id, "path.kml").await;
+    let head = k.split("<LineString>").next().unwrap();
+    assert!(
+        head.contains("<name>NOT VERIFIED: paper-s1") && head.contains("wall the goal off"),
+        "{head}"
+    );
+    let r = app.export(&id, "plot.svg").await;
+    assert_eq!(r.headers()["x-uavplan-feasible"], "false");
+    assert!(r.text().await.unwrap().contains("NOT VERIFIED"));
     app.shutdown().await.unwrap();
 }

@@ -24,6 +24,7 @@ mod scratch_db;
 mod server;
 #[path = "../common/service.rs"]
 mod service;
+mod sorties;
 #[path = "../common/sse.rs"]
 mod sse;
 mod terrains;

@@ -15,6 +15,8 @@ use uavplan_core::mission::Mission;
 use uavplan_core::terrain::Terrain;
 use uavplan_core::verify::{verify_banded, Band, Verification};
 
+pub mod files;
+pub mod flight;
 pub mod mission;
 mod offset;
 pub mod scene;
@@ -230,6 +232,7 @@ pub fn kml(origin: &dyn Georef, pts: &[P3], name: &str) -> String {
         segments: &[],
         field: None,
         top: 0.0,
+        unverified: None,
     };
     scene::kml_scene(origin, pts, name, &scene)
 }

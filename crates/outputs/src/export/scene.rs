@@ -36,6 +36,9 @@ pub struct Scene<'a> {
     pub field: Option<&'a Region>,
     /// The top of the terrain box (local z): where a zone without a ceiling is drawn up to.
     pub top: f64,
+    /// Why the path is not verified, when it is not: KML names the document and the path
+    /// "NOT VERIFIED" and gives this as their description.
+    pub unverified: Option<&'a str>,
 }
 
 impl Scene<'_> {
@@ -212,11 +215,21 @@ fn spray_placemarks(o: &dyn Georef, pts: &[P3], spray: &[&Segment], out: &mut St
     out.push_str("</Folder>\n");
 }
 
-/// KML document: the path (LineString, `altitudeMode absolute`) and the scene's folders.
+/// KML document: the path (LineString, `altitudeMode absolute`) and the scene's folders; an
+/// unverified path's document and placemark are named "NOT VERIFIED: …" and say why.
 pub fn kml_scene(o: &dyn Georef, pts: &[P3], name: &str, scene: &Scene) -> String {
-    let esc = esc(name);
+    let (esc, about) = match scene.unverified {
+        None => (esc(name), String::new()),
+        Some(why) => (
+            esc(&format!("NOT VERIFIED: {name}")),
+            format!(
+                "<description>{}</description>",
+                esc(&format!("NOT VERIFIED, do not fly: {why}"))
+            ),
+        ),
+    };
     let mut out = format!(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\"><Document><name>{esc}</name>\n{STYLES}<Placemark><name>{esc}</name>\n<LineString><altitudeMode>absolute</altitudeMode><coordinates>{}</coordinates></LineString></Placemark>\n",
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\"><Document><name>{esc}</name>{about}\n{STYLES}<Placemark><name>{esc}</name>{about}\n<LineString><altitudeMode>absolute</altitudeMode><coordinates>{}</coordinates></LineString></Placemark>\n",
         kml_coords(o, pts)
     );
     if !scene.airspace.is_empty() {
