@@ -11,6 +11,9 @@ usage: geo_files.py BASE_URL OUT_DIR
 - KML: parsed and validated against the OGC KML 2.2 schema by fastkml; the same zone shapes, extruded
   with `altitudeMode absolute` up to the ceiling (or the terrain box's top) with the floor as a second
   polygon; the via point placemark; one styled LineString per spray segment; the field.
+- A plan that is not verified (paper-s1 with its goal walled off): its KML is still valid KML 2.2
+  (fastkml), with the document and the path named "NOT VERIFIED: …" and the reason as their
+  description; its GeoJSON path says `feasible: false` with `infeasible_reason`.
 """
 
 import json
@@ -19,7 +22,7 @@ import sys
 from fastkml import Folder, Placemark, kml
 from shapely.geometry import Polygon, shape
 
-from mission_files import (ORIGIN, airspace_scenario, expected_waypoints, fetch, plan_job, to_local,
+from mission_files import (ORIGIN, airspace_scenario, expected_waypoints, fetch, http, plan_job, to_local,
                            with_origin, zone_shape)
 
 AREA_TOL = 2e-3  # symmetric difference / area: the arcs' chords against shapely's
@@ -135,6 +138,27 @@ def check_kml(path, scenario, res):
     assert set(fs) <= {"No-fly zones", "Via points", "Spray lines", "Field"}, set(fs)
 
 
+def check_unverified(base, out_dir):
+    scenario = with_origin("paper-s1")
+    bar = lambda x0, y0, x1, y1: {"kind": "polygon", "vertices": [[x0, y0], [x1, y0], [x1, y1], [x0, y1]]}  # noqa: E731
+    scenario["airspace"] = {"no_fly": [bar(66, 76, 74, 110), bar(86, 76, 94, 110), bar(66, 76, 94, 84),
+                                       bar(66, 96, 94, 110)]}
+    status, _, raw = http(base, "/v1/plans?wait=60", scenario)
+    job = json.loads(raw)
+    assert status == 200 and job["status"] == "succeeded" and not job["result"]["feasible"], raw[:300]
+    why = job["result"]["infeasible_reason"]
+    path, _ = fetch(base, f"/v1/plans/{job['id']}/path.kml", out_dir, "unverified.kml")
+    doc = kml.KML.parse(path, validate=True).features[0]
+    mark = [p for p in doc.features if isinstance(p, Placemark)][0]
+    for what in (doc, mark):
+        assert what.name.startswith("NOT VERIFIED: "), what.name
+        assert "NOT VERIFIED" in what.description and why in what.description, what.description
+    _, raw = fetch(base, f"/v1/plans/{job['id']}/path.geojson", out_dir, "unverified.geojson")
+    props = json.loads(raw)["features"][0]["properties"]
+    assert props["feasible"] is False and props["infeasible_reason"] == why, props
+    print(f"fastkml: the KML of an unverified plan is valid KML 2.2 named {doc.name!r}; GeoJSON feasible false")
+
+
 def main(base, out_dir):
     airspace = airspace_scenario()
     airspace["mission"]["via"] = [[50, 80, 150]]
@@ -147,6 +171,7 @@ def main(base, out_dir):
         check_kml(path, scenario, res)
         print(f"shapely + fastkml: {name} GeoJSON and KML carry {z} zones, {v} via points, "
               f"{s} spray segments, checked against the request and PROJ")
+    check_unverified(base, out_dir)
 
 
 if __name__ == "__main__":

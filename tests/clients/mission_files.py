@@ -5,7 +5,9 @@ usage: mission_files.py BASE_URL SCENARIO.json OUT_DIR
 Besides SCENARIO (a plain mission), it plans examples/scenarios/paper-s1-airspace.json (no-fly zones)
 and coverage-ridge.json (a field to spray), both with ORIGIN added, and checks the `.plan`'s
 `geoFence` by QGroundControl's loader rules and, with shapely, against the zones' shapes; and the
-sprayer commands around each spray segment in both files.
+sprayer commands around each spray segment in both files. The files are asked with `tolerance_m=0`
+(every planned waypoint); tests/clients/sortie_files.py checks the default (simplified) ones and the
+files of a mission in sorties.
 
 `.waypoints` files are read by pymavlink's MAVWPLoader; `.plan` files are checked against the rules of
 QGroundControl's loader. Expected coordinates come from pyproj: the service's local frame is East/North
@@ -324,9 +326,10 @@ def airspace_scenario():
 def check_airspace(base, out_dir):
     scenario = airspace_scenario()
     job = plan_job(base, scenario)
-    status, _, raw = http(base, f"/v1/plans/{job['id']}/mission.plan")
+    # every waypoint: the fence check below reads the job's polyline
+    status, _, raw = http(base, f"/v1/plans/{job['id']}/mission.plan?tolerance_m=0")
     assert status == 200
-    req = urllib.request.Request(base + f"/v1/plans/{job['id']}/mission.plan")
+    req = urllib.request.Request(base + f"/v1/plans/{job['id']}/mission.plan?tolerance_m=0")
     with urllib.request.urlopen(req) as r:
         header = r.headers.get("X-Uavplan-Fence-Omitted")
     omitted = [int(i) for i in header.split(",") if i] if header is not None else None
@@ -350,7 +353,8 @@ def check_coverage(base, out_dir):
     spray = [(s["from"], s["to"]) for s in res["segments"] if s["kind"] == "spray"]
     assert spray, "the coverage mission has no spray segment"
     expected = expected_waypoints(ORIGIN, res["waypoints"])
-    path, _ = fetch(base, f"/v1/plans/{jid}/mission.waypoints", out_dir, "coverage-ridge.waypoints")
+    path, _ = fetch(base, f"/v1/plans/{jid}/mission.waypoints?tolerance_m=0", out_dir,
+                    "coverage-ridge.waypoints")
     loader = mavwp.MAVWPLoader()
     n = loader.load(path)
     items = [loader.wp(i) for i in range(n)]
@@ -365,7 +369,7 @@ def check_coverage(base, out_dir):
             assert w.frame == FRAME_MISSION, w
         check_wire(w)
     for firmware in ("ardupilot", "px4"):
-        _, raw = fetch(base, f"/v1/plans/{jid}/mission.plan?firmware={firmware}", out_dir,
+        _, raw = fetch(base, f"/v1/plans/{jid}/mission.plan?firmware={firmware}&tolerance_m=0", out_dir,
                        f"coverage-ridge-{firmware}.plan")
         plan = json.loads(raw)
         check_plan_loads_in_qgc(plan)
@@ -398,23 +402,24 @@ def main(base, scenario_path, out_dir):
     speed = scenario.get("vehicle", {}).get("speed_mps")  # None: the service's default
     prefix = f"/v1/plans/{jid}"
     for end in ("none", "land", "rtl"):
-        path, raw = fetch(base, f"{prefix}/mission.waypoints?end={end}", out_dir, f"farm-grid-{end}.waypoints")
+        path, raw = fetch(base, f"{prefix}/mission.waypoints?end={end}&tolerance_m=0", out_dir,
+                          f"farm-grid-{end}.waypoints")
         n = check_waypoints_file(path, end, expected)
         print(f"pymavlink {path}: {n} items, item 1 = NAV_TAKEOFF, last = {END_COMMAND[end]}")
         if end == "land":
-            assert fetch(base, f"{prefix}/mission.waypoints", out_dir, "farm-grid.waypoints")[1] == raw, \
-                "the default end is land"
+            assert fetch(base, f"{prefix}/mission.waypoints?tolerance_m=0", out_dir,
+                         "farm-grid-all.waypoints")[1] == raw, "the default end is land"
     for firmware in ("px4", "ardupilot"):
         for end in ("land", "rtl"):
-            path, raw = fetch(base, f"{prefix}/mission.plan?firmware={firmware}&end={end}", out_dir,
-                              f"farm-grid-{firmware}-{end}.plan")
+            path, raw = fetch(base, f"{prefix}/mission.plan?firmware={firmware}&end={end}&tolerance_m=0",
+                              out_dir, f"farm-grid-{firmware}-{end}.plan")
             plan = json.loads(raw)
             check_plan_loads_in_qgc(plan)
             check_plan_content(plan, firmware, end, expected, speed)
             print(f"QGC rules {path}: {len(plan['mission']['items'])} items, firmwareType "
                   f"{plan['mission']['firmwareType']}")
-    default = json.loads(fetch(base, f"{prefix}/mission.plan", out_dir, "farm-grid.plan")[1])
-    assert default == json.loads(open(os.path.join(out_dir, "farm-grid-px4-land.plan")).read()), \
+    every = json.loads(fetch(base, f"{prefix}/mission.plan?tolerance_m=0", out_dir, "farm-grid-all.plan")[1])
+    assert every == json.loads(open(os.path.join(out_dir, "farm-grid-px4-land.plan")).read()), \
         "the defaults are firmware=px4, end=land"
     check_bad_option(base, f"{prefix}/mission.waypoints?end=hover", "end")
     check_bad_option(base, f"{prefix}/mission.plan?firmware=dji", "firmware")

@@ -8,7 +8,11 @@
 #     loader (PlanMasterController / MissionController::_loadJsonMissionFileV2 / MissionItem::load /
 #     SimpleMissionItem::load), and the same takeoff/waypoints/end content;
 #   - the `.plan` `geoFence` of paper-s1-airspace (with an origin) by QGroundControl's fence loaders and,
-#     with shapely, against the widened zones; the sprayer commands of coverage-ridge in both files.
+#     with shapely, against the widened zones; the sprayer commands of coverage-ridge in both files;
+#   - coverage-ridge in sorties (600 Wh battery): `sorties.zip` opened with Python's zipfile, every
+#     `sortie-k.waypoints` read by pymavlink and every `sortie-k.plan` checked by QGroundControl's rules
+#     (one takeoff at the sortie's base, one land where it returns to, its own waypoints and sprays);
+#   - the default (0.5 m) files hold planned waypoints only; `tolerance_m=0` files hold every one.
 #
 #   bash tests/clients/mission_files.sh [OUT_DIR]     # default OUT_DIR: target/clients
 #
@@ -26,4 +30,5 @@ source tests/lib/serve.sh
 start_server "$OUT"
 
 python3 tests/clients/mission_files.py "$BASE" examples/scenarios/farm-grid.json "$OUT"
+python3 tests/clients/sortie_files.py "$BASE" "$OUT"
 kill -0 $SERVER
