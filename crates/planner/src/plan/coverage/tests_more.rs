@@ -234,7 +234,15 @@ fn each_sortie_names_its_base_on_wgs84_with_an_origin_and_no_position_without() 
                 segments: Vec::new(),
                 infeasible: false,
             },
-            sorties: vec![(0, 2, spec.vehicle.estimate(20.0, 0.0, 0.0, 0.0))],
+            sorties: vec![(
+                0,
+                2,
+                spec.vehicle.path_energy(
+                    &[base, [base[0] + 10.0, base[1], base[2]], base],
+                    0.0,
+                    0.0,
+                ),
+            )],
             transits: Vec::new(),
         };
         let q = &super::sortie_report(&spec, &flown, 600.0).list[0];
