@@ -78,8 +78,9 @@ enum Command {
     },
     /// Exit 0 when the service at ADDR answers /livez (for container health checks).
     Healthcheck {
-        /// Address of the service.
-        #[arg(default_value = "127.0.0.1:8080")]
+        /// Address of the service; without it, UAVPLAN_BIND (what `serve` listens on, an
+        /// unspecified IP such as 0.0.0.0 probed on loopback), else 127.0.0.1:8080.
+        #[arg(env = "UAVPLAN_BIND", default_value = "127.0.0.1:8080")]
         addr: String,
     },
 }
@@ -172,6 +173,19 @@ fn serve(f: ServeFlags) -> Result<(), String> {
 
 /// GET /livez at `addr` over hyper's HTTP/1.1 client (the one the integration tests use), 3 s at most.
 fn healthcheck(addr: &str) -> Result<(), String> {
+    // A bind address such as 0.0.0.0:8080 (the container's) is probed on loopback.
+    let addr = match addr.parse::<std::net::SocketAddr>() {
+        Ok(a) if a.ip().is_unspecified() => {
+            let lo: std::net::IpAddr = if a.is_ipv4() {
+                std::net::Ipv4Addr::LOCALHOST.into()
+            } else {
+                std::net::Ipv6Addr::LOCALHOST.into()
+            };
+            std::net::SocketAddr::new(lo, a.port()).to_string()
+        }
+        _ => addr.to_string(),
+    };
+    let addr = addr.as_str();
     let rt = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
