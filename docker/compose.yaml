@@ -2,6 +2,8 @@
 #   docker compose -f docker/compose.yaml up --build        → http://localhost:8080
 # One replica with the embedded SQLite store instead:
 #   docker compose -f docker/compose.yaml --profile single up --build uavplan-single
+# tests/containers/gateway.sh runs the same images, the same nginx.conf and the same settings on
+# host networking (docker/README.md says what differs there, and why).
 x-replica: &replica
   build:
     context: ..
@@ -14,6 +16,8 @@ x-replica: &replica
     UAVPLAN_STORE: "postgres"
     UAVPLAN_DATABASE_URL: "postgres://uavplan:uavplan@postgres:5432/uavplan"
     UAVPLAN_LEASE_S: "10"             # a dead replica's jobs run elsewhere ~10 s after its last heartbeat
+  read_only: true                     # a replica on PostgreSQL writes nothing but temporary files
+  tmpfs: [/tmp]
   depends_on:
     postgres:
       condition: service_healthy
@@ -41,7 +45,9 @@ services:
   uavplan-3: *replica
 
   gateway:
-    image: nginx:1.27
+    build:
+      context: .
+      dockerfile: gateway.Dockerfile  # nginx from Debian's package
     ports:
       - "8080:8080"
     volumes:
