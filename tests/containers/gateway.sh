@@ -7,9 +7,9 @@
 #      different replicas (nginx's log names the upstream), and the stream is not buffered;
 #   2. `podman kill` of a replica while each replica runs a job: the gateway routes around it, and
 #      every job succeeds (the killed replica's job is run again elsewhere after lease_s);
-#   3. a rolling restart (podman stop + start, one replica after the other, each back in nginx's
-#      rotation before the next stops) with six long jobs in flight while a client submits short
-#      ones through the gateway every 0.25 s: no submit is refused and every job succeeds.
+#   3. a rolling restart (podman stop + start, one replica after the other, each stopped while it
+#      plans a job and back in nginx's rotation before the next stops) while a client submits
+#      short jobs through the gateway every 0.25 s: no submit is refused and every job succeeds.
 # Why not podman-compose: docker/compose.yaml names its services by DNS on a bridge network and
 # runs its own PostgreSQL; on host networking nearly every line would need overriding (addresses,
 # ports, the database, the images), and the kill and the rolling restart need podman itself anyway.
@@ -127,13 +127,20 @@ python3 tests/containers/client.py submitter "$gw" "$QUICK" 600 0.25 >"$sub" &
 submitter=$!
 t0=$(ct_ms)
 for n in 1 2 3; do
+  # each replica is stopped while it plans a job: more long jobs until it has one
+  t1=$(ct_ms)
+  until [[ $(running $n) == 1 ]]; do
+    ids+=("$(client submit "$gw" "$LONG" --seed $((20 + ${#ids[@]})))")
+    (($(ct_ms) - t1 < 30000)) || { echo "replica $n started no job" >&2; exit 1; }
+    sleep 0.5
+  done
   t1=$(ct_ms)
   podman stop "$CT_PREFIX-r$n" >/dev/null 2>>"$CT_LOG/podman.log"
   stopped=$(ct_since "$t1")
   [[ $(podman inspect -f '{{.State.ExitCode}}' "$CT_PREFIX-r$n") == 0 ]]
   podman start "$CT_PREFIX-r$n" >/dev/null 2>>"$CT_LOG/podman.log"
   ct_wait_http "http://127.0.0.1:${ports[n - 1]}/readyz"
-  echo "replica $n: stopped (exit 0) in $stopped, ready again $(ct_since "$t1") after the stop began"
+  echo "replica $n, planning a job: stopped (exit 0) in $stopped, ready again $(ct_since "$t1") after the stop began"
   back_in_rotation
 done
 kill -TERM "$submitter"

@@ -69,7 +69,7 @@ ct_wait_http "$base/readyz"
 echo "podman start: ready again in $(ct_since "$t0"); the jobs, read back from /data:"
 client check "$base" "$done_id" "$long_id" | sed 's/^/  /'
 [[ $(client wait "$base" "$long_id" finished) == "succeeded attempts=1" ]]
-podman rm -f -t 0 "$c1" >/dev/null 2>&1
+podman rm -f -v -t 0 "$c1" >/dev/null 2>&1
 
 echo "-- --read-only (/data and /tmp writable), shutdown_grace_s = 1: the cut-off job runs again after a restart"
 read -r port <<<"$(ct_free_ports 1)"
@@ -93,7 +93,7 @@ ct_wait_http "$base/readyz"
 got=$(client wait "$base" "$cut_id" finished)
 echo "after podman start: $cut_id $got"
 [[ $got == "succeeded attempts=2" ]]
-podman rm -f -t 0 "$c2" >/dev/null 2>&1
+podman rm -f -v -t 0 "$c2" >/dev/null 2>&1
 
 echo "-- size: debian-slim + binary against a scratch-like image (the binary, its libraries, a passwd line)"
 sctx=$(mktemp -d)
@@ -134,7 +134,7 @@ ct_wait_http "http://127.0.0.1:$port/readyz"
 podman healthcheck run "$c3" 2>>"$CT_LOG/podman.log"
 sid=$(client submit "http://127.0.0.1:$port" "$QUICK")
 echo "scratch-like image: healthy, $QUICK $(client wait "http://127.0.0.1:$port" "$sid" finished)"
-podman rm -f -t 0 "$c3" >/dev/null 2>&1
+podman rm -f -v -t 0 "$c3" >/dev/null 2>&1
 size() { # uncompressed (podman's figure) and gzip'd, as a registry stores the layers
   local raw gz
   raw=$(podman image inspect -f '{{.Size}}' "$1")

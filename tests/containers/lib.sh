@@ -56,6 +56,7 @@ trap ct_cleanup EXIT
 
 ct_skip() {
   echo "containers: SKIPPED: $*"
+  if declare -F ct_on_skip >/dev/null; then ct_on_skip; fi
   exit 0
 }
 
@@ -168,8 +169,10 @@ ct_images() {
 # CT_GATEWAY in the environment): so each script also runs on its own.
 ct_setup() {
   local bin=${1:-target/release/uavplan}
-  ct_runtime
-  if [[ -z ${CT_IMAGE:-} ]]; then
+  if [[ -n ${CT_IMAGE:-} ]]; then
+    export CONTAINERS_CONF=$PWD/tests/containers/containers.conf
+  else
+    ct_runtime
     [[ -x $bin ]] || cargo build --release --locked --bin uavplan
     ct_base
     ct_images "$bin"
