@@ -141,7 +141,8 @@ size() { # uncompressed (podman's figure) and gzip'd, as a registry stores the l
   gz=$(podman save -q "$1" 2>/dev/null | gzip -6 | wc -c)
   awk -v r="$raw" -v g="$gz" 'BEGIN { printf "%.1f MB (%.1f MB gzip'"'"'d)", r / 1e6, g / 1e6 }'
 }
-echo "binary: $(du -m target/release/uavplan | cut -f1) MB as built (debug info), $(($(stat -c %s "$sctx/root/usr/local/bin/uavplan") / 1000000)) MB in the image (objcopy --strip-debug)"
+awk -v a="$(stat -c %s "${1:-target/release/uavplan}")" -v b="$(stat -c %s "$sctx/root/usr/local/bin/uavplan")" \
+  'BEGIN { printf "binary: %.1f MB as built (with debug info), %.1f MB in the image (objcopy --strip-debug)\n", a / 1e6, b / 1e6 }'
 echo "size debian-slim base: $(size "$CT_BASE")"
 echo "size debian-slim + binary (the image): $(size "$CT_IMAGE")"
 echo "size scratch-like: $(size "$scratch")"
