@@ -24,12 +24,12 @@ ct_track dir "$ws"
 mapfile -t copied < <(awk '/^FROM .* AS builder/ { b = 1; next } /^FROM / { b = 0 } b && /^COPY / { for (i = 2; i < NF; i++) print $i }' docker/Dockerfile)
 cp -r "${copied[@]}" "$ws/"
 (cd "$ws" && cargo tree --locked --offline -e normal --prefix none -p uavplan >/dev/null)
-missing=0
+outside=0
 while IFS=: read -r file inc; do
   rel=$(sed -E 's/include_(str|bytes)!\("([^"]+)"\)/\2/' <<<"$inc")
-  [[ -e $(dirname "$file")/$rel ]] || { echo "  $file: $rel is not in the build context" >&2; missing=1; }
+  [[ -e $(dirname "$file")/$rel ]] || { echo "  $file: $rel is not in the build context" >&2; outside=1; }
 done < <(grep -roE 'include_(str|bytes)!\("[^"]+"\)' --include='*.rs' "$ws/src" "$ws/crates")
-[[ $missing -eq 0 ]]
+[[ $outside -eq 0 ]]
 echo "copied: ${copied[*]}: cargo tree resolves, every include_str!/include_bytes! is inside"
 
 echo "-- non-root, HEALTHCHECK"

@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Sourced by the scripts of tests/containers/ (from the repository root). Gives:
 #   ct_runtime             podman, runc and mmdebstrap (Debian's packages, installed when missing),
 #                          CONTAINERS_CONF=tests/containers/containers.conf; exits 0 saying why
@@ -82,6 +83,9 @@ ct_runtime() {
   if ! podman info >"$CT_LOG/podman-info.txt" 2>&1; then
     ct_skip "podman cannot run here: $(tail -1 "$CT_LOG/podman-info.txt")"
   fi
+  if [[ $(id -u) -ne 0 ]] && ! grep -qE "^($(id -un)|$(id -u)):" /etc/subuid 2>/dev/null; then
+    ct_skip "rootless podman needs subordinate uids for $(id -un) in /etc/subuid (images hold files of several owners)"
+  fi
   echo "podman $(podman version --format '{{.Client.Version}}'), runtime $(podman info --format '{{.Host.OCIRuntime.Name}}'), cgroups $(podman info --format '{{.Host.CgroupsVersion}}'), storage $(podman info --format '{{.Store.GraphDriverName}}')"
 }
 
@@ -124,7 +128,8 @@ ct_base() {
       echo "base: $tar (cached)"
     fi
     t0=$(ct_ms)
-    podman import -q "$tar" "$CT_BASE" >/dev/null
+    podman import -q "$tar" "$CT_BASE" >/dev/null 2>"$CT_LOG/import.log" ||
+      ct_skip "podman cannot store an image here: $(tail -1 "$CT_LOG/import.log")"
     echo "base image $CT_BASE imported in $(ct_since "$t0")"
     # older keys: their images and tarballs are no cache any more
     podman images --format '{{.Repository}}:{{.Tag}}' localhost/uavplan-ct-base | grep -vx "$CT_BASE" | xargs -r podman rmi >/dev/null 2>&1 || true
