@@ -1,6 +1,7 @@
 """The jobs API as the container tests use it (standard library only).
 
-    client.py submit BASE SCENARIO [--origin] [--seed N]   prints the new job's id
+    client.py submit BASE SCENARIO [--origin] [--seed N] [--iterations N]
+                                                           prints the new job's id
     client.py wait BASE ID running|finished [--timeout S]  waits for the job; prints "STATUS attempts=N"
     client.py check BASE ID...                             every job succeeded: prints "STATUS attempts=N digest"
                                                            per job, exits 1 naming any other
@@ -54,13 +55,15 @@ def job(base, job_id):
         return json.load(r)
 
 
-def submit(base, scenario, origin, seed):
+def submit(base, scenario, origin, seed, iterations):
     with open(scenario) as f:
         body = json.load(f)
     if origin:
         body["mission"].setdefault("origin", ORIGIN)
     if seed is not None:
         body.setdefault("planner", {})["seed"] = seed
+    if iterations is not None:
+        body.setdefault("planner", {})["iterations"] = iterations
     with request("POST", f"{base}/v1/plans", json.dumps(body).encode()) as r:
         rec = json.load(r)
     print(rec["id"])
@@ -168,7 +171,8 @@ def main(argv):
     cmd, base = argv[0], argv[1].rstrip("/")
     if cmd == "submit":
         seed = int(argv[argv.index("--seed") + 1]) if "--seed" in argv else None
-        submit(base, argv[2], "--origin" in argv, seed)
+        iterations = int(argv[argv.index("--iterations") + 1]) if "--iterations" in argv else None
+        submit(base, argv[2], "--origin" in argv, seed, iterations)
     elif cmd == "wait":
         timeout = float(argv[argv.index("--timeout") + 1]) if "--timeout" in argv else 120
         wait(base, argv[2], argv[3], timeout)

@@ -84,7 +84,7 @@ upstream_of() { # PATTERN: the upstream that served the last request matching PA
 }
 
 echo "-- 1. a submit, a stream and an export through nginx"
-id=$(client submit "$gw" "$LONG" --origin)
+id=$(client submit "$gw" "$LONG" --origin --iterations 6000) # long enough to watch
 echo "stream: $(client stream "$gw" "$id")"
 client export "$gw" "$id" mission.plan
 a=$(upstream_of '"POST /v1/plans HTTP')

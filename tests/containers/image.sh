@@ -54,7 +54,7 @@ echo "mounts: $mounts"
 echo "-- SIGTERM drains: a running job finishes within shutdown_grace_s (20 s), exit 0"
 done_id=$(client submit "$base" "$QUICK")
 client wait "$base" "$done_id" finished >/dev/null
-long_id=$(client submit "$base" "$LONG")
+long_id=$(client submit "$base" "$LONG" --iterations 6000) # 2 × the budget: still running when the stop comes
 client wait "$base" "$long_id" running >/dev/null
 t0=$(ct_ms)
 podman stop "$c1" >/dev/null 2>>"$CT_LOG/podman.log"
@@ -82,7 +82,7 @@ podman healthcheck run "$c2" 2>>"$CT_LOG/podman.log"
 if podman exec "$c2" touch /etc/x 2>/dev/null; then echo "the root filesystem is writable" >&2; exit 1; fi
 podman exec "$c2" touch /tmp/x
 echo "root filesystem read-only (touch /etc/x: $(podman exec "$c2" touch /etc/x 2>&1 | sed 's/.*: //')); /tmp writable; /data: $(podman exec "$c2" ls /data | tr '\n' ' ')"
-cut_id=$(client submit "$base" "$LONG")
+cut_id=$(client submit "$base" "$LONG" --iterations 9000) # 3 × the budget: well past the 1 s grace
 client wait "$base" "$cut_id" running >/dev/null
 t0=$(ct_ms)
 podman stop "$c2" >/dev/null 2>>"$CT_LOG/podman.log"
