@@ -110,6 +110,7 @@ fn spec_of(k: u64, base: &PlanSpec) -> PlanSpec {
             pattern: Pattern::Boustrophedon,
             angle_deg: None,
             turn_cost_m: DEFAULT_TURN_COST_M,
+            exclusion_buffer_m: 0.0,
         },
         band: cov.band,
     };

@@ -315,6 +315,7 @@ mod tests {
             pattern: Pattern::Snake,
             angle_deg: Some(90.0),
             turn_cost_m: 20.0,
+            exclusion_buffer_m: 0.0,
         };
         let lay = layout(&r, &p, [0.0, 0.0], [0.0, 0.0]).unwrap();
         let band = Band {

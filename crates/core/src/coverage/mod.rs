@@ -3,7 +3,9 @@
 //!
 //! Pipeline: validated [`Region`] (outer ring + exclusions, concave allowed) → headland (the strip of
 //! `headland_m` along the outer border where no line sprays) → parallel lines at `angle_deg`
-//! ([`swath`]: each sprays where its swath band meets the field, so one line may be several pieces) →
+//! ([`swath`]: each sprays where its swath band meets the field, so one line may be several pieces)
+//! → the keep-off rule ([`keepoff`]: no band overlaps an exclusion widened by
+//! `exclusion_buffer_m` or a zone widened by its buffer, the standoff and `exclusion_buffer_m`) →
 //! an order ([`Pattern`]) → the legs: `spray` along pieces, `turn` from one line to the next, `cross`
 //! along a line over a gap (a notch or an exclusion; flown, not sprayed).
 //!
@@ -17,7 +19,8 @@
 //! each `O(lines × edges)`).
 //!
 //! **Metrics** ([`metrics`]) are measured on the result, not assumed: covered and doubly covered
-//! fractions of the field minus exclusions, under the spray pieces widened by `w/2`.
+//! fractions of the field minus exclusions, under the spray pieces widened by `w/2`, and the area
+//! no band covers (`unsprayed_m2`: beside the exclusions and zones, under a headland, …).
 //!
 //! **Zones** (no-fly areas, [`Region::with_keep_out`]) are cut out of the field like exclusions (not
 //! sprayed, not counted in `field_area_m2`), but a turn or crossing that would enter one is a
@@ -26,10 +29,12 @@
 //! spray band is low; a conservative reading of a zone with a floor).
 
 pub mod follow;
+pub mod keepoff;
 pub mod metrics;
 pub mod polygon;
 pub mod swath;
 
+use keepoff::KeepOff;
 pub use polygon::{PolygonError, Region, Ring, P2};
 pub use swath::{Leg, LegKind, Line, Pattern};
 
@@ -63,6 +68,8 @@ pub struct Params {
     pub angle_deg: Option<f64>,
     /// Cost of one turn in metres of flight.
     pub turn_cost_m: f64,
+    /// How far every spray band keeps off the exclusions and the widened zones (m), ≥ 0.
+    pub exclusion_buffer_m: f64,
 }
 
 /// A planned layout and its measured coverage.
@@ -88,6 +95,9 @@ pub struct Layout {
     pub covered_fraction: f64,
     /// Measured fraction under two swaths or more.
     pub overlap_fraction: f64,
+    /// Area of the field (as `field_area_m2`) under no swath (m²):
+    /// `field_area_m2 · (1 − covered_fraction)`.
+    pub unsprayed_m2: f64,
     /// Angles the search evaluated (1 when the angle was given).
     pub angles_evaluated: usize,
 }
@@ -131,7 +141,8 @@ struct Trial {
 fn trial(region: &Region, p: &Params, angle: f64, start: P2, end: P2) -> Trial {
     let frame = region.rotated(angle.to_radians());
     let spacing = p.swath_width_m * (1.0 - p.overlap);
-    let lines = swath::lines(&frame, p.swath_width_m, spacing, p.headland_m);
+    let keep = KeepOff::of(&frame, p.swath_width_m, p.exclusion_buffer_m);
+    let lines = swath::lines(&frame, p.swath_width_m, spacing, p.headland_m, &keep);
     let legs = swath::route(&frame, &lines, p.pattern, start, end);
     let turns = count_turns(&legs);
     let detours = legs
@@ -177,6 +188,11 @@ pub fn layout(region: &Region, p: &Params, start: P2, end: P2) -> Result<Layout,
         })?;
     let frame = region.rotated(best.angle.to_radians());
     let cover = metrics::measure(&frame, &best.lines, p.swath_width_m);
+    let field_area_m2 = if region.zones().is_empty() {
+        region.area()
+    } else {
+        cover.area_m2
+    };
     let len = |k: Option<LegKind>| -> f64 {
         best.legs
             .iter()
@@ -190,12 +206,9 @@ pub fn layout(region: &Region, p: &Params, start: P2, end: P2) -> Result<Layout,
         spray_length_m: len(Some(LegKind::Spray)),
         pattern_length_m: len(None),
         cost_m: best.cost,
-        field_area_m2: if region.zones().is_empty() {
-            region.area()
-        } else {
-            cover.area_m2
-        },
+        field_area_m2,
         covered_fraction: cover.covered,
+        unsprayed_m2: field_area_m2 * (1.0 - cover.covered),
         overlap_fraction: cover.overlap,
         angles_evaluated: angles.len(),
         lines: best.lines,
@@ -215,6 +228,7 @@ mod tests {
             pattern: Pattern::Boustrophedon,
             angle_deg: None,
             turn_cost_m: DEFAULT_TURN_COST_M,
+            exclusion_buffer_m: 0.0,
         }
     }
 
@@ -390,7 +404,8 @@ mod tests {
             ..params(10.0)
         };
         let l = layout(&r, &p, [0.0, 0.0], [0.0, 0.0]).unwrap();
-        // lines at v = 35, 45, 55, 65 meet the zone widened to 20 m: each is cut once
+        // the bands of the lines at v = 35, 45, 55, 65 meet the zone widened to 20 m: each line is
+        // cut once (the bands [20, 30] and [70, 80] only touch it)
         let detours = l
             .legs
             .iter()
@@ -398,8 +413,15 @@ mod tests {
             .count();
         assert_eq!(detours, 4, "{:?}", l.legs);
         for g in l.legs.iter().filter(|g| g.kind == LegKind::Spray) {
-            let d = crate::airspace::dist_to_segment([100.0, 50.0], g.from, g.to);
-            assert!(d >= 20.0 - 1e-6, "{g:?} is {d} m from the centre");
+            // the nearest point of the band [u0, u1] × [v − 5, v + 5] to the centre
+            let (u0, u1) = (g.from[0].min(g.to[0]), g.from[0].max(g.to[0]));
+            let du = (100.0 - 100.0f64.clamp(u0, u1)).abs();
+            let dv = ((50.0 - g.from[1]).abs() - 5.0).max(0.0);
+            let d = du.hypot(dv);
+            assert!(
+                d >= 20.0 - 1e-6,
+                "the band of {g:?} is {d} m from the centre"
+            );
         }
         // the area inside the widened zone is not counted: 20 000 − π·20² up to the strip rule
         let want = 20_000.0 - std::f64::consts::PI * 400.0;
@@ -408,7 +430,15 @@ mod tests {
             "{}",
             l.field_area_m2
         );
-        assert!(l.covered_fraction >= 0.99, "{l:?}");
+        // unsprayed: the four gaps' rectangles 10 m × 2√(20² − dv²) (dv = 10, 0, 0, 10) minus the disc
+        let gaps = 10.0 * (4.0 * 300f64.sqrt() + 2.0 * 40.0);
+        let unsprayed = gaps - std::f64::consts::PI * 400.0;
+        assert!(
+            (l.unsprayed_m2 - unsprayed).abs() < 0.01 * unsprayed,
+            "{} vs {unsprayed}",
+            l.unsprayed_m2
+        );
+        assert!(l.covered_fraction >= 0.98, "{l:?}");
         assert_eq!(l.turns, 9);
     }
 

@@ -9,7 +9,9 @@
 //! two consecutive vertex levels inside the band each chord's ends move linearly in `v`, so the union of
 //! a chord over that slab is the hull of its two end chords ([`band_pieces`]). With a headland the
 //! region's border has arcs; eight more levels are added and the same hull taken (approximate there; the
-//! coverage metric measures the result independently).
+//! coverage metric measures the result independently). From those pieces the shadows of the
+//! exclusions and zones are then taken out ([`super::keepoff`]): a piece is sprayed only where its
+//! whole band is clear of them, so no band overlaps an exclusion or a zone.
 //!
 //! **Order** (the Fields2Cover names, with the same meaning):
 //! - `boustrophedon`: lines in the order of their offset, `0, 1, 2, …, n − 1`, each flown opposite to
@@ -23,6 +25,7 @@
 //! Of the four ways to fly an order (it or its reverse, first line forwards or backwards) the one with
 //! the shortest entry from `start` and exit to `end` is taken.
 
+use super::keepoff::KeepOff;
 use super::polygon::{subtract, union, Frame, Span, P2};
 
 /// One swath line: its offset `v` and the pieces `[u0, u1]` to spray along it.
@@ -134,19 +137,19 @@ pub fn band_pieces(frame: &Frame, c: f64, hw: f64, headland: f64) -> Vec<Span> {
         .collect()
 }
 
-/// The lines of a frame (lines with nothing to spray are dropped).
-pub fn lines(frame: &Frame, w: f64, spacing: f64, headland: f64) -> Vec<Line> {
+/// The lines of a frame (lines with nothing to spray are dropped): each sprays the pieces of its
+/// band over the field where the band keeps off every obstacle of `keep` ([`KeepOff`]).
+pub fn lines(frame: &Frame, w: f64, spacing: f64, headland: f64, keep: &KeepOff) -> Vec<Line> {
     let (lo, hi) = frame.v_range();
     offsets(lo + headland, hi - headland, w, spacing)
         .into_iter()
         .map(|v| {
             let pieces = band_pieces(frame, v, w / 2.0, headland);
-            // the centre line itself keeps out of the zones (the band's hull may span one)
-            let keep = frame.keep_out_spans(v);
-            let pieces = if keep.is_empty() {
+            let shadows = keep.shadows(v, w / 2.0);
+            let pieces = if shadows.is_empty() {
                 pieces
             } else {
-                subtract(&pieces, &keep)
+                subtract(&pieces, &shadows)
                     .into_iter()
                     .filter(|(a, b)| b - a > 1e-6)
                     .collect()
@@ -297,7 +300,7 @@ mod tests {
         )
         .unwrap();
         let f = r.rotated(0.0);
-        let ls = lines(&f, 10.0, 10.0, 0.0);
+        let ls = lines(&f, 10.0, 10.0, 0.0, &KeepOff::of(&f, 10.0, 0.0));
         assert_eq!(ls.len(), 4);
         let legs = route(&f, &ls, Pattern::Boustrophedon, [0.0, 0.0], [0.0, 0.0]);
         let kinds: Vec<LegKind> = legs.iter().map(|l| l.kind).collect();

@@ -13,6 +13,9 @@ use uavplan_core::coverage::{
 use uavplan_core::terrain::Terrain;
 use utoipa::ToSchema;
 
+/// Largest `exclusion_buffer_m` (m): wider than any drift buffer, and beyond it most of a field
+/// would be left unsprayed.
+pub const MAX_EXCLUSION_BUFFER_M: f64 = 100.0;
 /// Most vertices of the field and its exclusions together (ring validation is quadratic).
 pub const MAX_FIELD_VERTICES: usize = 2_000;
 /// Default `agl_tolerance_m` (m).
@@ -83,6 +86,11 @@ pub struct CoverageDto {
     /// Polygons inside the field not to spray.
     #[serde(default)]
     pub exclusions: Vec<PolygonDto>,
+    /// How far every spray band (a line widened by `swath_width_m / 2` on each side) keeps off the
+    /// exclusions and the no-fly zones (m; zones widened by their buffer and the 5 m standoff
+    /// first); default 0, at most 100. The sprayer is off wherever a band would come closer.
+    #[serde(default)]
+    pub exclusion_buffer_m: Option<f64>,
 }
 
 /// A validated coverage task.
@@ -240,6 +248,14 @@ impl CoverageDto {
         );
         let overlap = self.overlap.unwrap_or(0.0);
         errs.finite_in(&format!("{PTR}/overlap"), overlap, 0.0, 0.9, "overlap");
+        let buffer = self.exclusion_buffer_m.unwrap_or(0.0);
+        errs.finite_in(
+            &format!("{PTR}/exclusion_buffer_m"),
+            buffer,
+            0.0,
+            MAX_EXCLUSION_BUFFER_M,
+            "exclusion_buffer_m",
+        );
         if let Some(a) = self.angle_deg {
             errs.finite_in(&format!("{PTR}/angle_deg"), a, -360.0, 360.0, "angle_deg");
         }
@@ -284,6 +300,7 @@ impl CoverageDto {
             pattern: self.pattern.unwrap_or(Pattern::Boustrophedon),
             angle_deg: self.angle_deg,
             turn_cost_m: DEFAULT_TURN_COST_M,
+            exclusion_buffer_m: buffer,
         };
         Some(CoverageSpec {
             region,

@@ -19,6 +19,7 @@ impl Region {
             holes: self.holes.iter().map(|h| f(h)).collect(),
             zones: self.zones.clone(),
             keep_out: self.keep_out.clone(),
+            keep_off: self.keep_off.clone(),
         }
     }
 }
@@ -36,12 +37,26 @@ pub struct Frame {
     zones: Vec<Zone>,
     /// The zones widened by the standoff (local frame).
     keep_out: Vec<Zone>,
+    /// Every zone widened by the standoff, near the field or not (local frame).
+    keep_off: Vec<Zone>,
 }
 
 impl Frame {
     /// The local-frame point of `(u, v)`.
     pub fn to_local(&self, u: f64, v: f64) -> P2 {
         [u * self.cos - v * self.sin, u * self.sin + v * self.cos]
+    }
+    /// `(u, v)` of the local-frame point `p` (the inverse of [`Frame::to_local`]).
+    pub fn to_frame(&self, p: P2) -> P2 {
+        [
+            p[0] * self.cos + p[1] * self.sin,
+            -p[0] * self.sin + p[1] * self.cos,
+        ]
+    }
+    /// Every zone widened by the standoff (local frame), also those that do not reach the field:
+    /// what the spray bands keep off ([`crate::coverage::keepoff`]).
+    pub fn keep_off(&self) -> &[Zone] {
+        &self.keep_off
     }
     /// The open intervals of `u` where the line `v` is inside a widened keep-out zone.
     pub fn keep_out_spans(&self, v: f64) -> Vec<Span> {
@@ -81,12 +96,7 @@ impl Frame {
     pub fn chords(&self, v: f64, headland: f64) -> Vec<Span> {
         let mut xs: Vec<f64> = Vec::new();
         for r in self.rings() {
-            for i in 0..r.len() {
-                let (a, b) = (r[i], r[(i + 1) % r.len()]);
-                if (a[1] > v) != (b[1] > v) {
-                    xs.push(a[0] + (v - a[1]) / (b[1] - a[1]) * (b[0] - a[0]));
-                }
-            }
+            crossings(r, v, &mut xs);
         }
         xs.sort_by(f64::total_cmp);
         let mut chords: Vec<Span> = xs.chunks_exact(2).map(|c| (c[0], c[1])).collect();
@@ -104,6 +114,31 @@ impl Frame {
     }
 }
 
+/// The rectangle of the capsule around the segment `ab` (`a ≠ b`): the segment shifted by `± d`
+/// along its normal.
+pub fn edge_quad(a: P2, b: P2, d: f64) -> [P2; 4] {
+    let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
+    let len = ex.hypot(ey);
+    let (nx, ny) = (-ey / len * d, ex / len * d);
+    [
+        [a[0] + nx, a[1] + ny],
+        [b[0] + nx, b[1] + ny],
+        [b[0] - nx, b[1] - ny],
+        [a[0] - nx, a[1] - ny],
+    ]
+}
+
+/// Pushes the `u` where the edges of `ring` cross the line `v` (an edge counts when exactly one of
+/// its ends is above `v`, so a vertex on the line is counted once).
+pub fn crossings(ring: &[P2], v: f64, xs: &mut Vec<f64>) {
+    for i in 0..ring.len() {
+        let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
+        if (a[1] > v) != (b[1] > v) {
+            xs.push(a[0] + (v - a[1]) / (b[1] - a[1]) * (b[0] - a[0]));
+        }
+    }
+}
+
 /// The interval of `u` on the line `v` within distance `d` of the segment `ab` (a capsule), if any.
 fn capsule_span(a: P2, b: P2, d: f64, v: f64) -> Option<Span> {
     let mut lo = f64::INFINITY;
@@ -116,15 +151,7 @@ fn capsule_span(a: P2, b: P2, d: f64, v: f64) -> Option<Span> {
             hi = hi.max(c[0] + h);
         }
     }
-    let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
-    let len = ex.hypot(ey);
-    let (nx, ny) = (-ey / len * d, ex / len * d);
-    let quad = [
-        [a[0] + nx, a[1] + ny],
-        [b[0] + nx, b[1] + ny],
-        [b[0] - nx, b[1] - ny],
-        [a[0] - nx, a[1] - ny],
-    ];
+    let quad = edge_quad(a, b, d);
     for i in 0..4 {
         let (p, q) = (quad[i], quad[(i + 1) % 4]);
         if (p[1] - v) * (q[1] - v) <= 0.0 && p[1] != q[1] {

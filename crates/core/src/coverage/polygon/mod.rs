@@ -10,7 +10,7 @@ mod spans;
 #[cfg(test)]
 mod tests;
 
-pub use frame::Frame;
+pub use frame::{crossings, edge_quad, Frame};
 pub use ring::signed_area2;
 pub use ring::{inside_ring, PolygonError, Ring, P2};
 pub use spans::{subtract, total, union, Span};
@@ -27,6 +27,9 @@ pub struct Region {
     zones: Vec<Zone>,
     /// The zones widened by the standoff (what the lines keep out of).
     keep_out: Vec<Zone>,
+    /// Every zone widened by the standoff, also those far from the field (what the spray bands
+    /// keep off: a band may reach beyond the field's border).
+    keep_off: Vec<Zone>,
 }
 
 impl Region {
@@ -69,25 +72,25 @@ impl Region {
             holes: clean,
             zones: Vec::new(),
             keep_out: Vec::new(),
+            keep_off: Vec::new(),
         })
     }
     /// The region with no-fly zones taken out (see the module doc): lines keep `standoff_m` (≥ 0)
-    /// from each zone's widened shape. Only zones whose widened shape comes near the field matter.
+    /// from each zone's widened shape. Only zones whose widened shape comes near the field cut it;
+    /// the spray bands keep off every zone ([`crate::coverage::keepoff`]).
     pub fn with_keep_out(mut self, zones: &[Zone], standoff_m: f64) -> Self {
         let near = |z: &Zone| {
             let mut probe = z.clone();
             probe.buffer += standoff_m;
             box_near(&self.outer, &probe)
         };
+        let widen = |z: &Zone| Zone {
+            buffer: z.buffer + standoff_m,
+            ..z.clone()
+        };
         self.zones = zones.iter().filter(|z| near(z)).cloned().collect();
-        self.keep_out = self
-            .zones
-            .iter()
-            .map(|z| Zone {
-                buffer: z.buffer + standoff_m,
-                ..z.clone()
-            })
-            .collect();
+        self.keep_out = self.zones.iter().map(widen).collect();
+        self.keep_off = zones.iter().map(widen).collect();
         self
     }
     /// The zones that cut the field (as given, without the standoff).

@@ -35,6 +35,8 @@
 mod fly;
 mod sorties;
 #[cfg(test)]
+mod tests_keepoff;
+#[cfg(test)]
 mod tests_more;
 
 use super::{PlanResult, StageReport};
@@ -86,6 +88,9 @@ pub struct CoverageReport {
     pub covered_fraction: f64,
     /// Fraction of it under two swaths or more.
     pub overlap_fraction: f64,
+    /// Area of it under no spray band (m²): `field_area_m2 · (1 − covered_fraction)`; beside the
+    /// exclusions and zones (no band overlaps them), under a headland, in a corner no line reaches.
+    pub unsprayed_m2: f64,
     /// Horizontal length of the spray legs (m).
     pub spray_length_m: f64,
     /// Changes of line.
@@ -225,14 +230,23 @@ fn fly_mission(
     Ok(assemble(spec, &lay, &runs, flown, t0))
 }
 
-fn report(lay: &Layout, runs: &[Lifted]) -> CoverageReport {
+fn report(spec: &PlanSpec, lay: &Layout, runs: &[Lifted]) -> CoverageReport {
+    let holes = spec
+        .coverage
+        .as_ref()
+        .is_some_and(|c| !c.region.holes().is_empty());
     let short = (lay.covered_fraction < 0.99).then(|| {
-        format!("covered_fraction {:.4} < 0.99: the field is too narrow for the swath, or the headland or a no-fly zone leaves part of it unsprayed", lay.covered_fraction)
+        if !holes && spec.airspace.zones.is_empty() {
+            format!("covered_fraction {:.4} < 0.99: the field is too narrow for the swath, or the headland or a no-fly zone leaves part of it unsprayed", lay.covered_fraction)
+        } else {
+            format!("covered_fraction {:.4} < 0.99: no spray band may overlap an exclusion or a no-fly zone, so {:.0} m² beside them (or under a headland, or where the field is too narrow for the swath) stay unsprayed", lay.covered_fraction, lay.unsprayed_m2)
+        }
     });
     CoverageReport {
         field_area_m2: lay.field_area_m2,
         covered_fraction: lay.covered_fraction,
         overlap_fraction: lay.overlap_fraction,
+        unsprayed_m2: lay.unsprayed_m2,
         spray_length_m: lay.spray_length_m,
         turns: lay.turns,
         angle_deg: lay.angle_deg,
@@ -359,7 +373,7 @@ fn assemble(
     r.frame = frame;
     r.waypoints = pts;
     r.segments = Some(flown.asm.segments);
-    r.coverage = Some(report(lay, runs));
+    r.coverage = Some(report(spec, lay, runs));
     r.chosen = "coverage".into();
     r.elapsed_ms = t0.elapsed().as_secs_f64() * 1e3;
     (r, flown.transits)
@@ -416,6 +430,7 @@ fn failed(spec: &PlanSpec, why: String) -> PlanResult {
             field_area_m2: 0.0,
             covered_fraction: 0.0,
             overlap_fraction: 0.0,
+            unsprayed_m2: 0.0,
             spray_length_m: 0.0,
             turns: 0,
             angle_deg: 0.0,

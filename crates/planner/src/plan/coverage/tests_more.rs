@@ -8,7 +8,7 @@ use std::sync::atomic::AtomicBool;
 use uavplan_core::energy::Vehicle;
 use uavplan_core::terrain::Terrain;
 
-fn ridge_with(edit: impl FnOnce(&mut serde_json::Value)) -> PlanSpec {
+pub(super) fn ridge_with(edit: impl FnOnce(&mut serde_json::Value)) -> PlanSpec {
     let text = include_str!("../../../../../examples/scenarios/coverage-ridge.json");
     let mut v: serde_json::Value = serde_json::from_str(text).unwrap();
     edit(&mut v);
@@ -18,7 +18,7 @@ fn ridge_with(edit: impl FnOnce(&mut serde_json::Value)) -> PlanSpec {
         .unwrap()
 }
 
-fn run(spec: &PlanSpec) -> PlanResult {
+pub(super) fn run(spec: &PlanSpec) -> PlanResult {
     plan(
         spec,
         &mut |_: &uavplan_optim::Snapshot<'_>| {},
