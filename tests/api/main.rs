@@ -5,6 +5,7 @@ mod auth;
 mod bounds;
 mod cli;
 mod coverage;
+mod coverage_keepoff;
 mod durability;
 mod errors;
 mod events;
