@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # Reads the service's GeoJSON and KML exports of plans with no-fly zones, a via point and a coverage
 # field with fastkml (KML 2.2 schema validation) and shapely, and compares them with the requests
-# (tests/clients/geo_files.py says what is checked).
+# (tests/clients/geo_files.py says what is checked). Then proves the coverage keep-off rule with
+# shapely on real plans: no spray band (a spray segment buffered by swath/2, flat caps) lies more
+# than 0.05 m inside an exclusion or no-fly zone, and coverage.unsprayed_m2 is within 2 % of
+# shapely's field − union(bands) (tests/clients/coverage_check.py; its numbers in
+# OUT_DIR/coverage_check.json).
 #
 #   bash tests/clients/geo_files.sh [OUT_DIR]     # default OUT_DIR: target/clients
 #
@@ -19,4 +23,5 @@ source tests/lib/serve.sh
 start_server "$OUT"
 
 python3 tests/clients/geo_files.py "$BASE" "$OUT"
+python3 tests/clients/coverage_check.py "$BASE" "$OUT"
 kill -0 $SERVER
