@@ -38,7 +38,11 @@ pub async fn worker_loop(jobs: Arc<Jobs>) {
                     attempt: rec.attempts,
                     owner: jobs.worker_id.clone(),
                 };
-                run_attempt(&jobs, lease, &request, rec.cancel_requested).await;
+                // Known to this replica from its claim on, so that a drain waits for it too.
+                let cancel = Arc::new(AtomicBool::new(rec.cancel_requested));
+                jobs.local_started(&rec.id, cancel.clone());
+                run_attempt(&jobs, lease, &request, cancel, rec.cancel_requested).await;
+                jobs.local_finished(&rec.id);
                 if jobs.tenants.finished(rec.owner.as_deref()) {
                     jobs.hub.queue_changed();
                 }
@@ -70,7 +74,15 @@ async fn claim(jobs: &Jobs) -> StoreResult<Option<(Record, String)>> {
 }
 
 /// Runs one claimed attempt to its end and records it (fenced by the lease).
-async fn run_attempt(jobs: &Arc<Jobs>, lease: Lease, request: &str, cancel_requested: bool) {
+/// `cancel` is the attempt's flag (a client's cancel, or this replica's drain, sets it);
+/// `cancel_requested` says whether a client had asked before the claim.
+async fn run_attempt(
+    jobs: &Arc<Jobs>,
+    lease: Lease,
+    request: &str,
+    cancel: Arc<AtomicBool>,
+    cancel_requested: bool,
+) {
     let started = Instant::now();
     let spec = match jobs.spec_from_request(&lease.id, request).await {
         Ok(s) => s,
@@ -86,8 +98,6 @@ async fn run_attempt(jobs: &Arc<Jobs>, lease: Lease, request: &str, cancel_reque
             return;
         }
     };
-    let cancel = Arc::new(AtomicBool::new(cancel_requested));
-    jobs.local_started(&lease.id, cancel.clone());
     let (tx, rx) = watch::channel(None::<Progress>);
     let span = tracing::info_span!("job", job_id = %lease.id, attempt = lease.attempt,
         algorithm = spec.planner.algorithm.algorithm.name(), seed = spec.planner.seed);
@@ -99,7 +109,16 @@ async fn run_attempt(jobs: &Arc<Jobs>, lease: Lease, request: &str, cancel_reque
     let handle = tokio::task::spawn_blocking(move || {
         span.in_scope(|| worker::run(&spec, &c, &tx, max_waypoints))
     });
-    let d = drive(jobs, &lease, handle, rx, &cancel, started + budget).await;
+    let d = drive(
+        jobs,
+        &lease,
+        handle,
+        rx,
+        &cancel,
+        cancel_requested,
+        started + budget,
+    )
+    .await;
     let outcome = if d.timed_out && !d.user_cancel && !d.lost {
         tracing::warn!(job_id = %lease.id, "job ran past job_timeout_s: stopped");
         worker::failed(&timed_out(budget), d.outcome.progress)
@@ -115,7 +134,6 @@ async fn run_attempt(jobs: &Arc<Jobs>, lease: Lease, request: &str, cancel_reque
         started,
     )
     .await;
-    jobs.local_finished(&lease.id);
 }
 
 /// The share of `job_timeout_s` the optimizers of a job may use together (each leg's optimizer
@@ -174,9 +192,11 @@ async fn drive(
     mut handle: tokio::task::JoinHandle<Outcome>,
     mut rx: watch::Receiver<Option<Progress>>,
     cancel: &AtomicBool,
+    cancel_requested: bool,
     hard: Instant,
 ) -> Driven {
-    let (mut user_cancel, mut lost) = (cancel.load(Ordering::SeqCst), false);
+    // A flag already set here may be this replica's drain, not a client: only the store says which.
+    let (mut user_cancel, mut lost) = (cancel_requested, false);
     let mut timed_out = false;
     let mut tick = tokio::time::interval(HEARTBEAT);
     tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
