@@ -19,9 +19,6 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 source tests/containers/lib.sh
 ct_setup "${1:-target/release/uavplan}"
-client() { python3 tests/containers/client.py "$@"; }
-LONG=examples/scenarios/paper-s4-long.json # ~4 s of planning on this machine
-QUICK=examples/scenarios/farm-grid.json    # 0.2 s
 LEASE_S=3                                 # compose: 10; shorter here so that the kill test is quick
 
 echo "-- docker/compose.yaml: what this script stands in for"

@@ -13,9 +13,6 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 source tests/containers/lib.sh
 ct_setup "${1:-target/release/uavplan}"
-client() { python3 tests/containers/client.py "$@"; }
-LONG=examples/scenarios/paper-s4-long.json # ~4 s of planning on this machine
-QUICK=examples/scenarios/farm-grid.json
 
 echo "-- the builder stage's sources: a workspace cargo resolves offline, every include_str! inside it"
 ws=$(mktemp -d)

@@ -12,6 +12,7 @@
 #   ct_wait_http URL [S]   wait until URL answers 200 (S seconds, 30 by default)
 #   ct_database NAME       a fresh PostgreSQL database (CT_DATABASE_URL); ct_run NAME ARGS… podman run -d
 #   ct_ms / ct_since T     milliseconds since the epoch / since T (a ct_ms reading), as "1.23 s"
+#   client ARGS…           tests/containers/client.py; LONG and QUICK, the jobs the tests submit
 # Everything a script creates is named uavplan-ct-<run>-…, so that parallel runs do not meet.
 CT_RUN=${CT_RUN:-$(date +%H%M%S)-$$}
 CT_PREFIX=uavplan-ct-$CT_RUN
@@ -19,6 +20,9 @@ CT_CACHE=${UAVPLAN_CT_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/uavplan/containers}
 CT_LOG=${CT_LOG:-target/containers}
 mkdir -p "$CT_LOG"
 CT_TRACKED=()
+client() { python3 tests/containers/client.py "$@"; }
+LONG=examples/scenarios/paper-s4-long.json # ~4 s of planning on this machine
+QUICK=examples/scenarios/farm-grid.json    # 0.2 s
 
 ct_ms() { date +%s%3N; }
 ct_since() { awk -v a="$1" -v b="$(ct_ms)" 'BEGIN { printf "%.2f s", (b - a) / 1000 }'; }
