@@ -10,6 +10,7 @@ pub mod config;
 pub mod error;
 pub mod extract;
 pub mod jobs;
+pub mod media;
 pub mod metrics;
 pub mod openapi;
 pub mod ratelimit;
@@ -267,8 +268,10 @@ pub fn app(state: AppState) -> Router {
     let protected = Router::new()
         .route(
             "/v1/plans",
+            // The rate limit counts submits only (the layer wraps the methods set before it).
             post(routes::plans::submit)
-                .route_layer(middleware::from_fn_with_state(state.clone(), rate_limit)),
+                .route_layer(middleware::from_fn_with_state(state.clone(), rate_limit))
+                .get(routes::plans::list),
         )
         .route(
             "/v1/plans/{id}",
@@ -340,6 +343,7 @@ pub fn app(state: AppState) -> Router {
         .merge(streaming)
         .fallback(fallback)
         .layer(middleware::from_fn(method_not_allowed))
+        .layer(middleware::from_fn(media::bytes_on_request))
         .layer(DefaultBodyLimit::max(s.max_body_bytes))
         .layer(middleware::from_fn_with_state(
             state.clone(),

@@ -24,8 +24,9 @@ use utoipa::openapi::security::{HttpAuthScheme, HttpBuilder, SecurityRequirement
 use utoipa::openapi::{ContentBuilder, Ref, RefOr, ResponseBuilder};
 use utoipa::{Modify, OpenApi};
 
-/// API keys: a bearer scheme on every `/v1/…` operation and `/metrics`, each also allowed without a
-/// key (`{}`) because auth is off by default, and each documenting the 401 it gives when auth is on.
+/// API keys: a bearer scheme for the whole API, also allowed without a key (`{}`) because auth is off
+/// by default; every `/v1/…` operation and `/metrics` documents the 401 it gives when auth is on, the
+/// others need no key (`security: []`).
 struct Security;
 
 impl Modify for Security {
@@ -40,18 +41,21 @@ impl Modify for Security {
                     .build(),
             ),
         );
+        // Declared once for the whole API, so that generators type every operation's client as
+        // "with or without a key" (openapi-python-client types an operation that lists its own
+        // `security` as needing an authenticated client, even when `{}` is one of the options).
+        api.security = Some(vec![
+            SecurityRequirement::default(),
+            SecurityRequirement::new("bearer", Vec::<String>::new()),
+        ]);
         for (path, item) in api.paths.paths.iter_mut() {
+            let ops = [&mut item.get, &mut item.post, &mut item.delete];
             if !(path.starts_with("/v1/") || path == "/metrics") {
+                // Probes, the viewer and the spec never take a key.
+                ops.into_iter().flatten().for_each(|op| op.security = Some(Vec::new()));
                 continue;
             }
-            for op in [&mut item.get, &mut item.post, &mut item.delete]
-                .into_iter()
-                .flatten()
-            {
-                op.security = Some(vec![
-                    SecurityRequirement::default(),
-                    SecurityRequirement::new("bearer", Vec::<String>::new()),
-                ]);
+            for op in ops.into_iter().flatten() {
                 let problem = ContentBuilder::new()
                     .schema(Some(Ref::from_schema_name("Problem")))
                     .build();
@@ -84,6 +88,28 @@ impl Modify for Security {
                             .build(),
                     ),
                 );
+            }
+        }
+    }
+}
+
+/// Every KML, SVG and zip response also as `application/octet-stream` (second, so that the file's
+/// own type stays first): what `Accept: application/octet-stream` gets ([`super::media`]).
+struct FileBytes;
+
+impl Modify for FileBytes {
+    fn modify(&self, api: &mut utoipa::openapi::OpenApi) {
+        let bytes = ContentBuilder::new()
+            .schema(Some(Ref::from_schema_name("Binary")))
+            .build();
+        for item in api.paths.paths.values_mut() {
+            for op in [&mut item.get, &mut item.post].into_iter().flatten() {
+                for r in op.responses.responses.values_mut() {
+                    let RefOr::T(r) = r else { continue };
+                    if r.content.keys().any(|k| super::media::FILE_TYPES.contains(&k.as_str())) {
+                        r.content.insert(super::media::BYTES.into(), bytes.clone());
+                    }
+                }
             }
         }
     }
@@ -140,9 +166,9 @@ impl Modify for Links {
 #[derive(OpenApi)]
 #[openapi(
     info(title = "uavplan", description = "3D path planning for agricultural UAVs over terrain: submit a mission, watch the optimizer converge, fetch a verified waypoint polyline with its cost and energy.", license(name = "MIT OR Apache-2.0")),
-    paths(plans::submit, plans::get, plans::cancel, plans::replan, plans::delete, events::events, exports::missions::qgc_plan, exports::missions::waypoints, exports::missions::sorties_zip, exports::views::geojson, exports::views::kml, exports::views::plot, terrains::upload, terrains::list, terrains::get, terrains::delete, terrains::plot, meta::viewer, meta::examples, meta::algorithms, meta::limits, meta::livez, meta::readyz, meta::metrics),
-    components(schemas(Origin, PlanRequest, TerrainDto, PeakDto, MissionDto, MissionPoint, GeoPoint, AirspaceDto, ZoneDto, ZoneKind, PlanePoint, LonLat, uavplan_planner::scenario::replan::ReplanRequest, uavplan_core::verify::ZoneViolation, PlannerDto, PipelineDto, CostDto, PenaltyMode, uavplan_core::cost::Collision, VehicleDto, VehicleKind, JobView, JobStatus, JobLinks, Progress, super::jobs::ProgressStage, PlanResult, StageReport, uavplan_planner::plan::StagePoint, CostTerms, Energy, Verification, Problem, FieldError, Limits, meta::AlgorithmInfo, meta::LimitsView, uavplan_planner::scenario::coverage::CoverageDto, uavplan_planner::scenario::coverage::PolygonDto, uavplan_planner::scenario::coverage::LonLat, uavplan_planner::scenario::coverage::GeoJsonPolygon, uavplan_core::coverage::Pattern, uavplan_planner::plan::coverage::Segment, uavplan_planner::plan::coverage::SegmentKind, uavplan_planner::plan::coverage::CoverageReport, uavplan_planner::plan::coverage::Sortie, uavplan_planner::plan::coverage::SortieReport, super::routes::events::StreamEvent, uavplan_planner::plan::coverage::GeoPosition, exports::missions::Binary)),
-    modifiers(&Security, &Links),
+    paths(plans::submit, plans::list, plans::get, plans::cancel, plans::replan, plans::delete, events::events, exports::missions::qgc_plan, exports::missions::waypoints, exports::missions::sorties_zip, exports::views::geojson, exports::views::kml, exports::views::plot, terrains::upload, terrains::list, terrains::get, terrains::delete, terrains::plot, meta::viewer, meta::examples, meta::algorithms, meta::limits, meta::livez, meta::readyz, meta::metrics),
+    components(schemas(Origin, PlanRequest, TerrainDto, PeakDto, MissionDto, MissionPoint, GeoPoint, AirspaceDto, ZoneDto, ZoneKind, PlanePoint, LonLat, uavplan_planner::scenario::replan::ReplanRequest, uavplan_core::verify::ZoneViolation, PlannerDto, PipelineDto, CostDto, PenaltyMode, uavplan_core::cost::Collision, VehicleDto, VehicleKind, JobView, super::jobs::JobFields, super::jobs::list::JobListItem, super::jobs::list::JobPage, JobStatus, JobLinks, Progress, super::jobs::ProgressStage, PlanResult, StageReport, uavplan_planner::plan::StagePoint, CostTerms, Energy, Verification, Problem, FieldError, Limits, meta::AlgorithmInfo, meta::LimitsView, uavplan_planner::scenario::coverage::CoverageDto, uavplan_planner::scenario::coverage::PolygonDto, uavplan_planner::scenario::coverage::LonLat, uavplan_planner::scenario::coverage::GeoJsonPolygon, uavplan_core::coverage::Pattern, uavplan_planner::plan::coverage::Segment, uavplan_planner::plan::coverage::SegmentKind, uavplan_planner::plan::coverage::CoverageReport, uavplan_planner::plan::coverage::Sortie, uavplan_planner::plan::coverage::SortieReport, super::routes::events::StreamEvent, uavplan_planner::plan::coverage::GeoPosition, exports::missions::Binary, uavplan_core::terrain::raster::Metadata, uavplan_core::dem::Format, terrains::TerrainList)),
+    modifiers(&Security, &Links, &FileBytes),
     tags((name = "plans", description = "Planning jobs"), (name = "exports", description = "Ground-station missions, GeoJSON/KML and plots of a finished plan"), (name = "terrains", description = "Stored DEM files (GeoTIFF, Esri ASCII) to plan over"), (name = "meta", description = "Discovery and operations"))
 )]
 pub struct ApiDoc;

@@ -126,7 +126,10 @@ async fn an_idle_server_exits_within_two_seconds_of_sigterm_with_a_connection_op
 async fn sigterm_gives_a_running_job_its_grace_then_hands_it_back_and_the_restart_finishes_it() {
     let grace = 2.0;
     let mut s = OnDisk::start(&[("UAVPLAN_SHUTDOWN_GRACE_S", "2")]).await;
-    let id = s.submit_id(&running_for(8.0, 40)).await;
+    // 20 000 × 200 at 4 096 samples: over 30 s on any machine, so `max_duration_s` ends it, not
+    // the iterations (20 000 × 40 at the default samples took 2.2 s: CI's runs then finished it
+    // within the grace, and the drain rightly ended early).
+    let id = s.submit_id(&running_for(8.0, 200)).await;
     s.wait_until_running(&id).await;
     let t = std::time::Instant::now();
     let status = s.terminate();

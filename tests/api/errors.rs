@@ -406,7 +406,7 @@ async fn a_known_route_with_a_method_it_lacks_is_a_405_problem_listing_the_allow
     let app = spawn().await;
     for (method, path) in [
         ("PUT", "/v1/plans"),
-        ("GET", "/v1/plans"),
+        ("PATCH", "/v1/plans/x"),
         ("POST", "/v1/limits"),
     ] {
         let req = app

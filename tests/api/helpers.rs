@@ -132,17 +132,27 @@ pub fn paper_s4(iterations: u64, population: Option<u64>, seed: Option<u64>) -> 
 }
 
 /// A job that runs until it is cancelled (or 60 s, the default job timeout): paper-s4 with the
-/// largest budget the limits allow, 20 000 iterations × 200, minutes of planning on any machine.
+/// largest iterations the limits allow, 20 000 × 200, and 4 096 curve samples per evaluation
+/// ([`SLOW_SAMPLES`]): about 110 s of planning on the 2-core machine the suite runs on, so at least
+/// half a minute on a machine 3.5× as fast.
 pub fn job_that_runs_until_cancelled() -> Value {
-    paper_s4(20_000, Some(200), None)
+    let mut job = paper_s4(20_000, Some(200), None);
+    job["planner"]["samples"] = SLOW_SAMPLES.into();
+    job
 }
 
+/// Curve samples per evaluation that make paper-s4 slow (its default is 182): 20 000 iterations
+/// × 40 took 2.2 s with the default and would take about 22 s with these (3 635 iterations in
+/// 4 s, measured), so a budget of a few seconds binds on any machine.
+pub const SLOW_SAMPLES: u64 = 4096;
+
 /// A job that plans for `seconds` of wall-clock time on any machine, then succeeds: paper-s4 with
-/// `population` and the largest budget the limits allow (20 000 iterations, which no machine
-/// finishes that soon), stopped by `max_duration_s`. It reports progress at ≤ 2 Hz all along,
-/// however fast or loaded the machine is.
+/// `population`, the largest iterations the limits allow (20 000) and [`SLOW_SAMPLES`], which no
+/// machine finishes that soon, stopped by `max_duration_s`. It reports progress at ≤ 2 Hz all
+/// along, however fast or loaded the machine is.
 pub fn running_for(seconds: f64, population: u64) -> Value {
     let mut job = paper_s4(20_000, Some(population), None);
     job["planner"]["max_duration_s"] = seconds.into();
+    job["planner"]["samples"] = SLOW_SAMPLES.into();
     job
 }

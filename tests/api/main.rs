@@ -15,6 +15,7 @@ mod helpers;
 #[path = "../common/http_client.rs"]
 mod http_client;
 mod inputs;
+mod job_list;
 mod jobs;
 mod multirotor;
 mod planning;

@@ -20,6 +20,7 @@ fn new_job(id: String, request: String) -> NewJob {
         key: None,
         progress: Progress::default(),
         submitted_at_ms: now_ms(),
+        label: ("hmsdbo".into(), 1),
     }
 }
 
@@ -72,6 +73,7 @@ async fn drain_rate(db: &str, replicas: usize, per: usize, n: usize) -> f64 {
                         result: Some("{}".into()),
                         error: None,
                         progress: Progress::default(),
+                        summary: None,
                     };
                     assert!(s.finish(&l, &end).await.unwrap().is_some());
                     done += 1;

@@ -20,8 +20,8 @@ sys.path.insert(0, str(CLIENT_DIR))
 
 from uavplan_client import Client  # noqa: E402
 from uavplan_client.api.exports import geojson as geojson_export  # noqa: E402
-from uavplan_client.api.plans import get, submit  # noqa: E402
-from uavplan_client.models import JobView, PlanRequest, Problem  # noqa: E402
+from uavplan_client.api.plans import get, list_plans, submit  # noqa: E402
+from uavplan_client.models import JobPage, JobView, PlanRequest, Problem  # noqa: E402
 
 
 def client():
@@ -78,6 +78,14 @@ class GeneratedClient(unittest.TestCase):
         line = feature["geometry"]
         self.assertEqual(line["type"], "LineString")
         self.assertEqual(len(line["coordinates"]), len(job.result.waypoints))
+
+        page = list_plans.sync(client=c, limit=100)
+        self.assertIsInstance(page, JobPage)
+        listed = [i for i in page.items if i.id == job.id]
+        self.assertEqual(len(listed), 1, page.to_dict())
+        summary = listed[0].result  # a JSON object: the result without its arrays
+        self.assertEqual(summary["length_m"], job.result.length_m)
+        self.assertNotIn("waypoints", summary)
         for lon, lat, alt in line["coordinates"]:
             self.assertAlmostEqual(lon, 8.5, delta=0.01)
             self.assertAlmostEqual(lat, 47.0, delta=0.01)

@@ -6,6 +6,7 @@
 //! leases and the reaper · [`hub`] change fan-out (LISTEN/NOTIFY) · [`sse`] event ids · [`worker`].
 
 pub mod hub;
+pub mod list;
 pub mod runner;
 pub mod service;
 pub mod sse;
@@ -161,6 +162,23 @@ pub struct JobState {
 }
 
 impl JobState {
+    /// The state a stored record holds, without its result (which only a job's own view parses).
+    pub fn of(r: &store::Record) -> Self {
+        Self {
+            status: r.status,
+            attempts: r.attempts,
+            progress: r.progress,
+            result: None,
+            error: r.error.clone(),
+            seq: r.seq,
+            status_seq: r.status_seq,
+            progress_seq: r.progress_seq,
+            submitted_at_ms: r.submitted_at_ms,
+            started_at_ms: r.started_at_ms,
+            finished_at_ms: r.finished_at_ms,
+        }
+    }
+
     /// What the job's event ids are derived from (see [`sse`]).
     pub fn marks(&self) -> sse::Marks {
         sse::Marks {
@@ -196,9 +214,9 @@ pub struct JobLinks {
     pub cancel: String,
 }
 
-/// The job record as the API shows it.
+/// What the API shows of every job, in its own view and in the job list.
 #[derive(Clone, Debug, Serialize, ToSchema)]
-pub struct JobView {
+pub struct JobFields {
     /// Job id.
     pub id: String,
     /// Status.
@@ -206,7 +224,7 @@ pub struct JobView {
     /// True once terminal.
     pub done: bool,
     /// Algorithm.
-    pub algorithm: &'static str,
+    pub algorithm: String,
     /// Seed.
     pub seed: u64,
     /// Latest progress.
@@ -219,13 +237,56 @@ pub struct JobView {
     pub queued_ms: Option<f64>,
     /// Time spent running (ms).
     pub run_ms: Option<f64>,
-    /// The result, once succeeded (or cancelled after starting; then `result.stop_reason = "cancelled"`).
-    #[schema(value_type = Option<PlanResult>)]
-    pub result: Option<Arc<PlanResult>>,
     /// Why it failed.
     pub error: Option<String>,
     /// Related resources.
     pub links: JobLinks,
+}
+
+impl JobFields {
+    /// The fields of job `id` in `state`, planned by `algorithm` with `seed`.
+    pub fn of(id: &str, state: &JobState, algorithm: &str, seed: u64) -> Self {
+        let s = state;
+        let now = store::now_ms();
+        let queued_ms = match (s.started_at_ms, s.status) {
+            (Some(t), _) => Some((t - s.submitted_at_ms).max(0.0)),
+            (None, JobStatus::Queued) => Some((now - s.submitted_at_ms).max(0.0)),
+            _ => None,
+        };
+        let run_ms = s
+            .started_at_ms
+            .map(|t| (s.finished_at_ms.unwrap_or(now) - t).max(0.0));
+        let base = format!("/v1/plans/{id}");
+        Self {
+            id: id.to_string(),
+            status: s.status,
+            done: s.status.is_terminal(),
+            algorithm: algorithm.to_string(),
+            seed,
+            progress: s.progress,
+            attempts: s.attempts,
+            submitted_at_ms: s.submitted_at_ms,
+            queued_ms,
+            run_ms,
+            error: s.error.clone(),
+            links: JobLinks {
+                events: format!("{base}/events"),
+                cancel: format!("{base}/cancel"),
+                self_: base,
+            },
+        }
+    }
+}
+
+/// The job record as the API shows it.
+#[derive(Clone, Debug, Serialize, ToSchema)]
+pub struct JobView {
+    /// The job.
+    #[serde(flatten)]
+    pub job: JobFields,
+    /// The result, once succeeded (or cancelled after starting; then `result.stop_reason = "cancelled"`).
+    #[schema(value_type = Option<PlanResult>)]
+    pub result: Option<Arc<PlanResult>>,
 }
 
 impl Job {
@@ -236,23 +297,13 @@ impl Job {
             .as_deref()
             .and_then(|t| serde_json::from_str::<PlanResult>(t).ok())
             .map(Arc::new);
+        let mut state = JobState::of(&r);
+        state.result = result;
         Self {
             id: r.id,
             owner: r.owner,
             spec,
-            state: JobState {
-                status: r.status,
-                attempts: r.attempts,
-                progress: r.progress,
-                result,
-                error: r.error,
-                seq: r.seq,
-                status_seq: r.status_seq,
-                progress_seq: r.progress_seq,
-                submitted_at_ms: r.submitted_at_ms,
-                started_at_ms: r.started_at_ms,
-                finished_at_ms: r.finished_at_ms,
-            },
+            state,
         }
     }
 
@@ -263,35 +314,10 @@ impl Job {
 
     /// The API view.
     pub fn view(&self) -> JobView {
-        let s = &self.state;
-        let now = store::now_ms();
-        let queued_ms = match (s.started_at_ms, s.status) {
-            (Some(t), _) => Some((t - s.submitted_at_ms).max(0.0)),
-            (None, JobStatus::Queued) => Some((now - s.submitted_at_ms).max(0.0)),
-            _ => None,
-        };
-        let run_ms = s
-            .started_at_ms
-            .map(|t| (s.finished_at_ms.unwrap_or(now) - t).max(0.0));
-        let base = format!("/v1/plans/{}", self.id);
+        let p = &self.spec.planner;
         JobView {
-            id: self.id.clone(),
-            status: s.status,
-            done: s.status.is_terminal(),
-            algorithm: self.spec.planner.algorithm.algorithm.name(),
-            seed: self.spec.planner.seed,
-            progress: s.progress,
-            attempts: s.attempts,
-            submitted_at_ms: s.submitted_at_ms,
-            queued_ms,
-            run_ms,
-            result: s.result.clone(),
-            error: s.error.clone(),
-            links: JobLinks {
-                events: format!("{base}/events"),
-                cancel: format!("{base}/cancel"),
-                self_: base,
-            },
+            job: JobFields::of(&self.id, &self.state, p.algorithm.algorithm.name(), p.seed),
+            result: self.state.result.clone(),
         }
     }
 }

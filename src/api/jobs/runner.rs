@@ -24,12 +24,15 @@ const REAP_EVERY: Duration = Duration::from_secs(1);
 pub async fn worker_loop(jobs: Arc<Jobs>) {
     let mut shutdown = jobs.shutdown_signal();
     loop {
-        if jobs.is_draining() {
-            return;
-        }
         let wake = jobs.hub.queue.notified();
         tokio::pin!(wake);
         wake.as_mut().enable();
+        // Counted before the draining check (both SeqCst): a drain either stops this claim or
+        // waits for it, and a job it returns is registered before the count drops.
+        let claiming = Claiming::enter(&jobs);
+        if jobs.is_draining() {
+            return;
+        }
         match claim(&jobs).await {
             Ok(Some((rec, request))) => {
                 jobs.hub.changed(&rec.id);
@@ -38,9 +41,9 @@ pub async fn worker_loop(jobs: Arc<Jobs>) {
                     attempt: rec.attempts,
                     owner: jobs.worker_id.clone(),
                 };
-                // Known to this replica from its claim on, so that a drain waits for it too.
                 let cancel = Arc::new(AtomicBool::new(rec.cancel_requested));
                 jobs.local_started(&rec.id, cancel.clone());
+                drop(claiming);
                 run_attempt(&jobs, lease, &request, cancel, rec.cancel_requested).await;
                 jobs.local_finished(&rec.id);
                 if jobs.tenants.finished(rec.owner.as_deref()) {
@@ -51,11 +54,28 @@ pub async fn worker_loop(jobs: Arc<Jobs>) {
             Ok(None) => {}
             Err(e) => jobs.store_failed("claim", &e, 0),
         }
+        drop(claiming);
         tokio::select! {
             _ = wake => {}
             _ = tokio::time::sleep(IDLE_POLL) => {}
             _ = shutdown.wait_for(|v| *v) => return,
         }
+    }
+}
+
+/// One claim in flight on this replica, for as long as it lives (see [`Jobs::drain`]).
+struct Claiming<'a>(&'a Jobs);
+
+impl<'a> Claiming<'a> {
+    fn enter(jobs: &'a Jobs) -> Self {
+        jobs.claiming.fetch_add(1, Ordering::SeqCst);
+        Self(jobs)
+    }
+}
+
+impl Drop for Claiming<'_> {
+    fn drop(&mut self) {
+        self.0.claiming.fetch_sub(1, Ordering::SeqCst);
     }
 }
 
@@ -244,6 +264,7 @@ async fn end(jobs: &Arc<Jobs>, lease: &Lease, o: Outcome, started: Instant) {
             .result
             .as_ref()
             .and_then(|r| serde_json::to_string(r).ok()),
+        summary: o.result.as_ref().and_then(super::list::summary),
         error: o.error,
         progress: o.progress,
     };

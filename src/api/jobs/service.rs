@@ -34,6 +34,9 @@ pub struct Jobs {
     /// Stored terrains, for requests over `terrain.kind = "stored"`.
     terrains: std::sync::OnceLock<Arc<crate::api::terrains::Terrains>>,
     worker_count: usize,
+    /// Claims in flight: a claimed job becomes visible as running in the store before this replica
+    /// registers it, so a drain waits for these too.
+    pub(super) claiming: AtomicUsize,
     draining: AtomicBool,
     shutdown: watch::Sender<bool>,
     /// False after a store error, until a probe shows the store takes writes again (readiness).
@@ -81,7 +84,7 @@ fn parse_stored(
     Ok(spec)
 }
 
-fn store_down() -> ApiError {
+pub(super) fn store_down() -> ApiError {
     unavailable(
         "the job store is unavailable (database unreachable, disk full or locked); retry later",
         5,
@@ -107,6 +110,7 @@ impl Jobs {
             listen,
             specs: Mutex::default(),
             terrains: std::sync::OnceLock::new(),
+            claiming: AtomicUsize::new(0),
             draining: AtomicBool::new(false),
             shutdown,
             store_ok: AtomicBool::new(true),
@@ -260,7 +264,7 @@ impl Jobs {
         self.store.request(id).await.map_err(|_| store_down())
     }
 
-    async fn spec_of(&self, id: &str) -> Result<Option<Arc<PlanSpec>>, ApiError> {
+    pub(super) async fn spec_of(&self, id: &str) -> Result<Option<Arc<PlanSpec>>, ApiError> {
         if let Some(s) = self.specs.lock().expect("spec cache lock").get(id) {
             return Ok(Some(s.clone()));
         }
@@ -303,6 +307,10 @@ impl Jobs {
             },
             submitted_at_ms: now_ms(),
             request,
+            label: (
+                spec.planner.algorithm.algorithm.name().to_string(),
+                spec.planner.seed,
+            ),
         };
         let spec = Arc::new(spec);
         let cap = self.settings.queue_capacity;
@@ -437,18 +445,24 @@ impl Jobs {
         self.draining.store(true, Ordering::SeqCst);
         self.shutdown.send_replace(true);
         let deadline = std::time::Instant::now() + grace;
-        while self.running() > 0 && std::time::Instant::now() < deadline {
+        while self.busy() && std::time::Instant::now() < deadline {
             tokio::time::sleep(Duration::from_millis(20)).await;
         }
-        for flag in self.hub.local().values() {
-            flag.store(true, Ordering::SeqCst);
-        }
+        // Cancel on every pass: a claim in flight at the first one registers its job later.
         let hard = std::time::Instant::now() + Duration::from_secs(5);
-        while self.running() > 0 && std::time::Instant::now() < hard {
+        while self.busy() && std::time::Instant::now() < hard {
+            for flag in self.hub.local().values() {
+                flag.store(true, Ordering::SeqCst);
+            }
             tokio::time::sleep(Duration::from_millis(10)).await;
         }
         // Give the release/finish writes of the cancelled attempts a moment to land.
         tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+
+    /// A job runs here, or a claim that may return one is in flight.
+    fn busy(&self) -> bool {
+        self.running() > 0 || self.claiming.load(Ordering::SeqCst) > 0
     }
 }
 

@@ -5,6 +5,7 @@ use crate::api::auth::Caller;
 use crate::api::error::{ApiError, Problem};
 use crate::api::extract::ApiJson;
 use crate::api::extract::{ApiPath, ApiQuery, NoQuery};
+use crate::api::jobs::list::{JobPage, ListParams};
 use crate::api::jobs::JobView;
 use crate::api::AppState;
 use axum::extract::State;
@@ -164,7 +165,7 @@ async fn queue(
         None => job,
     };
     let view = job.view();
-    let status = if view.done && (wait.is_some() || existing) {
+    let status = if view.job.done && (wait.is_some() || existing) {
         StatusCode::OK
     } else {
         StatusCode::ACCEPTED
@@ -201,6 +202,18 @@ fn idempotency_key(
             )
         })?;
     Ok(Some((key.to_string(), fnv1a(canonical.as_bytes()))))
+}
+
+/// The caller's jobs, newest first, a page at a time (the cursor of the next page is `next`).
+/// Items are job views with the result's summary (the result without its arrays) as `result`.
+#[utoipa::path(get, path = "/v1/plans", tag = "plans", operation_id = "list_plans", params(ListParams),
+    responses((status = 200, body = JobPage), (status = 400, description = "A parameter out of range or unparseable, named", body = Problem, content_type = "application/problem+json")))]
+pub async fn list(
+    State(st): State<AppState>,
+    caller: Caller,
+    ApiQuery(q): ApiQuery<ListParams>,
+) -> Result<Json<JobPage>, ApiError> {
+    Ok(Json(st.jobs.list(&caller, &q).await?))
 }
 
 /// Read a job: status, progress and, when finished, the result.

@@ -15,6 +15,8 @@ use serde::Deserialize;
 use serde_json::Value;
 use uavplan_core::dem::DemError;
 use uavplan_core::invalid::FieldError;
+use uavplan_core::terrain::raster::Metadata as TerrainMetadata;
+use super::exports::missions::Binary;
 
 /// Query of `POST /v1/terrains`.
 #[derive(Debug, Deserialize, utoipa::IntoParams)]
@@ -101,10 +103,11 @@ fn not_found(id: &str) -> ApiError {
 /// `image/tiff`, `application/octet-stream`, `text/plain`). The id is the SHA-256 of the file (and of
 /// `crs`): uploading the same file again answers `200` with the same record instead of `201`.
 #[utoipa::path(post, path = "/v1/terrains", tag = "terrains", operation_id = "upload_terrain", params(UploadQuery),
-    request_body(content = Vec<u8>, description = "The DEM file", content_type = "application/octet-stream"),
+    request_body(content = Binary, content_type = "application/octet-stream",
+        description = "The DEM file's bytes. Any `Content-Type` is accepted (`image/tiff`, `text/plain` …): the format is read from the bytes; the spec names only `application/octet-stream`, the type generators turn into a bytes or file argument"),
     responses(
-        (status = 201, description = "Stored; `Location: /v1/terrains/{id}`", body = Object),
-        (status = 200, description = "The same file was stored before: the same record", body = Object),
+        (status = 201, description = "Stored; `Location: /v1/terrains/{id}`", body = TerrainMetadata),
+        (status = 200, description = "The same file was stored before: the same record", body = TerrainMetadata),
         (status = 400, description = "A bad `crs`", body = Problem, content_type = "application/problem+json"),
         (status = 413, description = "Over `max_terrain_bytes`", body = Problem, content_type = "application/problem+json"),
         (status = 422, description = "Not a readable DEM, an unsupported CRS, over `max_terrain_nodes`, or over the tenant's `terrain_quota_mb`", body = Problem, content_type = "application/problem+json"),
@@ -139,7 +142,7 @@ pub async fn upload(
 /// A stored terrain's metadata.
 #[utoipa::path(get, path = "/v1/terrains/{id}", tag = "terrains", operation_id = "get_terrain", params(("id" = String, Path, description = "Terrain id")),
     responses(
-        (status = 200, description = "Metadata: id, format, crs, rows, cols, pixel_size, cell_size_m, bounds_wgs84, height_range_m, nodata_cells, bytes, frame, extent_m", body = Object),
+        (status = 200, description = "The terrain's metadata", body = TerrainMetadata),
         (status = 400, description = "A query parameter: this route takes none", body = Problem, content_type = "application/problem+json"),
         (status = 404, description = "No such terrain for this tenant", body = Problem, content_type = "application/problem+json"),
     ))]
@@ -158,9 +161,17 @@ pub async fn get(
         .ok_or_else(|| not_found(&id))
 }
 
+/// The body of `GET /v1/terrains` (its schema: the handler writes the stored metadata as it is).
+#[derive(utoipa::ToSchema)]
+#[allow(dead_code)]
+pub struct TerrainList {
+    /// Oldest first.
+    terrains: Vec<TerrainMetadata>,
+}
+
 /// The caller's stored terrains, oldest first.
 #[utoipa::path(get, path = "/v1/terrains", tag = "terrains", operation_id = "list_terrains",
-    responses((status = 200, description = "`{\"terrains\": [metadata, …]}`", body = Object), (status = 400, description = "A query parameter: this route takes none", body = Problem, content_type = "application/problem+json")))]
+    responses((status = 200, description = "Every terrain's metadata", body = TerrainList), (status = 400, description = "A query parameter: this route takes none", body = Problem, content_type = "application/problem+json")))]
 pub async fn list(
     State(st): State<AppState>,
     caller: Caller,

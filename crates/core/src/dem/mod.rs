@@ -88,7 +88,7 @@ pub enum DemError {
 }
 
 /// The file format of a DEM.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, utoipa::ToSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Format {
     /// Classic (32-bit offset) GeoTIFF.

@@ -22,6 +22,7 @@ fn new_job(id: &str, at: f64, key: Option<(&str, u64)>, owner: Option<&str>) -> 
             ..Progress::default()
         },
         submitted_at_ms: at,
+        label: ("hmsdbo".into(), 7),
     }
 }
 
@@ -290,6 +291,7 @@ pub async fn an_expired_lease_is_reaped_to_the_queue_and_the_old_attempt_is_fenc
         result: Some("{\"old\":1}".into()),
         error: None,
         progress: progress(5),
+        summary: None,
     };
     assert_eq!(
         s.finish(&old, &end).await.unwrap(),
@@ -384,6 +386,7 @@ pub async fn the_final_write_orders_progress_before_status_in_event_ids(s: Arc<d
         result: Some("{}".into()),
         error: None,
         progress: progress(100),
+        summary: None,
     };
     let seq = s.finish(&l, &end).await.unwrap().unwrap();
     let done = s.get("a").await.unwrap().unwrap();
@@ -473,6 +476,94 @@ pub async fn counts_and_health_reflect_the_store(s: Arc<dyn JobStore>) {
     assert!(s.healthy(1 << 16).await);
 }
 
+pub async fn the_list_pages_a_tenants_jobs_newest_first_by_time_then_id_with_summaries_not_results(
+    s: Arc<dyn JobStore>,
+) {
+    let s = &*s;
+    for (id, at, owner) in [
+        ("j1", 1.0, Some("t1")),
+        ("j2", 2.0, Some("t1")),
+        ("j3", 3.0, Some("t1")),
+        ("x3", 3.0, Some("t2")),
+        ("j4a", 4.0, Some("t1")),
+        ("j4b", 4.0, Some("t1")),
+        ("n4", 4.0, None),
+        ("j5", 5.0, Some("t1")),
+    ] {
+        s.insert(&new_job(id, at, None, owner), 1000).await.unwrap();
+    }
+    let (r, _) = s.claim("w", LONG).await.unwrap().unwrap();
+    assert_eq!(r.id, "j1");
+    let end = Finish {
+        status: JobStatus::Succeeded,
+        result: Some("{\"waypoints\":[[0,0,0]],\"length_m\":1}".into()),
+        error: None,
+        progress: progress(100),
+        summary: Some("{\"length_m\":1}".into()),
+    };
+    s.finish(&lease_of(&r, "w"), &end).await.unwrap().unwrap();
+    let page = |q: ListQuery| async move {
+        let rows = s.list(&q).await.unwrap();
+        assert!(
+            rows.iter().all(|r| r.result.is_none()),
+            "no result in a list"
+        );
+        rows.into_iter().map(|r| r.id).collect::<Vec<_>>()
+    };
+    let t1 = |limit| ListQuery {
+        owner: Some("t1".into()),
+        limit,
+        ..ListQuery::default()
+    };
+    assert_eq!(page(t1(10)).await, ["j5", "j4b", "j4a", "j3", "j2", "j1"]);
+    assert_eq!(page(t1(2)).await, ["j5", "j4b"]);
+    let after = |t: f64, id: &str| ListQuery {
+        below: Some((t, id.into())),
+        ..t1(2)
+    };
+    assert_eq!(page(after(4.0, "j4b")).await, ["j4a", "j3"]);
+    assert_eq!(page(after(3.0, "j3")).await, ["j2", "j1"]);
+    assert_eq!(page(after(1.0, "j1")).await, Vec::<String>::new());
+    let window = ListQuery {
+        after_ms: Some(2.0),
+        before_ms: Some(5.0),
+        ..t1(10)
+    };
+    assert_eq!(page(window.clone()).await, ["j4b", "j4a", "j3"]);
+    let window_below = ListQuery {
+        below: Some((4.0, "j4a".into())),
+        ..window
+    };
+    assert_eq!(page(window_below).await, ["j3"]);
+    let status = |st| ListQuery {
+        status: Some(st),
+        ..t1(10)
+    };
+    assert_eq!(page(status(JobStatus::Succeeded)).await, ["j1"]);
+    assert_eq!(page(status(JobStatus::Running)).await, Vec::<String>::new());
+    assert_eq!(page(status(JobStatus::Queued)).await.len(), 5);
+    let other = |owner: Option<&str>| ListQuery {
+        owner: owner.map(Into::into),
+        limit: 10,
+        ..ListQuery::default()
+    };
+    assert_eq!(page(other(Some("t2"))).await, ["x3"]);
+    assert_eq!(
+        page(other(None)).await,
+        ["n4"],
+        "jobs without a tenant are their own list"
+    );
+    let done = s
+        .list(&status(JobStatus::Succeeded))
+        .await
+        .unwrap()
+        .remove(0);
+    assert_eq!(
+        (done.summary.as_deref(), done.label),
+        (Some("{\"length_m\":1}"), Some(("hmsdbo".to_string(), 7)))
+    );
+}
+
 /// The suite as tests for one store: `$make` is an async expression giving
 /// `Option<Arc<dyn JobStore>>` (None = skipped).
 #[macro_export]
@@ -491,7 +582,8 @@ macro_rules! job_store_conformance {
             the_final_write_orders_progress_before_status_in_event_ids,
             release_requeues_with_one_more_attempt,
             eviction_deletes_only_jobs_finished_before_the_cutoff_and_frees_their_keys,
-            counts_and_health_reflect_the_store
+            counts_and_health_reflect_the_store,
+            the_list_pages_a_tenants_jobs_newest_first_by_time_then_id_with_summaries_not_results
         ]);
     };
     (@cases $name:ident, $make:expr, [$($case:ident),* $(,)?]) => {

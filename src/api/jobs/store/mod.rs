@@ -54,6 +54,11 @@ pub struct Record {
     pub started_at_ms: Option<f64>,
     /// When it became terminal.
     pub finished_at_ms: Option<f64>,
+    /// The planner's algorithm and seed, as the request resolved them (None: a job stored by a
+    /// build before the job list, whose request tells).
+    pub label: Option<(String, u64)>,
+    /// The result without its arrays (see [`Finish::summary`]); None before the job ended.
+    pub summary: Option<String>,
 }
 
 /// A job to add to the queue.
@@ -71,6 +76,8 @@ pub struct NewJob {
     pub progress: Progress,
     /// Submission time (ms since the Unix epoch).
     pub submitted_at_ms: f64,
+    /// The planner's algorithm and seed (shown by the job list without parsing the request).
+    pub label: (String, u64),
 }
 
 /// What an insert did.
@@ -118,6 +125,25 @@ pub struct Finish {
     pub error: Option<String>,
     /// Final progress.
     pub progress: Progress,
+    /// The result without its arrays, which the job list shows instead of the result.
+    pub summary: Option<String>,
+}
+
+/// One page of one tenant's jobs, newest first (`GET /v1/plans`).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ListQuery {
+    /// The tenant (None: jobs without one, as with auth off).
+    pub owner: Option<String>,
+    /// Only jobs with this status.
+    pub status: Option<JobStatus>,
+    /// Only jobs submitted strictly after / before these times (ms since the Unix epoch).
+    pub after_ms: Option<f64>,
+    /// See `after_ms`.
+    pub before_ms: Option<f64>,
+    /// Only jobs after this one in the order (submitted_at_ms, id) descending: the cursor.
+    pub below: Option<(f64, String)>,
+    /// At most this many.
+    pub limit: usize,
 }
 
 /// A store failure: the database is unreachable, locked or full. Callers answer 503.
@@ -184,6 +210,9 @@ pub trait JobStore: Send + Sync {
     async fn evict(&self, before_ms: f64) -> StoreResult<usize>;
     /// Jobs by status.
     async fn counts(&self) -> StoreResult<Counts>;
+    /// One page of a tenant's jobs, newest first (by `submitted_at_ms`, then id), read through an
+    /// index; their records carry the summary and no result.
+    async fn list(&self, q: &ListQuery) -> StoreResult<Vec<Record>>;
     /// True when the store takes a write of `bytes` now (readiness).
     async fn healthy(&self, bytes: usize) -> bool;
     /// Bytes the store occupies on this machine (SQLite file + WAL), if it is local.
@@ -194,6 +223,22 @@ pub trait JobStore: Send + Sync {
     async fn compact(&self) -> StoreResult<()> {
         Ok(())
     }
+}
+
+/// The bounds of a page as the stores query them: every job (submitted_at_ms, id) below the upper
+/// pair and submitted after the lower time. `before_ms` alone is the pair (before_ms, ""), which
+/// every id at that time is above.
+pub fn list_bounds(q: &ListQuery) -> ((f64, String), f64) {
+    let mut hi = (f64::MAX, String::new());
+    if let Some(b) = q.before_ms {
+        hi = (b, String::new());
+    }
+    if let Some((t, id)) = &q.below {
+        if (*t, id.as_str()) < (hi.0, hi.1.as_str()) {
+            hi = (*t, id.clone());
+        }
+    }
+    (hi, q.after_ms.unwrap_or(f64::MIN))
 }
 
 /// Wall-clock now in ms since the Unix epoch.
@@ -277,6 +322,42 @@ mod tests {
             .expect("create a test database");
         let store = postgres::Postgres::connect(&db, 8).await.expect("connect");
         Some((Arc::new(store), Some(db)))
+    }
+
+    /// With the table too large to scan (sequential scans priced out, as on a big table), the list
+    /// searches the tenant's index in order: no sort, no scan of the table.
+    #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+    async fn the_postgresql_job_list_searches_the_tenants_index_in_order() {
+        let Ok(url) = std::env::var("UAVPLAN_TEST_DATABASE_URL") else {
+            say_postgres_skipped("the PostgreSQL job list plan test");
+            return;
+        };
+        let db = postgres::ScratchDb::create(&url, "uavplan_test")
+            .await
+            .expect("db");
+        drop(postgres::Postgres::connect(&db, 1).await.expect("migrate"));
+        let (c, conn) = tokio_postgres::connect(&db, tokio_postgres::NoTls)
+            .await
+            .expect("connect");
+        tokio::spawn(conn);
+        c.batch_execute("SET enable_seqscan = off").await.unwrap();
+        for with_status in [false, true] {
+            let sql = format!("EXPLAIN {}", postgres::list_sql(with_status));
+            let status = with_status.then_some("queued");
+            let p: &[&(dyn tokio_postgres::types::ToSql + Sync)] =
+                &[&Some("t"), &1e300f64, &"", &-1e300f64, &status, &20i64];
+            let plan: Vec<String> = (c.query(sql.as_str(), p).await.unwrap().iter())
+                .map(|r| r.get(0))
+                .collect();
+            let text = plan.join("\n");
+            assert!(
+                // with a status, the planner may as well take the queue's partial index
+                text.contains("Index Scan Backward using jobs_")
+                    && !text.contains("Sort")
+                    && !text.contains("Seq Scan"),
+                "{text}"
+            );
+        }
     }
 
     crate::job_store_conformance!(sqlite_in_a_file, sqlite_file());

@@ -13,8 +13,8 @@
 //! NOTIFYs `uavplan_job` with `id:seq`; new and re-queued jobs NOTIFY `uavplan_queue`.
 
 use super::{
-    now_ms, progress_from, progress_json, status_index, Beat, Counts, Finish, Inserted, JobStore,
-    Lease, NewJob, Record, StoreError, StoreResult, LOST_TOO_OFTEN,
+    list_bounds, now_ms, progress_from, progress_json, status_index, Beat, Counts, Finish,
+    Inserted, JobStore, Lease, ListQuery, NewJob, Record, StoreError, StoreResult, LOST_TOO_OFTEN,
 };
 use crate::api::jobs::{JobStatus, Progress};
 use deadpool_postgres::{Manager, ManagerConfig, Pool, RecyclingMethod, Runtime};
@@ -33,6 +33,11 @@ const MIGRATIONS: &[(i32, &str, &str)] = &[
         "0002_terrains",
         include_str!("../../../../migrations/postgres/0002_terrains.sql"),
     ),
+    (
+        3,
+        "0003_job_list",
+        include_str!("../../../../migrations/postgres/0003_job_list.sql"),
+    ),
 ];
 
 /// Key of the advisory lock under which migrations run (any replica may start first).
@@ -50,8 +55,11 @@ pub const QUEUE_CHANNEL: &str = "uavplan_queue";
 /// How long a call waits for a connection (or to make one) before it fails with 503.
 const CONNECT_TIMEOUT: Duration = Duration::from_secs(2);
 
+/// How many columns [`cols`] names (what a statement returns after them starts here).
+const COL_COUNT: usize = 19;
+
 fn cols(t: &str) -> String {
-    [
+    ([
         "id",
         "owner",
         "idempotency_key",
@@ -68,9 +76,12 @@ fn cols(t: &str) -> String {
         "submitted_at_ms",
         "started_at_ms",
         "finished_at_ms",
-    ]
-    .map(|c| format!("{t}{c}"))
-    .join(", ")
+        "algorithm",
+        "seed",
+        "summary",
+    ] as [&str; COL_COUNT])
+        .map(|c| format!("{t}{c}"))
+        .join(", ")
 }
 
 /// The fence of every worker write: `$1` id, `$2` attempt, `$3` lease owner.
@@ -103,7 +114,27 @@ fn record(r: &Row) -> StoreResult<Record> {
         submitted_at_ms: r.try_get(13).map_err(pe)?,
         started_at_ms: r.try_get(14).map_err(pe)?,
         finished_at_ms: r.try_get(15).map_err(pe)?,
+        label: (r.try_get::<_, Option<String>>(16).map_err(pe)?)
+            .zip(r.try_get::<_, Option<i64>>(17).map_err(pe)?)
+            .map(|(a, s)| (a, s as u64)),
+        summary: r.try_get(18).map_err(pe)?,
     })
+}
+
+/// The job list's query: `$1` owner, `$2`/`$3` the upper (time, id) pair, `$4` the lower time,
+/// `$5` the status (compared only when `with_status`), `$6` the limit.
+pub(super) fn list_sql(with_status: bool) -> String {
+    format!(
+        "SELECT {} FROM jobs WHERE coalesce(owner, '') = coalesce($1::text, '') {}
+           AND (submitted_at_ms, id) < ($2::float8, $3::text) AND submitted_at_ms > $4::float8
+         ORDER BY submitted_at_ms DESC, id DESC LIMIT $6::bigint",
+        cols("").replace(", result,", ", NULL::text,"),
+        if with_status {
+            "AND status = $5::text"
+        } else {
+            "AND $5::text IS NULL"
+        }
+    )
 }
 
 /// The PostgreSQL job store.
@@ -247,8 +278,8 @@ impl JobStore for Postgres {
             }
         }
         let sql = format!(
-            "INSERT INTO jobs (id, owner, request, idempotency_key, fingerprint, status, attempts, progress, submitted_at_ms)
-             SELECT $1::text, $2::text, $3::text, $4::text, $5::bigint, 'queued', 1, $6::text, $7::float8
+            "INSERT INTO jobs (id, owner, request, idempotency_key, fingerprint, status, attempts, progress, submitted_at_ms, algorithm, seed)
+             SELECT $1::text, $2::text, $3::text, $4::text, $5::bigint, 'queued', 1, $6::text, $7::float8, $9::text, $10::bigint
              WHERE (SELECT count(*) FROM jobs WHERE status = 'queued') < $8::bigint
              ON CONFLICT DO NOTHING
              RETURNING {}, pg_notify('{QUEUE_CHANNEL}', 'q')::text",
@@ -274,6 +305,8 @@ impl JobStore for Postgres {
                     &progress_json(&j.progress),
                     &j.submitted_at_ms,
                     &(queue_cap as i64),
+                    &j.label.0,
+                    &(j.label.1 as i64),
                 ],
             )
             .await
@@ -328,7 +361,7 @@ impl JobStore for Postgres {
             .query_opt(&sql, &[&owner, &secs(lease), &now_ms(), &skip])
             .await?;
         match row {
-            Some(r) => Ok(Some((record(&r)?, r.try_get(16).map_err(pe)?))),
+            Some(r) => Ok(Some((record(&r)?, r.try_get(COL_COUNT).map_err(pe)?))),
             None => Ok(None),
         }
     }
@@ -369,7 +402,7 @@ impl JobStore for Postgres {
         let sql = format!(
             "UPDATE jobs SET status = $4, result = $5, error = $6, progress = $7,
                 progress_seq = CASE WHEN progress IS NOT DISTINCT FROM $7 THEN progress_seq ELSE seq + 1 END,
-                seq = seq + 1, status_seq = seq + 1, finished_at_ms = $8,
+                seq = seq + 1, status_seq = seq + 1, finished_at_ms = $8, summary = $9,
                 lease_owner = NULL, lease_expires_at = NULL
              WHERE {FENCE} RETURNING seq, pg_notify('{JOB_CHANNEL}', id || ':' || seq)::text"
         );
@@ -385,6 +418,7 @@ impl JobStore for Postgres {
                     &end.error,
                     &progress_json(&end.progress),
                     &now_ms(),
+                    &end.summary,
                 ],
             )
             .await?;
@@ -463,6 +497,19 @@ impl JobStore for Postgres {
             }
         }
         Ok(out)
+    }
+
+    async fn list(&self, q: &ListQuery) -> StoreResult<Vec<Record>> {
+        let sql = list_sql(q.status.is_some());
+        let ((hi, hi_id), lo) = list_bounds(q);
+        let status = q.status.map(|s| s.as_str());
+        let rows = self
+            .query(
+                &sql,
+                &[&q.owner, &hi, &hi_id, &lo, &status, &(q.limit as i64)],
+            )
+            .await?;
+        rows.iter().map(record).collect()
     }
 
     async fn healthy(&self, _bytes: usize) -> bool {

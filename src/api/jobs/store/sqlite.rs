@@ -5,8 +5,8 @@
 //! still work as with PostgreSQL (they matter when a worker task dies without finishing).
 
 use super::{
-    now_ms, progress_from, progress_json, status_index, Beat, Counts, Finish, Inserted, JobStore,
-    Lease, NewJob, Record, StoreError, StoreResult, LOST_TOO_OFTEN,
+    list_bounds, now_ms, progress_from, progress_json, status_index, Beat, Counts, Finish,
+    Inserted, JobStore, Lease, ListQuery, NewJob, Record, StoreError, StoreResult, LOST_TOO_OFTEN,
 };
 use crate::api::jobs::{JobStatus, Progress};
 use rusqlite::{params, Connection, OptionalExtension, Row};
@@ -50,6 +50,12 @@ const MIGRATIONS: &[&str] = &[
         WHERE status IN ('succeeded', 'failed', 'cancelled');
     CREATE INDEX jobs_queue ON jobs(submitted_at_ms, id) WHERE status = 'queued';
     CREATE INDEX jobs_finished ON jobs(finished_at_ms) WHERE finished_at_ms IS NOT NULL;",
+    // 4: the job list: each tenant's jobs newest first through an index, with the algorithm, seed
+    // and result summary it shows (older rows have none: their request and result tell).
+    "ALTER TABLE jobs ADD COLUMN algorithm TEXT;
+    ALTER TABLE jobs ADD COLUMN seed INTEGER;
+    ALTER TABLE jobs ADD COLUMN summary TEXT;
+    CREATE INDEX jobs_by_owner ON jobs(coalesce(owner, ''), submitted_at_ms, id);",
 ];
 
 /// How long a write waits for a lock held by another process (a backup, the sqlite3 shell) before it
@@ -69,10 +75,26 @@ const RESULT_ROOM_PER_ITERATION: i64 = 32;
 const PROBE_ITERATIONS: u64 = 200;
 
 /// Columns of a [`Record`], in [`record`]'s order.
-const COLS: &str = "id, owner, idempotency_key, fingerprint, status, attempts, seq, status_seq, progress_seq, progress, result, error, cancel_requested, submitted_at_ms, started_at_ms, finished_at_ms";
+const COLS: &str = "id, owner, idempotency_key, fingerprint, status, attempts, seq, status_seq, progress_seq, progress, result, error, cancel_requested, submitted_at_ms, started_at_ms, finished_at_ms, algorithm, seed, summary";
 
 /// The fence of every worker write: `?1` id, `?2` attempt, `?3` lease owner.
 const FENCE: &str = "id = ?1 AND attempts = ?2 AND lease_owner = ?3 AND status = 'running'";
+
+/// The job list's query: `?1` owner, `?2`/`?3` the upper (time, id) pair, `?4` the lower time,
+/// `?5` the status (compared only when `with_status`), `?6` the limit.
+fn list_sql(with_status: bool) -> String {
+    format!(
+        "SELECT {} FROM jobs WHERE coalesce(owner, '') = coalesce(?1, '') {}
+           AND (submitted_at_ms, id) < (?2, ?3) AND submitted_at_ms > ?4
+         ORDER BY submitted_at_ms DESC, id DESC LIMIT ?6",
+        COLS.replace(", result,", ", NULL,"),
+        if with_status {
+            "AND status = ?5"
+        } else {
+            "AND ?5 IS NULL"
+        }
+    )
+}
 
 /// The SQLite job store.
 pub struct Sqlite {
@@ -114,6 +136,10 @@ fn record(r: &Row<'_>) -> rusqlite::Result<Record> {
         submitted_at_ms: r.get(13)?,
         started_at_ms: r.get(14)?,
         finished_at_ms: r.get(15)?,
+        label: (r.get::<_, Option<String>>(16)?)
+            .zip(r.get::<_, Option<i64>>(17)?)
+            .map(|(a, s)| (a, s as u64)),
+        summary: r.get(18)?,
     })
 }
 
@@ -293,10 +319,10 @@ impl JobStore for Sqlite {
             }
             self.room_for(c, j.request.len(), j.progress.of)?;
             let n = c.execute(
-                "INSERT INTO jobs (id, owner, request, idempotency_key, fingerprint, status, attempts, progress, submitted_at_ms)
-                 SELECT ?1, ?2, ?3, ?4, ?5, 'queued', 1, ?6, ?7
+                "INSERT INTO jobs (id, owner, request, idempotency_key, fingerprint, status, attempts, progress, submitted_at_ms, algorithm, seed)
+                 SELECT ?1, ?2, ?3, ?4, ?5, 'queued', 1, ?6, ?7, ?9, ?10
                  WHERE (SELECT count(*) FROM jobs WHERE status = 'queued') < ?8",
-                params![j.id, j.owner, j.request, j.key.as_ref().map(|k| k.0.clone()), j.key.as_ref().map(|k| k.1 as i64), progress_json(&j.progress), j.submitted_at_ms, queue_cap as i64],
+                params![j.id, j.owner, j.request, j.key.as_ref().map(|k| k.0.clone()), j.key.as_ref().map(|k| k.1 as i64), progress_json(&j.progress), j.submitted_at_ms, queue_cap as i64, j.label.0, j.label.1 as i64],
             )?;
             if n == 0 {
                 return Ok(Inserted::QueueFull);
@@ -379,7 +405,7 @@ impl JobStore for Sqlite {
                 &format!(
                     "UPDATE jobs SET status = ?4, result = ?5, error = ?6, progress = ?7,
                     progress_seq = CASE WHEN progress IS ?7 THEN progress_seq ELSE seq + 1 END,
-                    seq = seq + 1, status_seq = seq + 1, finished_at_ms = ?8,
+                    seq = seq + 1, status_seq = seq + 1, finished_at_ms = ?8, summary = ?9,
                     lease_owner = NULL, lease_expires_at_ms = NULL
                  WHERE {FENCE} RETURNING seq"
                 ),
@@ -391,7 +417,8 @@ impl JobStore for Sqlite {
                     end.result,
                     end.error,
                     p,
-                    now_ms()
+                    now_ms(),
+                    end.summary
                 ],
                 |r| r.get::<_, i64>(0),
             )
@@ -475,6 +502,26 @@ impl JobStore for Sqlite {
                 }
             }
             Ok(out)
+        })
+    }
+
+    async fn list(&self, q: &ListQuery) -> StoreResult<Vec<Record>> {
+        let sql = list_sql(q.status.is_some());
+        let ((hi, hi_id), lo) = list_bounds(q);
+        self.with(|c| {
+            let mut st = c.prepare_cached(&sql)?;
+            let rows = st.query_map(
+                params![
+                    q.owner,
+                    hi,
+                    hi_id,
+                    lo,
+                    q.status.map(|s| s.as_str()),
+                    q.limit as i64
+                ],
+                record,
+            )?;
+            rows.collect()
         })
     }
 

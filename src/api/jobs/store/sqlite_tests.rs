@@ -58,6 +58,7 @@ async fn jobs_running_when_the_process_stopped_are_requeued_with_one_more_attemp
             key: None,
             progress: Progress::default(),
             submitted_at_ms: 1.0,
+            label: ("hmsdbo".into(), 7),
         };
         s.insert(&j, 10).await.unwrap();
         s.claim("gone", Duration::from_secs(60))
@@ -87,6 +88,7 @@ async fn compacting_after_evicting_every_job_returns_the_space_to_the_file_syste
             key: None,
             progress: Progress::default(),
             submitted_at_ms: 1.0,
+            label: ("hmsdbo".into(), 7),
         };
         s.insert(&j, 1000).await.unwrap();
         s.cancel(&j.id).await.unwrap();
@@ -119,6 +121,7 @@ async fn a_capped_store_refuses_submits_before_the_jobs_it_accepted_could_no_lon
             ..Progress::default()
         },
         submitted_at_ms: i as f64,
+        label: ("hmsdbo".into(), 7),
     };
     // Nothing runs: every accepted job stays queued until the store refuses one.
     let mut accepted = 0;
@@ -163,6 +166,7 @@ async fn a_capped_store_refuses_submits_before_the_jobs_it_accepted_could_no_lon
             result: Some(result.clone()),
             error: None,
             progress: Progress { iteration: 5, ..p },
+            summary: None,
         };
         assert!(s.finish(&l, &end).await.unwrap().is_some(), "{}", rec.id);
     }
@@ -175,4 +179,30 @@ async fn a_capped_store_refuses_submits_before_the_jobs_it_accepted_could_no_lon
         Ok(Inserted::New(_))
     ));
     std::fs::remove_dir_all(&d).ok();
+}
+
+#[test]
+fn the_job_list_searches_the_tenants_index_in_order_with_and_without_a_status() {
+    let s = Sqlite::memory();
+    let c = s.conn.lock().unwrap();
+    for with_status in [false, true] {
+        let sql = format!("EXPLAIN QUERY PLAN {}", list_sql(with_status));
+        let mut st = c.prepare(&sql).unwrap();
+        let plan: Vec<String> = st
+            .query_map(
+                rusqlite::params!["t", 1.0, "x", 0.0, with_status.then_some("queued"), 20],
+                |r| r.get::<_, String>(3),
+            )
+            .unwrap()
+            .map(Result::unwrap)
+            .collect();
+        assert!(
+            plan.iter()
+                .any(|l| l.contains("USING INDEX jobs_by_owner ("))
+                && !plan
+                    .iter()
+                    .any(|l| l.starts_with("SCAN") || l.contains("TEMP B-TREE")),
+            "{plan:?}"
+        );
+    }
 }

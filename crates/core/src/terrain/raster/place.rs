@@ -114,7 +114,8 @@ pub(super) fn place(crs: Crs, l: &Lattice) -> Result<(Projector, [f64; 2]), DemE
 }
 
 /// What a DEM file holds, for the API's terrain resource.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, utoipa::ToSchema)]
+#[schema(as = TerrainMetadata)]
 pub struct Metadata {
     /// SHA-256 of the file (hex): same bytes, same id.
     pub id: String,
@@ -138,7 +139,9 @@ pub struct Metadata {
     pub nodata_cells: usize,
     /// File size.
     pub bytes: usize,
-    /// The planning frame.
+    /// The planning frame: the raster's CRS, the plane local x/y live in, and that plane's
+    /// coordinates of local (0, 0).
+    #[schema(value_type = Object)]
     pub frame: Frame,
     /// The planning box `[x, y]` (m): local coordinates run over `[0, x] × [0, y]`.
     pub extent_m: [f64; 2],
