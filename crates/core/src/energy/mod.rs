@@ -3,7 +3,9 @@
 //!
 //! - [`fixed_wing`]: the paper's aircraft (Eqs. 14–15), the default;
 //! - [`rotary`]: a spray multirotor, the rotary-wing forward-flight power of Zeng, Xu & Zhang
-//!   (IEEE TWC 2019, Eq. 12) scaled and calibrated to a 40 L class (docs/energy.md).
+//!   (IEEE TWC 2019, Eq. 12) scaled and calibrated to a 40 L class (docs/energy.md);
+//! - [`spraying`]: a multirotor's spraying flight (rate, flow-limited speed, the mass draining as
+//!   it sprays) and [`wind`] (`mission.wind`).
 //!
 //! [`Vehicle`] is the validated vehicle of a plan; what the pipeline and the cost need from it
 //! (the energy of a waypoint polyline, the take-off and landing, the cruise power and speed) are
@@ -11,9 +13,13 @@
 
 pub mod fixed_wing;
 pub mod rotary;
+pub mod spraying;
+pub mod wind;
 
 pub use fixed_wing::FixedWing;
 pub use rotary::{Multirotor, RotorAero, SegmentEnergy};
+pub use spraying::Edge;
+pub use wind::Wind;
 
 use serde::{Deserialize, Serialize};
 
