@@ -113,6 +113,7 @@ fn spec_of(k: u64, base: &PlanSpec) -> PlanSpec {
             exclusion_buffer_m: 0.0,
         },
         band: cov.band,
+        spraying: None,
     };
     PlanSpec {
         name: Some(format!("coverage-{k:02}")),

@@ -91,6 +91,12 @@ pub struct CoverageDto {
     /// first); default 0, at most 100. The sprayer is off wherever a band would come closer.
     #[serde(default)]
     pub exclusion_buffer_m: Option<f64>,
+    /// A constant application rate (L/ha), in [0.01, 1000]: makes the mission a spraying job
+    /// (flow-limited speeds, sorties that end when the tank or the battery runs out, the liquid
+    /// reported). Needs `vehicle.kind = "multirotor"` and `vehicle.tank_l`. Absent: no rate, the
+    /// mission is flown and reported as geometry (docs/coverage.md).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rate_l_ha: Option<f64>,
 }
 
 /// A validated coverage task.
@@ -102,6 +108,8 @@ pub struct CoverageSpec {
     pub params: Params,
     /// The spray height band.
     pub band: Band,
+    /// The spraying job (`rate_l_ha`), if any.
+    pub spraying: Option<super::spraying::Spraying>,
 }
 
 const PTR: &str = "#/mission/coverage";
@@ -309,6 +317,7 @@ impl CoverageDto {
                 agl_m: agl,
                 tolerance_m: tol,
             },
+            spraying: None,
         })
     }
 }

@@ -175,6 +175,11 @@ pub struct MissionDto {
     /// as lon/lat (a geo-referenced stored terrain's own frame wins over it).
     #[serde(default)]
     pub origin: Option<Origin>,
+    /// A constant wind over a spraying job (`coverage.rate_l_ha`): every segment's energy is
+    /// computed at the air-relative speed; above `vehicle.max_wind_mps` the job is planned but
+    /// infeasible.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wind: Option<super::spraying::WindDto>,
 }
 
 impl MissionDto {

@@ -16,6 +16,7 @@ pub mod mission;
 mod place;
 pub mod planner;
 pub mod replan;
+pub mod spraying;
 pub mod terrain;
 #[cfg(test)]
 mod tests;
@@ -185,6 +186,14 @@ impl PlanRequest {
             (Some(p), Some(c)) => c.parse(p, &mut errs),
             _ => None,
         };
+        let spraying = spraying::parse(
+            &self.mission,
+            self.vehicle.as_ref(),
+            &vehicle,
+            coverage.as_ref(),
+            &mut errs,
+        );
+        let coverage = coverage.map(|c| coverage::CoverageSpec { spraying, ..c });
         if self.mission.coverage.is_some() && !self.mission.via.is_empty() {
             // Where via points would go relative to the field (before it, after it, between
             // sorties) is not defined by the API, so the combination is refused.

@@ -32,11 +32,8 @@ impl Assembly {
         let from = self.points.len().saturating_sub(1);
         let skip = usize::from(!self.points.is_empty());
         self.points.extend_from_slice(&pts[skip..]);
-        self.segments.push(Segment {
-            kind,
-            from,
-            to: self.points.len() - 1,
-        });
+        self.segments
+            .push(Segment::new(kind, from, self.points.len() - 1));
     }
 
     /// Appends another assembly that starts where this one ends.

@@ -33,126 +33,30 @@
 //! result's `cost.total`, `feasible` and `length_m` (there, the whole mission's length).
 
 mod fly;
+mod rates;
+mod report;
 mod sorties;
+mod tank;
 #[cfg(test)]
 mod tests_keepoff;
 #[cfg(test)]
 mod tests_more;
+#[cfg(test)]
+mod tests_tank;
 
 use super::{PlanResult, StageReport};
 use crate::scenario::coverage::CoverageSpec;
 use crate::scenario::PlanSpec;
 use fly::Field;
-use serde::{Deserialize, Serialize};
+use report::{report, sortie_report};
+pub use report::{CoverageReport, GeoPosition, Segment, SegmentKind, Sortie, SortieReport};
 use sorties::Flown;
 use std::sync::atomic::AtomicBool;
 use uavplan_core::coverage::follow::{lift, Band, Lifted};
 use uavplan_core::coverage::{layout, Layout, Leg, LegKind};
-use uavplan_core::energy::BATTERY_RESERVE;
 use uavplan_core::geom::polyline_length;
 use uavplan_core::verify::verify_band;
 use uavplan_optim::Observer;
-use utoipa::ToSchema;
-
-/// What a range of waypoints is.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum SegmentKind {
-    /// A leg planned by the pipeline at `min_clearance_m` (to or from the field).
-    Transit,
-    /// The vertical climb or descent between a transit leg and the spray band.
-    Approach,
-    /// Spraying along a line, inside `agl_m ± agl_tolerance_m`.
-    Spray,
-    /// Not spraying at band height: between two lines, or along a line over a gap (notch, exclusion).
-    Turn,
-}
-
-/// A range of waypoints `from..=to` of one kind.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-pub struct Segment {
-    /// What the range is.
-    pub kind: SegmentKind,
-    /// Index of its first waypoint.
-    pub from: usize,
-    /// Index of its last waypoint.
-    pub to: usize,
-}
-
-/// What the coverage part of a mission achieves, measured on the result.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-pub struct CoverageReport {
-    /// Area of the field minus exclusions (m²).
-    pub field_area_m2: f64,
-    /// Fraction of that area under the spray lines widened by `swath_width_m / 2`.
-    pub covered_fraction: f64,
-    /// Fraction of it under two swaths or more.
-    pub overlap_fraction: f64,
-    /// Area of it under no spray band (m²): `field_area_m2 · (1 − covered_fraction)`; beside the
-    /// exclusions and zones (no band overlaps them), under a headland, in a corner no line reaches.
-    pub unsprayed_m2: f64,
-    /// Horizontal length of the spray legs (m).
-    pub spray_length_m: f64,
-    /// Changes of line.
-    pub turns: usize,
-    /// Direction of the lines (°, counter-clockwise from east).
-    pub angle_deg: f64,
-    /// Smallest height above the exact ground along the spray legs (m), as verified.
-    pub min_agl_m: f64,
-    /// Largest height above the exact ground along the spray legs (m), as verified.
-    pub max_agl_m: f64,
-    /// Why the mission could not be planned or falls short (`covered_fraction < 0.99`), if so.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub note: Option<String>,
-}
-
-/// One sortie of a mission split by `vehicle.battery_wh`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-pub struct Sortie {
-    /// Index of its first waypoint (the take-off point).
-    pub from: usize,
-    /// Index of its last waypoint (where it lands).
-    pub to: usize,
-    /// Where it lands, `[x, y, z]` (the mission's end: `end`, else `start`).
-    #[schema(value_type = Vec<f64>)]
-    pub returns_to: [f64; 3],
-    /// `returns_to` on WGS 84, with the altitude the mission files give it (AMSL: `origin.alt_m + z`,
-    /// or a geo-referenced terrain's vertical datum); absent without a geo-reference.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub returns_to_wgs84: Option<GeoPosition>,
-    /// Energy it uses by the energy model (Wh).
-    pub energy_wh: f64,
-    /// Its flight time (s).
-    pub flight_time_s: f64,
-    /// Horizontal length of its spray legs (m).
-    pub spray_length_m: f64,
-}
-
-/// A position on WGS 84.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-pub struct GeoPosition {
-    /// Latitude (°).
-    pub lat: f64,
-    /// Longitude (°).
-    pub lon: f64,
-    /// Altitude (m above mean sea level, as in the mission files).
-    pub alt_m: f64,
-}
-
-/// The sorties of a coverage mission flown with `vehicle.battery_wh`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
-pub struct SortieReport {
-    /// Number of sorties.
-    pub count: usize,
-    /// The battery capacity given (Wh).
-    pub battery_wh: f64,
-    /// Fraction of it kept in reserve (0.2).
-    pub reserve_fraction: f64,
-    /// What one sortie may use: `(1 − reserve_fraction) · battery_wh` (Wh).
-    pub usable_wh: f64,
-    /// Each sortie, in flight order.
-    pub list: Vec<Sortie>,
-}
 
 /// Height (m) that transit legs end above `min_clearance_m` over the field: an end point exactly at
 /// the clearance leaves the route seeder (which keeps a margin for the fast field's error) no free
@@ -226,81 +130,18 @@ fn fly_mission(
     if field.blocks.is_empty() {
         return Err("the layout has no spray line to fly".into());
     }
-    let flown = sorties::split(&field, spec.vehicle.battery_wh(), obs, cancel)?;
+    let flown = match &cov.spraying {
+        Some(sp) => tank::split(&field, sp, obs, cancel)?,
+        None => sorties::split(&field, spec.vehicle.battery_wh(), obs, cancel)?,
+    };
     Ok(assemble(spec, &lay, &runs, flown, t0))
-}
-
-fn report(spec: &PlanSpec, lay: &Layout, runs: &[Lifted]) -> CoverageReport {
-    let holes = spec
-        .coverage
-        .as_ref()
-        .is_some_and(|c| !c.region.holes().is_empty());
-    let short = (lay.covered_fraction < 0.99).then(|| {
-        if !holes && spec.airspace.zones.is_empty() {
-            format!("covered_fraction {:.4} < 0.99: the field is too narrow for the swath, or the headland or a no-fly zone leaves part of it unsprayed", lay.covered_fraction)
-        } else {
-            format!("covered_fraction {:.4} < 0.99: no spray band may overlap an exclusion or a no-fly zone, so {:.0} m² beside them (or under a headland, or where the field is too narrow for the swath) stay unsprayed", lay.covered_fraction, lay.unsprayed_m2)
-        }
-    });
-    CoverageReport {
-        field_area_m2: lay.field_area_m2,
-        covered_fraction: lay.covered_fraction,
-        overlap_fraction: lay.overlap_fraction,
-        unsprayed_m2: lay.unsprayed_m2,
-        spray_length_m: lay.spray_length_m,
-        turns: lay.turns,
-        angle_deg: lay.angle_deg,
-        min_agl_m: runs
-            .iter()
-            .map(|l| l.min_agl_m)
-            .fold(f64::INFINITY, f64::min),
-        max_agl_m: runs
-            .iter()
-            .map(|l| l.max_agl_m)
-            .fold(f64::NEG_INFINITY, f64::max),
-        note: short,
-    }
-}
-
-/// The sortie report of a mission flown with a battery.
-fn sortie_report(spec: &PlanSpec, flown: &Flown, battery_wh: f64) -> SortieReport {
-    let pts = &flown.asm.points;
-    let base = spec.mission.goal();
-    let base_wgs84 = spec.georef().map(|g| {
-        let (lat, lon, alt_m) = g.to_wgs84(base);
-        GeoPosition { lat, lon, alt_m }
-    });
-    let list: Vec<Sortie> = flown
-        .sorties
-        .iter()
-        .map(|&(from, to, e)| Sortie {
-            from,
-            to,
-            returns_to: base,
-            returns_to_wgs84: base_wgs84,
-            energy_wh: e.total_wh,
-            flight_time_s: e.flight_time_s,
-            spray_length_m: flown
-                .asm
-                .segments
-                .iter()
-                .filter(|s| s.kind == SegmentKind::Spray && s.from >= from && s.to <= to)
-                .flat_map(|s| pts[s.from..=s.to].windows(2))
-                .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
-                .sum(),
-        })
-        .collect();
-    SortieReport {
-        count: list.len(),
-        battery_wh,
-        reserve_fraction: BATTERY_RESERVE,
-        usable_wh: (1.0 - BATTERY_RESERVE) * battery_wh,
-        list,
-    }
 }
 
 /// Why the assembled mission is infeasible (None when it is feasible).
 fn reason(spec: &PlanSpec, flown: &Flown) -> Option<String> {
+    if let Some(why) = rates::too_windy(spec) {
+        return Some(why);
+    }
     if let Some(h) = spec.airspace.first_violation(&flown.asm.points) {
         let p = h.position;
         return Some(format!(
@@ -358,6 +199,11 @@ fn assemble(
         .vehicle
         .battery_wh()
         .map(|b| sortie_report(spec, &flown, b));
+    let mut covered = report(spec, lay, runs);
+    let sp = spec.coverage.as_ref().and_then(|c| c.spraying.as_ref());
+    if let (Some(sp), Some(s)) = (sp, &mut r.sorties) {
+        rates::report(sp, &flown, s, &mut covered);
+    }
     let pts = flown.asm.points;
     r.verification = verify_band(&spec.terrain, &pts, 0.0, None, 1);
     r.feasible = r.infeasible_reason.is_none() && runs.iter().all(|l| l.verified);
@@ -373,7 +219,7 @@ fn assemble(
     r.frame = frame;
     r.waypoints = pts;
     r.segments = Some(flown.asm.segments);
-    r.coverage = Some(report(spec, lay, runs));
+    r.coverage = Some(covered);
     r.chosen = "coverage".into();
     r.elapsed_ms = t0.elapsed().as_secs_f64() * 1e3;
     (r, flown.transits)
@@ -436,6 +282,8 @@ fn failed(spec: &PlanSpec, why: String) -> PlanResult {
             angle_deg: 0.0,
             min_agl_m: 0.0,
             max_agl_m: 0.0,
+            liquid_l: None,
+            operation_time_s: None,
             note: Some(why),
         }),
     }

@@ -25,10 +25,12 @@ pub(super) struct Flown {
     pub sorties: Vec<(usize, usize, Energy)>,
     /// The transit legs' pipeline results, in flight order.
     pub transits: Vec<PlanResult>,
+    /// A spraying job's load of each sortie (empty without `rate_l_ha`).
+    pub loads: Vec<super::rates::Load>,
 }
 
 /// Plans blocks `i..=j` from `base` for real.
-fn planned(
+pub(super) fn planned(
     f: &Field,
     i: usize,
     j: usize,
@@ -80,6 +82,7 @@ pub(super) fn split(
         asm: Assembly::default(),
         sorties: Vec::new(),
         transits: Vec::new(),
+        loads: Vec::new(),
     };
     let mut base = f.spec.mission.start();
     let mut i = 0;

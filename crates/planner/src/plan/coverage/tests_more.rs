@@ -244,6 +244,7 @@ fn each_sortie_names_its_base_on_wgs84_with_an_origin_and_no_position_without() 
                 ),
             )],
             transits: Vec::new(),
+            loads: Vec::new(),
         };
         let q = &super::sortie_report(&spec, &flown, 600.0).list[0];
         let Some(g) = q.returns_to_wgs84 else {
