@@ -18,6 +18,7 @@ fn mission<'a>(
     f: &'a FlightPath,
     end: MissionEnd,
     spray: &'a [(usize, usize)],
+    speeds: &'a [(usize, f64)],
 ) -> MissionPath<'a> {
     let first = f.points()[0];
     MissionPath {
@@ -26,6 +27,7 @@ fn mission<'a>(
         ground_z: spec.terrain.height(first[0], first[1]),
         end,
         spray,
+        speeds,
     }
 }
 
@@ -38,10 +40,10 @@ pub fn plan_file(
     end: MissionEnd,
     firmware: Firmware,
 ) -> (Value, Vec<usize>) {
-    let spray = f.spray();
+    let (spray, speeds) = (f.spray(), f.speeds());
     let top = spec.terrain.extent().z;
     let (fence, omitted) = geofence(o, &spec.airspace, top, f.points());
-    let m = mission(spec, o, f, end, &spray);
+    let m = mission(spec, o, f, end, &spray, &speeds);
     (
         qgc_plan(&m, firmware, spec.vehicle.cruise_speed_mps(), fence),
         omitted,
@@ -50,8 +52,8 @@ pub fn plan_file(
 
 /// The flight's `QGC WPL 110` text.
 pub fn waypoints_file(spec: &PlanSpec, o: &dyn Georef, f: &FlightPath, end: MissionEnd) -> String {
-    let spray = f.spray();
-    wpl(&mission(spec, o, f, end, &spray))
+    let (spray, speeds) = (f.spray(), f.speeds());
+    wpl(&mission(spec, o, f, end, &spray, &speeds))
 }
 
 /// A zip archive (deflated; timestamps 1980-01-01, so the same files give the same bytes) of

@@ -84,6 +84,25 @@ impl FlightPath {
     pub fn spray(&self) -> Vec<(usize, usize)> {
         spray(&self.segments)
     }
+
+    /// Where the speed changes ([`speeds`]).
+    pub fn speeds(&self) -> Vec<(usize, f64)> {
+        speeds(&self.segments)
+    }
+}
+
+/// `(waypoint, speed)` where a spraying job's speed changes along `segs` (the first segment's
+/// speed at its first waypoint included); empty when no segment has a speed.
+pub fn speeds(segs: &[Segment]) -> Vec<(usize, f64)> {
+    let mut out: Vec<(usize, f64)> = Vec::new();
+    for g in segs {
+        if let Some(v) = g.speed_mps {
+            if out.last().is_none_or(|&(_, u)| u != v) {
+                out.push((g.from, v));
+            }
+        }
+    }
+    out
 }
 
 /// The spray segments' `(from, to)` of `segs`.

@@ -8,6 +8,11 @@
 //! 3. The end the operator chose ([`MissionEnd`]): `MAV_CMD_NAV_LAND` (21) at the goal,
 //!    `MAV_CMD_NAV_RETURN_TO_LAUNCH` (20), or nothing.
 //!
+//! A spraying job (`rate_l_ha`) also sets its speeds: `MAV_CMD_DO_CHANGE_SPEED` (178: param1 1 =
+//! ground speed, param2 m/s, param3 −1 = throttle unchanged) right after the waypoint from which
+//! the speed changes (the first waypoint included, so every file carries its own speeds), on both
+//! firmwares.
+//!
 //! A coverage mission also switches the sprayer on right after the waypoint that starts each spray
 //! segment and off right after the waypoint that ends it (both DO commands, frame 2, which the
 //! autopilot runs as soon as it reaches them, i.e. on arrival at that waypoint):
@@ -74,6 +79,7 @@ const NAV_WAYPOINT: u16 = 16;
 const NAV_RETURN_TO_LAUNCH: u16 = 20;
 const NAV_LAND: u16 = 21;
 const NAV_TAKEOFF: u16 = 22;
+const DO_CHANGE_SPEED: u16 = 178;
 const DO_SET_ACTUATOR: u16 = 187;
 const DO_SPRAYER: u16 = 216;
 const FRAME_GLOBAL: u8 = 0;
@@ -93,6 +99,9 @@ pub struct MissionPath<'a> {
     /// Spray segments: the sprayer goes on at waypoint `from` and off at waypoint `to` (indices
     /// into `points`, `from < to`, in order); empty for a mission that does not spray.
     pub spray: &'a [(usize, usize)],
+    /// Where the speed changes: from waypoint `i` on, `speed` m/s (horizontal ground speed), in
+    /// order; empty for a mission without a spraying job's speeds.
+    pub speeds: &'a [(usize, f64)],
 }
 
 /// One MAVLink mission item: command, frame, param1..4 (`None` = "unchanged", NaN on the wire),
@@ -135,6 +144,9 @@ impl MissionPath<'_> {
         items.push(Item::at(NAV_TAKEOFF, g[0]));
         for (i, p) in g.iter().enumerate() {
             items.push(Item::at(NAV_WAYPOINT, *p));
+            if let Some(&(_, v)) = self.speeds.iter().rev().find(|s| s.0 == i) {
+                items.push(change_speed(v));
+            }
             if self.spray.iter().any(|s| s.0 == i) {
                 items.push(sprayer(firmware, true));
             }
@@ -153,6 +165,17 @@ impl MissionPath<'_> {
             }),
         }
         items
+    }
+}
+
+/// `MAV_CMD_DO_CHANGE_SPEED` (178) to `speed_mps` of ground speed (param1 1), throttle unchanged
+/// (param3 −1): both firmwares read it so (ArduCopter `do_change_speed`, PX4 `DO_CHANGE_SPEED`).
+fn change_speed(speed_mps: f64) -> Item {
+    Item {
+        command: DO_CHANGE_SPEED,
+        frame: FRAME_MISSION,
+        params: [Some(1.0), Some(speed_mps), Some(-1.0), Some(0.0)],
+        position: (0.0, 0.0, 0.0),
     }
 }
 
@@ -262,6 +285,7 @@ mod tests {
             ground_z: 2.0,
             end,
             spray: &[],
+            speeds: &[],
         }
     }
 
@@ -430,5 +454,42 @@ mod tests {
         let r = rows(&wpl(&m));
         assert_eq!((r[4][3].as_str(), r[4][4].as_str()), ("216", "1"));
         assert_eq!((r[6][3].as_str(), r[6][4].as_str()), ("216", "0"));
+    }
+
+    #[test]
+    fn speed_changes_follow_their_waypoint_on_both_firmwares_before_the_sprayer_goes_on() {
+        let (spray, speeds) = ([(1, 2)], [(0, 10.0), (1, 4.5), (2, 10.0)]);
+        let m = MissionPath {
+            spray: &spray,
+            speeds: &speeds,
+            ..path(MissionEnd::Land)
+        };
+        for fw in [Firmware::Ardupilot, Firmware::Px4] {
+            let items = m.items(fw);
+            let cmds: Vec<u16> = items.iter().map(|i| i.command).collect();
+            assert_eq!(cmds.iter().filter(|&&c| c == DO_CHANGE_SPEED).count(), 3);
+            assert_eq!(
+                &cmds[..4],
+                &[NAV_TAKEOFF, NAV_WAYPOINT, DO_CHANGE_SPEED, NAV_WAYPOINT]
+            );
+            assert_eq!(cmds[4], DO_CHANGE_SPEED);
+            assert!(matches!(cmds[5], DO_SPRAYER | DO_SET_ACTUATOR), "{cmds:?}");
+            let speeds: Vec<[Option<f64>; 4]> = (items.iter())
+                .filter(|i| i.command == DO_CHANGE_SPEED)
+                .map(|i| i.params)
+                .collect();
+            assert_eq!(speeds[1], [Some(1.0), Some(4.5), Some(-1.0), Some(0.0)]);
+            assert_eq!(speeds[2][1], Some(10.0));
+        }
+        let r = rows(&wpl(&m));
+        let change: Vec<&str> = (r.iter())
+            .filter(|f| f[3] == "178")
+            .map(|f| f[5].as_str())
+            .collect();
+        assert_eq!(change, ["10", "4.5", "10"]);
+        let plan = qgc_plan(&m, Firmware::Px4, 10.0, no_fence());
+        let it = &plan["mission"]["items"][4];
+        assert_eq!(it["command"].as_u64(), Some(178));
+        assert_eq!(it["params"][1].as_f64(), Some(4.5));
     }
 }
