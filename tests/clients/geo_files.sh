@@ -5,7 +5,10 @@
 # shapely on real plans: no spray band (a spray segment buffered by swath/2, flat caps) lies more
 # than 0.05 m inside an exclusion or no-fly zone, and coverage.unsprayed_m2 is within 2 % of
 # shapely's field − union(bands) (tests/clients/coverage_check.py; its numbers in
-# OUT_DIR/coverage_check.json).
+# OUT_DIR/coverage_check.json). Last, checks the sorties of spraying jobs (`rate_l_ha`): each within its
+# tank, the liquid from the spray segments within 2 %, each sortie's energy by Zeng et al.'s Eq. 12
+# from the waypoints, speeds and mass drain within 1 % and within the usable battery, mid-line resumes,
+# and the speeds in each sortie's mission files (tests/clients/spray_sorties.py; OUT_DIR/spray_sorties.json).
 #
 #   bash tests/clients/geo_files.sh [OUT_DIR]     # default OUT_DIR: target/clients
 #
@@ -24,4 +27,5 @@ start_server "$OUT"
 
 python3 tests/clients/geo_files.py "$BASE" "$OUT"
 python3 tests/clients/coverage_check.py "$BASE" "$OUT"
+python3 tests/clients/spray_sorties.py "$BASE" "$OUT"
 kill -0 $SERVER

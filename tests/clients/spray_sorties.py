@@ -1,0 +1,236 @@
+"""Checks the sorties of real spraying jobs (`mission.coverage.rate_l_ha`) against the tank, the
+battery and the published energy model (run by tests/clients/geo_files.sh).
+
+usage: spray_sorties.py BASE_URL OUT_DIR
+
+Nothing here uses the service's geometry or energy code: everything is recomputed from the request
+as sent and the job's result JSON (`waypoints`, `segments` with their `speed_mps`, `sorties`), with
+shapely and plain math.
+
+- Liquid: each spray segment's horizontal length × line spacing (swath_width_m × (1 − overlap)) ×
+  rate_l_ha / 10 000, summed, within LIQUID_TOL of `coverage.liquid_l`; each sortie's within it of
+  its `liquid_l`, and ≤ `vehicle.tank_l`. Where the tank binds (every sortie but the last full), the
+  sortie count is ≤ ⌈liquid / tank_l⌉ + 1.
+- Speeds: flow = rate × spacing × speed × 0.006 ≤ max_flow_l_min, speed ≤ max_spray_speed_mps, and
+  the speed is the largest that keeps both.
+- Energy: Zeng, Xu & Zhang (IEEE TWC 2019) Eq. 12 with docs/energy.md's parameters for the 40 L class
+  (δ 0.012, s 0.05, U 120 m/s, k 1.05, d0 1.2, ρ 1.225, A = n π R²), at the all-up mass: empty + the
+  liquid left, falling along each spray edge as it sprays (composite Simpson, 16 intervals per edge);
+  each edge at its segment's horizontal speed, slowed where |Δz| / t would exceed
+  vertical_speed_mps; air speed = |ground velocity − wind| (`mission.wind`, meteorological); climb
+  work m g Δz⁺; vertical take-off and landing at vertical_speed_mps at the wind speed's power, the
+  take-off's lift m g AGL on top (the ground height from the request's peaks, Eq. 1). Within
+  ENERGY_TOL of each sortie's `energy_wh`, and ≤ 80 % of battery_wh.
+- Resume: a sortie with `resume_at` starts its first spray segment there; that point is where the
+  previous sortie's last spray segment ends, inside a straight line (the edges before and after it
+  are collinear and go on in the same direction).
+- Exports: each sortie's `.waypoints` and `.plan` carry MAV_CMD_DO_CHANGE_SPEED (178) with the
+  sortie's own speeds (cruise and spray), first of all right after the first waypoint.
+
+Scenarios: examples/scenarios/spray-rate.json (wind 3 m/s, the tank binds); the 85-vertex field of
+coverage_check.py with three small holes at 20 L/ha and a 700 Wh battery (the battery binds); the
+same at 60 L/ha (the pump's 12 L/min limits the speed to 4.17 m/s).
+"""
+
+import json
+import math
+import sys
+
+from shapely.geometry import LineString, Point
+
+from coverage_check import farm_rings
+from mission_files import http, plan_job, with_origin
+
+LIQUID_TOL = 0.02
+ENERGY_TOL = 0.01
+G = 9.8
+AERO = {"delta": 0.012, "s": 0.05, "U": 120.0, "k": 1.05, "d0": 1.2, "rho": 1.225}
+DEFAULTS = {"empty_mass_kg": 50.0, "rotor_count": 8, "rotor_radius_m": 0.686, "battery_wh": 1560.0,
+            "liquid_density_kg_l": 1.0, "cruise_speed_mps": 10.0, "max_spray_speed_mps": 7.0,
+            "max_flow_l_min": 12.0, "vertical_speed_mps": 3.0, "max_wind_mps": 6.0, "service_time_s": 120.0}
+
+
+def vehicle(scenario):
+    v = dict(DEFAULTS)
+    v.update(scenario["vehicle"])
+    return v
+
+
+def power(v, speed, mass):
+    """Eq. 12 (W) at horizontal air speed `speed` and all-up mass `mass`."""
+    a = AERO
+    area = v["rotor_count"] * math.pi * v["rotor_radius_m"] ** 2
+    w = mass * G
+    p0 = a["delta"] / 8 * a["rho"] * a["s"] * area * a["U"] ** 3
+    pi = (1 + a["k"]) * w ** 1.5 / math.sqrt(2 * a["rho"] * area)
+    v0 = math.sqrt(w / (2 * a["rho"] * area))
+    induced = math.sqrt(math.sqrt(1 + speed ** 4 / (4 * v0 ** 4)) - speed ** 2 / (2 * v0 ** 2))
+    return (p0 * (1 + 3 * speed ** 2 / a["U"] ** 2) + pi * induced
+            + 0.5 * a["d0"] * a["rho"] * a["s"] * area * speed ** 3)
+
+
+def ground(scenario, x, y):
+    t = scenario["terrain"]
+    x, y = min(max(x, 0), t["size"][0]), min(max(y, 0), t["size"][1])
+    return sum(p["height"] * math.exp(-((x - p["center"][0]) / p["spread"][0]) ** 2
+                                      - ((y - p["center"][1]) / p["spread"][1]) ** 2) for p in t["peaks"])
+
+
+def wind_vector(scenario):
+    w = scenario["mission"].get("wind", {"speed_mps": 0, "from_deg": 0})
+    t = math.radians(w["from_deg"])
+    return (-w["speed_mps"] * math.sin(t), -w["speed_mps"] * math.cos(t))
+
+
+def spacing(scenario):
+    c = scenario["mission"]["coverage"]
+    return c["swath_width_m"] * (1 - c.get("overlap", 0))
+
+
+def horizontal(a, b):
+    return math.hypot(b[0] - a[0], b[1] - a[1])
+
+
+def edge_energy(v, a, b, speed, litres, mass, wind):
+    """(J, s) of the edge a → b at horizontal `speed` from `mass`, spraying `litres` evenly."""
+    t = max(horizontal(a, b) / speed, abs(b[2] - a[2]) / v["vertical_speed_mps"])
+    if t == 0:
+        return 0.0, 0.0
+    gx, gy = (b[0] - a[0]) / t, (b[1] - a[1]) / t
+    air = math.hypot(gx - wind[0], gy - wind[1])
+    drain = litres * v["liquid_density_kg_l"]
+    n = 16
+    simpson = sum((1 if k in (0, n) else 4 if k % 2 else 2) * power(v, air, mass - drain * k / n)
+                  for k in range(n + 1)) / (3 * n)
+    return simpson * t + G * max(0.0, b[2] - a[2]) * (mass - drain / 2), t
+
+
+def sortie_energy_wh(scenario, res, q):
+    """The sortie's energy (Wh) recomputed from its waypoints, speeds and liquid."""
+    v, wind, w = vehicle(scenario), wind_vector(scenario), res["waypoints"]
+    rate = scenario["mission"]["coverage"]["rate_l_ha"]
+    segs = [s for s in res["segments"] if s["from"] >= q["from"] and s["to"] <= q["to"]]
+    assert segs[0]["from"] == q["from"] and segs[-1]["to"] == q["to"], q
+    liquid = sum(horizontal(w[k], w[k + 1]) for s in segs if s["kind"] == "spray"
+                 for k in range(s["from"], s["to"])) * spacing(scenario) * rate / 1e4
+    mass = v["empty_mass_kg"] + liquid * v["liquid_density_kg_l"]
+    wind_speed = math.hypot(*wind)
+    up = w[q["from"]][2] - ground(scenario, *w[q["from"]][:2])
+    joules = power(v, wind_speed, mass) * up / v["vertical_speed_mps"] + mass * G * up
+    for s in segs:
+        for k in range(s["from"], s["to"]):
+            litres = horizontal(w[k], w[k + 1]) * spacing(scenario) * rate / 1e4 if s["kind"] == "spray" else 0.0
+            j, _ = edge_energy(v, w[k], w[k + 1], s["speed_mps"], litres, mass, wind)
+            joules += j
+            mass -= litres * v["liquid_density_kg_l"]
+    down = w[q["to"]][2] - ground(scenario, *w[q["to"]][:2])
+    joules += power(v, wind_speed, mass) * down / v["vertical_speed_mps"]
+    return joules / 3600, liquid, mass
+
+
+def check_speeds(scenario, res):
+    v, c = vehicle(scenario), scenario["mission"]["coverage"]
+    rate, sw = c["rate_l_ha"], spacing(scenario)
+    best = min(v["max_spray_speed_mps"], v["max_flow_l_min"] / (rate * sw * 0.006))
+    for s in res["segments"]:
+        if s["kind"] == "spray":
+            assert abs(s["flow_l_min"] - rate * sw * s["speed_mps"] * 0.006) < 1e-9, s
+            assert s["flow_l_min"] <= v["max_flow_l_min"] + 1e-9 and s["speed_mps"] <= v["max_spray_speed_mps"], s
+            assert abs(s["speed_mps"] - best) < 1e-9, (s, best)
+            assert s["rate_l_ha"] == rate, s
+        elif s["kind"] == "transit":
+            assert s["speed_mps"] == v["cruise_speed_mps"], s
+    return best
+
+
+def check_resume(res, prev, q):
+    w = res["waypoints"]
+    k = q["resume_at"]
+    first = next(s for s in res["segments"] if s["kind"] == "spray" and s["from"] >= q["from"])
+    last = [s for s in res["segments"] if s["kind"] == "spray" and s["to"] <= prev["to"]][-1]
+    assert first["from"] == k and w[last["to"]] == w[k], (q, first, last)
+    a, p, b = w[last["to"] - 1], w[k], w[first["from"] + 1]
+    u, t = (p[0] - a[0], p[1] - a[1]), (b[0] - p[0], b[1] - p[1])
+    cross = abs(u[0] * t[1] - u[1] * t[0]) / (math.hypot(*u) * math.hypot(*t))
+    assert cross < 1e-6 and u[0] * t[0] + u[1] * t[1] > 0, f"resume point {p} is not inside a straight line"
+    line = LineString([(x[0], x[1]) for x in (a, b)])
+    assert line.distance(Point(p[0], p[1])) < 1e-6
+
+
+def check_exports(base, job, best, cruise):
+    for k in range(1, job["result"]["sorties"]["count"] + 1):
+        raw = http(base, f"/v1/plans/{job['id']}/mission.waypoints?sortie={k}")[2].decode()
+        rows = [r.split("\t") for r in raw.splitlines()[1:]]
+        speeds = [float(r[5]) for r in rows if r[3] == "178"]
+        assert (rows[2][3], rows[3][3]) == ("16", "178") and speeds[0] == cruise, rows[:4]
+        assert best in speeds and set(speeds) == {best, cruise}, (k, speeds)
+        plan = json.loads(http(base, f"/v1/plans/{job['id']}/mission.plan?sortie={k}")[2])
+        items = plan["mission"]["items"]
+        assert [i["params"][1] for i in items if i["command"] == 178] == speeds, k
+
+
+def check(base, name, scenario, exports):
+    job = plan_job(base, scenario)
+    res = job["result"]
+    cov, s, v = res["coverage"], res["sorties"], vehicle(scenario)
+    best = check_speeds(scenario, res)
+    rate = scenario["mission"]["coverage"]["rate_l_ha"]
+    w = res["waypoints"]
+    lines = [LineString([(p[0], p[1]) for p in w[g["from"]:g["to"] + 1]])
+             for g in res["segments"] if g["kind"] == "spray"]
+    liquid = sum(ln.length for ln in lines) * spacing(scenario) * rate / 1e4
+    assert abs(liquid - cov["liquid_l"]) <= LIQUID_TOL * liquid, (name, liquid, cov["liquid_l"])
+    usable = 0.8 * v["battery_wh"]
+    worst, resumed = 0.0, 0
+    for k, q in enumerate(s["list"]):
+        wh, litres, end = sortie_energy_wh(scenario, res, q)
+        assert q["liquid_l"] <= v["tank_l"], (name, k, q)
+        assert abs(litres - q["liquid_l"]) <= LIQUID_TOL * litres, (name, k, litres, q)
+        assert abs(end - q["end_mass_kg"]) < 1e-6 * end, (name, k, end, q)
+        assert abs(wh - q["energy_wh"]) <= ENERGY_TOL * wh, f"{name} sortie {k}: {wh} Wh vs {q['energy_wh']}"
+        assert q["energy_wh"] <= usable and wh <= usable * (1 + ENERGY_TOL), (name, k, wh, usable)
+        worst = max(worst, abs(wh / q["energy_wh"] - 1))
+        if q["resume_at"] is not None:
+            check_resume(res, s["list"][k - 1], q)
+            resumed += 1
+    tank_binds = all(q["liquid_l"] > v["tank_l"] - 1e-3 for q in s["list"][:-1])
+    bound = math.ceil(cov["liquid_l"] / v["tank_l"]) + 1
+    if tank_binds:
+        assert s["count"] <= bound, (name, s["count"], bound)
+    if exports:
+        check_exports(base, job, best, v["cruise_speed_mps"])
+    m = {"name": name, "sorties": s["count"], "liquid_l": cov["liquid_l"], "liquid_recomputed_l": liquid,
+         "ceil_liquid_over_tank": math.ceil(cov["liquid_l"] / v["tank_l"]), "tank_binds": tank_binds,
+         "resumed_mid_line": resumed, "spray_speed_mps": best, "largest_energy_gap": worst,
+         "operation_time_s": cov["operation_time_s"], "elapsed_ms": res["elapsed_ms"]}
+    print(json.dumps(m))
+    return m
+
+
+def scenarios():
+    rate = with_origin("spray-rate")
+    outer, holes = farm_rings()
+    farm = json.loads(json.dumps(rate))
+    del farm["mission"]["wind"]
+    farm["mission"]["coverage"]["field"] = [list(p) for p in outer]
+    farm["mission"]["coverage"]["exclusions"] = [[list(p) for p in h] for h in holes]
+    farm["vehicle"]["battery_wh"] = 700
+    heavy = json.loads(json.dumps(farm))
+    heavy["mission"]["coverage"]["rate_l_ha"] = 60
+    del heavy["vehicle"]["battery_wh"]
+    return [("spray-rate", rate, True), ("farm-85-battery-700", farm, False), ("farm-85-60-l-ha", heavy, False)]
+
+
+def main(base, out_dir):
+    results = [check(base, name, s, exports) for name, s, exports in scenarios()]
+    with open(f"{out_dir}/spray_sorties.json", "w") as f:
+        json.dump(results, f, indent=1)
+    assert results[0]["tank_binds"] and not results[1]["tank_binds"], results
+    assert abs(results[2]["spray_speed_mps"] - 12 / (60 * 8 * 0.006)) < 1e-9
+    assert sum(r["resumed_mid_line"] for r in results) >= 2, results
+    print(f"spraying sorties: {len(results)} jobs; liquid within {LIQUID_TOL:.0%}, each sortie within its tank, "
+          f"energy by Eq. 12 within {ENERGY_TOL:.0%} and within the usable battery")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2])
