@@ -28,6 +28,7 @@ mod server;
 #[path = "../common/service.rs"]
 mod service;
 mod sorties;
+mod spraying;
 #[path = "../common/sse.rs"]
 mod sse;
 mod terrains;

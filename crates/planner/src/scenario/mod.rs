@@ -250,8 +250,9 @@ pub const PAPER_SCENARIOS: [(&str, &str); 4] = [
 ];
 
 /// Further bundled examples (served by the viewer): a geo-referenced mission over a farmland grid,
-/// paper-s1 with no-fly zones, and a field to spray over a ridge.
-pub const EXTRA_EXAMPLES: [(&str, &str); 3] = [
+/// paper-s1 with no-fly zones, a field to spray over a ridge, and the same field as a constant-rate
+/// spraying job with a 40 L multirotor.
+pub const EXTRA_EXAMPLES: [(&str, &str); 4] = [
     (
         "farm-grid",
         include_str!("../../../../examples/scenarios/farm-grid.json"),
@@ -263,6 +264,10 @@ pub const EXTRA_EXAMPLES: [(&str, &str); 3] = [
     (
         "coverage-ridge",
         include_str!("../../../../examples/scenarios/coverage-ridge.json"),
+    ),
+    (
+        "spray-rate",
+        include_str!("../../../../examples/scenarios/spray-rate.json"),
     ),
 ];
 
