@@ -11,7 +11,8 @@
 //! transits to the resume point and sprays on from it. The sortie is then planned for real (transit
 //! legs through the pipeline) and measured ([`rates::energy`]: the multirotor model with the mass
 //! draining, in wind); while it exceeds the usable energy, the search is redone with the budget
-//! reduced by what the real transits cost more than the estimate. Deterministic.
+//! reduced by what the real transits cost more than the estimate. A stop that would leave less
+//! than [`MIN_REST`] of a tank for the last sortie moves to half of what is left. Deterministic.
 
 use super::fly::{Assembly, Block, Field, Straight};
 use super::rates::{self, Load};
@@ -29,6 +30,10 @@ use uavplan_optim::Observer;
 const CUT_EPS_M: f64 = 1e-6;
 /// The bisection inside a line stops at this width (m).
 const BISECT_M: f64 = 1e-3;
+/// A sortie that would leave less than this fraction of a tank's line for the last one stops
+/// half-way through what is left instead: the last two share it, and no sortie flies out for a
+/// sliver (the tank's small slack, 2 µm of line per sortie, would otherwise add up to one).
+const MIN_REST: f64 = 0.01;
 /// How often one sortie is re-planned when its real transits cost more than the estimate.
 const MAX_REPLANS: usize = 12;
 
@@ -208,10 +213,14 @@ fn sortie(
     let usable = (1.0 - BATTERY_RESERVE) * v.battery_wh;
     let blocks = Field::blocks_of(runs);
     let left: f64 = blocks[i..].iter().map(|&b| block_len(runs, b)).sum();
-    let mut s_max = left.min(v.tank_l / job.sp.liquid_l(1.0) - 2.0 * CUT_EPS_M);
+    let tank_m = v.tank_l / job.sp.liquid_l(1.0);
+    let mut s_max = left.min(tank_m - 2.0 * CUT_EPS_M);
     let mut extra = 0.0;
     for _ in 0..MAX_REPLANS {
-        let s = job.longest(runs, i, base, usable - extra, s_max)?;
+        let mut s = job.longest(runs, i, base, usable - extra, s_max)?;
+        if s < left && left - s < MIN_REST * tank_m {
+            s = s.min(0.5 * left);
+        }
         if s < BISECT_M {
             return Err(too_small(job, runs, i, base));
         }

@@ -336,3 +336,20 @@ fn bad_spraying_inputs_are_refused_with_the_pointer_of_the_field() {
         );
     }
 }
+
+#[test]
+fn a_job_of_exactly_two_tanks_flies_no_sortie_for_the_rounding_left_over() {
+    // 25 lines of 200 m at 8 m spacing: 5000 m × 8 m × 20 L/ha = 80 L, two tanks to the litre
+    let square = json!([[300, 300], [500, 300], [500, 500], [300, 500]]);
+    let spec = job((square, json!([])), |v| {
+        v["mission"]["coverage"]["angle_deg"] = json!(0)
+    });
+    let r = run(&spec);
+    feasible(&r);
+    let (total, list) = sorties(&spec, &r);
+    assert!((total - 80.0).abs() < 0.5, "{total} L");
+    assert!(list.len() <= 3, "{} sorties", list.len());
+    for &(l, _) in &list {
+        assert!(l >= 0.01 * 40.0, "a sortie for {l} L");
+    }
+}
