@@ -116,6 +116,7 @@ check_3() { # coverage mission
   has '"covered_fraction":'
   json out/coverage.json "$finished and d['result']['coverage']['covered_fraction'] >= 0.99"
   starts out/coverage-top.svg "<svg"
+  json out/spray.json "$finished and d['result']['feasible'] and d['result']['coverage']['liquid_l'] > 0 and all(q['liquid_l'] <= 40 for q in d['result']['sorties']['list'])"
 }
 check_4() { # the viewer page
   [[ $(sed -n 1p "$outdir/block-$step.out") == "200 text/html"* ]] || fail "/ did not answer 200 text/html"
