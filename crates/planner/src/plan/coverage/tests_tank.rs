@@ -148,8 +148,7 @@ fn resumes_on_the_line(spec: &PlanSpec, r: &PlanResult) {
             .unwrap();
         assert_eq!(first.from, w, "sortie {k} sprays from its resume point");
         let last = (segs.iter())
-            .filter(|q| q.kind == SegmentKind::Spray && q.to <= list[k - 1].to)
-            .last()
+            .rfind(|q| q.kind == SegmentKind::Spray && q.to <= list[k - 1].to)
             .unwrap();
         assert_eq!(r.waypoints[last.to], p, "sortie {} stopped there", k - 1);
         let on = edges.iter().any(|e| {
@@ -267,6 +266,9 @@ fn without_a_rate_a_multirotor_coverage_mission_has_no_spraying_numbers() {
     }
 }
 
+/// A change to a request.
+type Edit = Box<dyn Fn(&mut Value)>;
+
 #[test]
 fn bad_spraying_inputs_are_refused_with_the_pointer_of_the_field() {
     let base = || {
@@ -274,7 +276,7 @@ fn bad_spraying_inputs_are_refused_with_the_pointer_of_the_field() {
         serde_json::from_str::<Value>(text).unwrap()
     };
     let rate = |x: Value| move |v: &mut Value| v["mission"]["coverage"]["rate_l_ha"] = x.clone();
-    let cases: Vec<(Box<dyn Fn(&mut Value)>, &str, &str)> = vec![
+    let cases: Vec<(Edit, &str, &str)> = vec![
         (
             Box::new(rate(json!(0))),
             "#/mission/coverage/rate_l_ha",
