@@ -261,10 +261,22 @@ impl Multirotor {
         let vertical = self
             .takeoff(agl[0], mass_kg)
             .plus(&self.landing(agl[1], mass_kg));
+        let powers = [
+            self.power_w(speed_mps, mass_kg),
+            self.hover_power_w(mass_kg),
+        ];
+        Energy::of_flight(powers, along, vertical)
+    }
+}
+
+impl Energy {
+    /// The report of a flight `along` its polyline with its `vertical` take-off and landing;
+    /// `powers` are the cruise and the vertical power it reports (W).
+    pub fn of_flight(powers: [f64; 2], along: SegmentEnergy, vertical: SegmentEnergy) -> Energy {
         let total_j = along.total_j() + vertical.total_j();
         Energy {
-            cruise_power_w: self.power_w(speed_mps, mass_kg),
-            vertical_power_w: self.hover_power_w(mass_kg),
+            cruise_power_w: powers[0],
+            vertical_power_w: powers[1],
             cruise_j: along.propulsion_j,
             vertical_j: vertical.total_j(),
             climb_j: along.climb_j,

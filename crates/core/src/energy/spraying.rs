@@ -124,20 +124,11 @@ impl Multirotor {
         let vertical = self
             .vertical_in(agl[0], m0, wind, true)
             .plus(&self.vertical_in(agl[1], m, wind, false));
-        let total_j = along.total_j() + vertical.total_j();
-        let e = Energy {
-            cruise_power_w: self.power_w(self.cruise_speed_mps, m0),
-            vertical_power_w: self.hover_power_w(m0),
-            cruise_j: along.propulsion_j,
-            vertical_j: vertical.total_j(),
-            climb_j: along.climb_j,
-            total_j,
-            total_wh: total_j / 3600.0,
-            cruise_time_s: along.time_s,
-            vertical_time_s: vertical.time_s,
-            flight_time_s: along.time_s + vertical.time_s,
-        };
-        (e, m)
+        let powers = [
+            self.power_w(self.cruise_speed_mps, m0),
+            self.hover_power_w(m0),
+        ];
+        (Energy::of_flight(powers, along, vertical), m)
     }
 }
 

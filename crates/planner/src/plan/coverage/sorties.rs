@@ -19,6 +19,7 @@ use uavplan_core::energy::{Energy, BATTERY_RESERVE};
 use uavplan_optim::Observer;
 
 /// The whole mission as flown.
+#[derive(Default)]
 pub(super) struct Flown {
     pub asm: Assembly,
     /// `(first waypoint, last waypoint, energy)` of each sortie.
@@ -78,12 +79,7 @@ pub(super) fn split(
     cancel: &AtomicBool,
 ) -> Result<Flown, String> {
     let n = f.blocks.len();
-    let mut flown = Flown {
-        asm: Assembly::default(),
-        sorties: Vec::new(),
-        transits: Vec::new(),
-        loads: Vec::new(),
-    };
+    let mut flown = Flown::default();
     let mut base = f.spec.mission.start();
     let mut i = 0;
     while i < n {

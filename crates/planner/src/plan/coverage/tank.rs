@@ -254,12 +254,7 @@ pub(super) fn split(
 ) -> Result<Flown, String> {
     let job = Job { field: f, sp };
     let mut runs = f.runs.to_vec();
-    let mut flown = Flown {
-        asm: Assembly::default(),
-        sorties: Vec::new(),
-        transits: Vec::new(),
-        loads: Vec::new(),
-    };
+    let mut flown = Flown::default();
     let mut base = f.spec.mission.start();
     let (mut i, mut resumes) = (0, false);
     while i < Field::blocks_of(&runs).len() {
