@@ -34,6 +34,9 @@ const BISECT_M: f64 = 1e-3;
 /// half-way through what is left instead: the last two share it, and no sortie flies out for a
 /// sliver (the tank's small slack, 2 µm of line per sortie, would otherwise add up to one).
 const MIN_REST: f64 = 0.01;
+/// Most sorties a spraying job may have: each plans two transit legs through the pipeline, so a
+/// tank or battery far too small for the field would otherwise keep a worker for hours.
+pub const MAX_SORTIES: usize = 200;
 /// How often one sortie is re-planned when its real transits cost more than the estimate.
 const MAX_REPLANS: usize = 12;
 
@@ -200,6 +203,23 @@ fn too_small(job: &Job, runs: &[Lifted], i: usize, base: [f64; 3]) -> String {
     )
 }
 
+/// Why the job needs more than [`MAX_SORTIES`] (`tanks`: how many tanks its liquid fills, ∞ when
+/// the battery binds).
+fn too_many(sp: &Spraying, tanks: f64) -> String {
+    let why = if tanks.is_finite() {
+        format!(
+            "its liquid fills {tanks:.0} tanks of #/vehicle/tank_l = {} L",
+            sp.vehicle.tank_l
+        )
+    } else {
+        format!(
+            "#/vehicle/battery_wh = {} Wh binds first",
+            sp.vehicle.battery_wh
+        )
+    };
+    format!("the job needs more than {MAX_SORTIES} sorties ({why}): give a larger tank or battery, a lower rate, or split the field")
+}
+
 /// The next sortie from block `i` and `base`.
 fn sortie(
     job: &Job,
@@ -254,10 +274,18 @@ pub(super) fn split(
 ) -> Result<Flown, String> {
     let job = Job { field: f, sp };
     let mut runs = f.runs.to_vec();
+    let total: f64 = (f.blocks.iter()).map(|&b| block_len(&runs, b)).sum();
+    let tanks = sp.liquid_l(total) / sp.vehicle.tank_l;
+    if tanks > MAX_SORTIES as f64 {
+        return Err(too_many(sp, tanks));
+    }
     let mut flown = Flown::default();
     let mut base = f.spec.mission.start();
     let (mut i, mut resumes) = (0, false);
     while i < Field::blocks_of(&runs).len() {
+        if flown.sorties.len() == MAX_SORTIES {
+            return Err(too_many(sp, f64::INFINITY));
+        }
         let mut s = sortie(&job, &runs, i, base, obs, cancel)?;
         rates::annotate(sp, &mut s.asm.segments);
         let from = flown.asm.points.len().saturating_sub(1);

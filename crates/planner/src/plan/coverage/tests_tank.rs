@@ -355,3 +355,17 @@ fn a_job_of_exactly_two_tanks_flies_no_sortie_for_the_rounding_left_over() {
         assert!(l >= 0.01 * 40.0, "a sortie for {l} L");
     }
 }
+
+#[test]
+fn a_tank_far_too_small_for_the_field_is_refused_before_planning_its_sorties() {
+    let spec = job(big_field(), |v| v["vehicle"]["tank_l"] = json!(0.4));
+    let t0 = std::time::Instant::now();
+    let r = run(&spec);
+    assert!(!r.feasible);
+    let why = r.infeasible_reason.unwrap();
+    assert!(
+        why.contains("more than 200 sorties") && why.contains("tank_l = 0.4"),
+        "{why}"
+    );
+    assert!(t0.elapsed().as_secs_f64() < 5.0, "{:?}", t0.elapsed());
+}
