@@ -115,6 +115,13 @@ fn the_tank_binds_before_the_battery_so_every_sortie_but_the_last_carries_a_full
         (op - flight - 120.0 * (list.len() - 1) as f64).abs() < 1e-6,
         "{op} {flight}"
     );
+}
+
+#[test]
+fn a_sortie_that_stops_mid_line_is_resumed_on_that_line_where_it_stopped() {
+    let spec = job(big_field(), |_| {});
+    let r = run(&spec);
+    feasible(&r);
     resumes_on_the_line(&spec, &r);
 }
 
