@@ -16,6 +16,7 @@ pub mod mission;
 mod place;
 pub mod planner;
 pub mod replan;
+pub mod spraying;
 pub mod terrain;
 #[cfg(test)]
 mod tests;
@@ -185,6 +186,14 @@ impl PlanRequest {
             (Some(p), Some(c)) => c.parse(p, &mut errs),
             _ => None,
         };
+        let spraying = spraying::parse(
+            &self.mission,
+            self.vehicle.as_ref(),
+            &vehicle,
+            coverage.as_ref(),
+            &mut errs,
+        );
+        let coverage = coverage.map(|c| coverage::CoverageSpec { spraying, ..c });
         if self.mission.coverage.is_some() && !self.mission.via.is_empty() {
             // Where via points would go relative to the field (before it, after it, between
             // sorties) is not defined by the API, so the combination is refused.
@@ -241,8 +250,9 @@ pub const PAPER_SCENARIOS: [(&str, &str); 4] = [
 ];
 
 /// Further bundled examples (served by the viewer): a geo-referenced mission over a farmland grid,
-/// paper-s1 with no-fly zones, and a field to spray over a ridge.
-pub const EXTRA_EXAMPLES: [(&str, &str); 3] = [
+/// paper-s1 with no-fly zones, a field to spray over a ridge, and the same field as a constant-rate
+/// spraying job with a 40 L multirotor.
+pub const EXTRA_EXAMPLES: [(&str, &str); 4] = [
     (
         "farm-grid",
         include_str!("../../../../examples/scenarios/farm-grid.json"),
@@ -254,6 +264,10 @@ pub const EXTRA_EXAMPLES: [(&str, &str); 3] = [
     (
         "coverage-ridge",
         include_str!("../../../../examples/scenarios/coverage-ridge.json"),
+    ),
+    (
+        "spray-rate",
+        include_str!("../../../../examples/scenarios/spray-rate.json"),
     ),
 ];
 

@@ -19,16 +19,19 @@ use uavplan_core::energy::{Energy, BATTERY_RESERVE};
 use uavplan_optim::Observer;
 
 /// The whole mission as flown.
+#[derive(Default)]
 pub(super) struct Flown {
     pub asm: Assembly,
     /// `(first waypoint, last waypoint, energy)` of each sortie.
     pub sorties: Vec<(usize, usize, Energy)>,
     /// The transit legs' pipeline results, in flight order.
     pub transits: Vec<PlanResult>,
+    /// A spraying job's load of each sortie (empty without `rate_l_ha`).
+    pub loads: Vec<super::rates::Load>,
 }
 
 /// Plans blocks `i..=j` from `base` for real.
-fn planned(
+pub(super) fn planned(
     f: &Field,
     i: usize,
     j: usize,
@@ -76,11 +79,7 @@ pub(super) fn split(
     cancel: &AtomicBool,
 ) -> Result<Flown, String> {
     let n = f.blocks.len();
-    let mut flown = Flown {
-        asm: Assembly::default(),
-        sorties: Vec::new(),
-        transits: Vec::new(),
-    };
+    let mut flown = Flown::default();
     let mut base = f.spec.mission.start();
     let mut i = 0;
     while i < n {
