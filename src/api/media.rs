@@ -55,8 +55,14 @@ mod tests {
     fn bytes_are_given_when_asked_for_and_the_files_own_type_is_not() {
         let kml = FILE_TYPES[0];
         assert!(wants_bytes("application/octet-stream", kml));
-        assert!(wants_bytes("text/html, application/octet-stream;q=0.9", kml));
-        assert!(!wants_bytes("application/octet-stream, application/vnd.google-earth.kml+xml", kml));
+        assert!(wants_bytes(
+            "text/html, application/octet-stream;q=0.9",
+            kml
+        ));
+        assert!(!wants_bytes(
+            "application/octet-stream, application/vnd.google-earth.kml+xml",
+            kml
+        ));
         assert!(!wants_bytes("*/*", kml));
         assert!(!wants_bytes("", kml));
     }

@@ -52,7 +52,9 @@ impl Modify for Security {
             let ops = [&mut item.get, &mut item.post, &mut item.delete];
             if !(path.starts_with("/v1/") || path == "/metrics") {
                 // Probes, the viewer and the spec never take a key.
-                ops.into_iter().flatten().for_each(|op| op.security = Some(Vec::new()));
+                ops.into_iter()
+                    .flatten()
+                    .for_each(|op| op.security = Some(Vec::new()));
                 continue;
             }
             for op in ops.into_iter().flatten() {
@@ -106,7 +108,10 @@ impl Modify for FileBytes {
             for op in [&mut item.get, &mut item.post].into_iter().flatten() {
                 for r in op.responses.responses.values_mut() {
                     let RefOr::T(r) = r else { continue };
-                    if r.content.keys().any(|k| super::media::FILE_TYPES.contains(&k.as_str())) {
+                    if r.content
+                        .keys()
+                        .any(|k| super::media::FILE_TYPES.contains(&k.as_str()))
+                    {
                         r.content.insert(super::media::BYTES.into(), bytes.clone());
                     }
                 }

@@ -206,6 +206,29 @@ async fn exports_that_need_an_origin_answer_409_and_geojson_falls_back_to_marked
 }
 
 #[tokio::test]
+async fn a_file_asked_for_as_bytes_comes_as_octet_stream_with_the_same_bytes() {
+    let app = spawn().await;
+    let (id, _) = app.plan_feasible(&quick_s1(30)).await;
+    let url = app.url(&format!("/v1/plans/{id}/plot.svg"));
+    let get = |accept: &'static str| {
+        let req = app.client.get(&url).header("accept", accept);
+        async move {
+            let r = req.send().await.unwrap();
+            let t = r.headers()["content-type"].to_str().unwrap().to_string();
+            (t, r.bytes().await.unwrap())
+        }
+    };
+    let (native, svg) = get("image/svg+xml").await;
+    let (bytes, same) = get("application/octet-stream").await;
+    let (both, _) = get("application/octet-stream, image/svg+xml").await;
+    assert_eq!(
+        (native.as_str(), bytes.as_str(), both.as_str()),
+        ("image/svg+xml", "application/octet-stream", "image/svg+xml")
+    );
+    assert_eq!(svg, same);
+}
+
+#[tokio::test]
 async fn plots_render_as_svg_for_every_view_and_the_viewer_page_is_served() {
     let app = spawn().await;
     let (id, _) = app.plan_feasible(&quick_s1(30)).await;

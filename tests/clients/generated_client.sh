@@ -32,6 +32,11 @@ export PATH="$PWD/$VENV/bin:$PATH" # the generator runs ruff (one of its depende
 echo "-- openapi-spec-validator $VALIDATOR"
 python -m openapi_spec_validator --validation-errors all openapi/openapi.json
 
+echo "-- openapi-python-client $GENERATOR with no configuration at all (warnings fail)"
+rm -rf "$OUT/bare_client"
+openapi-python-client generate --path openapi/openapi.json --meta none --overwrite \
+  --output-path "$OUT/bare_client" --fail-on-warning
+
 echo "-- openapi-python-client $GENERATOR (warnings fail)"
 rm -rf "$OUT/uavplan_client"
 openapi-python-client generate --path openapi/openapi.json --meta none --overwrite \

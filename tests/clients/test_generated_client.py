@@ -18,10 +18,13 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 CLIENT_DIR = pathlib.Path(os.environ["UAVPLAN_CLIENT_DIR"])
 sys.path.insert(0, str(CLIENT_DIR))
 
-from uavplan_client import Client  # noqa: E402
+from uavplan_client import AuthenticatedClient, Client  # noqa: E402
 from uavplan_client.api.exports import geojson as geojson_export  # noqa: E402
+from uavplan_client.api.exports import kml as kml_export  # noqa: E402
+from uavplan_client.api.terrains import get_terrain, upload_terrain  # noqa: E402
 from uavplan_client.api.plans import get, list_plans, submit  # noqa: E402
-from uavplan_client.models import JobPage, JobView, PlanRequest, Problem  # noqa: E402
+from uavplan_client.models import JobPage, JobView, PlanRequest, Problem, TerrainMetadata  # noqa: E402
+from uavplan_client.types import File  # noqa: E402
 
 
 def client():
@@ -86,11 +89,33 @@ class GeneratedClient(unittest.TestCase):
         summary = listed[0].result  # a JSON object: the result without its arrays
         self.assertEqual(summary["length_m"], job.result.length_m)
         self.assertNotIn("waypoints", summary)
+
+        k = kml_export.sync_detailed(client=c, id=job.id)
+        self.assertEqual(k.status_code, 200)
+        self.assertTrue(k.content.startswith(b"<?xml"), k.content[:40])
         for lon, lat, alt in line["coordinates"]:
             self.assertAlmostEqual(lon, 8.5, delta=0.01)
             self.assertAlmostEqual(lat, 47.0, delta=0.01)
             self.assertGreater(alt, 450.0)
         self.assertEqual(feature["properties"]["plan_id"], job.id)
+
+    def test_operations_take_a_plain_client_uploads_take_bytes_and_terrains_come_back_typed(self):
+        import inspect
+
+        for fn in (get.sync, list_plans.sync, upload_terrain.sync, kml_export.sync_detailed):
+            annotation = str(inspect.signature(fn).parameters["client"].annotation)
+            self.assertIn("Client", annotation.replace("AuthenticatedClient", ""), annotation)
+        grid = b"ncols 4\nnrows 3\nxllcorner 500000\nyllcorner 5400000\ncellsize 10\n" + b"1 2 3 4\n" * 3
+        with client() as c:
+            r = upload_terrain.sync_detailed(
+                client=c, body=File(payload=grid, file_name="dem.asc"), crs="EPSG:32632"
+            )
+            self.assertIn(r.status_code, (200, 201), r.content)
+            self.assertIsInstance(r.parsed, TerrainMetadata)
+            self.assertEqual((r.parsed.rows, r.parsed.cols), (3, 4))
+            again = get_terrain.sync(client=c, id=r.parsed.id)
+            self.assertIsInstance(again, TerrainMetadata)
+            self.assertEqual(again.height_range_m, [1.0, 4.0])
 
     def test_a_start_under_the_terrain_comes_back_as_a_problem_model_with_its_pointer(self):
         body = farm_grid()

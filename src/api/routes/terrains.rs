@@ -1,6 +1,7 @@
 //! `/v1/terrains`: upload a DEM file, read its metadata, list, delete. Thin: the work is in
 //! [`crate::api::terrains`], run on the blocking pool (parsing a 64 MiB file takes a while).
 
+use super::exports::missions::Binary;
 use crate::api::auth::Caller;
 use crate::api::error::{ApiError, Problem};
 use crate::api::extract::{ApiPath, ApiQuery, NoQuery};
@@ -16,7 +17,6 @@ use serde_json::Value;
 use uavplan_core::dem::DemError;
 use uavplan_core::invalid::FieldError;
 use uavplan_core::terrain::raster::Metadata as TerrainMetadata;
-use super::exports::missions::Binary;
 
 /// Query of `POST /v1/terrains`.
 #[derive(Debug, Deserialize, utoipa::IntoParams)]
