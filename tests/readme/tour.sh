@@ -78,7 +78,7 @@ json() {
   python3 - "$1" "$2" <<'PY' || fail "$1: $2 does not hold"
 import json, sys
 d = json.load(open(sys.argv[1]))
-sys.exit(0 if eval(sys.argv[2], {"d": d}) else 1)
+sys.exit(0 if eval(sys.argv[2], {"d": d, "json": json}) else 1)
 PY
 }
 starts() { # starts FILE TEXT
@@ -117,6 +117,7 @@ check_3() { # coverage mission
   json out/coverage.json "$finished and d['result']['coverage']['covered_fraction'] >= 0.99"
   starts out/coverage-top.svg "<svg"
   json out/spray.json "$finished and d['result']['feasible'] and d['result']['coverage']['liquid_l'] > 0 and all(q['liquid_l'] <= 40 for q in d['result']['sorties']['list'])"
+  json out/jobs.json "len(d['items']) == 3 and d['items'][0]['id'] == json.load(open('out/spray.json'))['id'] and 'waypoints' not in d['items'][0]['result']"
 }
 check_4() { # the viewer page
   [[ $(sed -n 1p "$outdir/block-$step.out") == "200 text/html"* ]] || fail "/ did not answer 200 text/html"
