@@ -287,9 +287,9 @@ async fn bad_terrain_files_and_points_are_clear_4xx() {
     let (s, _, p) = upload(&app, "II*\0garbage", "").await;
     assert_eq!(s, 422, "{p}");
     assert!(p["detail"].as_str().unwrap().contains("GeoTIFF"), "{p}");
-    let (s, _, p) = upload(&app, &text, "?crs=EPSG:27700").await;
+    let (s, _, p) = upload(&app, &text, "?crs=EPSG:3035").await;
     assert_eq!(s, 400, "{p}");
-    assert!(p["detail"].as_str().unwrap().contains("EPSG:27700"), "{p}");
+    assert!(p["detail"].as_str().unwrap().contains("EPSG:3035"), "{p}");
     let (s, _, p) = upload(&app, &"1 ".repeat(60_000), "").await;
     assert_eq!(s, 413, "{p}");
     assert!(
@@ -435,5 +435,34 @@ async fn terrains_survive_a_restart_of_an_sqlite_backed_service() {
             .upload("", text.as_bytes(), Some("EPSG:32632"))
             .unwrap()
             .created
+    );
+}
+
+#[tokio::test]
+async fn a_grid_in_etrs89_utm_32n_lands_where_the_same_grid_in_wgs84_utm_does_and_plans() {
+    let app = spawn().await;
+    let (text, _) = ascii_grid(false);
+    let (s, _, etrs) = upload(&app, &text, "?crs=EPSG:25832").await;
+    assert_eq!(
+        (s, etrs["crs"].as_str()),
+        (201, Some("EPSG:25832")),
+        "{etrs}"
+    );
+    let (_, _, wgs) = upload(&app, &text, "?crs=EPSG:32632").await;
+    // ETRS89 is WGS 84 here (PROJ's null transform); GRS80 and WGS 84 differ by < 0.1 mm
+    for i in 0..4 {
+        let (a, b) = (
+            etrs["bounds_wgs84"][i].as_f64().unwrap(),
+            wgs["bounds_wgs84"][i].as_f64().unwrap(),
+        );
+        assert!((a - b).abs() < 1e-8, "bounds_wgs84[{i}]: {a} vs {b}");
+    }
+    let body = json!({"terrain": {"kind": "stored", "id": etrs["id"]},
+        "mission": {"start": geo(&etrs, 0.2, 0.2, 20.0), "goal": geo(&etrs, 0.8, 0.8, 20.0)},
+        "planner": {"iterations": 20, "population": 20}});
+    let (_, result) = app.plan_feasible(&body).await;
+    assert_eq!(
+        result["frame"]["crs"],
+        json!({"kind": "projected", "epsg": 25832})
     );
 }

@@ -187,8 +187,18 @@ def check_geo(name, path, m, a, gt, extra):
     ours = np.array([np.nan if v is None else v for v in out["at_wgs84"]])
     ref = numpy_bilinear(a, gt, xs, ys)
     both = ~np.isnan(ref) & ~np.isnan(ours)
-    check(f"{name}: heights at WGS 84 points", np.array_equal(np.isnan(ours), np.isnan(ref))
-          and np.max(np.abs(ours[both] - ref[both]), initial=0) <= 1e-4)
+    dz = np.max(np.abs(ours[both] - ref[both]), initial=0)
+    nan_diff = int(np.sum(np.isnan(ours) != np.isnan(ref)))
+    # The same point in both to 1e-9 m for a projection alone; through a Helmert datum shift
+    # (British National Grid, RD New) proj4rs and PROJ agree to the 1 mm checked above, which
+    # moves a height by up to 1 mm × the steepest slope.
+    with np.errstate(invalid="ignore"):
+        slope = max(np.nanmax(np.abs(np.diff(a, axis=1))) / abs(gt.a),
+                    np.nanmax(np.abs(np.diff(a, axis=0))) / abs(gt.e), 0.0)
+    shifted = crs.ellipsoid is not None and crs.ellipsoid.name not in ("GRS 1980", "WGS 84")
+    tol = max(1e-4, 1e-3 * slope) if shifted else 1e-4
+    check(f"{name}: heights at WGS 84 points", nan_diff == 0 and dz <= tol,
+          f"{dz} m (tolerance {tol} m), {nan_diff} points with data on one side only")
     ours = np.array([np.nan if v is None else v for v in out["at_local"]])
     ref = numpy_bilinear(a, gt, cx, cy)
     both = ~np.isnan(ref) & ~np.isnan(ours)
@@ -226,6 +236,17 @@ def cases():
                                         nodata=-32768)
     yield "wgs84-float32-tiled", dict(rows=40, cols=70, crs="EPSG:4326", west=-71.3, north=-33.2,
                                       px=(0.0002, 0.00015), dtype="float32", tiled=True)
+    # the national grids of crates/core/src/dem/epsg.rs, one raster per family where its DEMs are
+    for name, crs, west, north in (
+        ("etrs89-utm32n", "EPSG:25832", 500_000.0, 5_300_000.0),
+        ("etrs89-utm28n", "EPSG:25828", 400_000.0, 3_100_000.0),
+        ("lambert-93", "EPSG:2154", 652_000.0, 6_862_000.0),
+        ("british-national-grid", "EPSG:27700", 400_000.0, 300_000.0),
+        ("rd-new", "EPSG:28992", 155_000.0, 463_000.0),
+        ("nad83-utm10n", "EPSG:26910", 500_000.0, 4_200_000.0),
+        ("gda2020-mga55", "EPSG:7855", 320_000.0, 5_810_000.0),
+    ):
+        yield name, dict(UTM, crs=crs, west=west, north=north, dtype="float32", compress="deflate")
 
 
 def check_ascii(base_path, name):
@@ -253,10 +274,10 @@ def lzw_partial_tiles():
 
 
 def check_refusals():
-    bad = os.path.join(TMP, "osgb.tif")
-    write(bad, dict(UTM, crs="EPSG:27700", west=400_000.0, north=300_000.0, dtype="float32"))
+    bad = os.path.join(TMP, "laea.tif")
+    write(bad, dict(UTM, crs="EPSG:3035", west=4_300_000.0, north=2_900_000.0, dtype="float32"))
     out = subprocess.run([PROBE, bad], capture_output=True, text=True)
-    check("another CRS is refused by name", out.returncode == 2 and "EPSG:27700" in out.stdout, out.stdout)
+    check("another CRS is refused by name", out.returncode == 2 and "EPSG:3035" in out.stdout, out.stdout)
     with open(bad, "rb") as f:
         data = f.read()
     for cut in (8, 200, len(data) // 2, len(data) - 10):

@@ -1,8 +1,10 @@
 //! Coordinate reference systems of DEMs, and the planning frame: the metric plane the planner works in.
 //!
-//! Supported raster CRSs: WGS 84 lat/lon (EPSG:4326) and WGS 84 / UTM north and south (EPSG:326zz,
-//! 327zz), plus a local metric grid (an Esri ASCII grid given without a CRS). Anything else is
-//! [`DemError::UnsupportedCrs`], naming the code.
+//! Supported raster CRSs: WGS 84 lat/lon (EPSG:4326), WGS 84 / UTM north and south (EPSG:326zz,
+//! 327zz), the projected CRSs of national DEMs in [`super::epsg`] (ETRS89 / UTM, Lambert-93, British
+//! National Grid, RD New, NAD83 / UTM, GDA2020 / MGA), plus a local metric grid (an Esri ASCII grid
+//! given without a CRS). Anything else is [`DemError::UnsupportedCrs`], naming the code. A projected
+//! CRS is the planning plane itself (local axes its easting and northing), as UTM is.
 //!
 //! Planning frame ([`Frame`]): local `x` east, `y` north, metres, with
 //! `planar = (origin[0] + x, origin[1] + y)` where *planar* is
@@ -40,6 +42,12 @@ pub enum Crs {
         /// Southern hemisphere (false northing 10 000 km).
         south: bool,
     },
+    /// Another metric projected CRS of national DEMs ([`super::epsg`]: ETRS89 / UTM, Lambert-93,
+    /// British National Grid, RD New, NAD83 / UTM, GDA2020 / MGA).
+    Projected {
+        /// Its EPSG code.
+        epsg: u32,
+    },
 }
 
 impl Crs {
@@ -55,6 +63,7 @@ impl Crs {
                 zone: (code - 32700) as u8,
                 south: true,
             }),
+            c if super::epsg::definition(c).is_some() => Ok(Self::Projected { epsg: c }),
             _ => Err(DemError::UnsupportedCrs(format!("EPSG:{code}"))),
         }
     }
@@ -76,6 +85,7 @@ impl Crs {
             Self::Local => None,
             Self::Wgs84 => Some(4326),
             Self::Utm { zone, south } => Some(if south { 32700 } else { 32600 } + zone as u32),
+            Self::Projected { epsg } => Some(epsg),
         }
     }
 
@@ -148,6 +158,11 @@ impl Projector {
                 "+proj=utm +zone={zone}{} +datum=WGS84 +units=m +no_defs",
                 if south { " +south" } else { "" }
             ))?),
+            (Crs::Projected { epsg }, Planar::Native) => Some(proj(
+                &super::epsg::definition(epsg).ok_or_else(|| {
+                    DemError::UnsupportedCrs(format!("EPSG:{epsg}"))
+                })?,
+            )?),
             (Crs::Wgs84, Planar::TransverseMercator { lon0_deg }) => Some(proj(&format!(
                 "+proj=etmerc +lat_0=0 +lon_0={lon0_deg} +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m +no_defs"
             ))?),
@@ -250,9 +265,70 @@ mod tests {
             }
         );
         assert_eq!(Crs::parse("epsg:32755").unwrap().epsg(), Some(32755));
-        let e = Crs::from_epsg(27700).unwrap_err().to_string();
-        assert!(e.contains("EPSG:27700"), "{e}");
+        let e = Crs::from_epsg(3035).unwrap_err().to_string();
+        assert!(e.contains("EPSG:3035") && e.contains("27700"), "{e}");
         assert!(Crs::parse("WGS84").is_err());
+        for code in [25828, 25838, 2154, 27700, 28992, 26901, 26923, 7846, 7859] {
+            assert_eq!(Crs::from_epsg(code).unwrap(), Crs::Projected { epsg: code });
+        }
+        for code in [25827, 25839, 26900, 26924, 7845, 7860] {
+            assert!(Crs::from_epsg(code).is_err(), "{code}");
+        }
+    }
+
+    #[test]
+    fn national_grids_place_points_where_pyproj_does() {
+        // (EPSG, easting/northing, WGS 84 lat/lon) as pyproj 3.7.2 / PROJ 9.5.1 gives them without
+        // grids (its default transformations, named in dem/epsg.rs); tests/gdal/dem.sh checks whole
+        // rasters of every family the same way.
+        let cases = [
+            (25832, [500000.0, 5300000.0], [47.853_341_946_7, 9.0]),
+            (
+                25828,
+                [400000.0, 3100000.0],
+                [28.021_489_951_7, -16.017_232_775_1],
+            ),
+            (
+                2154,
+                [652000.0, 6862000.0],
+                [48.856_248_141_0, 2.345_811_958_7],
+            ),
+            (
+                27700,
+                [400000.0, 300000.0],
+                [52.597_792_430_8, -2.001_433_115_5],
+            ),
+            (
+                28992,
+                [155000.0, 463000.0],
+                [52.155_172_301_2, 5.387_203_508_4],
+            ),
+            (26910, [500000.0, 4200000.0], [37.947_589_572_8, -123.0]),
+            (
+                7855,
+                [320000.0, 5810000.0],
+                [-37.839_688_239_8, 144.954_377_602_3],
+            ),
+        ];
+        for (code, en, [lat, lon]) in cases {
+            let p = Projector::new(Frame {
+                crs: Crs::from_epsg(code).unwrap(),
+                planar: Planar::Native,
+                origin: [0.0, 0.0],
+            })
+            .unwrap();
+            let (la, lo) = p.crs_to_wgs84(en[0], en[1]).unwrap();
+            // 1e-7° is about 1 cm
+            assert!(
+                (la - lat).abs() < 1e-7 && (lo - lon).abs() < 1e-7,
+                "{code}: {la}, {lo}"
+            );
+            let back = p.wgs84_to_local(lat, lon).unwrap();
+            assert!(
+                (back[0] - en[0]).abs() < 0.01 && (back[1] - en[1]).abs() < 0.01,
+                "{code}: {back:?}"
+            );
+        }
     }
 
     const MERIDIAN_ARC_48: f64 = 5_318_427.595;

@@ -15,6 +15,7 @@
 
 pub mod ascii;
 pub mod crs;
+pub mod epsg;
 pub mod geotiff;
 mod lzw_tiles;
 
@@ -76,8 +77,8 @@ pub enum DemError {
     /// A malformed Esri ASCII grid.
     #[error("Esri ASCII grid: {0}")]
     Ascii(String),
-    /// A CRS other than WGS 84 lat/lon or WGS 84 / UTM.
-    #[error("unsupported CRS {0}: supported are EPSG:4326 (WGS 84 lat/lon) and WGS 84 / UTM (EPSG:32601–32660, 32701–32760)")]
+    /// A CRS other than WGS 84 lat/lon, WGS 84 / UTM and the families of [`epsg`].
+    #[error("unsupported CRS {0}: supported are EPSG:4326 (WGS 84 lat/lon), WGS 84 / UTM (32601–32660, 32701–32760), ETRS89 / UTM (25828–25838), Lambert-93 (2154), British National Grid (27700), RD New (28992), NAD83 / UTM (26901–26923) and GDA2020 / MGA (7846–7859)")]
     UnsupportedCrs(String),
     /// A CRS given with a GeoTIFF, which carries its own (the CRS as `EPSG:NNNN`).
     #[error("{0} was given, but a GeoTIFF carries its own CRS in its GeoKeys: leave crs out")]
