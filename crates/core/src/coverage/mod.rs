@@ -32,6 +32,7 @@ pub mod follow;
 pub mod keepoff;
 pub mod metrics;
 pub mod polygon;
+pub mod prescription;
 pub mod swath;
 
 use keepoff::KeepOff;

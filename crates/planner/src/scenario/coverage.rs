@@ -97,6 +97,18 @@ pub struct CoverageDto {
     /// mission is flown and reported as geometry (docs/coverage.md).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rate_l_ha: Option<f64>,
+    /// Rates by zone instead of `rate_l_ha` (which it excludes): a GeoJSON FeatureCollection of
+    /// Polygon/MultiPolygon features, each with a `rate_l_ha` property (L/ha, in [0, 1000]; 0: not
+    /// sprayed there), `[lon, lat]` over a geo-referenced terrain or with `mission.origin`, else
+    /// local `[x, y]` metres. Features may share edges but not overlap. Same vehicle rules as
+    /// `rate_l_ha` (docs/coverage.md).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(value_type = Option<Object>)]
+    pub prescription: Option<serde_json::Value>,
+    /// The rate (L/ha) where the field lies outside every prescription feature, in [0, 1000];
+    /// default 0 (not sprayed there). Only with `prescription`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub default_rate_l_ha: Option<f64>,
 }
 
 /// A validated coverage task.

@@ -15,6 +15,7 @@ mod misread;
 pub mod mission;
 mod place;
 pub mod planner;
+pub mod prescription;
 pub mod replan;
 pub mod spraying;
 pub mod terrain;
@@ -188,9 +189,9 @@ impl PlanRequest {
         };
         let spraying = spraying::parse(
             &self.mission,
-            self.vehicle.as_ref(),
-            &vehicle,
+            (self.vehicle.as_ref(), &vehicle),
             coverage.as_ref(),
+            place,
             &mut errs,
         );
         let coverage = coverage.map(|c| coverage::CoverageSpec { spraying, ..c });

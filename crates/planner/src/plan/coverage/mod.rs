@@ -42,6 +42,8 @@ mod tests_keepoff;
 #[cfg(test)]
 mod tests_more;
 #[cfg(test)]
+mod tests_rx;
+#[cfg(test)]
 mod tests_tank;
 
 use super::{PlanResult, StageReport};
@@ -49,7 +51,9 @@ use crate::scenario::coverage::CoverageSpec;
 use crate::scenario::PlanSpec;
 use fly::Field;
 use report::{report, sortie_report};
-pub use report::{CoverageReport, GeoPosition, Segment, SegmentKind, Sortie, SortieReport};
+pub use report::{
+    CoverageReport, GeoPosition, RateReport, Segment, SegmentKind, Sortie, SortieReport,
+};
 use sorties::Flown;
 use std::sync::atomic::AtomicBool;
 use uavplan_core::coverage::follow::{lift, Band, Lifted};
@@ -119,6 +123,7 @@ fn fly_mission(
         .clone()
         .with_keep_out(&spec.airspace.zones, ZONE_STANDOFF_M);
     let lay = layout(&region, &cov.params, [s[0], s[1]], [g[0], g[1]]).map_err(|e| e.detail)?;
+    let lay = by_rate(cov, lay);
     let runs = lift_runs(spec, cov, &lay)?;
     let field = Field {
         spec,
@@ -135,6 +140,23 @@ fn fly_mission(
         None => sorties::split(&field, spec.vehicle.battery_wh(), obs, cancel)?,
     };
     Ok(assemble(spec, &lay, &runs, flown, t0))
+}
+
+/// The layout with its spray legs cut where a prescription's rate changes (rate-0 pieces flown
+/// as crossings, not sprayed); unchanged without a prescription.
+fn by_rate(cov: &CoverageSpec, lay: Layout) -> Layout {
+    let Some(rx) = cov.spraying.as_ref().and_then(|s| s.prescription.as_ref()) else {
+        return lay;
+    };
+    let legs = rx.split(&lay.legs);
+    let spray_length_m = (legs.iter().filter(|l| l.kind == LegKind::Spray))
+        .map(Leg::length)
+        .sum();
+    Layout {
+        legs,
+        spray_length_m,
+        ..lay
+    }
 }
 
 /// Why the assembled mission is infeasible (None when it is feasible).
@@ -203,6 +225,9 @@ fn assemble(
     let sp = spec.coverage.as_ref().and_then(|c| c.spraying.as_ref());
     if let (Some(sp), Some(s)) = (sp, &mut r.sorties) {
         rates::report(sp, &flown, s, &mut covered);
+    }
+    if let (Some(sp), Some(c)) = (sp, spec.coverage.as_ref()) {
+        covered.rates = rates::by_feature(sp, &c.region, &flown.asm);
     }
     let pts = flown.asm.points;
     r.verification = verify_band(&spec.terrain, &pts, 0.0, None, 1);
@@ -284,6 +309,7 @@ fn failed(spec: &PlanSpec, why: String) -> PlanResult {
             max_agl_m: 0.0,
             liquid_l: None,
             operation_time_s: None,
+            rates: None,
             note: Some(why),
         }),
     }

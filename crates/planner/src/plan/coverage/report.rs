@@ -8,6 +8,21 @@ use uavplan_core::coverage::Layout;
 use uavplan_core::energy::BATTERY_RESERVE;
 use utoipa::ToSchema;
 
+/// One prescription feature in `coverage.rates`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, ToSchema)]
+pub struct RateReport {
+    /// The feature's index in `mission.coverage.prescription.features`.
+    pub feature: usize,
+    /// Its area inside the field minus exclusions (m²).
+    pub area_m2: f64,
+    /// What the spray segments inside it cover: their horizontal length × line spacing (m²).
+    pub sprayed_m2: f64,
+    /// Its rate (L/ha).
+    pub rate_l_ha: f64,
+    /// Litres sprayed inside it: rate × `sprayed_m2` / 10 000.
+    pub liquid_l: f64,
+}
+
 /// What a range of waypoints is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
 #[serde(rename_all = "snake_case")]
@@ -87,6 +102,10 @@ pub struct CoverageReport {
     /// refill and battery swap between two sorties; absent otherwise.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub operation_time_s: Option<f64>,
+    /// A prescription job's (`mission.coverage.prescription`) numbers per feature, in feature
+    /// order; absent otherwise (also with a constant `rate_l_ha`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rates: Option<Vec<RateReport>>,
     /// Why the mission could not be planned or falls short (`covered_fraction < 0.99`), if so.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub note: Option<String>,
@@ -193,6 +212,7 @@ pub(super) fn report(spec: &PlanSpec, lay: &Layout, runs: &[Lifted]) -> Coverage
             .fold(f64::INFINITY, f64::min),
         liquid_l: None,
         operation_time_s: None,
+        rates: None,
         max_agl_m: runs
             .iter()
             .map(|l| l.max_agl_m)

@@ -13,6 +13,10 @@
 //! draining, in wind); while it exceeds the usable energy, the search is redone with the budget
 //! reduced by what the real transits cost more than the estimate. A stop that would leave less
 //! than [`MIN_REST`] of a tank for the last sortie moves to half of what is left. Deterministic.
+//!
+//! With a prescription the spray blocks have different rates: `s` then counts each block's metres
+//! weighted by its rate over the job's reference rate ([`Spraying::rate_l_ha`], the largest), so
+//! that `s` stays proportional to the liquid; with a constant rate every weight is exactly 1.
 
 use super::fly::{Assembly, Block, Field, Straight};
 use super::rates::{self, Load};
@@ -91,6 +95,20 @@ struct Job<'a> {
 }
 
 impl Job<'_> {
+    /// Litres per metre of block `b` relative to the reference rate (1 for a constant rate).
+    fn weight(&self, runs: &[Lifted], b: Block) -> f64 {
+        let l = &runs[b.run];
+        let (_, from, to) = l.segments[b.seg];
+        let (p, q) = (l.points[from], l.points[to]);
+        let mid = [0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1])];
+        self.sp.rate_at(mid) / self.sp.rate_l_ha
+    }
+
+    /// Block `b`'s share of a sortie's `s`: its horizontal length times its weight.
+    fn load(&self, runs: &[Lifted], b: Block) -> f64 {
+        block_len(runs, b) * self.weight(runs, b)
+    }
+
     fn on<'r>(&'r self, runs: &'r [Lifted]) -> Field<'r> {
         Field {
             spec: self.field.spec,
@@ -107,13 +125,13 @@ impl Job<'_> {
         let blocks = Field::blocks_of(runs);
         let mut cum = 0.0;
         for (j, &b) in blocks.iter().enumerate().skip(i) {
-            let len = block_len(runs, b);
+            let len = self.load(runs, b);
             if s < cum + len - CUT_EPS_M {
                 let d = s - cum;
                 if d < CUT_EPS_M {
                     return (Cow::Borrowed(runs), j.saturating_sub(1).max(i), false);
                 }
-                return (Cow::Owned(cut(runs, b, d)), j, true);
+                return (Cow::Owned(cut(runs, b, d / self.weight(runs, b))), j, true);
             }
             cum += len;
         }
@@ -146,7 +164,7 @@ impl Job<'_> {
         let mut ends = Vec::new();
         let mut cum = 0.0;
         for &b in &blocks[i..] {
-            cum += block_len(runs, b);
+            cum += self.load(runs, b);
             if cum >= s_max {
                 break;
             }
@@ -232,7 +250,7 @@ fn sortie(
     let v = &job.sp.vehicle;
     let usable = (1.0 - BATTERY_RESERVE) * v.battery_wh;
     let blocks = Field::blocks_of(runs);
-    let left: f64 = blocks[i..].iter().map(|&b| block_len(runs, b)).sum();
+    let left: f64 = blocks[i..].iter().map(|&b| job.load(runs, b)).sum();
     let tank_m = v.tank_l / job.sp.liquid_l(1.0);
     let mut s_max = left.min(tank_m - 2.0 * CUT_EPS_M);
     let mut extra = 0.0;
@@ -274,7 +292,7 @@ pub(super) fn split(
 ) -> Result<Flown, String> {
     let job = Job { field: f, sp };
     let mut runs = f.runs.to_vec();
-    let total: f64 = (f.blocks.iter()).map(|&b| block_len(&runs, b)).sum();
+    let total: f64 = (f.blocks.iter()).map(|&b| job.load(&runs, b)).sum();
     let tanks = sp.liquid_l(total) / sp.vehicle.tank_l;
     if tanks > MAX_SORTIES as f64 {
         return Err(too_many(sp, tanks));
@@ -287,7 +305,7 @@ pub(super) fn split(
             return Err(too_many(sp, f64::INFINITY));
         }
         let mut s = sortie(&job, &runs, i, base, obs, cancel)?;
-        rates::annotate(sp, &mut s.asm.segments);
+        rates::annotate(sp, &mut s.asm);
         let from = flown.asm.points.len().saturating_sub(1);
         let first = s.asm.segments.iter().find(|g| g.kind == SegmentKind::Spray);
         s.load.resume_at = first.filter(|_| resumes).map(|g| from + g.from);

@@ -62,7 +62,7 @@ fn feasible(r: &PlanResult) {
 
 /// The total liquid and each sortie's `(liquid, energy)`, checked against the tank and battery.
 fn sorties(spec: &PlanSpec, r: &PlanResult) -> (f64, Vec<(f64, f64)>) {
-    let sp = spec.coverage.as_ref().unwrap().spraying.unwrap();
+    let sp = spec.coverage.as_ref().unwrap().spraying.clone().unwrap();
     let s = r.sorties.as_ref().unwrap();
     let usable = (1.0 - BATTERY_RESERVE) * sp.vehicle.battery_wh;
     let list: Vec<(f64, f64)> = (s.list.iter())
