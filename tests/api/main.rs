@@ -19,6 +19,7 @@ mod job_list;
 mod jobs;
 mod multirotor;
 mod planning;
+mod prescription;
 mod replica_terrains;
 mod replicas;
 mod scaleout;

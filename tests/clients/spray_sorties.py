@@ -30,18 +30,33 @@ shapely and plain math.
 Scenarios: examples/scenarios/spray-rate.json (wind 3 m/s, the tank binds); the 85-vertex field of
 coverage_check.py with three small holes at 20 L/ha and a 700 Wh battery (the battery binds); the
 same at 60 L/ha (the pump's 12 L/min limits the speed to 4.17 m/s).
+
+Prescription (`mission.coverage.prescription`): examples/scenarios/spray-prescription.json, sent with
+ORIGIN and its features in lon/lat (pyproj, as farm software exports them), checked against the
+local polygons with shapely:
+- each spray segment's `rate_l_ha` is the rate of the feature containing its middle (the default
+  outside all), never 0, and its speed the largest within the pump and the speed limit there (the
+  80 L/ha zone: the pump binds);
+- per feature, the spray segments clipped to its polygon (length × spacing × rate) within LIQUID_TOL
+  of `coverage.rates[].liquid_l`, its area in the field within AREA_TOL of `area_m2`;
+- each sortie's liquid (its segments at their map rates) ≤ tank_l and within LIQUID_TOL of
+  `liquid_l`, its energy by Eq. 12 as above; sorties ≤ ⌈liquid / tank_l⌉ + 1;
+- GeoJSON (shapely) and KML (fastkml, KML 2.2 schema): every spray segment carries `rate_l_ha`,
+  `speed_mps` and its 1-based `sortie`, equal to the result's and to the sortie whose waypoints hold it.
 """
 
 import json
 import math
 import sys
 
-from shapely.geometry import LineString, Point
+from fastkml import Folder, kml
+from shapely.geometry import LineString, Point, Polygon, shape
 
 from coverage_check import farm_rings
-from mission_files import http, plan_job, with_origin
+from mission_files import ORIGIN, expected_waypoints, http, plan_job, with_origin
 
 LIQUID_TOL = 0.02
+AREA_TOL = 0.01
 ENERGY_TOL = 0.01
 G = 9.8
 AERO = {"delta": 0.012, "s": 0.05, "U": 120.0, "k": 1.05, "d0": 1.2, "rho": 1.225}
@@ -108,18 +123,19 @@ def edge_energy(v, a, b, speed, litres, mass, wind):
 def sortie_energy_wh(scenario, res, q):
     """The sortie's energy (Wh) recomputed from its waypoints, speeds and liquid."""
     v, wind, w = vehicle(scenario), wind_vector(scenario), res["waypoints"]
-    rate = scenario["mission"]["coverage"]["rate_l_ha"]
     segs = [s for s in res["segments"] if s["from"] >= q["from"] and s["to"] <= q["to"]]
     assert segs[0]["from"] == q["from"] and segs[-1]["to"] == q["to"], q
-    liquid = sum(horizontal(w[k], w[k + 1]) for s in segs if s["kind"] == "spray"
-                 for k in range(s["from"], s["to"])) * spacing(scenario) * rate / 1e4
+    # each spray segment at its rate (checked against the request by check_speeds / check_rates)
+    liquid = sum(horizontal(w[k], w[k + 1]) * s["rate_l_ha"] for s in segs if s["kind"] == "spray"
+                 for k in range(s["from"], s["to"])) * spacing(scenario) / 1e4
     mass = v["empty_mass_kg"] + liquid * v["liquid_density_kg_l"]
     wind_speed = math.hypot(*wind)
     up = w[q["from"]][2] - ground(scenario, *w[q["from"]][:2])
     joules = power(v, wind_speed, mass) * up / v["vertical_speed_mps"] + mass * G * up
     for s in segs:
         for k in range(s["from"], s["to"]):
-            litres = horizontal(w[k], w[k + 1]) * spacing(scenario) * rate / 1e4 if s["kind"] == "spray" else 0.0
+            litres = (horizontal(w[k], w[k + 1]) * spacing(scenario) * s["rate_l_ha"] / 1e4
+                      if s["kind"] == "spray" else 0.0)
             j, _ = edge_energy(v, w[k], w[k + 1], s["speed_mps"], litres, mass, wind)
             joules += j
             mass -= litres * v["liquid_density_kg_l"]
@@ -221,14 +237,128 @@ def scenarios():
     return [("spray-rate", rate, True), ("farm-85-battery-700", farm, False), ("farm-85-60-l-ha", heavy, False)]
 
 
+def rx_scenario():
+    """(the prescription example as written, in local metres; the same as sent: with ORIGIN and its
+    features in lon/lat)."""
+    with open("examples/scenarios/spray-prescription.json") as f:
+        local = json.load(f)
+    sent = json.loads(json.dumps(local))
+    sent["mission"]["origin"] = ORIGIN
+
+    def lonlat(c):
+        if isinstance(c[0], (int, float)):
+            lat, lon, _ = expected_waypoints(ORIGIN, [(c[0], c[1], 0.0)])[0]
+            return [lon, lat]
+        return [lonlat(x) for x in c]
+    for ft in sent["mission"]["coverage"]["prescription"]["features"]:
+        ft["geometry"]["coordinates"] = lonlat(ft["geometry"]["coordinates"])
+    return local, sent
+
+
+def map_rate(zones, default, p):
+    """(feature index or None, rate) at the local point p."""
+    for k, (poly, rate) in enumerate(zones):
+        if poly.contains(Point(p)):
+            return k, rate
+    return None, default
+
+
+def sortie_of(res, s):
+    """The 1-based sortie whose waypoints hold segment s."""
+    return 1 + sum(1 for q in res["sorties"]["list"] if s["to"] > q["to"])
+
+
+def check_rx_exports(base, job, out_dir):
+    res, jid = job["result"], job["id"]
+    spray = [s for s in res["segments"] if s["kind"] == "spray"]
+    status, _, raw = http(base, f"/v1/plans/{jid}/path.geojson")
+    assert status == 200, (status, raw[:300])
+    with open(f"{out_dir}/spray-prescription.geojson", "wb") as f:
+        f.write(raw)
+    g = json.loads(raw)
+    feats = [f for f in g["features"] if f["properties"].get("kind") == "spray"]
+    assert len(feats) == len(spray), (len(feats), len(spray))
+    for f, s in zip(feats, spray):
+        p = f["properties"]
+        assert shape(f["geometry"]).geom_type == "LineString", f["geometry"]["type"]
+        assert (p["from"], p["to"]) == (s["from"], s["to"]), (p, s)
+        assert p["rate_l_ha"] == s["rate_l_ha"] and p["speed_mps"] == s["speed_mps"], (p, s)
+        assert p["sortie"] == sortie_of(res, s), (p, s)
+        want = expected_waypoints(ORIGIN, res["waypoints"][s["from"]:s["to"] + 1])
+        for c, (la, lo, _) in zip(f["geometry"]["coordinates"], want):
+            assert abs(c[0] - lo) < 1e-7 and abs(c[1] - la) < 1e-7, (c, la, lo)
+    status, _, raw = http(base, f"/v1/plans/{jid}/path.kml")
+    assert status == 200, (status, raw[:300])
+    path = f"{out_dir}/spray-prescription.kml"
+    with open(path, "wb") as f:
+        f.write(raw)
+    doc = kml.KML.parse(path, validate=True).features[0]
+    fs = {f.name: f for f in doc.features if isinstance(f, Folder)}
+    marks = fs["Spray lines"].features
+    assert len(marks) == len(spray), (len(marks), len(spray))
+    for pm, s in zip(marks, spray):
+        data = {d.name: d.value for d in pm.extended_data.elements}
+        assert float(data["rate_l_ha"]) == s["rate_l_ha"] and float(data["speed_mps"]) == s["speed_mps"], data
+        assert int(data["sortie"]) == sortie_of(res, s), (data, s)
+    return len(spray)
+
+
+def check_prescription(base, out_dir):
+    local, sent = rx_scenario()
+    job = plan_job(base, sent)
+    res = job["result"]
+    c, cov, v, sw = local["mission"]["coverage"], res["coverage"], vehicle(local), spacing(local)
+    zones = [(shape(f["geometry"]), f["properties"]["rate_l_ha"]) for f in c["prescription"]["features"]]
+    default = c.get("default_rate_l_ha", 0)
+    field = Polygon(c["field"], c.get("exclusions", []))
+    w = res["waypoints"]
+    spray = [s for s in res["segments"] if s["kind"] == "spray"]
+    lines = [LineString([(p[0], p[1]) for p in w[s["from"]:s["to"] + 1]]) for s in spray]
+    pump_binds = 0
+    for s, ln in zip(spray, lines):
+        _, rate = map_rate(zones, default, ln.interpolate(0.5, normalized=True))
+        assert rate > 0 and s["rate_l_ha"] == rate, (s, rate)
+        best = min(v["max_spray_speed_mps"], v["max_flow_l_min"] / (rate * sw * 0.006))
+        assert abs(s["speed_mps"] - best) < 1e-9, (s, best)
+        assert abs(s["flow_l_min"] - rate * sw * s["speed_mps"] * 0.006) < 1e-9, s
+        pump_binds += best < v["max_spray_speed_mps"]
+    assert pump_binds > 0, "the pump never limits the speed"
+    rates, per = cov["rates"], []
+    assert [q["feature"] for q in rates] == list(range(len(zones))), rates
+    for k, ((poly, rate), q) in enumerate(zip(zones, rates)):
+        liquid = sum(ln.intersection(poly).length for ln in lines) * sw * rate / 1e4
+        area = poly.intersection(field).area
+        assert q["rate_l_ha"] == rate and abs(liquid - q["liquid_l"]) <= LIQUID_TOL * liquid, (k, liquid, q)
+        assert abs(area - q["area_m2"]) <= AREA_TOL * area, (k, area, q)
+        per.append({"feature": k, "rate_l_ha": rate, "liquid_l": q["liquid_l"], "recomputed_l": liquid,
+                    "area_m2": q["area_m2"], "shapely_area_m2": area, "sprayed_m2": q["sprayed_m2"]})
+    total = sum(ln.length * s["rate_l_ha"] for s, ln in zip(spray, lines)) * sw / 1e4
+    assert abs(total - cov["liquid_l"]) <= LIQUID_TOL * total, (total, cov["liquid_l"])
+    usable = 0.8 * v["battery_wh"]
+    for k, q in enumerate(res["sorties"]["list"]):
+        wh, litres, _ = sortie_energy_wh(local, res, q)
+        assert q["liquid_l"] <= v["tank_l"] and abs(litres - q["liquid_l"]) <= LIQUID_TOL * litres, (k, litres, q)
+        assert abs(wh - q["energy_wh"]) <= ENERGY_TOL * wh and q["energy_wh"] <= usable, (k, wh, q)
+    count, bound = res["sorties"]["count"], math.ceil(cov["liquid_l"] / v["tank_l"])
+    assert count <= bound + 1, (count, bound)
+    exported = check_rx_exports(base, job, out_dir)
+    m = {"name": "spray-prescription", "sorties": count, "ceil_liquid_over_tank": bound,
+         "liquid_l": cov["liquid_l"], "liquid_recomputed_l": total, "features": per,
+         "pump_bound_segments": pump_binds, "spray_segments_exported": exported, "elapsed_ms": res["elapsed_ms"]}
+    print(json.dumps(m))
+    return m
+
+
 def main(base, out_dir):
     results = [check(base, name, s, exports) for name, s, exports in scenarios()]
+    results.append(check_prescription(base, out_dir))
     with open(f"{out_dir}/spray_sorties.json", "w") as f:
         json.dump(results, f, indent=1)
     assert results[0]["tank_binds"] and not results[1]["tank_binds"], results
     assert abs(results[2]["spray_speed_mps"] - 12 / (60 * 8 * 0.006)) < 1e-9
-    assert sum(r["resumed_mid_line"] for r in results) >= 2, results
-    print(f"spraying sorties: {len(results)} jobs; liquid within {LIQUID_TOL:.0%}, each sortie within its tank, "
+    assert sum(r.get("resumed_mid_line", 0) for r in results) >= 2, results
+    print(f"spraying sorties: {len(results)} jobs (one a three-rate prescription: liquid per feature, rates, speeds, "
+          f"GeoJSON and KML properties); liquid within {LIQUID_TOL:.0%}, each sortie within its tank, "
           f"energy by Eq. 12 within {ENERGY_TOL:.0%} and within the usable battery")
 
 

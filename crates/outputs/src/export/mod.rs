@@ -230,6 +230,7 @@ pub fn kml(origin: &dyn Georef, pts: &[P3], name: &str) -> String {
         airspace: &Airspace::default(),
         via: &[],
         segments: &[],
+        sortie_of: &[],
         field: None,
         top: 0.0,
         unverified: None,

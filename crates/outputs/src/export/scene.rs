@@ -6,12 +6,14 @@
 //!   shape of [`super::zones::outline`], a cylinder with [`super::zones::DISC_VERTICES`] vertices;
 //!   properties `name`, `floor_m`, `ceiling_m` — null when absent —, `buffer_m`, `zone_kind`), per
 //!   via point (`Point`), per segment (`LineString`, property `kind`: transit, approach, spray or
-//!   turn) and the field (`Polygon`, exclusions as holes). Each feature's `feature` property says
-//!   which it is.
+//!   turn; a spraying job's spray segments also `rate_l_ha`, `speed_mps` and `sortie`, the 1-based
+//!   sortie that flies it) and the field (`Polygon`, exclusions as holes). Each feature's `feature`
+//!   property says which it is.
 //! - KML: the path, then folders: "No-fly zones" (extruded polygons, `altitudeMode absolute`, the
 //!   top at `ceiling_m` or, without one, at the terrain box's top; a zone with `floor_m` also gets
 //!   its floor as a second polygon), "Via points" (placemarks), "Spray lines" (one styled
-//!   LineString per spray segment) and "Field" (clamped to the ground).
+//!   LineString per spray segment; a spraying job's with `ExtendedData` `rate_l_ha`, `speed_mps`
+//!   and `sortie`) and "Field" (clamped to the ground).
 
 use super::zones::outline;
 use super::{geodetic, geojson};
@@ -22,6 +24,7 @@ use uavplan_core::coverage::Region;
 use uavplan_core::geo::Georef;
 use uavplan_core::geom::P3;
 use uavplan_planner::plan::coverage::{Segment, SegmentKind};
+use uavplan_planner::plan::PlanResult;
 
 /// What is drawn beside a path.
 #[derive(Clone, Copy)]
@@ -32,6 +35,8 @@ pub struct Scene<'a> {
     pub via: &'a [P3],
     /// The segments, as indices into the exported waypoints.
     pub segments: &'a [Segment],
+    /// The 1-based sortie of each segment (parallel to `segments`; empty without sorties).
+    pub sortie_of: &'a [usize],
     /// A coverage mission's field.
     pub field: Option<&'a Region>,
     /// The top of the terrain box (local z): where a zone without a ceiling is drawn up to.
@@ -94,6 +99,23 @@ fn kind_name(k: SegmentKind) -> Value {
     serde_json::to_value(k).unwrap_or(Value::Null)
 }
 
+/// The 1-based sortie flying each of `r`'s segments (empty when `r` has no sorties).
+pub fn sortie_numbers(r: &PlanResult) -> Vec<usize> {
+    let Some(s) = &r.sorties else {
+        return Vec::new();
+    };
+    (r.segments.iter().flatten())
+        .map(|g| 1 + (s.list.iter()).take_while(|q| g.to > q.to).count())
+        .collect()
+}
+
+/// A spraying job's numbers of segment `k` (rate, speed, sortie), None for other segments.
+fn spray_numbers(scene: &Scene, k: usize) -> Option<(f64, Option<f64>, Option<usize>)> {
+    let s = scene.segments[k];
+    let rate = s.rate_l_ha.filter(|_| s.kind == SegmentKind::Spray)?;
+    Some((rate, s.speed_mps, scene.sortie_of.get(k).copied()))
+}
+
 /// The path's GeoJSON `Feature` alone for a plan with nothing beside it, else a
 /// `FeatureCollection` of the path and the scene (see the module notes).
 pub fn geojson_scene(o: Option<&dyn Georef>, pts: &[P3], props: Value, scene: &Scene) -> Value {
@@ -120,11 +142,18 @@ pub fn geojson_scene(o: Option<&dyn Georef>, pts: &[P3], props: Value, scene: &S
             json!({"feature": "via", "index": i}),
         ));
     }
-    for s in scene.segments {
+    for (k, s) in scene.segments.iter().enumerate() {
         let line: Vec<Value> = pts[s.from..=s.to].iter().map(|p| point(o, *p)).collect();
+        let mut props =
+            json!({"feature": "segment", "kind": kind_name(s.kind), "from": s.from, "to": s.to});
+        if let Some((rate, speed, sortie)) = spray_numbers(scene, k) {
+            props["rate_l_ha"] = json!(rate);
+            props["speed_mps"] = json!(speed);
+            props["sortie"] = json!(sortie);
+        }
         features.push(feature(
             json!({"type": "LineString", "coordinates": line}),
-            json!({"feature": "segment", "kind": kind_name(s.kind), "from": s.from, "to": s.to}),
+            props,
         ));
     }
     if let Some(f) = scene.field {
@@ -207,10 +236,27 @@ fn via_placemarks(o: &dyn Georef, scene: &Scene, out: &mut String) {
     out.push_str("</Folder>\n");
 }
 
-fn spray_placemarks(o: &dyn Georef, pts: &[P3], spray: &[&Segment], out: &mut String) {
+/// `ExtendedData` with a spraying job's numbers of segment `k`, empty for other segments.
+fn spray_data(scene: &Scene, k: usize) -> String {
+    let Some((rate, speed, sortie)) = spray_numbers(scene, k) else {
+        return String::new();
+    };
+    let data = |name: &str, v: String| format!("<Data name=\"{name}\"><value>{v}</value></Data>");
+    let mut out = data("rate_l_ha", rate.to_string());
+    if let Some(v) = speed {
+        out += &data("speed_mps", v.to_string());
+    }
+    if let Some(n) = sortie {
+        out += &data("sortie", n.to_string());
+    }
+    format!("<ExtendedData>{out}</ExtendedData>")
+}
+
+fn spray_placemarks(o: &dyn Georef, pts: &[P3], scene: &Scene, out: &mut String) {
     out.push_str("<Folder><name>Spray lines</name>\n");
-    for (k, s) in spray.iter().enumerate() {
-        let _ = writeln!(out, "<Placemark><name>spray {k} (waypoints {}–{})</name><styleUrl>#spray</styleUrl><LineString><altitudeMode>absolute</altitudeMode><coordinates>{}</coordinates></LineString></Placemark>", s.from, s.to, kml_coords(o, &pts[s.from..=s.to]));
+    let spray = (scene.segments.iter().enumerate()).filter(|(_, s)| s.kind == SegmentKind::Spray);
+    for (k, (i, s)) in spray.enumerate() {
+        let _ = writeln!(out, "<Placemark><name>spray {k} (waypoints {}–{})</name><styleUrl>#spray</styleUrl>{}<LineString><altitudeMode>absolute</altitudeMode><coordinates>{}</coordinates></LineString></Placemark>", s.from, s.to, spray_data(scene, i), kml_coords(o, &pts[s.from..=s.to]));
     }
     out.push_str("</Folder>\n");
 }
@@ -238,11 +284,8 @@ pub fn kml_scene(o: &dyn Georef, pts: &[P3], name: &str, scene: &Scene) -> Strin
     if !scene.via.is_empty() {
         via_placemarks(o, scene, &mut out);
     }
-    let spray: Vec<&Segment> = (scene.segments.iter())
-        .filter(|s| s.kind == SegmentKind::Spray)
-        .collect();
-    if !spray.is_empty() {
-        spray_placemarks(o, pts, &spray, &mut out);
+    if scene.segments.iter().any(|s| s.kind == SegmentKind::Spray) {
+        spray_placemarks(o, pts, scene, &mut out);
     }
     if let Some(f) = scene.field {
         let mut rings = f.rings();

@@ -52,12 +52,18 @@ fn not_verified(r: &PlanResult, f: &FlightPath) -> Option<String> {
 }
 
 /// What GeoJSON and KML draw beside the path.
-fn scene<'a>(job: &'a Job, f: &'a FlightPath, why: Option<&'a str>) -> Scene<'a> {
+fn scene<'a>(
+    job: &'a Job,
+    f: &'a FlightPath,
+    sortie_of: &'a [usize],
+    why: Option<&'a str>,
+) -> Scene<'a> {
     use uavplan_core::terrain::Terrain as _;
     Scene {
         airspace: &job.spec.airspace,
         via: &job.spec.via,
         segments: &f.segments,
+        sortie_of,
         field: job.spec.coverage.as_ref().map(|c| &c.region),
         top: job.spec.terrain.extent().z,
         unverified: why,
@@ -90,8 +96,9 @@ pub async fn geojson(
         if let Some(w) = &why {
             props["infeasible_reason"] = w.as_str().into();
         }
-        let g =
-            export::scene::geojson_scene(job.spec.georef(), &s.points, props, &scene(&job, &f, None));
+        let nums = export::scene::sortie_numbers(&r);
+        let sc = scene(&job, &f, &nums, None);
+        let g = export::scene::geojson_scene(job.spec.georef(), &s.points, props, &sc);
         let body = serde_json::to_string(&g).map_err(|e| ApiError::Internal(e.to_string()))?;
         let name = format!("{id}.geojson");
         Ok(file(body, "application/geo+json", name, &r, s))
@@ -119,7 +126,9 @@ pub async fn kml(
         let f = thinned(&job, &r, &q)?;
         let name = (job.spec.name.clone()).unwrap_or_else(|| format!("uavplan {id}"));
         let why = not_verified(&r, &f);
-        let text = export::scene::kml_scene(o, f.points(), &name, &scene(&job, &f, why.as_deref()));
+        let nums = export::scene::sortie_numbers(&r);
+        let sc = scene(&job, &f, &nums, why.as_deref());
+        let text = export::scene::kml_scene(o, f.points(), &name, &sc);
         let ctype = "application/vnd.google-earth.kml+xml";
         Ok(file(text, ctype, format!("{id}.kml"), &r, &f.simplified))
     })
