@@ -250,6 +250,7 @@ async fn plots_render_as_svg_for_every_view_and_the_viewer_page_is_served() {
     );
     let (_, ex) = app.get_json("/v1/examples").await;
     assert!(ex["farm-grid"]["mission"]["origin"].is_object() && ex["paper-s1"].is_object());
+    assert!(ex["spray-prescription"]["mission"]["coverage"]["prescription"]["features"].is_array());
     app.shutdown().await.unwrap();
 }
 

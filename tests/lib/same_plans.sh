@@ -4,6 +4,7 @@
 # with the fields whose names contain "elapsed" or end in "_ms" removed, compared byte for byte.
 # For a change that must not move any output (e.g. a faster validation): build the old commit,
 # copy its binary aside, build the new one.
+# A scenario the old build refuses (a request form it did not know yet) is skipped and named.
 # Usage: tests/lib/same_plans.sh OLD_BINARY [NEW_BINARY]   (NEW defaults to target/release/uavplan)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -21,6 +22,10 @@ print(json.dumps(strip(json.load(sys.stdin)), sort_keys=True))
 '
 compared=0
 for s in examples/scenarios/*.json; do
+  if ! "$old" plan "$s" --iterations 1 --population 4 --json >/dev/null 2>&1; then
+    echo "skipped (the old build refuses it): $s"
+    continue
+  fi
   for pipeline in paper default; do
     for seed in 1 2 3; do
       a=$("$old" plan "$s" --pipeline "$pipeline" --seed "$seed" --json | python3 -c "$strip")

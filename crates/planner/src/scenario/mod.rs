@@ -251,9 +251,9 @@ pub const PAPER_SCENARIOS: [(&str, &str); 4] = [
 ];
 
 /// Further bundled examples (served by the viewer): a geo-referenced mission over a farmland grid,
-/// paper-s1 with no-fly zones, a field to spray over a ridge, and the same field as a constant-rate
-/// spraying job with a 40 L multirotor.
-pub const EXTRA_EXAMPLES: [(&str, &str); 4] = [
+/// paper-s1 with no-fly zones, a field to spray over a ridge, the same field as a constant-rate
+/// spraying job with a 40 L multirotor, and a field sprayed by a three-rate prescription map.
+pub const EXTRA_EXAMPLES: [(&str, &str); 5] = [
     (
         "farm-grid",
         include_str!("../../../../examples/scenarios/farm-grid.json"),
@@ -269,6 +269,10 @@ pub const EXTRA_EXAMPLES: [(&str, &str); 4] = [
     (
         "spray-rate",
         include_str!("../../../../examples/scenarios/spray-rate.json"),
+    ),
+    (
+        "spray-prescription",
+        include_str!("../../../../examples/scenarios/spray-prescription.json"),
     ),
 ];
 
