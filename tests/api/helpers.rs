@@ -133,7 +133,8 @@ pub fn paper_s4(iterations: u64, population: Option<u64>, seed: Option<u64>) -> 
 
 /// A job that runs until it is cancelled (or 60 s, the default job timeout): paper-s4 with the
 /// largest iterations the limits allow, 20 000 × 200, and 4 096 curve samples per evaluation
-/// ([`SLOW_SAMPLES`]): about 110 s of planning on the 2-core machine the suite runs on, so at least
+/// ([`SLOW_SAMPLES`]): about 110 s of planning on the 2-core machine the suite runs on (extrapolated
+/// from the 4 s measured below, × 5 for the population), so at least
 /// half a minute on a machine 3.5× as fast.
 pub fn job_that_runs_until_cancelled() -> Value {
     let mut job = paper_s4(20_000, Some(200), None);
