@@ -3,7 +3,7 @@
 //! high and never across a vertex level or a band edge); on each strip's centre line the exact chords of the region are intersected with the spray
 //! pieces of every line whose band contains it, counting multiplicity.
 
-use super::polygon::{total, Frame, Span};
+use super::polygon::{meet, total, Frame, Span};
 use super::swath::Line;
 
 /// Covered and doubly covered fractions of the region.
@@ -20,24 +20,6 @@ pub struct Cover {
 
 /// Most strips one measurement uses.
 const MAX_STRIPS: usize = 20_000;
-
-/// Length of `a ∩ b` (both sorted, disjoint).
-fn meet(a: &[Span], b: &[Span]) -> f64 {
-    let (mut i, mut j, mut s) = (0, 0, 0.0);
-    while i < a.len() && j < b.len() {
-        let lo = a[i].0.max(b[j].0);
-        let hi = a[i].1.min(b[j].1);
-        if hi > lo {
-            s += hi - lo;
-        }
-        if a[i].1 < b[j].1 {
-            i += 1;
-        } else {
-            j += 1;
-        }
-    }
-    s
-}
 
 /// The spans covered at least once and at least twice by `pieces` (any order, may overlap).
 fn multiplicity(pieces: &[Span]) -> (Vec<Span>, Vec<Span>) {

@@ -10,7 +10,7 @@
 //!   (the midpoint rule on chords, strips never across a vertex level and at most
 //!   [`STRIP_M`] high).
 
-use super::polygon::{crossings, Region, Span, P2};
+use super::polygon::{crossings, inside_ring, meet, Region, Span, P2};
 use super::swath::{Leg, LegKind};
 
 /// A polygon: its outer ring first, then its holes.
@@ -37,28 +37,12 @@ impl RateZone {
     pub fn contains(&self, p: P2) -> bool {
         self.polygons
             .iter()
-            .any(|poly| poly.iter().filter(|r| inside(r, p)).count() % 2 == 1)
+            .any(|poly| poly.iter().filter(|r| inside_ring(r, p)).count() % 2 == 1)
     }
 
     fn rings(&self) -> impl Iterator<Item = &Vec<P2>> {
         self.polygons.iter().flatten()
     }
-}
-
-/// Even-odd point in ring.
-fn inside(r: &[P2], p: P2) -> bool {
-    let mut c = false;
-    let n = r.len();
-    for i in 0..n {
-        let (a, b) = (r[i], r[(i + 1) % n]);
-        if (a[1] > p[1]) != (b[1] > p[1]) {
-            let x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
-            if p[0] < x {
-                c = !c;
-            }
-        }
-    }
-    c
 }
 
 /// Rates by zone, with a default outside every zone.
@@ -182,23 +166,6 @@ fn chords(rs: &[&[P2]], v: f64, xs: &mut Vec<f64>) -> Vec<Span> {
     }
     xs.sort_by(f64::total_cmp);
     xs.chunks_exact(2).map(|c| (c[0], c[1])).collect()
-}
-
-/// Length of `a ∩ b` (both sorted, disjoint).
-fn meet(a: &[Span], b: &[Span]) -> f64 {
-    let (mut i, mut j, mut s) = (0, 0, 0.0);
-    while i < a.len() && j < b.len() {
-        let (lo, hi) = (a[i].0.max(b[j].0), a[i].1.min(b[j].1));
-        if hi > lo {
-            s += hi - lo;
-        }
-        if a[i].1 < b[j].1 {
-            i += 1;
-        } else {
-            j += 1;
-        }
-    }
-    s
 }
 
 /// Area of (rings `a`) ∩ (rings `b`), each even-odd, by strips in `y`.

@@ -13,7 +13,7 @@ mod tests;
 pub use frame::{crossings, edge_quad, Frame};
 pub use ring::signed_area2;
 pub use ring::{inside_ring, PolygonError, Ring, P2};
-pub use spans::{subtract, total, union, Span};
+pub use spans::{meet, subtract, total, union, Span};
 
 use crate::airspace::Zone;
 use ring::{clean_ring, err, rings_touch};

@@ -38,6 +38,23 @@ pub fn subtract(a: &[Span], cut: &[Span]) -> Vec<Span> {
     out
 }
 
+/// Length of `a ∩ b` (both sorted and disjoint).
+pub fn meet(a: &[Span], b: &[Span]) -> f64 {
+    let (mut i, mut j, mut s) = (0, 0, 0.0);
+    while i < a.len() && j < b.len() {
+        let (lo, hi) = (a[i].0.max(b[j].0), a[i].1.min(b[j].1));
+        if hi > lo {
+            s += hi - lo;
+        }
+        if a[i].1 < b[j].1 {
+            i += 1;
+        } else {
+            j += 1;
+        }
+    }
+    s
+}
+
 /// Total length of sorted disjoint spans.
 pub fn total(s: &[Span]) -> f64 {
     s.iter().map(|(a, b)| b - a).sum()

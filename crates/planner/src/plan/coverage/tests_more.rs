@@ -18,6 +18,20 @@ pub(super) fn ridge_with(edit: impl FnOnce(&mut serde_json::Value)) -> PlanSpec 
         .unwrap()
 }
 
+/// Asserts that request `v` is refused with an error at `ptr` whose detail mentions `want`.
+pub(super) fn assert_refused_at(v: &serde_json::Value, ptr: &str, want: &str) {
+    let e = parse_request(&v.to_string())
+        .unwrap()
+        .into_spec(&Limits::default())
+        .unwrap_err();
+    let hit = e.errors.iter().find(|e| e.pointer == ptr);
+    assert!(
+        hit.is_some_and(|e| e.detail.contains(want)),
+        "{ptr}: {:?}",
+        e.errors
+    );
+}
+
 pub(super) fn run(spec: &PlanSpec) -> PlanResult {
     plan(
         spec,

@@ -2,7 +2,7 @@
 //! flow limiting the speed where the rate is high, rate-0 parts left unsprayed, the liquid per
 //! feature and per sortie; judged from the result's waypoints and the request's rectangles.
 
-use super::tests_more::run;
+use super::tests_more::{assert_refused_at, run};
 use super::SegmentKind;
 use crate::plan::PlanResult;
 use crate::scenario::{parse_request, Limits, PlanSpec};
@@ -259,15 +259,6 @@ fn bad_prescriptions_are_refused_with_the_pointer_of_the_feature_or_field() {
     for (edit, ptr, want) in bad_cases() {
         let mut v: Value = serde_json::from_str(EXAMPLE).unwrap();
         edit(&mut v);
-        let e = parse_request(&v.to_string())
-            .unwrap()
-            .into_spec(&Limits::default())
-            .unwrap_err();
-        let hit = e.errors.iter().find(|e| e.pointer == ptr);
-        assert!(
-            hit.is_some_and(|e| e.detail.contains(want)),
-            "{ptr}: {:?}",
-            e.errors
-        );
+        assert_refused_at(&v, ptr, want);
     }
 }

@@ -2,7 +2,7 @@
 //! resumed where it stopped, the pump's flow limits the speed, wind above the limit; judged from
 //! the result's waypoints and numbers.
 
-use super::tests_more::run;
+use super::tests_more::{assert_refused_at, run};
 use super::{lift_runs, SegmentKind, ZONE_STANDOFF_M};
 use crate::plan::PlanResult;
 use crate::scenario::{parse_request, Limits, PlanSpec};
@@ -333,16 +333,7 @@ fn bad_spraying_inputs_are_refused_with_the_pointer_of_the_field() {
     for (edit, ptr, want) in cases {
         let mut v = base();
         edit(&mut v);
-        let e = parse_request(&v.to_string())
-            .unwrap()
-            .into_spec(&Limits::default())
-            .unwrap_err();
-        let hit = e.errors.iter().find(|e| e.pointer == ptr);
-        assert!(
-            hit.is_some_and(|e| e.detail.contains(want)),
-            "{ptr}: {:?}",
-            e.errors
-        );
+        assert_refused_at(&v, ptr, want);
     }
 }
 
