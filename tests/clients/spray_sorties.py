@@ -300,6 +300,11 @@ def check_rx_exports(base, job, out_dir):
         data = {d.name: d.value for d in pm.extended_data.elements}
         assert float(data["rate_l_ha"]) == s["rate_l_ha"] and float(data["speed_mps"]) == s["speed_mps"], data
         assert int(data["sortie"]) == sortie_of(res, s), (data, s)
+    # Its mission files cannot set the pump per zone: withheld with a problem that says so.
+    for f in ("mission.plan?sortie=1", "mission.waypoints?sortie=1", "sorties.zip"):
+        status, _, raw = http(base, f"/v1/plans/{jid}/{f}")
+        problem = json.loads(raw)
+        assert status == 409 and "different rates" in problem["detail"], (f, status, raw[:300])
     return len(spray)
 
 

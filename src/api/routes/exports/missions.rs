@@ -163,7 +163,7 @@ fn label(r: &PlanResult, sortie: Option<usize>) -> String {
 #[utoipa::path(get, path = "/v1/plans/{id}/mission.plan", tag = "exports", params(("id" = String, Path, description = "Job id"), PlanQuery),
     responses((status = 200, description = "QGroundControl .plan JSON; with zones, header `X-Uavplan-Fence-Omitted` lists the zones (indices) not in the fence", content_type = "application/json", body = Object),
               (status = 404, body = Problem, content_type = "application/problem+json"),
-              (status = 409, description = "No result yet; no geo-reference; a mission of several sorties asked without `sortie`; or `infeasible_plan`: the plan (or its simplified file) is not verified", body = Problem, content_type = "application/problem+json"),
+              (status = 409, description = "No result yet; no geo-reference; a mission of several sorties asked without `sortie`; or `infeasible_plan`: the plan (or its simplified file) is not verified; or a prescription's several rates, which the files cannot set the pump to", body = Problem, content_type = "application/problem+json"),
               (status = 422, description = "Simplification refused", body = Problem, content_type = "application/problem+json")))]
 pub async fn qgc_plan(
     State(st): State<AppState>,
@@ -206,7 +206,7 @@ pub async fn qgc_plan(
 #[utoipa::path(get, path = "/v1/plans/{id}/mission.waypoints", tag = "exports", params(("id" = String, Path, description = "Job id"), WaypointsQuery),
     responses((status = 200, description = "QGC WPL 110 text", content_type = "text/plain", body = String),
               (status = 404, body = Problem, content_type = "application/problem+json"),
-              (status = 409, description = "No result yet; no geo-reference; a mission of several sorties asked without `sortie`; or `infeasible_plan`: the plan (or its simplified file) is not verified", body = Problem, content_type = "application/problem+json"),
+              (status = 409, description = "No result yet; no geo-reference; a mission of several sorties asked without `sortie`; or `infeasible_plan`: the plan (or its simplified file) is not verified; or a prescription's several rates, which the files cannot set the pump to", body = Problem, content_type = "application/problem+json"),
               (status = 422, description = "Simplification refused", body = Problem, content_type = "application/problem+json")))]
 pub async fn waypoints(
     State(st): State<AppState>,
@@ -243,7 +243,7 @@ pub struct Binary(pub Vec<u8>);
 #[utoipa::path(get, path = "/v1/plans/{id}/sorties.zip", tag = "exports", params(("id" = String, Path, description = "Job id"), ZipQuery),
     responses((status = 200, description = "A zip archive with a `.plan` and a `.waypoints` per sortie", content_type = "application/zip", body = Binary),
               (status = 404, body = Problem, content_type = "application/problem+json"),
-              (status = 409, description = "No result yet; no geo-reference; or `infeasible_plan`: the plan (or a sortie's simplified file) is not verified", body = Problem, content_type = "application/problem+json"),
+              (status = 409, description = "No result yet; no geo-reference; or `infeasible_plan`: the plan (or a sortie's simplified file) is not verified; or a prescription's several rates, which the files cannot set the pump to", body = Problem, content_type = "application/problem+json"),
               (status = 422, description = "Simplification refused for a sortie", body = Problem, content_type = "application/problem+json")))]
 pub async fn sorties_zip(
     State(st): State<AppState>,

@@ -19,6 +19,7 @@ use uavplan_core::invalid::FieldError;
 use uavplan_core::verify::Verification;
 use uavplan_outputs::export::flight::{flight_path, Flight, FlightPath, Thinning};
 use uavplan_outputs::export::Simplified;
+use uavplan_planner::plan::coverage::SegmentKind;
 use uavplan_planner::plan::PlanResult;
 
 async fn finished(
@@ -68,14 +69,30 @@ fn verdict(v: &Verification) -> String {
     }
 }
 
-/// 409 `infeasible_plan` for a mission export of a plan that is not verified, unless `allow`.
+/// 409 `infeasible_plan` for a mission export of a plan that is not verified, unless `allow`;
+/// 409 `conflict` for one whose spray segments have more than one rate, which the mission files
+/// cannot yet tell the pump (no per-zone DO_SET_ACTUATOR / DO_SET_SERVO is written), so flown as
+/// downloaded they would not apply the rates planned.
 fn flyable(id: &str, r: &PlanResult, allow: bool) -> Result<(), ApiError> {
-    match unverified(r) {
-        Some(why) if !allow => Err(ApiError::InfeasiblePlan(format!(
+    if let Some(why) = unverified(r).filter(|_| !allow) {
+        return Err(ApiError::InfeasiblePlan(format!(
             "plan {id} is not verified safe to fly (feasible: false: {why}), so its mission files are withheld; add ?allow_infeasible=true to download them anyway"
-        ))),
-        _ => Ok(()),
+        )));
     }
+    let mut rates: Vec<f64> = (r.segments.iter().flatten())
+        .filter(|s| s.kind == SegmentKind::Spray)
+        .filter_map(|s| s.rate_l_ha)
+        .collect();
+    rates.sort_by(f64::total_cmp);
+    rates.dedup();
+    if rates.len() > 1 {
+        return Err(ApiError::Conflict(format!(
+            "plan {id} sprays {} different rates ({} L/ha), and its mission files cannot set the pump per zone yet (the sprayer is only switched on and off), so flown as downloaded they would not apply the prescription; its path.geojson and path.kml carry each spray segment's rate_l_ha and speed_mps for a rate controller",
+            rates.len(),
+            rates.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(", ")
+        )));
+    }
+    Ok(())
 }
 
 /// 409 `infeasible_plan` for a mission file that does not verify once simplified, unless `allow`.
