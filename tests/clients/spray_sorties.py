@@ -43,6 +43,14 @@ local polygons with shapely:
   `liquid_l`, its energy by Eq. 12 as above; sorties ≤ ⌈liquid / tank_l⌉ + 1;
 - GeoJSON (shapely) and KML (fastkml, KML 2.2 schema): every spray segment carries `rate_l_ha`,
   `speed_mps` and its 1-based `sortie`, equal to the result's and to the sortie whose waypoints hold it.
+- Its mission files, flown as downloaded: each sortie's PX4 `.plan` (QGC JSON) and, planned again
+  with `vehicle.pump`, each sortie's `.waypoints` (read by pymavlink) are replayed item by item: the
+  speed from MAV_CMD_DO_CHANGE_SPEED (178), the pump level from DO_SET_ACTUATOR (187: level =
+  (param1 + 1) / 2) or DO_SET_SERVO (183: (pwm − pwm_min) / (pwm_max − pwm_min)), the legs from the
+  file's own lat/lon (PROJ to local). The litres each leg sprays (level × max_flow_l_min × its
+  time) clipped to each feature agree with `coverage.rates[].liquid_l` within LIQUID_TOL, their sum
+  with `coverage.liquid_l`; with `tolerance_m=0` (one file waypoint per result waypoint) the pump is
+  off on every leg outside a spray segment. Without `vehicle.pump` the ArduPilot files are 409.
 """
 
 import json
@@ -53,7 +61,8 @@ from fastkml import Folder, kml
 from shapely.geometry import LineString, Point, Polygon, shape
 
 from coverage_check import farm_rings
-from mission_files import ORIGIN, expected_waypoints, http, plan_job, with_origin
+from mission_files import ORIGIN, expected_waypoints, http, plan_job, to_local, with_origin
+from pymavlink import mavwp
 
 LIQUID_TOL = 0.02
 AREA_TOL = 0.01
@@ -300,12 +309,124 @@ def check_rx_exports(base, job, out_dir):
         data = {d.name: d.value for d in pm.extended_data.elements}
         assert float(data["rate_l_ha"]) == s["rate_l_ha"] and float(data["speed_mps"]) == s["speed_mps"], data
         assert int(data["sortie"]) == sortie_of(res, s), (data, s)
-    # Its mission files cannot set the pump per zone: withheld with a problem that says so.
-    for f in ("mission.plan?sortie=1", "mission.waypoints?sortie=1", "sorties.zip"):
+    # Its ArduPilot files cannot set the pump per zone without vehicle.pump: withheld, saying so.
+    for f in ("mission.plan?sortie=1&firmware=ardupilot", "mission.waypoints?sortie=1", "sorties.zip"):
         status, _, raw = http(base, f"/v1/plans/{jid}/{f}")
         problem = json.loads(raw)
         assert status == 409 and "different rates" in problem["detail"], (f, status, raw[:300])
+        assert "vehicle.pump" in problem["detail"], problem
     return len(spray)
+
+
+PUMP = {"servo": 9, "pwm_min": 1100, "pwm_max": 1900}
+
+
+def px4_legs(text, xy):
+    """(a, b, speed, level) of every leg a QGC .plan flies, replayed item by item."""
+    items = json.loads(text)["mission"]["items"]
+    steps = []
+    for it in items:
+        c, p = it["command"], it["params"]
+        if c == 16:
+            steps.append(("wp", xy(p[4], p[5])))
+        elif c == 178:
+            steps.append(("speed", p[1]))
+        elif c == 187:
+            steps.append(("level", (p[0] + 1) / 2))
+    return replay(steps)
+
+
+def ardupilot_legs(path, xy):
+    """(a, b, speed, level) of every leg a .waypoints file flies, as pymavlink reads it."""
+    loader = mavwp.MAVWPLoader()
+    n = loader.load(path)
+    steps = []
+    for w in (loader.wp(i) for i in range(1, n)):
+        if w.command == 16:
+            steps.append(("wp", xy(w.x, w.y)))
+        elif w.command == 178:
+            steps.append(("speed", w.param2))
+        elif w.command == 183:
+            assert w.param1 == PUMP["servo"], w
+            steps.append(("level", (w.param2 - PUMP["pwm_min"]) / (PUMP["pwm_max"] - PUMP["pwm_min"])))
+        assert w.command != 216, "no DO_SPRAYER when the pump is driven by DO_SET_SERVO"
+    return replay(steps)
+
+
+def replay(steps):
+    """The legs between consecutive waypoints, each with the speed and pump level set after its first."""
+    legs, prev, speed, level = [], None, None, 0.0
+    for kind, v in steps:
+        if kind == "wp":
+            if prev is not None:
+                legs.append((prev, v, speed, level))
+            prev = v
+        elif kind == "speed":
+            speed = v
+        else:
+            level = v
+    return legs
+
+
+def litres_by_feature(legs, zones, max_flow):
+    """Litres the legs spray inside each zone, and in all."""
+    per, total = [0.0] * len(zones), 0.0
+    for a, b, speed, level in legs:
+        if level <= 1e-9:
+            continue
+        line = LineString([a, b])
+        per_m = level * max_flow / 60 / speed
+        total += line.length * per_m
+        for k, (poly, _) in enumerate(zones):
+            per[k] += line.intersection(poly).length * per_m
+    return per, total
+
+
+def flown_files(base, jid, res, kind, out_dir):
+    """The legs of every sortie's files of `kind` (px4 .plan or ardupilot .waypoints), tolerance 0."""
+    xy, legs = to_local(ORIGIN), []
+    for k in range(1, res["sorties"]["count"] + 1):
+        f = f"mission.plan?firmware=px4&sortie={k}" if kind == "px4" else f"mission.waypoints?sortie={k}"
+        status, _, raw = http(base, f"/v1/plans/{jid}/{f}&tolerance_m=0")
+        assert status == 200, (kind, k, status, raw[:300])
+        if kind == "px4":
+            got = px4_legs(raw, xy)
+        else:
+            path = f"{out_dir}/spray-prescription-{k}.waypoints"
+            with open(path, "wb") as fh:
+                fh.write(raw)
+            got = ardupilot_legs(path, xy)
+        q = res["sorties"]["list"][k - 1]
+        check_pump_off_outside_spray(res, q, got)
+        legs += got
+    return legs
+
+
+def check_pump_off_outside_spray(res, q, legs):
+    """With one file waypoint per result waypoint, leg j is edge q.from + j: the pump runs only on
+    edges inside a spray segment."""
+    assert len(legs) == q["to"] - q["from"], (len(legs), q)
+    spray = [(s["from"], s["to"]) for s in res["segments"] if s["kind"] == "spray"]
+    for j, (_, _, _, level) in enumerate(legs):
+        e = q["from"] + j
+        inside = any(a <= e < b for a, b in spray)
+        assert inside == (level > 1e-9), (e, level, inside)
+
+
+def check_flown_rates(base, sent, res, jid, zones, out_dir, v):
+    """The PX4 files as planned, and the ArduPilot files of the same job with vehicle.pump, flown."""
+    pumped = json.loads(json.dumps(sent))
+    pumped["vehicle"]["pump"] = PUMP
+    pjob = plan_job(base, pumped)
+    assert pjob["result"]["waypoints"] == res["waypoints"], "the pump does not change the plan"
+    out = {}
+    for kind, job_id in (("px4", jid), ("ardupilot", pjob["id"])):
+        per, total = litres_by_feature(flown_files(base, job_id, res, kind, out_dir), zones, v["max_flow_l_min"])
+        for k, q in enumerate(res["coverage"]["rates"]):
+            assert abs(per[k] - q["liquid_l"]) <= LIQUID_TOL * q["liquid_l"], (kind, k, per[k], q)
+        assert abs(total - res["coverage"]["liquid_l"]) <= LIQUID_TOL * total, (kind, total)
+        out[kind] = {"litres_by_feature": per, "litres": total}
+    return out
 
 
 def check_prescription(base, out_dir):
@@ -347,7 +468,8 @@ def check_prescription(base, out_dir):
     count, bound = res["sorties"]["count"], math.ceil(cov["liquid_l"] / v["tank_l"])
     assert count <= bound + 1, (count, bound)
     exported = check_rx_exports(base, job, out_dir)
-    m = {"name": "spray-prescription", "sorties": count, "ceil_liquid_over_tank": bound,
+    flown = check_flown_rates(base, sent, res, job["id"], zones, out_dir, v)
+    m = {"flown_files": flown, "name": "spray-prescription", "sorties": count, "ceil_liquid_over_tank": bound,
          "liquid_l": cov["liquid_l"], "liquid_recomputed_l": total, "features": per,
          "pump_bound_segments": pump_binds, "spray_segments_exported": exported, "elapsed_ms": res["elapsed_ms"]}
     print(json.dumps(m))

@@ -4,6 +4,7 @@
 
 use super::flight::FlightPath;
 use super::mission::{qgc_plan, wpl, Firmware, MissionEnd, MissionPath};
+use super::sprayer::{Spray, Sprayer};
 use super::zones::geofence;
 use serde_json::Value;
 use std::io::Write as _;
@@ -17,18 +18,28 @@ fn mission<'a>(
     o: &'a dyn Georef,
     f: &'a FlightPath,
     end: MissionEnd,
-    spray: &'a [(usize, usize)],
+    spray: &'a [Spray],
     speeds: &'a [(usize, f64)],
 ) -> MissionPath<'a> {
     let first = f.points()[0];
+    let spraying = spec.coverage.as_ref().and_then(|c| c.spraying.as_ref());
     MissionPath {
         origin: o,
         points: f.points(),
         ground_z: spec.terrain.height(first[0], first[1]),
         end,
-        spray,
+        sprayer: Sprayer {
+            spray,
+            pump: spraying.and_then(|s| s.pump),
+        },
         speeds,
     }
+}
+
+/// The flight's spray segments at the pump levels of the job's pump (`max_flow_l_min`).
+fn spray(spec: &PlanSpec, f: &FlightPath) -> Vec<Spray> {
+    let spraying = spec.coverage.as_ref().and_then(|c| c.spraying.as_ref());
+    f.sprays(spraying.map(|s| s.vehicle.max_flow_l_min))
 }
 
 /// The flight's QGroundControl plan for `firmware`, and the zones (indices) left out of its fence
@@ -40,7 +51,7 @@ pub fn plan_file(
     end: MissionEnd,
     firmware: Firmware,
 ) -> (Value, Vec<usize>) {
-    let (spray, speeds) = (f.spray(), f.speeds());
+    let (spray, speeds) = (spray(spec, f), f.speeds());
     let top = spec.terrain.extent().z;
     let (fence, omitted) = geofence(o, &spec.airspace, top, f.points());
     let m = mission(spec, o, f, end, &spray, &speeds);
@@ -52,7 +63,7 @@ pub fn plan_file(
 
 /// The flight's `QGC WPL 110` text.
 pub fn waypoints_file(spec: &PlanSpec, o: &dyn Georef, f: &FlightPath, end: MissionEnd) -> String {
-    let (spray, speeds) = (f.spray(), f.speeds());
+    let (spray, speeds) = (spray(spec, f), f.speeds());
     wpl(&mission(spec, o, f, end, &spray, &speeds))
 }
 

@@ -3,6 +3,7 @@
 //! flight. A flight's waypoints are simplified and verified on their own ([`super::simplify`]), each
 //! of its segments held to its height band, and its segments are re-indexed into what is kept.
 
+use super::sprayer::Spray;
 use super::{simplify, Simplified};
 use uavplan_core::geom::P3;
 use uavplan_core::verify::Band;
@@ -80,9 +81,9 @@ impl FlightPath {
         &self.simplified.points
     }
 
-    /// The spray segments' `(from, to)` waypoint indices.
-    pub fn spray(&self) -> Vec<(usize, usize)> {
-        spray(&self.segments)
+    /// The spray segments with their pump levels ([`sprays`]).
+    pub fn sprays(&self, max_flow_l_min: Option<f64>) -> Vec<Spray> {
+        sprays(&self.segments, max_flow_l_min)
     }
 
     /// Where the speed changes ([`speeds`]).
@@ -110,6 +111,19 @@ pub fn spray(segs: &[Segment]) -> Vec<(usize, usize)> {
     (segs.iter())
         .filter(|g| g.kind == SegmentKind::Spray)
         .map(|g| (g.from, g.to))
+        .collect()
+}
+
+/// The spray segments of `segs`, each at pump level flow ÷ `max_flow_l_min` (a spraying job's;
+/// None without a flow or a maximum: full on).
+pub fn sprays(segs: &[Segment], max_flow_l_min: Option<f64>) -> Vec<Spray> {
+    (segs.iter())
+        .filter(|g| g.kind == SegmentKind::Spray)
+        .map(|g| Spray {
+            from: g.from,
+            to: g.to,
+            level: g.flow_l_min.zip(max_flow_l_min).map(|(f, m)| f / m),
+        })
         .collect()
 }
 

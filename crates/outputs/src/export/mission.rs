@@ -13,16 +13,10 @@
 //! the speed changes (the first waypoint included, so every file carries its own speeds), on both
 //! firmwares.
 //!
-//! A coverage mission also switches the sprayer on right after the waypoint that starts each spray
-//! segment and off right after the waypoint that ends it (both DO commands, frame 2, which the
-//! autopilot runs as soon as it reaches them, i.e. on arrival at that waypoint):
-//! - ArduPilot (`.waypoints` always, `.plan` with `firmware=ardupilot`): `MAV_CMD_DO_SPRAYER` (216),
-//!   param1 1 = on, 0 = off — ArduPilot's own sprayer command (`AP_Mission::start_command_do_sprayer`,
-//!   which runs `AC_Sprayer`, so `SPRAY_ENABLE` and the pump's output take care of the rate and
-//!   switch it off when the vehicle slows down);
-//! - PX4 (`firmware=px4`): PX4 has no sprayer command; `MAV_CMD_DO_SET_ACTUATOR` (187) sets
-//!   "Peripheral via Actuator Set 1" (param1) to 1 (on) or −1 (off), the other actuators unchanged
-//!   (NaN, `null` in the file).
+//! A coverage mission also sets the sprayer ([`super::sprayer`]): on, off or to a new pump level
+//! right after the waypoint from which that holds, with `MAV_CMD_DO_SPRAYER` (216) or
+//! `MAV_CMD_DO_SET_SERVO` (183, with `vehicle.pump`) on ArduPilot (`.waypoints` always, `.plan`
+//! with `firmware=ardupilot`) and `MAV_CMD_DO_SET_ACTUATOR` (187) on PX4.
 //!
 //! Every positional item (takeoff, waypoints, land) is in frame 0 (`MAV_FRAME_GLOBAL`, AMSL:
 //! `origin.alt_m + z`), so the takeoff altitude is the first waypoint's altitude in the same frame;
@@ -30,6 +24,7 @@
 //! (`origin.alt_m` + the terrain height there): the vehicle stands there before it takes off.
 
 use super::geodetic;
+use super::sprayer::{Nozzles, Sprayer};
 use serde::Deserialize;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
@@ -80,10 +75,9 @@ const NAV_RETURN_TO_LAUNCH: u16 = 20;
 const NAV_LAND: u16 = 21;
 const NAV_TAKEOFF: u16 = 22;
 const DO_CHANGE_SPEED: u16 = 178;
-const DO_SET_ACTUATOR: u16 = 187;
-const DO_SPRAYER: u16 = 216;
 const FRAME_GLOBAL: u8 = 0;
-const FRAME_MISSION: u8 = 2;
+/// MAV_FRAME_MISSION: a DO command's frame.
+pub(super) const FRAME_MISSION: u8 = 2;
 
 /// A planned path ready to be written as a mission.
 #[derive(Clone, Copy)]
@@ -96,9 +90,9 @@ pub struct MissionPath<'a> {
     pub ground_z: f64,
     /// What follows the last waypoint.
     pub end: MissionEnd,
-    /// Spray segments: the sprayer goes on at waypoint `from` and off at waypoint `to` (indices
-    /// into `points`, `from < to`, in order); empty for a mission that does not spray.
-    pub spray: &'a [(usize, usize)],
+    /// Spray segments (indices into `points`, in order), with their pump levels, and the pump's
+    /// servo for ArduPilot; no segments for a mission that does not spray.
+    pub sprayer: Sprayer<'a>,
     /// Where the speed changes: from waypoint `i` on, `speed` m/s (horizontal ground speed), in
     /// order; empty for a mission without a spraying job's speeds.
     pub speeds: &'a [(usize, f64)],
@@ -137,22 +131,21 @@ impl MissionPath<'_> {
     }
 
     /// The mission items after home: takeoff, one waypoint per path vertex (each followed by the
-    /// sprayer switch `firmware` understands where a spray segment starts or ends), then the end.
+    /// speed change and the sprayer command `firmware` understands where they change), then the
+    /// end.
     pub fn items(&self, firmware: Firmware) -> Vec<Item> {
         let g = geodetic(self.origin, self.points);
-        let mut items = Vec::with_capacity(g.len() + 2 + 2 * self.spray.len());
+        let mut items = Vec::with_capacity(g.len() + 2 + 2 * self.sprayer.spray.len());
         items.push(Item::at(NAV_TAKEOFF, g[0]));
+        let mut nozzles = Nozzles::Off;
         for (i, p) in g.iter().enumerate() {
             items.push(Item::at(NAV_WAYPOINT, *p));
             if let Some(&(_, v)) = self.speeds.iter().rev().find(|s| s.0 == i) {
                 items.push(change_speed(v));
             }
-            if self.spray.iter().any(|s| s.0 == i) {
-                items.push(sprayer(firmware, true));
-            }
-            if self.spray.iter().any(|s| s.1 == i) {
-                items.push(sprayer(firmware, false));
-            }
+            let next = self.sprayer.after(i, nozzles);
+            items.extend(self.sprayer.command(firmware, nozzles, next));
+            nozzles = next;
         }
         match self.end {
             MissionEnd::None => {}
@@ -176,33 +169,6 @@ fn change_speed(speed_mps: f64) -> Item {
         frame: FRAME_MISSION,
         params: [Some(1.0), Some(speed_mps), Some(-1.0), Some(0.0)],
         position: (0.0, 0.0, 0.0),
-    }
-}
-
-/// The DO command that switches the sprayer on or off on `firmware` (see the module notes).
-fn sprayer(firmware: Firmware, on: bool) -> Item {
-    let (command, params, position) = match firmware {
-        Firmware::Ardupilot => (
-            DO_SPRAYER,
-            [
-                Some(f64::from(u8::from(on))),
-                Some(0.0),
-                Some(0.0),
-                Some(0.0),
-            ],
-            (0.0, 0.0, 0.0),
-        ),
-        Firmware::Px4 => (
-            DO_SET_ACTUATOR,
-            [Some(if on { 1.0 } else { -1.0 }), None, None, None],
-            (f64::NAN, f64::NAN, 0.0),
-        ),
-    };
-    Item {
-        command,
-        frame: FRAME_MISSION,
-        params,
-        position,
     }
 }
 
@@ -269,6 +235,7 @@ pub fn wpl(m: &MissionPath) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::export::sprayer::{Spray, DO_SET_ACTUATOR, DO_SPRAYER};
     use uavplan_core::geo::Origin;
 
     const O: Origin = Origin {
@@ -284,10 +251,17 @@ mod tests {
             points: &PTS,
             ground_z: 2.0,
             end,
-            spray: &[],
+            sprayer: Sprayer::default(),
             speeds: &[],
         }
     }
+
+    /// Spraying full on from waypoint 1 to 2.
+    const ON_1_2: Spray = Spray {
+        from: 1,
+        to: 2,
+        level: None,
+    };
 
     fn no_fence() -> Value {
         json!({"circles": [], "polygons": [], "version": 2})
@@ -413,9 +387,12 @@ mod tests {
 
     #[test]
     fn spray_segments_switch_the_sprayer_on_and_off_right_after_their_end_waypoints() {
-        let spray = [(1, 2)];
+        let spray = [ON_1_2];
         let m = MissionPath {
-            spray: &spray,
+            sprayer: Sprayer {
+                spray: &spray,
+                pump: None,
+            },
             ..path(MissionEnd::Land)
         };
         let cmds = |fw| -> Vec<(u16, Option<f64>)> {
@@ -458,9 +435,12 @@ mod tests {
 
     #[test]
     fn speed_changes_follow_their_waypoint_on_both_firmwares_before_the_sprayer_goes_on() {
-        let (spray, speeds) = ([(1, 2)], [(0, 10.0), (1, 4.5), (2, 10.0)]);
+        let (spray, speeds) = ([ON_1_2], [(0, 10.0), (1, 4.5), (2, 10.0)]);
         let m = MissionPath {
-            spray: &spray,
+            sprayer: Sprayer {
+                spray: &spray,
+                pump: None,
+            },
             speeds: &speeds,
             ..path(MissionEnd::Land)
         };

@@ -20,6 +20,7 @@ pub mod flight;
 pub mod mission;
 mod offset;
 pub mod scene;
+pub mod sprayer;
 pub mod zones;
 
 /// Douglas–Peucker in 3D: the vertices whose removal moves the polyline by at most `tol` metres.

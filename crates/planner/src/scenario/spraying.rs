@@ -9,6 +9,7 @@
 use super::checks::Errors;
 use super::coverage::CoverageSpec;
 use super::place::Place;
+use super::vehicle::Pump;
 use super::{MissionDto, VehicleDto};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
@@ -49,6 +50,8 @@ pub struct Spraying {
     pub wind: Wind,
     /// The aircraft.
     pub vehicle: Multirotor,
+    /// The pump's ArduPilot servo output (`vehicle.pump`), None when not given.
+    pub pump: Option<Pump>,
 }
 
 impl Spraying {
@@ -179,6 +182,14 @@ pub(crate) fn parse(
             "mission.wind is used by spraying jobs only: give mission.coverage.rate_l_ha or a prescription (with vehicle.kind = \"multirotor\")",
         );
     }
+    let multirotor = matches!(vehicle, Vehicle::Multirotor(_));
+    let pump = dto.filter(|_| multirotor).and_then(|d| d.pump(errs));
+    if multirotor && dto.is_some_and(|d| d.pump.is_some()) && given.is_none() {
+        errs.push(
+            "#/vehicle/pump",
+            "vehicle.pump is used by spraying jobs only: give mission.coverage.rate_l_ha or a prescription",
+        );
+    }
     let given = given?;
     let name = given.name();
     let (rate, rx) = match given {
@@ -220,5 +231,6 @@ pub(crate) fn parse(
         ),
         wind: wind.unwrap_or(Wind::CALM),
         vehicle: *v,
+        pump,
     })
 }

@@ -2,7 +2,9 @@
 //! `vehicle.battery_wh`, else the whole plan), `.plan` and `.waypoints`, and every sortie's both files
 //! in `sorties.zip`.
 
-use super::{blocking, checked, download, file, finished, flight, flyable, origin, verified};
+use super::{
+    blocking, checked, download, file, finished, flight, flyable, origin, pumped, verified,
+};
 use crate::api::auth::Caller;
 use crate::api::error::{ApiError, Problem};
 use crate::api::extract::{ApiPath, ApiQuery};
@@ -133,8 +135,10 @@ fn one_flight<'a>(
     r: &PlanResult,
     sortie: Option<usize>,
     c: Common,
+    firmware: Firmware,
 ) -> Result<(&'a dyn Georef, FlightPath, String), ApiError> {
     flyable(id, r, c.allow)?;
+    pumped(id, job, r, firmware == Firmware::Ardupilot)?;
     let o = origin(job)?;
     let (f, name) = chosen(id, r, sortie)?;
     let what = label(r, sortie);
@@ -154,8 +158,9 @@ fn label(r: &PlanResult, sortie: Option<usize>) -> String {
 
 /// QGroundControl plan of one flight (`?sortie=k` of a mission with several sorties): takeoff at
 /// its first waypoint, its waypoints, then the chosen end; absolute altitudes (frame 0), home on the
-/// ground under its first waypoint; a coverage mission's sprayer on/off after each of its spray
-/// segments' first/last waypoint (`DO_SPRAYER` 216 for ArduPilot, `DO_SET_ACTUATOR` 187 for PX4);
+/// ground under its first waypoint; a coverage mission's sprayer on, off or to a new pump level
+/// after the waypoint where that starts (`DO_SET_ACTUATOR` 187 at 2 × flow ÷ `max_flow_l_min` − 1
+/// for PX4; `DO_SPRAYER` 216, or `DO_SET_SERVO` 183 with `vehicle.pump`, for ArduPilot);
 /// the no-fly zones as `geoFence` exclusion polygons and circles (`buffer_m` applied; a zone with a
 /// floor or ceiling that the flight enters horizontally is left out and named, by index, in
 /// `X-Uavplan-Fence-Omitted`). Simplified to `tolerance_m` = 0.5 m by default and verified again.
@@ -163,7 +168,7 @@ fn label(r: &PlanResult, sortie: Option<usize>) -> String {
 #[utoipa::path(get, path = "/v1/plans/{id}/mission.plan", tag = "exports", params(("id" = String, Path, description = "Job id"), PlanQuery),
     responses((status = 200, description = "QGroundControl .plan JSON; with zones, header `X-Uavplan-Fence-Omitted` lists the zones (indices) not in the fence", content_type = "application/json", body = Object),
               (status = 404, body = Problem, content_type = "application/problem+json"),
-              (status = 409, description = "No result yet; no geo-reference; a mission of several sorties asked without `sortie`; or `infeasible_plan`: the plan (or its simplified file) is not verified; or a prescription's several rates, which the files cannot set the pump to", body = Problem, content_type = "application/problem+json"),
+              (status = 409, description = "No result yet; no geo-reference; a mission of several sorties asked without `sortie`; or `infeasible_plan`: the plan (or its simplified file) is not verified; or, for an ArduPilot file (`.waypoints`, `firmware=ardupilot`, the zip's `.waypoints`), a plan spraying several rates without `vehicle.pump`, whose pump that file could not set", body = Problem, content_type = "application/problem+json"),
               (status = 422, description = "Simplification refused", body = Problem, content_type = "application/problem+json")))]
 pub async fn qgc_plan(
     State(st): State<AppState>,
@@ -173,8 +178,9 @@ pub async fn qgc_plan(
 ) -> Result<Response, ApiError> {
     let ((job, r), c) = (finished(&st, &id, &caller).await?, q.common()?);
     blocking(move || {
-        let (o, fp, name) = one_flight(&id, &job, &r, q.sortie, c)?;
-        let (plan, omitted) = plan_file(&job.spec, o, &fp, c.end, q.firmware.unwrap_or_default());
+        let fw = q.firmware.unwrap_or_default();
+        let (o, fp, name) = one_flight(&id, &job, &r, q.sortie, c, fw)?;
+        let (plan, omitted) = plan_file(&job.spec, o, &fp, c.end, fw);
         let body =
             serde_json::to_string_pretty(&plan).map_err(|e| ApiError::Internal(e.to_string()))?;
         let mut res = file(
@@ -200,13 +206,13 @@ pub async fn qgc_plan(
 /// Mission Planner / ArduPilot `QGC WPL 110` waypoints of one flight (`?sortie=k` of a mission with
 /// several sorties): row 0 = home (the ground under its first waypoint), then takeoff, its waypoints
 /// (a coverage mission's `DO_SPRAYER` 216 on/off after each of its spray segments' first/last
-/// waypoint) and the chosen end, all frame 0 (AMSL) but RTL and the sprayer (frame 2). Simplified
+/// waypoint, or with `vehicle.pump` `DO_SET_SERVO` 183 at each pump level) and the chosen end, all frame 0 (AMSL) but RTL and the sprayer (frame 2). Simplified
 /// to `tolerance_m` = 0.5 m by default and verified again. Needs a geo-reference; served only for a
 /// verified plan (or with `allow_infeasible=true`).
 #[utoipa::path(get, path = "/v1/plans/{id}/mission.waypoints", tag = "exports", params(("id" = String, Path, description = "Job id"), WaypointsQuery),
     responses((status = 200, description = "QGC WPL 110 text", content_type = "text/plain", body = String),
               (status = 404, body = Problem, content_type = "application/problem+json"),
-              (status = 409, description = "No result yet; no geo-reference; a mission of several sorties asked without `sortie`; or `infeasible_plan`: the plan (or its simplified file) is not verified; or a prescription's several rates, which the files cannot set the pump to", body = Problem, content_type = "application/problem+json"),
+              (status = 409, description = "No result yet; no geo-reference; a mission of several sorties asked without `sortie`; or `infeasible_plan`: the plan (or its simplified file) is not verified; or, for an ArduPilot file (`.waypoints`, `firmware=ardupilot`, the zip's `.waypoints`), a plan spraying several rates without `vehicle.pump`, whose pump that file could not set", body = Problem, content_type = "application/problem+json"),
               (status = 422, description = "Simplification refused", body = Problem, content_type = "application/problem+json")))]
 pub async fn waypoints(
     State(st): State<AppState>,
@@ -216,7 +222,7 @@ pub async fn waypoints(
 ) -> Result<Response, ApiError> {
     let ((job, r), c) = (finished(&st, &id, &caller).await?, q.common()?);
     blocking(move || {
-        let (o, fp, name) = one_flight(&id, &job, &r, q.sortie, c)?;
+        let (o, fp, name) = one_flight(&id, &job, &r, q.sortie, c, Firmware::Ardupilot)?;
         let text = waypoints_file(&job.spec, o, &fp, c.end);
         let ctype = "text/plain; charset=utf-8";
         Ok(file(
@@ -243,7 +249,7 @@ pub struct Binary(pub Vec<u8>);
 #[utoipa::path(get, path = "/v1/plans/{id}/sorties.zip", tag = "exports", params(("id" = String, Path, description = "Job id"), ZipQuery),
     responses((status = 200, description = "A zip archive with a `.plan` and a `.waypoints` per sortie", content_type = "application/zip", body = Binary),
               (status = 404, body = Problem, content_type = "application/problem+json"),
-              (status = 409, description = "No result yet; no geo-reference; or `infeasible_plan`: the plan (or a sortie's simplified file) is not verified; or a prescription's several rates, which the files cannot set the pump to", body = Problem, content_type = "application/problem+json"),
+              (status = 409, description = "No result yet; no geo-reference; or `infeasible_plan`: the plan (or a sortie's simplified file) is not verified; or, for an ArduPilot file (`.waypoints`, `firmware=ardupilot`, the zip's `.waypoints`), a plan spraying several rates without `vehicle.pump`, whose pump that file could not set", body = Problem, content_type = "application/problem+json"),
               (status = 422, description = "Simplification refused for a sortie", body = Problem, content_type = "application/problem+json")))]
 pub async fn sorties_zip(
     State(st): State<AppState>,
@@ -254,6 +260,7 @@ pub async fn sorties_zip(
     let ((job, r), c) = (finished(&st, &id, &caller).await?, q.common()?);
     blocking(move || {
         flyable(&id, &r, c.allow)?;
+        pumped(&id, &job, &r, true)?;
         let (files, feasible) = sortie_files(&job, &r, q.firmware.unwrap_or_default(), c)?;
         let bytes = zip(&files).map_err(ApiError::Internal)?;
         let mut h = download("application/zip", &format!("{id}-sorties.zip"), feasible);

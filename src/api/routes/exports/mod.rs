@@ -69,15 +69,24 @@ fn verdict(v: &Verification) -> String {
     }
 }
 
-/// 409 `infeasible_plan` for a mission export of a plan that is not verified, unless `allow`;
-/// 409 `conflict` for one whose spray segments have more than one rate, which the mission files
-/// cannot yet tell the pump (no per-zone DO_SET_ACTUATOR / DO_SET_SERVO is written), so flown as
-/// downloaded they would not apply the rates planned.
+/// 409 `infeasible_plan` for a mission export of a plan that is not verified, unless `allow`.
 fn flyable(id: &str, r: &PlanResult, allow: bool) -> Result<(), ApiError> {
     if let Some(why) = unverified(r).filter(|_| !allow) {
         return Err(ApiError::InfeasiblePlan(format!(
             "plan {id} is not verified safe to fly (feasible: false: {why}), so its mission files are withheld; add ?allow_infeasible=true to download them anyway"
         )));
+    }
+    Ok(())
+}
+
+/// 409 `conflict` for an ArduPilot mission file (`.waypoints`, or `firmware=ardupilot`) of a plan
+/// whose spray segments have more than one rate when the request gave no `vehicle.pump`:
+/// ArduPilot's `AC_Sprayer` meters one rate, set by a parameter, so flown as downloaded the file
+/// would not apply the prescription. PX4 files set the pump level per segment and are served.
+fn pumped(id: &str, job: &Job, r: &PlanResult, ardupilot: bool) -> Result<(), ApiError> {
+    let spraying = job.spec.coverage.as_ref().and_then(|c| c.spraying.as_ref());
+    if !ardupilot || spraying.is_some_and(|s| s.pump.is_some()) {
+        return Ok(());
     }
     let mut rates: Vec<f64> = (r.segments.iter().flatten())
         .filter(|s| s.kind == SegmentKind::Spray)
@@ -87,7 +96,7 @@ fn flyable(id: &str, r: &PlanResult, allow: bool) -> Result<(), ApiError> {
     rates.dedup();
     if rates.len() > 1 {
         return Err(ApiError::Conflict(format!(
-            "plan {id} sprays {} different rates ({} L/ha), and its mission files cannot set the pump per zone yet (the sprayer is only switched on and off), so flown as downloaded they would not apply the prescription; its path.geojson and path.kml carry each spray segment's rate_l_ha and speed_mps for a rate controller",
+            "plan {id} sprays {} different rates ({} L/ha), and this ArduPilot file cannot set them: AC_Sprayer (DO_SPRAYER) meters the one rate its SPRAY_PUMP_RATE parameter sets, so flown as downloaded it would not apply the prescription. Give vehicle.pump {{servo, pwm_min, pwm_max}} (the pump's servo output) and plan again, and the file sets the pump with DO_SET_SERVO (183) at every rate change; or download mission.plan?firmware=px4, which sets it with DO_SET_ACTUATOR (187). path.geojson and path.kml carry each spray segment's rate_l_ha and speed_mps",
             rates.len(),
             rates.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(", ")
         )));

@@ -9,8 +9,11 @@ use serde::{Deserialize, Serialize};
 use uavplan_core::energy::{FixedWing, Multirotor, Vehicle};
 use utoipa::ToSchema;
 
+pub mod pump;
 #[cfg(test)]
 mod tests;
+
+pub use pump::{Pump, PumpDto};
 
 /// Which energy model the vehicle uses.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize, ToSchema)]
@@ -96,6 +99,12 @@ pub struct VehicleDto {
     /// turn an aircraft around in 1–3 min).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub service_time_s: Option<f64>,
+    /// Multirotor: the spray pump's ArduPilot servo output, `{servo, pwm_min, pwm_max}`: a
+    /// spraying job's ArduPilot mission files then set the pump's flow per segment with
+    /// `MAV_CMD_DO_SET_SERVO` (183) instead of switching `AC_Sprayer`; a prescription with several
+    /// rates needs it for `.waypoints` and `firmware=ardupilot` (docs/operators.md).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pump: Option<PumpDto>,
 }
 
 /// Fields only a fixed wing has.
@@ -110,7 +119,7 @@ const FIXED_WING_ONLY: [&str; 7] = [
 ];
 
 /// Fields only a multirotor has.
-const MULTIROTOR_ONLY: [&str; 10] = [
+const MULTIROTOR_ONLY: [&str; 11] = [
     "empty_mass_kg",
     "rotor_count",
     "rotor_radius_m",
@@ -121,6 +130,7 @@ const MULTIROTOR_ONLY: [&str; 10] = [
     "max_flow_l_min",
     "max_wind_mps",
     "service_time_s",
+    "pump",
 ];
 
 /// Most rotors a multirotor may have.
@@ -150,6 +160,11 @@ impl VehicleDto {
             VehicleKind::FixedWing => Vehicle::FixedWing(self.fixed_wing(errs)),
             VehicleKind::Multirotor => Vehicle::Multirotor(self.multirotor(errs)),
         }
+    }
+
+    /// The validated `pump`, None when it is not given or refused (problems go to `errs`).
+    pub(crate) fn pump(&self, errs: &mut Errors) -> Option<Pump> {
+        self.pump.as_ref().and_then(|p| p.parse(errs))
     }
 
     fn fixed_wing(&self, errs: &mut Errors) -> FixedWing {

@@ -136,3 +136,27 @@ fn a_multirotor_request_written_back_to_json_parses_into_the_same_vehicle() {
     let text = serde_json::to_value(&r.vehicle).unwrap();
     assert_eq!(text, json!({"kind": "multirotor", "tank_l": 25.0}));
 }
+
+#[test]
+fn a_pump_is_a_multirotor_field_for_spraying_jobs_and_each_bad_value_is_named() {
+    let pump = json!({"servo": 9, "pwm_min": 1100, "pwm_max": 1900});
+    let pointers = |v: Value| -> Vec<String> { refused(v).into_iter().map(|e| e.0).collect() };
+    assert_eq!(pointers(json!({"pump": pump})), ["#/vehicle/pump"]);
+    let no_job = pointers(json!({"kind": "multirotor", "pump": pump}));
+    assert_eq!(no_job, ["#/vehicle/pump"], "s1 has no spraying job");
+    let bad =
+        json!({"kind": "multirotor", "pump": {"servo": 40, "pwm_min": 1100, "pwm_max": 1000}});
+    assert_eq!(
+        pointers(bad),
+        [
+            "#/vehicle/pump/servo",
+            "#/vehicle/pump/pwm_max",
+            "#/vehicle/pump"
+        ]
+    );
+    let unknown = json!({"kind": "multirotor", "pump": {"servo": 9, "pwm_min": 1100, "pwm_max": 1900, "pin": 3}});
+    assert!(
+        s1_with(unknown).is_err(),
+        "an unknown pump field is refused"
+    );
+}
