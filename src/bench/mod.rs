@@ -1,12 +1,14 @@
 //! `uavplan bench`: speed and quality measurements on the bundled paper scenarios, written as
 //! Markdown (docs/benchmarks.md is this command's output). Timings are single-threaded wall clock.
 //! [`robust`] is the generated family (`--suite robust`), [`airspace`] the no-fly-zone suite
-//! (`--suite airspace`), [`coverage`] the coverage fields (`--suite coverage`).
+//! (`--suite airspace`), [`coverage`] the coverage fields (`--suite coverage`), [`spraying`] spraying
+//! jobs on them (`--suite spraying`).
 
 pub mod airspace;
 pub mod robust;
 
 pub mod coverage;
+pub mod spraying;
 
 pub mod dem;
 

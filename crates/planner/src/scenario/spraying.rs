@@ -52,6 +52,31 @@ pub struct Spraying {
 }
 
 impl Spraying {
+    /// The job at `rate_l_ha` (the constant rate, or `prescription`'s largest) over lines
+    /// `spacing_m` apart, in `wind`, flown by `vehicle` (its speed follows from them).
+    pub fn new(
+        rate_l_ha: f64,
+        prescription: Option<Arc<Prescription>>,
+        spacing_m: f64,
+        wind: Wind,
+        vehicle: Multirotor,
+    ) -> Self {
+        let v = &vehicle;
+        let speed_mps = spraying::spray_speed_mps(
+            rate_l_ha,
+            spacing_m,
+            v.max_flow_l_min,
+            v.max_spray_speed_mps,
+        );
+        Spraying {
+            rate_l_ha,
+            spacing_m,
+            speed_mps,
+            prescription,
+            wind,
+            vehicle,
+        }
+    }
     /// Pump flow on the spray lines (L/min).
     pub fn flow_l_min(&self) -> f64 {
         spraying::flow_l_min(self.rate_l_ha, self.spacing_m, self.speed_mps)
@@ -207,18 +232,12 @@ pub(crate) fn parse(
     }
     let c = cov?;
     let spacing_m = c.params.swath_width_m * (1.0 - c.params.overlap);
-    let rate = rate?;
-    Some(Spraying {
-        rate_l_ha: rate,
-        prescription: rx.map(Arc::new),
+    let rx = rx.map(Arc::new);
+    Some(Spraying::new(
+        rate?,
+        rx,
         spacing_m,
-        speed_mps: spraying::spray_speed_mps(
-            rate,
-            spacing_m,
-            v.max_flow_l_min,
-            v.max_spray_speed_mps,
-        ),
-        wind: wind.unwrap_or(Wind::CALM),
-        vehicle: *v,
-    })
+        wind.unwrap_or(Wind::CALM),
+        *v,
+    ))
 }

@@ -2,6 +2,7 @@
 //! back up; the same assembly serves the straight-line energy estimate of the sortie split and the
 //! real plan (transit legs through the pipeline).
 
+use super::reuse::Known;
 use super::{Segment, SegmentKind};
 use crate::plan::{plan, PlanResult};
 use crate::scenario::PlanSpec;
@@ -70,11 +71,12 @@ impl Transits for Straight {
     }
 }
 
-/// Legs planned by the pipeline at `min_clearance_m`, kept in `results`.
+/// Legs planned by the pipeline at `min_clearance_m` (or flown again, [`Known`]), kept in `results`.
 pub(super) struct Planned<'a> {
     pub spec: &'a PlanSpec,
     pub obs: &'a mut dyn Observer,
     pub cancel: &'a AtomicBool,
+    pub known: &'a mut Known,
     pub results: Vec<PlanResult>,
 }
 
@@ -95,7 +97,11 @@ impl Transits for Planned<'_> {
             coverage: None,
             ..spec.clone()
         };
-        let r = plan(&sub, self.obs, self.cancel);
+        let r = self.known.again(&sub).unwrap_or_else(|| {
+            let r = plan(&sub, self.obs, self.cancel);
+            self.known.add(&sub, &r);
+            r
+        });
         let out = (r.waypoints.clone(), r.feasible);
         self.results.push(r);
         Ok(Some(out))

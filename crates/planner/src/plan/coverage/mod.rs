@@ -20,7 +20,9 @@
 //!
 //! **Sorties** ([`sorties`]): with `vehicle.battery_wh` the mission is split so that each sortie uses
 //! at most 80 % of it ([`uavplan_core::energy::BATTERY_RESERVE`]); each returns to the end point and the next
-//! resumes at the next spray line.
+//! resumes at the next spray line. A transit leg already planned is flown again rather than planned
+//! again ([`reuse`]): the same leg as before, or one reversed (a resumed sortie's way out is the
+//! previous sortie's way home backwards, stage `transit_<k>/reversed`).
 //!
 //! **What the result's numbers describe.** `waypoints`, `length_m`, `energy` (the sum over sorties,
 //! each with its own take-off and landing) and `min_clearance_m` are the whole mission. `cost` is the
@@ -35,6 +37,7 @@
 mod fly;
 mod rates;
 mod report;
+mod reuse;
 mod sorties;
 mod tank;
 #[cfg(test)]

@@ -13,6 +13,7 @@
 //! the capacity needed.
 
 use super::fly::{Assembly, Field, Planned, Straight};
+use super::reuse::Known;
 use crate::plan::PlanResult;
 use std::sync::atomic::AtomicBool;
 use uavplan_core::energy::{Energy, BATTERY_RESERVE};
@@ -30,19 +31,20 @@ pub(super) struct Flown {
     pub loads: Vec<super::rates::Load>,
 }
 
-/// Plans blocks `i..=j` from `base` for real.
+/// Plans blocks `i..=j` from `base` for real (legs in `known` flown again, new ones added).
 pub(super) fn planned(
     f: &Field,
     i: usize,
     j: usize,
     base: [f64; 3],
-    obs: &mut dyn Observer,
-    cancel: &AtomicBool,
+    (obs, cancel): (&mut dyn Observer, &AtomicBool),
+    known: &mut Known,
 ) -> Result<(Assembly, Vec<PlanResult>), String> {
     let mut t = Planned {
         spec: f.spec,
         obs,
         cancel,
+        known,
         results: Vec::new(),
     };
     let a = f.fly(i, j, base, f.spec.mission.goal(), &mut t)?;
@@ -80,16 +82,17 @@ pub(super) fn split(
 ) -> Result<Flown, String> {
     let n = f.blocks.len();
     let mut flown = Flown::default();
+    let mut known = Known::default();
     let mut base = f.spec.mission.start();
     let mut i = 0;
     while i < n {
         let (a, legs, e) = match battery_wh {
             None => {
-                let (a, legs) = planned(f, 0, n - 1, base, obs, cancel)?;
+                let (a, legs) = planned(f, 0, n - 1, base, (obs, cancel), &mut known)?;
                 let e = f.energy(&a.points);
                 (a, legs, e)
             }
-            Some(b) => sortie(f, i, base, b, obs, cancel)?,
+            Some(b) => sortie(f, i, base, b, (obs, cancel), &mut known)?,
         };
         let j = i + blocks_in(&a);
         let from = flown.asm.points.len().saturating_sub(1);
@@ -116,13 +119,13 @@ fn sortie(
     i: usize,
     base: [f64; 3],
     battery_wh: f64,
-    obs: &mut dyn Observer,
-    cancel: &AtomicBool,
+    (obs, cancel): (&mut dyn Observer, &AtomicBool),
+    known: &mut Known,
 ) -> Result<(Assembly, Vec<PlanResult>, Energy), String> {
     let usable = (1.0 - BATTERY_RESERVE) * battery_wh;
     let mut j = fit(f, i, f.blocks.len() - 1, base, usable, 0.0)?;
     loop {
-        let (a, legs) = planned(f, i, j, base, obs, cancel)?;
+        let (a, legs) = planned(f, i, j, base, (&mut *obs, cancel), known)?;
         let e = f.energy(&a.points);
         if e.total_wh <= usable {
             return Ok((a, legs, e));

@@ -21,6 +21,7 @@
 use super::fly::{Assembly, Block, Field, Straight};
 use super::rates::{self, Load};
 use super::report::SegmentKind;
+use super::reuse::Known;
 use super::sorties::{planned, Flown};
 use crate::plan::PlanResult;
 use crate::scenario::spraying::Spraying;
@@ -244,8 +245,8 @@ fn sortie(
     runs: &[Lifted],
     i: usize,
     base: [f64; 3],
-    obs: &mut dyn Observer,
-    cancel: &AtomicBool,
+    (obs, cancel): (&mut dyn Observer, &AtomicBool),
+    known: &mut Known,
 ) -> Result<Flight, String> {
     let v = &job.sp.vehicle;
     let usable = (1.0 - BATTERY_RESERVE) * v.battery_wh;
@@ -264,7 +265,7 @@ fn sortie(
         }
         let (r, j, cut) = job.stop(runs, i, s);
         let f = job.on(&r);
-        let (asm, legs) = planned(&f, i, j, base, obs, cancel)?;
+        let (asm, legs) = planned(&f, i, j, base, (&mut *obs, cancel), known)?;
         let (energy, load) = rates::energy(&f, job.sp, &asm);
         if energy.total_wh <= usable {
             let cut = cut.then(|| r.into_owned());
@@ -298,13 +299,14 @@ pub(super) fn split(
         return Err(too_many(sp, tanks));
     }
     let mut flown = Flown::default();
+    let mut known = Known::default();
     let mut base = f.spec.mission.start();
     let (mut i, mut resumes) = (0, false);
     while i < Field::blocks_of(&runs).len() {
         if flown.sorties.len() == MAX_SORTIES {
             return Err(too_many(sp, f64::INFINITY));
         }
-        let mut s = sortie(&job, &runs, i, base, obs, cancel)?;
+        let mut s = sortie(&job, &runs, i, base, (&mut *obs, cancel), &mut known)?;
         rates::annotate(sp, &mut s.asm);
         let from = flown.asm.points.len().saturating_sub(1);
         let first = s.asm.segments.iter().find(|g| g.kind == SegmentKind::Spray);

@@ -125,6 +125,43 @@ fn a_sortie_that_stops_mid_line_is_resumed_on_that_line_where_it_stopped() {
     resumes_on_the_line(&spec, &r);
 }
 
+#[test]
+fn a_sortie_that_resumes_a_line_flies_out_along_the_previous_sorties_way_home_reversed() {
+    let spec = job(big_field(), |_| {});
+    let r = run(&spec);
+    feasible(&r);
+    let (segs, list) = (
+        r.segments.as_ref().unwrap(),
+        &r.sorties.as_ref().unwrap().list,
+    );
+    let transit = |pick: &dyn Fn(&super::Segment) -> bool| {
+        let q = segs
+            .iter()
+            .find(|q| q.kind == SegmentKind::Transit && pick(q));
+        r.waypoints[q.unwrap().from..=q.unwrap().to].to_vec()
+    };
+    let mut resumed = 0;
+    for k in (1..list.len()).filter(|&k| list[k].resume_at.unwrap().is_some()) {
+        let home = transit(&|q| q.to == list[k - 1].to);
+        let mut out = transit(&|q| q.from == list[k].from);
+        out.reverse();
+        assert_eq!(
+            out,
+            home,
+            "sortie {k} flies out the way sortie {} came home",
+            k - 1
+        );
+        resumed += 1;
+    }
+    let reversed = r
+        .stages
+        .iter()
+        .filter(|s| s.stage.ends_with("/reversed"))
+        .count();
+    assert!(resumed >= 1, "no sortie resumed mid-line");
+    assert_eq!(reversed, resumed, "{:?}", r.stages);
+}
+
 /// Every resume point is the previous sortie's last sprayed point, lies on an edge of a lifted
 /// spray line (a new vertex on a verified edge), and starts the sortie's first spray segment.
 fn resumes_on_the_line(spec: &PlanSpec, r: &PlanResult) {
