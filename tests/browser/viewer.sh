@@ -13,7 +13,10 @@
 # 4. `?example=coverage-ridge&autorun=1`: the coverage table (covered fraction, AGL band), the top view the
 #    page shows draws the field and the spray lines in their own colours over the path (transit legs
 #    in the path's colour), the profile shades the spray band; `?example=paper-s1-airspace&autorun=1`
-#    the top view draws the zones (outline and hatch);
+#    the top view draws the zones (outline and hatch); `?example=spray-prescription&autorun=1`: the
+#    sorties table has one row per sortie of the job (as fetched with curl), the rates table one per
+#    prescription feature, the coverage table the liquid and operation time, and the top view shades
+#    the zones by rate and draws each sortie in its own colour;
 # 5. the same as 2 with API keys on (the key in the URL fragment, plots fetched with the header, the event
 #    stream with ?access_token=).
 # Usage: tests/browser/viewer.sh [OUT_DIR] (default target/browser).
@@ -143,6 +146,47 @@ shown_svg "$page" top > "$out/airspace-top.svg"
 [ "$(grep -c 'stroke="#D61C1C"' "$out/airspace-top.svg")" -ge 10 ] || fail "the top view does not draw the zones' outlines and hatch"
 grep -q 'no-fly zone (buffer included)' "$out/airspace-top.svg" || fail "the top view's legend has no zone entry"
 echo "viewer test passed: paper-s1-airspace planned, zones drawn in the top view"
+url="http://127.0.0.1:$port/?example=spray-prescription&autorun=1"
+page="$out/viewer-spray.html"
+chrome --dump-dom "$url" > "$page"
+grep -q 'spray-prescription — succeeded: verified feasible' "$page" || fail "autorun did not plan spray-prescription (status: $(grep -o '<div id="status">[^<]*' "$page"))"
+grep -q '<td>liquid (L)</td><td>[0-9.]*</td>' "$page" || fail "the coverage table has no liquid row"
+grep -q '<td>operation time</td><td>[0-9]* min [0-9]* s</td>' "$page" || fail "the coverage table has no operation time row"
+grep -q '<td>unsprayed (m²)</td>' "$page" || fail "the coverage table has no unsprayed row"
+job=$(grep -o 'data-job="[0-9a-f-]*"' "$page" | sed 's/.*="//; s/"$//')
+curl -s "http://127.0.0.1:$port/v1/plans/$job" > "$out/spray-job.json"
+shown_svg "$page" top > "$out/spray-top.svg"
+python3 - "$page" "$out/spray-job.json" "$out/spray-top.svg" <<'EOF' || fail "the sorties or rates table, or the top view's shades and sortie colours, do not match the job"
+import json, re, sys
+page, svg = open(sys.argv[1]).read(), open(sys.argv[3]).read()
+res = json.load(open(sys.argv[2]))["result"]
+def rows(table):
+    body = re.search(r'<table id="%s"[^>]*>(.*?)</table>' % table, page, re.S).group(1)
+    return [re.findall(r"<td>(.*?)</td>", r) for r in re.findall(r"<tr>(.*?)</tr>", body, re.S) if "<td>" in r]
+sorties = res["sorties"]["list"]
+got = rows("sorties")
+assert len(sorties) > 1 and len(got) == len(sorties), (len(got), len(sorties))
+for k, (row, s) in enumerate(zip(got, sorties)):
+    assert row[0] == str(k + 1) and row[1] == f"{s['from']}–{s['to']}", (row, s)
+    assert row[2] == f"{s['liquid_l']:.1f}" and row[4] == f"{s['energy_wh']:.0f}", (row, s)
+rates = res["coverage"]["rates"]
+got = rows("rates")
+assert len(got) == len(rates) == 3, got
+assert [r[1] for r in got] == [f"{z['rate_l_ha']:g}" for z in rates], got
+# the zones (feature 2 is a MultiPolygon of two) shaded, one shade per rate
+shades = re.findall(r'<polygon opacity="0.5" fill="(#[0-9A-F]{6})"', svg)
+assert len(shades) == 4 and len(set(shades)) == 3, shades
+legend = [t.strip() for t in re.findall(r"<text[^>]*>([^<]*)</text>", svg)]
+for z in rates:
+    assert f"prescription {z['rate_l_ha']:g} L/ha" in legend, z
+# each sortie's spray lines (3 px) in its own colour, Okabe–Ito in turn, and named in the legend
+turns = ["#D55E00", "#0072B2", "#009E73", "#E69F00", "#56B4E9", "#CC79A7", "#000000"]
+drawn = set(re.findall(r'<polyline fill="none" opacity="1" stroke="(#[0-9A-F]{6})" stroke-width="3"', svg))
+assert drawn == set(turns[: len(sorties)]), drawn
+assert all(f"sortie {k + 1}" in legend for k in range(len(sorties))), legend
+EOF
+chrome --screenshot="$out/viewer-spray.png" --window-size=1400,1960 "$url"
+echo "viewer test passed: spray-prescription planned, sorties and rates tables match the job, zones shaded and sorties coloured; screenshot $out/viewer-spray.png"
 
 kill $pid; wait $pid 2>/dev/null || true
 key=viewer-test-key-0123456789

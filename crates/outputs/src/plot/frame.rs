@@ -20,6 +20,8 @@ pub(super) enum Swatch {
     Dot,
     Square,
     Band,
+    /// An empty box: an area left unshaded.
+    Outline,
 }
 
 /// One legend entry.
@@ -88,6 +90,10 @@ fn swatch(area: &Area, e: &Entry, x: i32, y: i32) -> Result<(), String> {
         Swatch::Band => area.draw(&Rectangle::new(
             [(x, y - 5), (x + SWATCH_PX, y + 5)],
             c.filled(),
+        )),
+        Swatch::Outline => area.draw(&Rectangle::new(
+            [(x, y - 5), (x + SWATCH_PX, y + 5)],
+            c.stroke_width(1),
         )),
     }
     .map_err(err)

@@ -9,13 +9,17 @@
 
 mod frame;
 mod overlay;
+mod spray;
 mod terrain;
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_spray;
 
 use frame::{clip_cap, err, header, span, tick, Entry, Swatch};
 pub use overlay::{AglBand, Overlay};
 use plotters::prelude::*;
+pub use spray::{classes, shade, turn, SortieLines, SHADE_OPACITY, TURNS};
 pub use terrain::{profile, profile_datum, profile_with, top_view, top_view_with, Datum};
 use uavplan_planner::plan::PlanResult;
 

@@ -1,10 +1,15 @@
 //! What the top view and the profile draw besides terrain and paths: no-fly zones (outline and
-//! hatch), via points, a coverage field and its spray lines; in the profile, the spray band
-//! `agl_m ± agl_tolerance_m` above the ground along the spray segments.
+//! hatch), via points, a coverage field and its spray lines, a prescription's zones and the
+//! sorties (`spray.rs`); in the profile, the spray band `agl_m ± agl_tolerance_m` above the ground
+//! along the spray segments.
 
 use super::frame::{err, Entry, Swatch};
+use super::spray::{self, SortieLines};
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
+use std::sync::Arc;
+use uavplan_core::coverage::prescription::Prescription;
+use uavplan_core::terrain::Extent;
 
 /// A horizontal point (m).
 pub type P2 = [f64; 2];
@@ -18,8 +23,14 @@ pub struct Overlay {
     pub via: Vec<P2>,
     /// A field's rings (boundary first, then exclusions).
     pub field: Vec<Vec<P2>>,
-    /// Spray lines, as horizontal polylines.
+    /// Spray lines, as horizontal polylines, drawn in the spray colour (leave it empty when
+    /// `sorties` draws them).
     pub spray: Vec<Vec<P2>>,
+    /// A prescription: its zones shaded by rate under everything else.
+    pub rates: Option<Arc<Prescription>>,
+    /// The first path's sorties, each in its turn colour; when there are any, they draw that path
+    /// instead of its own colour.
+    pub sorties: Vec<SortieLines>,
 }
 
 /// The spray band of a profile: `[agl_lo, agl_hi]` above the ground over the waypoint ranges
@@ -39,7 +50,8 @@ pub(super) const FIELD: RGBColor = RGBColor(224, 155, 60);
 pub(super) const SPRAY: RGBColor = RGBColor(34, 180, 34);
 pub(super) const VIA: RGBColor = RGBColor(120, 40, 160);
 
-type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+pub(super) type Chart<'a, 'b> =
+    ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 impl Overlay {
     /// The legend entries of what is present.
@@ -66,11 +78,21 @@ impl Overlay {
             let name = "spray line (the path's colour: transit, approach, turn)";
             out.push(Entry::new(name, SPRAY.to_rgba(), Swatch::Line));
         }
+        if let Some(rx) = &self.rates {
+            out.extend(spray::rate_legend(rx));
+        }
+        if !self.sorties.is_empty() {
+            out.extend(spray::sortie_legend(self.sorties.len()));
+        }
         out
     }
 
-    /// Zones and the field, under the paths; `step` is the hatch spacing (m).
-    pub(super) fn draw_under(&self, chart: &mut Chart, step: f64) -> Result<(), String> {
+    /// A prescription's zones, no-fly zones and the field, under the paths, over the terrain `e`.
+    pub(super) fn draw_under(&self, chart: &mut Chart, e: &Extent) -> Result<(), String> {
+        if let Some(rx) = &self.rates {
+            spray::draw_rates(chart, rx, e)?;
+        }
+        let step = e.x.max(e.y) / 80.0;
         for z in &self.zones {
             let hatch = hatch(z, step);
             chart
@@ -97,8 +119,9 @@ impl Overlay {
         Ok(())
     }
 
-    /// Spray lines and via points, over the paths.
+    /// Spray lines, the sorties and via points, over the paths.
     pub(super) fn draw_over(&self, chart: &mut Chart) -> Result<(), String> {
+        spray::draw_sorties(chart, &self.sorties)?;
         chart
             .draw_series(self.spray.iter().map(|l| {
                 PathElement::new(

@@ -1,11 +1,11 @@
 //! Figures over terrain: the top view (contours and paths) and the vertical profile.
 
 use super::frame::{err, header, span, tick, Area, Entry, Swatch};
-use super::overlay::{AglBand, Overlay, SPRAY};
+use super::overlay::{AglBand, Chart, Overlay, SPRAY};
 use super::Res;
 use plotters::prelude::*;
 use uavplan_core::geom::dist;
-use uavplan_core::terrain::{Terrain, TerrainModel};
+use uavplan_core::terrain::{Extent, Terrain, TerrainModel};
 use uavplan_planner::scenario::PlanSpec;
 
 /// Heights of `terrain` on an `n × n` sampling of its extent, with None where there is no data.
@@ -146,7 +146,8 @@ pub fn top_view(title: &str, terrain: &dyn Terrain, paths: &[(String, Vec<[f64; 
     top_view_with(title, terrain, paths, &Overlay::default())
 }
 
-/// [`top_view`] with zones, via points, a field and spray lines drawn over the terrain.
+/// [`top_view`] with zones, via points, a field and spray lines, a prescription's zones and the
+/// sorties drawn over the terrain.
 pub fn top_view_with(
     title: &str,
     terrain: &dyn Terrain,
@@ -154,14 +155,7 @@ pub fn top_view_with(
     overlay: &Overlay,
 ) -> Res {
     let e = terrain.extent();
-    let colour = |i: usize| Palette99::pick(i).to_rgba();
-    let mut legend: Vec<Entry> = (paths.iter().enumerate())
-        .map(|(i, (n, _))| Entry::new(n.clone(), colour(i), Swatch::Line))
-        .collect();
-    if !paths.is_empty() {
-        legend.push(Entry::new("start", BLACK.to_rgba(), Swatch::Dot));
-        legend.push(Entry::new("goal", BLACK.to_rgba(), Swatch::Square));
-    }
+    let mut legend = path_legend(paths, overlay);
     let sampling = Sampling::of(terrain, 80);
     let (segs, levels) = contours(&sampling, 8);
     let nodata = sampling.nodata_cells();
@@ -202,36 +196,81 @@ pub fn top_view_with(
                 PathElement::new(vec![*a, *b], RGBColor(g, g, g).stroke_width(1))
             }))
             .map_err(err)?;
-        overlay.draw_under(&mut chart, e.x.max(e.y) / 80.0)?;
-        for (i, (_, p)) in paths.iter().enumerate() {
-            let line = p.iter().map(|q| (q[0], q[1])).collect::<Vec<_>>();
-            chart
-                .draw_series(std::iter::once(PathElement::new(
-                    line,
-                    colour(i).stroke_width(2),
-                )))
-                .map_err(err)?;
-        }
-        if let Some((_, p)) = paths.first() {
-            if let (Some(a), Some(b)) = (p.first(), p.last()) {
-                let (hx, hy) = (e.x * 0.008, e.y * 0.008);
-                let goal = [(b[0] - hx, b[1] - hy), (b[0] + hx, b[1] + hy)];
-                chart
-                    .draw_series(std::iter::once(Circle::new(
-                        (a[0], a[1]),
-                        6,
-                        BLACK.filled(),
-                    )))
-                    .map_err(err)?;
-                chart
-                    .draw_series(std::iter::once(Rectangle::new(goal, BLACK.filled())))
-                    .map_err(err)?;
-            }
-        }
+        overlay.draw_under(&mut chart, &e)?;
+        draw_paths(&mut chart, paths, !overlay.sorties.is_empty())?;
+        draw_ends(&mut chart, paths, &e)?;
         overlay.draw_over(&mut chart)?;
         root.present().map_err(err)?;
     }
     Ok(s)
+}
+
+/// A path's colour in the top view and the profile.
+fn path_colour(i: usize) -> RGBAColor {
+    Palette99::pick(i).to_rgba()
+}
+
+/// Legend entries of the paths, start and goal; the first path's in the sorties' grey when the
+/// sorties draw it.
+fn path_legend(paths: &[(String, Vec<[f64; 3]>)], overlay: &Overlay) -> Vec<Entry> {
+    let sortied = !overlay.sorties.is_empty();
+    let mut legend: Vec<Entry> = (paths.iter().enumerate())
+        .map(|(i, (n, _))| match i == 0 && sortied {
+            true => Entry::new(
+                format!("{n}, by sortie (below)"),
+                RGBColor(90, 90, 90).to_rgba(),
+                Swatch::Dashed,
+            ),
+            false => Entry::new(n.clone(), path_colour(i), Swatch::Line),
+        })
+        .collect();
+    if !paths.is_empty() {
+        legend.push(Entry::new("start", BLACK.to_rgba(), Swatch::Dot));
+        legend.push(Entry::new("goal", BLACK.to_rgba(), Swatch::Square));
+    }
+    legend
+}
+
+/// Each path in its colour, but the first when `sortied` (the sorties draw it).
+fn draw_paths(
+    chart: &mut Chart,
+    paths: &[(String, Vec<[f64; 3]>)],
+    sortied: bool,
+) -> Result<(), String> {
+    for (i, (_, p)) in paths.iter().enumerate().skip(usize::from(sortied)) {
+        let line = p.iter().map(|q| (q[0], q[1])).collect::<Vec<_>>();
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                line,
+                path_colour(i).stroke_width(2),
+            )))
+            .map_err(err)?;
+    }
+    Ok(())
+}
+
+/// The first path's start ● and goal ■.
+fn draw_ends(
+    chart: &mut Chart,
+    paths: &[(String, Vec<[f64; 3]>)],
+    e: &Extent,
+) -> Result<(), String> {
+    let Some((a, b)) = paths.first().and_then(|(_, p)| p.first().zip(p.last())) else {
+        return Ok(());
+    };
+    let (hx, hy) = (e.x * 0.008, e.y * 0.008);
+    let goal = [(b[0] - hx, b[1] - hy), (b[0] + hx, b[1] + hy)];
+    chart
+        .draw_series(std::iter::once(Circle::new(
+            (a[0], a[1]),
+            6,
+            BLACK.filled(),
+        )))
+        .map_err(err)?;
+    chart
+        .draw_series(std::iter::once(Rectangle::new(goal, BLACK.filled())))
+        .map_err(err)?;
+    Ok(())
 }
 
 /// Distance flown, altitude and terrain height under each point of `p`.

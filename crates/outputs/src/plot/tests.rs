@@ -4,7 +4,7 @@ use super::*;
 use uavplan_core::terrain::{Extent, Peak, Peaks};
 
 /// The value of attribute `name` in the start tag `tag`.
-fn attr<'t>(tag: &'t str, name: &str) -> Option<&'t str> {
+pub(super) fn attr<'t>(tag: &'t str, name: &str) -> Option<&'t str> {
     let at = tag.find(&format!(" {name}=\""))? + name.len() + 3;
     tag[at..].split('"').next()
 }
@@ -16,7 +16,7 @@ fn num(tag: &str, name: &str) -> f64 {
 }
 
 /// Start tags of every `<el …>` element.
-fn tags<'s>(svg: &'s str, el: &str) -> Vec<&'s str> {
+pub(super) fn tags<'s>(svg: &'s str, el: &str) -> Vec<&'s str> {
     let open = format!("<{el} ");
     svg.match_indices(&open)
         .map(|(i, _)| &svg[i..i + svg[i..].find('>').unwrap()])
@@ -24,7 +24,7 @@ fn tags<'s>(svg: &'s str, el: &str) -> Vec<&'s str> {
 }
 
 /// `(start tag, text)` of every `<text>` element.
-fn texts(svg: &str) -> Vec<(&str, String)> {
+pub(super) fn texts(svg: &str) -> Vec<(&str, String)> {
     svg.match_indices("<text ")
         .map(|(i, _)| {
             let end = i + svg[i..].find('>').unwrap();
@@ -86,7 +86,7 @@ fn box_around(svg: &str, name: &str) -> [f64; 4] {
         .expect("a box around the legend")
 }
 
-fn hill() -> Peaks {
+pub(super) fn hill() -> Peaks {
     let e = Extent {
         x: 1000.0,
         y: 1000.0,
@@ -103,7 +103,7 @@ fn hill() -> Peaks {
 }
 
 /// West to east at mid height over the hill: the path ends where plotters' default legend sat.
-fn crossing() -> Vec<(String, Vec<[f64; 3]>)> {
+pub(super) fn crossing() -> Vec<(String, Vec<[f64; 3]>)> {
     let p = (0..=50).map(|i| [20.0 * i as f64, 500.0, 450.0]).collect();
     vec![("pso (1000.0 m)".to_string(), p)]
 }

@@ -17,6 +17,7 @@ use serde::Deserialize;
 use uavplan_outputs::export;
 use uavplan_outputs::export::flight::{spray, whole, FlightPath, Thinning};
 use uavplan_outputs::export::scene::Scene;
+use uavplan_outputs::plot::SortieLines;
 use uavplan_planner::plan::PlanResult;
 
 /// Waypoint simplification for exports (the simplified polyline is re-verified on the exact terrain).
@@ -135,21 +136,31 @@ pub async fn kml(
     .await
 }
 
-/// The top view's zones, via points, field and spray lines.
+/// The top view's zones, via points, field, spray lines, prescription and sorties (whose turn
+/// colours then draw the spray lines).
 fn overlay(job: &Job, r: &PlanResult) -> uavplan_outputs::plot::Overlay {
     let xy = |p: &[f64; 3]| [p[0], p[1]];
-    let spray = spray(r.segments.as_deref().unwrap_or_default());
+    let spans = spray(r.segments.as_deref().unwrap_or_default());
+    let sorties: Vec<SortieLines> = (r.sorties.iter().flat_map(|s| &s.list))
+        .map(|s| SortieLines::cut(&r.waypoints, (s.from, s.to), &spans))
+        .collect();
+    let coverage = job.spec.coverage.as_ref();
     uavplan_outputs::plot::Overlay {
         zones: (job.spec.airspace.zones.iter())
             .map(export::zones::outline)
             .collect(),
         via: job.spec.via.iter().map(xy).collect(),
-        field: (job.spec.coverage.iter())
+        field: (coverage.iter())
             .flat_map(|c| c.region.rings().map(<[_]>::to_vec))
             .collect(),
-        spray: (spray.iter())
-            .map(|&(a, b)| r.waypoints[a..=b].iter().map(xy).collect())
-            .collect(),
+        spray: match sorties.is_empty() {
+            true => (spans.iter())
+                .map(|&(a, b)| r.waypoints[a..=b].iter().map(xy).collect())
+                .collect(),
+            false => Vec::new(),
+        },
+        rates: coverage.and_then(|c| c.spraying.as_ref()?.prescription.clone()),
+        sorties,
     }
 }
 
