@@ -180,8 +180,9 @@ fn agl_band(job: &Job, r: &PlanResult) -> Option<uavplan_outputs::plot::AglBand>
 #[serde(deny_unknown_fields)]
 pub struct PlotQuery {
     /// `top` (terrain contours with the path, no-fly zones hatched, via points, a coverage field and
-    /// its spray lines), `profile` (altitude over the terrain under the path, with the clearance band
-    /// and a coverage mission's spray band) or `convergence` (best cost per iteration).
+    /// its spray lines, a prescription's zones shaded by rate, each sortie in its own colour),
+    /// `profile` (altitude over the terrain under the path, with the clearance band and a coverage
+    /// mission's spray band) or `convergence` (best cost per iteration).
     #[param(pattern = "^(top|profile|convergence)$")]
     pub view: Option<String>,
 }
