@@ -124,6 +124,7 @@ pub(super) fn placed(mut ring: Vec<P2>, rng: &mut Rng, base: &PlanSpec, name: St
             exclusion_buffer_m: 0.0,
         },
         band: cov.band,
+        survey: None,
         spraying: None,
     };
     PlanSpec {

@@ -33,4 +33,5 @@ mod sorties;
 mod spraying;
 #[path = "../common/sse.rs"]
 mod sse;
+mod survey;
 mod terrains;

@@ -379,6 +379,78 @@ def check_coverage(base, out_dir):
           f"{len(spray)} spray segments ({n} items in the .waypoints)")
 
 
+CAM_TRIGG_DIST = 206  # MAV_CMD_DO_SET_CAM_TRIGG_DIST
+
+
+def qgc_camera(cam):
+    """QGroundControl CameraCalc's numbers for `cam` (landscape): AGL, [side, front] footprint,
+    line spacing and trigger distance."""
+    gsd = cam["gsd_cm"]
+    agl = cam["image_width_px"] * gsd * cam["focal_length_mm"] / (cam["sensor_width_mm"] * 100)
+    side, front = cam["image_width_px"] * gsd / 100, cam["image_height_px"] * gsd / 100
+    return agl, side, front, side * (1 - cam["side_overlap"]), front * (1 - cam["front_overlap"])
+
+
+def trigger_runs(items, spray):
+    """The (after waypoint k, distance, once) of every DO_SET_CAM_TRIGG_DIST in items (command,
+    params...), and the imaging runs (chains of spray segments that meet) they must mark."""
+    out, k = [], -1
+    for cmd, p1, p3 in items:
+        if cmd == WAYPOINT:
+            k += 1
+        elif cmd == CAM_TRIGG_DIST:
+            out.append((k, p1, p3))
+        assert cmd != SPRAYER, "a survey has no sprayer command"
+    runs = []
+    for a, b in spray:
+        if runs and runs[-1][1] == a:
+            runs[-1] = (runs[-1][0], b)
+        else:
+            runs.append((a, b))
+    return out, runs
+
+
+def check_survey(base, out_dir):
+    """survey-ridge: the camera report against QGC's formulas and the line spacing measured on the
+    waypoints (the offsets of the lines across their direction), then the distance trigger
+    in the .waypoints (pymavlink) and both .plan files (QGC rules), on every imaging run."""
+    scenario = with_origin("survey-ridge")
+    cam = scenario["mission"]["coverage"]["camera"]
+    job = plan_job(base, scenario)
+    res, jid = job["result"], job["id"]
+    c, cov = res["coverage"]["camera"], res["coverage"]
+    agl, side, front, spacing, d = qgc_camera(cam)
+    for got, want in ((c["footprint_m"][0], side), (c["footprint_m"][1], front),
+                      (c["line_spacing_m"], spacing), (c["trigger_distance_m"], d)):
+        assert abs(got - want) <= 1e-3 * want, (got, want)
+    assert abs(c["gsd_cm_min"] - cov["min_agl_m"] * cam["gsd_cm"] / agl) < 1e-9, c
+    w, spray = res["waypoints"], [(s["from"], s["to"]) for s in res["segments"] if s["kind"] == "spray"]
+    a = math.radians(cov["angle_deg"])
+    normal = (-math.sin(a), math.cos(a))
+    offsets = sorted({round(w[f][0] * normal[0] + w[f][1] * normal[1], 6) for f, _ in spray})
+    gaps = [q - p for p, q in zip(offsets, offsets[1:])]
+    assert gaps and all(abs(g - spacing) < 1e-3 or abs(g) < 1e-3 for g in gaps), (gaps, spacing)
+    path, _ = fetch(base, f"/v1/plans/{jid}/mission.waypoints?tolerance_m=0", out_dir, "survey-ridge.waypoints")
+    loader = mavwp.MAVWPLoader()
+    n = loader.load(path)
+    files = {"waypoints": [(x.command, x.param1, x.param3) for x in (loader.wp(i) for i in range(2, n))]}
+    for firmware in ("px4", "ardupilot"):
+        _, raw = fetch(base, f"/v1/plans/{jid}/mission.plan?firmware={firmware}&tolerance_m=0", out_dir,
+                       f"survey-ridge-{firmware}.plan")
+        plan = json.loads(raw)
+        check_plan_loads_in_qgc(plan)
+        files[firmware] = [(it["command"], it["params"][0], it["params"][2]) for it in plan["mission"]["items"][1:]]
+    for name, items in files.items():
+        trig, runs = trigger_runs(items, spray)
+        want = [x for a, b in runs for x in ((a, d, 1), (b, 0, 0))]
+        assert len(trig) == len(want), (name, len(trig), len(want))
+        for (k, p1, p3), (wk, wd, wo) in zip(trig, want):
+            assert k == wk and abs(p1 - wd) < 1e-6 and p3 == wo, (name, k, p1, p3, wk, wd)
+    print(f"pymavlink + QGC rules: survey-ridge at {cam['gsd_cm']} cm/px (AGL {agl:.2f} m, spacing "
+          f"{spacing:.3f} m, trigger {d:.3f} m as QGC computes): {len(runs)} imaging runs start and stop "
+          f"the distance trigger in the .waypoints and both .plan files; {c['images']} images")
+
+
 def fetch(base, path, out_dir, name):
     status, ctype, raw = http(base, path)
     assert status == 200, (path, status, raw[:300])
@@ -427,6 +499,7 @@ def main(base, scenario_path, out_dir):
     print(f"mission files: {len(expected)} waypoints checked against pyproj in every file")
     check_airspace(base, out_dir)
     check_coverage(base, out_dir)
+    check_survey(base, out_dir)
 
 
 if __name__ == "__main__":

@@ -28,6 +28,7 @@
 //! planner flies it as a verified transit leg. Zones are taken as full-height over the field (the
 //! spray band is low; a conservative reading of a zone with a floor).
 
+pub mod camera;
 pub mod follow;
 pub mod keepoff;
 pub mod metrics;

@@ -23,6 +23,7 @@ fn mission<'a>(
 ) -> MissionPath<'a> {
     let first = f.points()[0];
     let spraying = spec.coverage.as_ref().and_then(|c| c.spraying.as_ref());
+    let survey = spec.coverage.as_ref().and_then(|c| c.survey.as_ref());
     MissionPath {
         origin: o,
         points: f.points(),
@@ -31,6 +32,7 @@ fn mission<'a>(
         sprayer: Sprayer {
             spray,
             pump: spraying.and_then(|s| s.pump),
+            camera_trigger_m: survey.map(|s| s.trigger_distance_m()),
         },
         speeds,
     }

@@ -391,7 +391,7 @@ mod tests {
         let m = MissionPath {
             sprayer: Sprayer {
                 spray: &spray,
-                pump: None,
+                ..Sprayer::default()
             },
             ..path(MissionEnd::Land)
         };
@@ -439,7 +439,7 @@ mod tests {
         let m = MissionPath {
             sprayer: Sprayer {
                 spray: &spray,
-                pump: None,
+                ..Sprayer::default()
             },
             speeds: &speeds,
             ..path(MissionEnd::Land)

@@ -15,6 +15,10 @@
 //! - ArduPilot without it: `MAV_CMD_DO_SPRAYER` (216), param1 1 = on, 0 = off: `AC_Sprayer`
 //!   meters by ground speed at the rate its parameters set (`SPRAY_PUMP_RATE`), so one rate for
 //!   the whole mission; a level change writes nothing (the service refuses such a file, 409).
+//!
+//! A mapping survey's working segments (kind `spray` too) run the camera instead, on both
+//! firmwares: `MAV_CMD_DO_SET_CAM_TRIGG_DIST` (206) with the trigger distance where one starts
+//! (param3 1: one image at once), and with 0 where it ends.
 
 use super::mission::{Firmware, Item, FRAME_MISSION};
 use uavplan_planner::scenario::vehicle::Pump;
@@ -25,6 +29,8 @@ pub const DO_SET_SERVO: u16 = 183;
 pub const DO_SET_ACTUATOR: u16 = 187;
 /// MAV_CMD_DO_SPRAYER.
 pub const DO_SPRAYER: u16 = 216;
+/// MAV_CMD_DO_SET_CAM_TRIGG_DIST.
+pub const DO_SET_CAM_TRIGG_DIST: u16 = 206;
 
 /// A spray segment of a flight: the sprayer on from waypoint `from` to waypoint `to` (`from <
 /// to`, indices into the flight's points), at pump `level` (None: a coverage mission without a
@@ -55,6 +61,8 @@ pub struct Sprayer<'a> {
     pub spray: &'a [Spray],
     /// The pump's servo output, when given.
     pub pump: Option<Pump>,
+    /// A mapping survey's trigger distance (m): the segments run the camera, not a sprayer.
+    pub camera_trigger_m: Option<f64>,
 }
 
 impl Sprayer<'_> {
@@ -73,6 +81,13 @@ impl Sprayer<'_> {
     pub fn command(&self, firmware: Firmware, before: Nozzles, after: Nozzles) -> Option<Item> {
         if before == after {
             return None;
+        }
+        if let Some(d) = self.camera_trigger_m {
+            return match (before, after) {
+                (Nozzles::On(_), Nozzles::On(_)) => None,
+                (_, Nozzles::Off) => Some(camera(0.0)),
+                (_, Nozzles::On(_)) => Some(camera(d)),
+            };
         }
         match (firmware, self.pump) {
             (Firmware::Px4, _) => Some(actuator(after)),
@@ -117,6 +132,16 @@ fn servo(p: Pump, n: Nozzles) -> Item {
     };
     let params = [f64::from(p.servo), f64::from(pwm), 0.0, 0.0].map(Some);
     command(DO_SET_SERVO, params, (0.0, 0.0, 0.0))
+}
+
+/// `DO_SET_CAM_TRIGG_DIST` every `d` m (one image at once when `d` > 0), 0 = stop.
+fn camera(d: f64) -> Item {
+    let once = if d > 0.0 { 1.0 } else { 0.0 };
+    command(
+        DO_SET_CAM_TRIGG_DIST,
+        [Some(d), Some(0.0), Some(once), Some(0.0)],
+        (0.0, 0.0, 0.0),
+    )
 }
 
 /// ArduPilot's `DO_SPRAYER`, 1 = on, 0 = off.
@@ -171,7 +196,7 @@ mod tests {
         ];
         let s = Sprayer {
             spray: &spray,
-            pump: None,
+            ..Sprayer::default()
         };
         assert_eq!(
             written(s, Firmware::Ardupilot, 8),
@@ -219,11 +244,49 @@ mod tests {
         ];
         let s = Sprayer {
             spray: &spray,
-            pump: None,
+            ..Sprayer::default()
         };
         let got = written(s, Firmware::Px4, 4);
         let values: Vec<f64> = got.iter().map(|w| w.2).collect();
         assert_eq!(values, [0.3333, -1.0, 1.0, -1.0]);
         assert!(got.iter().all(|w| w.1 == DO_SET_ACTUATOR && w.3.is_nan()));
+    }
+
+    #[test]
+    fn a_survey_starts_the_distance_trigger_on_its_lines_and_stops_it_after_on_both_firmwares() {
+        let spray = [
+            Spray {
+                from: 1,
+                to: 3,
+                level: None,
+            },
+            Spray {
+                from: 3,
+                to: 4,
+                level: None,
+            },
+            Spray {
+                from: 5,
+                to: 6,
+                level: None,
+            },
+        ];
+        let s = Sprayer {
+            spray: &spray,
+            pump: Some(PUMP),
+            camera_trigger_m: Some(21.888),
+        };
+        for fw in [Firmware::Px4, Firmware::Ardupilot] {
+            assert_eq!(
+                written(s, fw, 8),
+                [
+                    (1, DO_SET_CAM_TRIGG_DIST, 21.888, 0.0),
+                    (4, DO_SET_CAM_TRIGG_DIST, 0.0, 0.0),
+                    (5, DO_SET_CAM_TRIGG_DIST, 21.888, 0.0),
+                    (6, DO_SET_CAM_TRIGG_DIST, 0.0, 0.0),
+                ],
+                "{fw:?}"
+            );
+        }
     }
 }

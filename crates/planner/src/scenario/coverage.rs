@@ -6,6 +6,7 @@ use super::misread::{outside_text, refuse_lonlat};
 use super::place::Place;
 use serde::{Deserialize, Serialize};
 use uavplan_core::airspace::reach::polygon_box_gap;
+use uavplan_core::coverage::camera::Survey;
 use uavplan_core::coverage::follow::Band;
 use uavplan_core::coverage::{
     Params, Pattern, PolygonError, Region, Ring, DEFAULT_TURN_COST_M, P2,
@@ -64,10 +65,13 @@ pub enum PolygonDto {
 pub struct CoverageDto {
     /// The field's boundary.
     pub field: PolygonDto,
-    /// Swath width (m), > 0.
-    pub swath_width_m: f64,
-    /// Spray height above the ground (m), > 0.
-    pub agl_m: f64,
+    /// Swath width (m), in [0.1, 1000]; required without a `camera` (which derives it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub swath_width_m: Option<f64>,
+    /// Spray (or imaging) height above the ground (m), > 0; required without a `camera`, and with
+    /// one given instead of `camera.gsd_cm`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub agl_m: Option<f64>,
     /// Allowed deviation from `agl_m` along spray lines (m); default 0.5, in `(0, agl_m)`.
     #[serde(default)]
     pub agl_tolerance_m: Option<f64>,
@@ -80,9 +84,15 @@ pub struct CoverageDto {
     /// `boustrophedon` (default: lines 0, 1, 2, …) or `snake` (0, 2, 4, …, then the odd ones back).
     #[serde(default)]
     pub pattern: Option<Pattern>,
-    /// Fraction of the swath by which neighbouring swaths overlap, in `[0, 0.9]`; default 0.
+    /// Fraction of the swath by which neighbouring swaths overlap, in `[0, 0.9]`; default 0 (with
+    /// a `camera`: derived, its `side_overlap`).
     #[serde(default)]
     pub overlap: Option<f64>,
+    /// A mapping survey's camera: with it the lines are imaging lines, the height comes from its
+    /// `gsd_cm` (or `agl_m`), the line spacing and trigger distance from its overlaps
+    /// (QGroundControl's `CameraCalc` formulas; docs/coverage.md).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub camera: Option<super::camera::CameraDto>,
     /// Polygons inside the field not to spray.
     #[serde(default)]
     pub exclusions: Vec<PolygonDto>,
@@ -120,6 +130,8 @@ pub struct CoverageSpec {
     pub params: Params,
     /// The spray height band.
     pub band: Band,
+    /// The mapping survey (`camera`), None without a camera.
+    pub survey: Option<Survey>,
     /// The spraying job (`rate_l_ha`), if any.
     pub spraying: Option<super::spraying::Spraying>,
 }
@@ -241,16 +253,8 @@ impl CoverageDto {
     pub(crate) fn parse(&self, place: &Place, errs: &mut Errors) -> Option<CoverageSpec> {
         let before = errs.len();
         let e = place.terrain.extent();
-        let w = self.swath_width_m;
-        errs.finite_in(
-            &format!("{PTR}/swath_width_m"),
-            w,
-            0.1,
-            1000.0,
-            "swath_width_m",
-        );
-        let agl = self.agl_m;
-        errs.finite_in(&format!("{PTR}/agl_m"), agl, 0.1, e.z, "agl_m");
+        let survey = super::camera::parse(self, errs);
+        let (w, overlap, agl) = self.shape(survey.as_ref(), e.z, errs);
         let tol = self.agl_tolerance_m.unwrap_or(DEFAULT_AGL_TOLERANCE_M);
         if !(tol.is_finite() && tol > 0.0 && tol < agl) {
             errs.push(
@@ -266,8 +270,6 @@ impl CoverageDto {
             1000.0,
             "headland_m",
         );
-        let overlap = self.overlap.unwrap_or(0.0);
-        errs.finite_in(&format!("{PTR}/overlap"), overlap, 0.0, 0.9, "overlap");
         let buffer = self.exclusion_buffer_m.unwrap_or(0.0);
         errs.finite_in(
             &format!("{PTR}/exclusion_buffer_m"),
@@ -329,7 +331,54 @@ impl CoverageDto {
                 agl_m: agl,
                 tolerance_m: tol,
             },
+            survey,
             spraying: None,
         })
+    }
+
+    /// `(swath_width_m, overlap, agl_m)`: the survey's (side footprint, side overlap, height) with a
+    /// camera, else as given (each required); each checked against its range, the height up to
+    /// `top` (the terrain's relief).
+    fn shape(&self, survey: Option<&Survey>, top: f64, errs: &mut Errors) -> (f64, f64, f64) {
+        let (w, overlap, agl, at) = match survey {
+            Some(s) => {
+                let at = if self.agl_m.is_some() {
+                    "agl_m"
+                } else {
+                    "camera/gsd_cm"
+                };
+                (s.footprint_m()[0], s.side_overlap, s.agl_m, at)
+            }
+            None if self.camera.is_some() => return (1.0, 0.0, 1.0),
+            None => {
+                for (name, v) in [("swath_width_m", self.swath_width_m), ("agl_m", self.agl_m)] {
+                    if v.is_none() {
+                        errs.push(format!("{PTR}/{name}"), format!("{name} is required (or give mission.coverage.camera for a mapping survey, which derives it)"));
+                    }
+                }
+                let (w, agl) = (self.swath_width_m.unwrap_or(1.0), self.agl_m.unwrap_or(1.0));
+                let overlap = self.overlap.unwrap_or(0.0);
+                errs.finite_in(&format!("{PTR}/overlap"), overlap, 0.0, 0.9, "overlap");
+                (w, overlap, agl, "agl_m")
+            }
+        };
+        let what = if survey.is_some() {
+            "the camera's side footprint"
+        } else {
+            "swath_width_m"
+        };
+        let ptr = if survey.is_some() {
+            "camera"
+        } else {
+            "swath_width_m"
+        };
+        errs.finite_in(&format!("{PTR}/{ptr}"), w, 0.1, 1000.0, what);
+        let what = if at == "agl_m" {
+            "agl_m"
+        } else {
+            "the height for gsd_cm"
+        };
+        errs.finite_in(&format!("{PTR}/{at}"), agl, 0.1, top, what);
+        (w, overlap, agl)
     }
 }

@@ -7,6 +7,7 @@
 //! [`limits`]; `checks` is the error accumulator they share.
 
 pub mod airspace;
+pub mod camera;
 mod checks;
 pub mod coverage;
 pub mod generate;
@@ -252,8 +253,9 @@ pub const PAPER_SCENARIOS: [(&str, &str); 4] = [
 
 /// Further bundled examples (served by the viewer): a geo-referenced mission over a farmland grid,
 /// paper-s1 with no-fly zones, a field to spray over a ridge, the same field as a constant-rate
-/// spraying job with a 40 L multirotor, and a field sprayed by a three-rate prescription map.
-pub const EXTRA_EXAMPLES: [(&str, &str); 5] = [
+/// spraying job with a 40 L multirotor, a field sprayed by a three-rate prescription map, and the
+/// ridge field as a mapping survey with a camera.
+pub const EXTRA_EXAMPLES: [(&str, &str); 6] = [
     (
         "farm-grid",
         include_str!("../../../../examples/scenarios/farm-grid.json"),
@@ -273,6 +275,10 @@ pub const EXTRA_EXAMPLES: [(&str, &str); 5] = [
     (
         "spray-prescription",
         include_str!("../../../../examples/scenarios/spray-prescription.json"),
+    ),
+    (
+        "survey-ridge",
+        include_str!("../../../../examples/scenarios/survey-ridge.json"),
     ),
 ];
 

@@ -250,12 +250,5 @@ pub(crate) fn parse(
     let c = cov?;
     let spacing_m = c.params.swath_width_m * (1.0 - c.params.overlap);
     let rx = rx.map(Arc::new);
-    Some(Spraying::new(
-        rate?,
-        rx,
-        spacing_m,
-        wind.unwrap_or(Wind::CALM),
-        *v,
-    )
-    .with_pump(pump))
+    Some(Spraying::new(rate?, rx, spacing_m, wind.unwrap_or(Wind::CALM), *v).with_pump(pump))
 }

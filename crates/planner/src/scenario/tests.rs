@@ -238,7 +238,7 @@ mod coverage {
     fn bad_numbers_and_vertices_outside_the_terrain_name_each_field() {
         let mut r = ridge();
         let c = r.mission.coverage.as_mut().unwrap();
-        c.swath_width_m = 0.0;
+        c.swath_width_m = Some(0.0);
         c.agl_tolerance_m = Some(5.0);
         c.overlap = Some(1.0);
         c.field = coverage::PolygonDto::Local(vec![[200.0, 200.0], [700.0, 230.0], [540.0, 520.0]]);

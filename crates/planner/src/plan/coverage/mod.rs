@@ -39,6 +39,7 @@ mod rates;
 mod report;
 mod reuse;
 mod sorties;
+mod survey;
 mod tank;
 #[cfg(test)]
 mod tests_keepoff;
@@ -59,6 +60,7 @@ pub use report::{
 };
 use sorties::Flown;
 use std::sync::atomic::AtomicBool;
+pub use survey::CameraReport;
 use uavplan_core::coverage::follow::{lift, Band, Lifted};
 use uavplan_core::coverage::{layout, Layout, Leg, LegKind};
 use uavplan_core::geom::polyline_length;
@@ -232,6 +234,14 @@ fn assemble(
     if let (Some(sp), Some(c)) = (sp, spec.coverage.as_ref()) {
         covered.rates = rates::by_feature(sp, &c.region, &flown.asm);
     }
+    if let Some(s) = spec.coverage.as_ref().and_then(|c| c.survey.as_ref()) {
+        covered.camera = Some(survey::report(
+            s,
+            &covered,
+            &flown.asm.segments,
+            &flown.asm.points,
+        ));
+    }
     let pts = flown.asm.points;
     r.verification = verify_band(&spec.terrain, &pts, 0.0, None, 1);
     r.feasible = r.infeasible_reason.is_none() && runs.iter().all(|l| l.verified);
@@ -313,6 +323,7 @@ fn failed(spec: &PlanSpec, why: String) -> PlanResult {
             liquid_l: None,
             operation_time_s: None,
             rates: None,
+            camera: None,
             note: Some(why),
         }),
     }

@@ -106,6 +106,10 @@ pub struct CoverageReport {
     /// order; absent otherwise (also with a constant `rate_l_ha`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rates: Option<Vec<RateReport>>,
+    /// A mapping survey's (`mission.coverage.camera`) GSD, footprint, spacing, trigger distance
+    /// and images; absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub camera: Option<super::survey::CameraReport>,
     /// Why the mission could not be planned or falls short (`covered_fraction < 0.99`), if so.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub note: Option<String>,
@@ -213,6 +217,7 @@ pub(super) fn report(spec: &PlanSpec, lay: &Layout, runs: &[Lifted]) -> Coverage
         liquid_l: None,
         operation_time_s: None,
         rates: None,
+        camera: None,
         max_agl_m: runs
             .iter()
             .map(|l| l.max_agl_m)
