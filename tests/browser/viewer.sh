@@ -153,6 +153,9 @@ grep -q 'spray-prescription — succeeded: verified feasible' "$page" || fail "a
 grep -q '<td>liquid (L)</td><td>[0-9.]*</td>' "$page" || fail "the coverage table has no liquid row"
 grep -q '<td>operation time</td><td>[0-9]* min [0-9]* s</td>' "$page" || fail "the coverage table has no operation time row"
 grep -q '<td>unsprayed (m²)</td>' "$page" || fail "the coverage table has no unsprayed row"
+# three rates and no vehicle.pump: the ArduPilot files are 409, so each sortie's PX4 .plan is offered
+grep -q 'href="/v1/plans/[0-9a-f-]*/mission.plan?sortie=1"' "$page" || fail "no per-sortie PX4 .plan link for a three-rate job"
+! grep -q 'href="/v1/plans/[0-9a-f-]*/sorties.zip"' "$page" || fail "a three-rate job without vehicle.pump links the zip, which is 409"
 job=$(grep -o 'data-job="[0-9a-f-]*"' "$page" | sed 's/.*="//; s/"$//')
 curl -s "http://127.0.0.1:$port/v1/plans/$job" > "$out/spray-job.json"
 shown_svg "$page" top > "$out/spray-top.svg"
