@@ -1,8 +1,9 @@
 //! Flying a stretch of the lifted layout: transit to it, approach, the spray lines and turns, and
 //! back up; the same assembly serves the straight-line energy estimate of the sortie split and the
-//! real plan (transit legs through the pipeline).
+//! real plan (transit legs flown straight where that verifies, else through the pipeline).
 
 use super::reuse::Known;
+use super::straight::straight;
 use super::{Segment, SegmentKind};
 use crate::plan::{plan, PlanResult};
 use crate::scenario::PlanSpec;
@@ -71,7 +72,8 @@ impl Transits for Straight {
     }
 }
 
-/// Legs planned by the pipeline at `min_clearance_m` (or flown again, [`Known`]), kept in `results`.
+/// Legs at `min_clearance_m`, kept in `results`: flown again ([`Known`]), else flown straight when
+/// the straight line verifies ([`straight`]), else planned by the pipeline.
 pub(super) struct Planned<'a> {
     pub spec: &'a PlanSpec,
     pub obs: &'a mut dyn Observer,
@@ -98,7 +100,7 @@ impl Transits for Planned<'_> {
             ..spec.clone()
         };
         let r = self.known.again(&sub).unwrap_or_else(|| {
-            let r = plan(&sub, self.obs, self.cancel);
+            let r = straight(&sub).unwrap_or_else(|| plan(&sub, self.obs, self.cancel));
             self.known.add(&sub, &r);
             r
         });

@@ -7,7 +7,8 @@
 //! - each transit leg (start → above the first line's start, above the last line's end → end, and
 //!   the detours and sortie returns below) is a mission of its own planned by the ordinary pipeline
 //!   ([`super::plan`]: route seed → optimizer → polish → verified, zones included), at
-//!   `min_clearance_m`;
+//!   `min_clearance_m`, unless its straight line verifies: then it is flown straight
+//!   ([`straight`], stage `transit_<k>/straight`);
 //! - an *approach* is the vertical climb or descent between the transit's end height
 //!   (`max(min_clearance_m + 5 m, agl_m)` above ground) and the spray band; it is verified against the
 //!   band's floor.
@@ -39,6 +40,7 @@ mod rates;
 mod report;
 mod reuse;
 mod sorties;
+mod straight;
 mod tank;
 #[cfg(test)]
 mod tests_keepoff;

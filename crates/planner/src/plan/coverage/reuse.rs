@@ -47,7 +47,7 @@ impl Known {
 
 /// The cost terms of the control polygon `cps` (start, intermediate points, goal) as `spec`'s
 /// pipeline prices it.
-fn priced(spec: &PlanSpec, cps: &[[f64; 3]]) -> CostTerms {
+pub(super) fn priced(spec: &PlanSpec, cps: &[[f64; 3]]) -> CostTerms {
     let field = spec.terrain.shared_fast_field();
     let segments = spec.weights.collision == Collision::Segments;
     let margin = if segments {
