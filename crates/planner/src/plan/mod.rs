@@ -50,7 +50,10 @@ use utoipa::ToSchema;
 #[derive(Clone, Debug, Serialize, Deserialize, ToSchema)]
 pub struct StageReport {
     /// `route_seed`, `route_alt` (an alternative corridor of the lattice search, or a curve fitted
-    /// through a corridor whose first seed failed verification), `optimize` or `polish`.
+    /// through a corridor whose first seed failed verification), `optimize` or `polish`. A
+    /// coverage mission's transit legs are prefixed `transit_<k>/`, and a leg not planned by the
+    /// pipeline is `transit_<k>/straight` (its straight line verified clear, flown as it is) or
+    /// `transit_<k>/reversed` (an earlier leg flown backwards, verified again).
     pub stage: String,
     /// Length of the stage's path (m), sampled as waypoints.
     pub length_m: Option<f64>,
