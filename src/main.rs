@@ -62,8 +62,9 @@ enum Command {
         /// generated family against its stored references; `airspace`: a no-fly zone across the
         /// best route of each paper scenario against its stored reference, and replan latency;
         /// `coverage`: coverage missions on 24 generated fields (issue #15); `spraying`: spraying
-        /// jobs (constant rate and a 3-zone prescription) on those fields and a 50 ha one (issue #23).
-        #[arg(long, value_parser = ["paper", "robust", "airspace", "coverage", "spraying"], default_value = "paper")]
+        /// jobs (constant rate and a 3-zone prescription) on those fields and a 50 ha one (issue #23);
+        /// `survey`: mapping surveys of those fields with a 20 MP camera at 2 cm/px (issue #26).
+        #[arg(long, value_parser = ["paper", "robust", "airspace", "coverage", "spraying", "survey"], default_value = "paper")]
         suite: String,
         /// With `--suite robust` or `airspace`: compute the missing references (resumable) instead
         /// of measuring.
@@ -253,6 +254,7 @@ fn bench(
         ("robust", false) => emit(&robust::run(references, seeds.unwrap_or(3), half)?)?,
         ("coverage", _) => emit(&uavplan::bench::coverage::run())?,
         ("spraying", _) => emit(&uavplan::bench::spraying::run())?,
+        ("survey", _) => emit(&uavplan::bench::survey::run())?,
         _ => emit(&uavplan::bench::run(seeds.unwrap_or(20), speed_only))?,
     }
     Ok(0)

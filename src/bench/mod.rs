@@ -2,13 +2,14 @@
 //! Markdown (docs/benchmarks.md is this command's output). Timings are single-threaded wall clock.
 //! [`robust`] is the generated family (`--suite robust`), [`airspace`] the no-fly-zone suite
 //! (`--suite airspace`), [`coverage`] the coverage fields (`--suite coverage`), [`spraying`] spraying
-//! jobs on them (`--suite spraying`).
+//! jobs on them (`--suite spraying`), [`survey`] mapping surveys of them (`--suite survey`).
 
 pub mod airspace;
 pub mod robust;
 
 pub mod coverage;
 pub mod spraying;
+pub mod survey;
 
 pub mod dem;
 
