@@ -108,9 +108,8 @@ pub fn speeds(segs: &[Segment]) -> Vec<(usize, f64)> {
 
 /// The spray segments' `(from, to)` of `segs`.
 pub fn spray(segs: &[Segment]) -> Vec<(usize, usize)> {
-    (segs.iter())
-        .filter(|g| g.kind == SegmentKind::Spray)
-        .map(|g| (g.from, g.to))
+    (sprays(segs, None).iter())
+        .map(|s| (s.from, s.to))
         .collect()
 }
 

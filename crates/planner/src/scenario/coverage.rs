@@ -340,15 +340,17 @@ impl CoverageDto {
     /// camera, else as given (each required); each checked against its range, the height up to
     /// `top` (the terrain's relief).
     fn shape(&self, survey: Option<&Survey>, top: f64, errs: &mut Errors) -> (f64, f64, f64) {
-        let (w, overlap, agl, at) = match survey {
+        // (pointer, name in the message) of the swath and of the height
+        let (w, overlap, agl, w_at, agl_at) = match survey {
             Some(s) => {
-                let at = if self.agl_m.is_some() {
-                    "agl_m"
-                } else {
-                    "camera/gsd_cm"
+                let agl_at = match self.agl_m {
+                    Some(_) => ("agl_m", "agl_m"),
+                    None => ("camera/gsd_cm", "the height for gsd_cm"),
                 };
-                (s.footprint_m()[0], s.side_overlap, s.agl_m, at)
+                let w_at = ("camera", "the camera's side footprint");
+                (s.footprint_m()[0], s.side_overlap, s.agl_m, w_at, agl_at)
             }
+            // a refused camera: its problems are recorded, these values are not used
             None if self.camera.is_some() => return (1.0, 0.0, 1.0),
             None => {
                 for (name, v) in [("swath_width_m", self.swath_width_m), ("agl_m", self.agl_m)] {
@@ -359,26 +361,12 @@ impl CoverageDto {
                 let (w, agl) = (self.swath_width_m.unwrap_or(1.0), self.agl_m.unwrap_or(1.0));
                 let overlap = self.overlap.unwrap_or(0.0);
                 errs.finite_in(&format!("{PTR}/overlap"), overlap, 0.0, 0.9, "overlap");
-                (w, overlap, agl, "agl_m")
+                let w_at = ("swath_width_m", "swath_width_m");
+                (w, overlap, agl, w_at, ("agl_m", "agl_m"))
             }
         };
-        let what = if survey.is_some() {
-            "the camera's side footprint"
-        } else {
-            "swath_width_m"
-        };
-        let ptr = if survey.is_some() {
-            "camera"
-        } else {
-            "swath_width_m"
-        };
-        errs.finite_in(&format!("{PTR}/{ptr}"), w, 0.1, 1000.0, what);
-        let what = if at == "agl_m" {
-            "agl_m"
-        } else {
-            "the height for gsd_cm"
-        };
-        errs.finite_in(&format!("{PTR}/{at}"), agl, 0.1, top, what);
+        errs.finite_in(&format!("{PTR}/{}", w_at.0), w, 0.1, 1000.0, w_at.1);
+        errs.finite_in(&format!("{PTR}/{}", agl_at.0), agl, 0.1, top, agl_at.1);
         (w, overlap, agl)
     }
 }

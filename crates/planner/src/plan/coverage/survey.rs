@@ -2,7 +2,7 @@
 //! verified height range of the imaging (`spray`) segments, the footprint, line spacing and
 //! trigger distance, and the images the distance trigger takes.
 
-use super::report::{CoverageReport, Segment, SegmentKind};
+use super::report::{spray_length, CoverageReport, Segment, SegmentKind};
 use serde::{Deserialize, Serialize};
 use uavplan_core::coverage::camera::Survey;
 use utoipa::ToSchema;
@@ -38,12 +38,7 @@ pub(super) fn report(
     pts: &[[f64; 3]],
 ) -> CameraReport {
     let images = (segs.iter().filter(|g| g.kind == SegmentKind::Spray))
-        .map(|g| {
-            let len = (pts[g.from..=g.to].windows(2))
-                .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
-                .sum();
-            s.images_along(len)
-        })
+        .map(|g| s.images_along(spray_length(std::slice::from_ref(g), pts, g.from, g.to)))
         .sum();
     CameraReport {
         gsd_cm: s.gsd_cm(),
