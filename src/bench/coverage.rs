@@ -122,6 +122,8 @@ pub(super) fn placed(mut ring: Vec<P2>, rng: &mut Rng, base: &PlanSpec, name: St
             angle_deg: None,
             turn_cost_m: DEFAULT_TURN_COST_M,
             exclusion_buffer_m: 0.0,
+            turnaround_m: 0.0,
+            within: None,
         },
         band: cov.band,
         survey: None,

@@ -99,3 +99,78 @@ async fn a_survey_reports_its_gsd_range_footprint_and_images_and_its_files_trigg
     assert_eq!(n, 2 * runs, "PX4 takes the same command");
     app.shutdown().await.unwrap();
 }
+
+/// The horizontal `(length, unit direction)` of waypoints `a..=z`.
+fn course(w: &[Value], a: usize, z: usize) -> (f64, [f64; 2]) {
+    let p = |k: usize| [f(&w[k][0]), f(&w[k][1])];
+    let len: f64 = (a..z)
+        .map(|k| (p(k + 1)[0] - p(k)[0]).hypot(p(k + 1)[1] - p(k)[1]))
+        .sum();
+    let (s, e) = (p(a), p(z));
+    let d = (e[0] - s[0]).hypot(e[1] - s[1]);
+    (len, [(e[0] - s[0]) / d, (e[1] - s[1]) / d])
+}
+
+#[tokio::test]
+async fn a_turnaround_flies_each_imaging_line_on_straight_beyond_both_ends_and_leaves_the_imaging_unchanged(
+) {
+    let app = spawn().await;
+    let (_, plain) = app.plan_feasible(&survey()).await;
+    let mut b = survey();
+    b["mission"]["coverage"]["camera"]["turnaround_m"] = json!(15.0);
+    let (_, res) = app.plan_feasible(&b).await;
+    let (w, s) = (
+        res["waypoints"].as_array().unwrap(),
+        res["segments"].as_array().unwrap(),
+    );
+    let at = |s: &Value, k: &str| s[k].as_u64().unwrap() as usize;
+    let imaging = |r: &Value| -> Vec<Vec<Value>> {
+        let (w, s) = (
+            r["waypoints"].as_array().unwrap(),
+            r["segments"].as_array().unwrap(),
+        );
+        (s.iter().filter(|s| s["kind"] == "spray"))
+            .map(|s| w[at(s, "from")..=at(s, "to")].to_vec())
+            .collect()
+    };
+    assert_eq!(imaging(&res), imaging(&plain), "the same imaging segments");
+    assert_eq!(res["coverage"]["camera"], plain["coverage"]["camera"]);
+    let mut checked = 0;
+    for (k, seg) in s.iter().enumerate() {
+        if seg["kind"] != "spray" {
+            continue;
+        }
+        let (_, dir) = course(w, at(seg, "from"), at(seg, "to"));
+        // a line's end: two parts without imaging follow (a crossing of a gap is one part
+        // between two imaging segments); its start: two precede
+        let idle = |n: usize| s.get(n).is_some_and(|o| o["kind"] != "spray");
+        for (n, m, lead) in [
+            (k.wrapping_sub(1), k.wrapping_sub(2), true),
+            (k + 1, k + 2, false),
+        ] {
+            if !(idle(n) && idle(m)) {
+                continue;
+            }
+            let o = &s[n];
+            assert_eq!(o["kind"], "turn", "{o}");
+            let (len, d) = course(w, at(o, "from"), at(o, "to"));
+            assert!((len - 15.0).abs() < 1e-6, "lead {lead}: {len} m");
+            let cross = d[0] * dir[1] - d[1] * dir[0];
+            let along = d[0] * dir[0] + d[1] * dir[1];
+            assert!(cross.abs() < 1e-9 && along > 0.999_999, "{d:?} vs {dir:?}");
+            checked += 1;
+        }
+    }
+    let lines = res["coverage"]["turns"].as_u64().unwrap() as usize + 1;
+    assert_eq!(checked, 2 * lines, "a lead-in and a lead-out per line");
+    assert!(f(&res["length_m"]) > f(&plain["length_m"]));
+    b["mission"]["coverage"]["camera"]["turnaround_m"] = json!(-1);
+    let r = app.submit(&b).await;
+    assert_eq!(r.status().as_u16(), 422);
+    let p: Value = r.json().await.unwrap();
+    assert_eq!(
+        p["errors"][0]["pointer"], "#/mission/coverage/camera/turnaround_m",
+        "{p}"
+    );
+    app.shutdown().await.unwrap();
+}

@@ -316,6 +316,8 @@ mod tests {
             angle_deg: Some(90.0),
             turn_cost_m: 20.0,
             exclusion_buffer_m: 0.0,
+            turnaround_m: 0.0,
+            within: None,
         };
         let lay = layout(&r, &p, [0.0, 0.0], [0.0, 0.0]).unwrap();
         let band = Band {

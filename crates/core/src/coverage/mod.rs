@@ -72,6 +72,11 @@ pub struct Params {
     pub turn_cost_m: f64,
     /// How far every spray band keeps off the exclusions and the widened zones (m), ≥ 0.
     pub exclusion_buffer_m: f64,
+    /// How far each line is flown on beyond its first and last piece (m), ≥ 0 (a survey camera's
+    /// turnaround distance; [`swath::overshoot`]).
+    pub turnaround_m: f64,
+    /// The box `[x0, x1, y0, y1]` the overshoots stay inside (the terrain's); None: anywhere.
+    pub within: Option<[f64; 4]>,
 }
 
 /// A planned layout and its measured coverage.
@@ -146,6 +151,7 @@ fn trial(region: &Region, p: &Params, angle: f64, start: P2, end: P2) -> Trial {
     let keep = KeepOff::of(&frame, p.swath_width_m, p.exclusion_buffer_m);
     let lines = swath::lines(&frame, p.swath_width_m, spacing, p.headland_m, &keep);
     let legs = swath::route(&frame, &lines, p.pattern, start, end);
+    let legs = swath::overshoot(&frame, legs, p.turnaround_m, p.within);
     let turns = count_turns(&legs);
     let detours = legs
         .iter()
@@ -231,6 +237,8 @@ mod tests {
             angle_deg: None,
             turn_cost_m: DEFAULT_TURN_COST_M,
             exclusion_buffer_m: 0.0,
+            turnaround_m: 0.0,
+            within: None,
         }
     }
 

@@ -58,6 +58,9 @@ pub enum LegKind {
     Turn,
     /// Along a line across a gap between two of its pieces (not spraying, no change of direction).
     Cross,
+    /// Straight on beyond a line's first or last piece (not spraying): `camera.turnaround_m`, so
+    /// that the line is entered and left on a straight course ([`overshoot`]).
+    Overshoot,
     /// A turn or crossing that would enter a no-fly zone: not flown straight; the planner replaces
     /// it by a climb, a transit leg around or over the zone, and a descent. `turn`: it changes line
     /// (else it crosses a gap along one).
@@ -170,19 +173,28 @@ pub fn order(n: usize, pattern: Pattern) -> Vec<usize> {
 
 /// The 2D legs of the lines flown in `order`, the first one forwards when `forward`.
 fn legs_of(frame: &Frame, lines: &[Line], order: &[usize], forward: bool) -> Vec<Leg> {
-    let mut legs: Vec<Leg> = Vec::new();
-    for (k, &i) in order.iter().enumerate() {
+    let flown = order.iter().enumerate().map(|(k, &i)| {
         let l = &lines[i];
-        let fwd = forward == (k % 2 == 0);
         let mut ends: Vec<(P2, P2)> = l
             .pieces
             .iter()
             .map(|&(a, b)| (frame.to_local(a, l.v), frame.to_local(b, l.v)))
             .collect();
-        if !fwd {
+        if forward != (k % 2 == 0) {
             ends.reverse();
             ends.iter_mut().for_each(|e| *e = (e.1, e.0));
         }
+        ends
+    });
+    join(frame, flown)
+}
+
+/// The legs of lines given in flight order, each as its spray pieces in flight order: `spray`
+/// along each piece, and from one piece to the next a `cross` (same line; nothing when they
+/// touch) or a `turn` (next line), a `detour` where that straight leg would enter a zone.
+pub fn join(frame: &Frame, lines: impl IntoIterator<Item = Vec<(P2, P2)>>) -> Vec<Leg> {
+    let mut legs: Vec<Leg> = Vec::new();
+    for ends in lines {
         for (j, &(a, b)) in ends.iter().enumerate() {
             if let Some(prev) = legs.last().map(|g| g.to) {
                 let kind = if frame.blocked(prev, a) {
@@ -192,11 +204,13 @@ fn legs_of(frame: &Frame, lines: &[Line], order: &[usize], forward: bool) -> Vec
                 } else {
                     LegKind::Cross
                 };
-                legs.push(Leg {
-                    kind,
-                    from: prev,
-                    to: a,
-                });
+                if j == 0 || d(prev, a) > 1e-9 {
+                    legs.push(Leg {
+                        kind,
+                        from: prev,
+                        to: a,
+                    });
+                }
             }
             legs.push(Leg {
                 kind: LegKind::Spray,
@@ -206,6 +220,91 @@ fn legs_of(frame: &Frame, lines: &[Line], order: &[usize], forward: bool) -> Vec
         }
     }
     legs
+}
+
+/// True for a leg that changes line.
+fn changes_line(l: &Leg) -> bool {
+    matches!(l.kind, LegKind::Turn | LegKind::Detour { turn: true })
+}
+
+/// Where an overshoot of `d` from `p` along the unit direction `u` ends: cut at `within` (the
+/// terrain's box `[x0, x1, y0, y1]`), halved up to three times while it would enter a zone; None
+/// when nothing is left.
+fn overshoot_end(frame: &Frame, p: P2, u: P2, d: f64, within: Option<[f64; 4]>) -> Option<P2> {
+    let mut t = d;
+    if let Some(b) = within {
+        for (k, (lo, hi)) in [(0, (b[0], b[1])), (1, (b[2], b[3]))] {
+            if u[k] > 1e-12 {
+                t = t.min((hi - p[k]) / u[k]);
+            } else if u[k] < -1e-12 {
+                t = t.min((lo - p[k]) / u[k]);
+            }
+        }
+    }
+    for _ in 0..4 {
+        let q = [p[0] + u[0] * t, p[1] + u[1] * t];
+        if t <= 1e-6 {
+            return None;
+        }
+        if !frame.blocked(p, q) {
+            return Some(q);
+        }
+        t /= 2.0;
+    }
+    None
+}
+
+fn unit(l: &Leg) -> P2 {
+    let n = l.length().max(1e-12);
+    [(l.to[0] - l.from[0]) / n, (l.to[1] - l.from[1]) / n]
+}
+
+/// `legs` with every line extended by `d` beyond its first and last spray piece
+/// ([`LegKind::Overshoot`], straight along that piece), so that a camera's first and last images
+/// are taken on a straight line (QGroundControl's turnaround distance); the turns between lines
+/// then join the overshoots' ends (a detour where that would enter a zone). Unchanged for `d = 0`.
+pub fn overshoot(frame: &Frame, legs: Vec<Leg>, d: f64, within: Option<[f64; 4]>) -> Vec<Leg> {
+    if d <= 0.0 || legs.is_empty() {
+        return legs;
+    }
+    let over = |from: P2, to: Option<P2>| {
+        to.map(|to| Leg {
+            kind: LegKind::Overshoot,
+            from,
+            to,
+        })
+    };
+    let lead_in = |l: &Leg| {
+        let u = unit(l);
+        overshoot_end(frame, l.from, [-u[0], -u[1]], d, within)
+    };
+    let lead_out = |l: &Leg| overshoot_end(frame, l.to, unit(l), d, within);
+    let mut out: Vec<Leg> = Vec::with_capacity(legs.len() + 2 * legs.len() / 3);
+    out.extend(lead_in(&legs[0]).and_then(|q| over(q, Some(legs[0].from))));
+    for (i, l) in legs.iter().enumerate() {
+        if !changes_line(l) || i == 0 || i + 1 == legs.len() {
+            out.push(*l);
+            continue;
+        }
+        let (before, after) = (&legs[i - 1], &legs[i + 1]);
+        out.extend(over(l.from, lead_out(before)));
+        let a = out.last().map_or(l.from, |g| g.to);
+        let b = lead_in(after).unwrap_or(after.from);
+        let turn = if frame.blocked(a, b) {
+            LegKind::Detour { turn: true }
+        } else {
+            LegKind::Turn
+        };
+        out.push(Leg {
+            kind: turn,
+            from: a,
+            to: b,
+        });
+        out.extend(over(b, (b != after.from).then_some(after.from)));
+    }
+    let last = *legs.last().expect("not empty");
+    out.extend(over(last.to, lead_out(&last)));
+    out
 }
 
 fn d(a: P2, b: P2) -> f64 {
@@ -309,5 +408,47 @@ mod tests {
         assert!(legs[0].from[0] < 1e-9 && (legs[0].from[1] - 5.0).abs() < 1e-9);
         assert!((legs[2].from[0] - 100.0).abs() < 1e-9 && (legs[1].length() - 10.0).abs() < 1e-9);
         assert!(legs[6].to[0] < 1e-9, "ends near the exit at the origin");
+    }
+
+    fn rect_legs(turnaround: f64, within: Option<[f64; 4]>) -> Vec<Leg> {
+        let r = Region::new(
+            vec![[0.0, 0.0], [100.0, 0.0], [100.0, 30.0], [0.0, 30.0]],
+            vec![],
+        )
+        .unwrap();
+        let f = r.rotated(0.0);
+        let ls = lines(&f, 10.0, 10.0, 0.0, &KeepOff::of(&f, 10.0, 0.0));
+        let legs = route(&f, &ls, Pattern::Boustrophedon, [0.0, 0.0], [0.0, 0.0]);
+        overshoot(&f, legs, turnaround, within)
+    }
+
+    #[test]
+    fn a_turnaround_extends_every_line_straight_on_at_both_ends_and_turns_outside_the_field() {
+        use LegKind::*;
+        let legs = rect_legs(12.0, None);
+        let kinds: Vec<LegKind> = legs.iter().map(|l| l.kind).collect();
+        let line = [Overshoot, Spray, Overshoot];
+        let want: Vec<LegKind> = [&line[..], &[Turn], &line[..], &[Turn], &line[..]].concat();
+        assert_eq!(kinds, want);
+        assert!(legs.windows(2).all(|w| w[0].to == w[1].from), "{legs:?}");
+        for l in legs.iter().filter(|l| l.kind == Overshoot) {
+            assert!((l.length() - 12.0).abs() < 1e-9, "{l:?}");
+            assert!((l.from[1] - l.to[1]).abs() < 1e-12, "along the line: {l:?}");
+        }
+        for l in legs.iter().filter(|l| l.kind == Turn) {
+            assert!(l.from[0] < -11.9 || l.from[0] > 111.9, "{l:?}");
+        }
+        assert_eq!(rect_legs(0.0, None), rect_legs(-1.0, None));
+    }
+
+    #[test]
+    fn an_overshoot_stops_at_the_terrain_box() {
+        let legs = rect_legs(12.0, Some([-5.0, 200.0, -50.0, 50.0]));
+        let x: Vec<f64> = legs.iter().map(|l| l.to[0]).collect();
+        assert!(
+            x.iter().all(|&x| (-5.0 - 1e-9..=112.0 + 1e-9).contains(&x)),
+            "{x:?}"
+        );
+        assert!(x.iter().any(|&x| (x + 5.0).abs() < 1e-9), "{x:?}");
     }
 }

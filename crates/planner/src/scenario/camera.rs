@@ -14,6 +14,8 @@ use utoipa::ToSchema;
 pub const DEFAULT_OVERLAP: f64 = 0.7;
 /// Largest overlap accepted.
 pub const MAX_OVERLAP: f64 = 0.95;
+/// Largest `turnaround_m` (m).
+pub const MAX_TURNAROUND_M: f64 = 500.0;
 
 const PTR: &str = "#/mission/coverage/camera";
 
@@ -55,6 +57,12 @@ pub struct CameraDto {
     /// `landscape` (default) or `portrait`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub orientation: Option<Orientation>,
+    /// How far each imaging line is flown on, straight, beyond the field's edge at both ends (m),
+    /// in [0, 500]; default 0. QGroundControl's "turnaround distance": the first and last images of
+    /// a line are taken on a straight course, and the turns happen outside the field (clipped to
+    /// the terrain, shortened where they would enter a no-fly zone).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub turnaround_m: Option<f64>,
 }
 
 impl CameraDto {
@@ -93,6 +101,11 @@ impl CameraDto {
         }
     }
 
+    /// `turnaround_m`, 0 when absent.
+    pub fn turnaround(&self) -> f64 {
+        self.turnaround_m.unwrap_or(0.0)
+    }
+
     /// The overlaps `(front, side)`, each in [0, 0.95].
     fn overlaps(&self, errs: &mut Errors) -> (f64, f64) {
         let mut get = |name: &str, v: Option<f64>| {
@@ -127,6 +140,13 @@ pub(crate) fn parse(c: &CoverageDto, errs: &mut Errors) -> Option<Survey> {
     }
     let camera = dto.camera(errs);
     let (front_overlap, side_overlap) = dto.overlaps(errs);
+    errs.finite_in(
+        &format!("{PTR}/turnaround_m"),
+        dto.turnaround(),
+        0.0,
+        MAX_TURNAROUND_M,
+        "turnaround_m",
+    );
     let agl_m = match (dto.gsd_cm, c.agl_m) {
         (Some(_), Some(_)) => {
             for p in [format!("{PTR}/gsd_cm"), "#/mission/coverage/agl_m".into()] {

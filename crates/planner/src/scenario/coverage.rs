@@ -323,6 +323,8 @@ impl CoverageDto {
             angle_deg: self.angle_deg,
             turn_cost_m: DEFAULT_TURN_COST_M,
             exclusion_buffer_m: buffer,
+            turnaround_m: self.camera.as_ref().map_or(0.0, |c| c.turnaround()),
+            within: Some(place.bbox()),
         };
         Some(CoverageSpec {
             region,

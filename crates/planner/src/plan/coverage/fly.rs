@@ -117,6 +117,17 @@ pub(super) struct Block {
     pub seg: usize,
 }
 
+/// The segments `s0..=s1` of `l` widened by the overshoot flown just before and after them (a
+/// line's lead-in and lead-out: a stretch that starts or ends a sortie still enters and leaves
+/// its lines on a straight course).
+fn with_overshoots(l: &Lifted, s0: usize, s1: usize) -> (usize, usize) {
+    let over = |k: usize| l.segments.get(k).is_some_and(|s| s.0 == LegKind::Overshoot);
+    (
+        s0 - usize::from(s0 > 0 && over(s0 - 1)),
+        s1 + usize::from(over(s1 + 1)),
+    )
+}
+
 /// The lifted layout and what flying it needs.
 pub(super) struct Field<'a> {
     pub spec: &'a PlanSpec,
@@ -196,6 +207,7 @@ impl Field<'_> {
         let mut cur = from;
         for (run, s0, s1) in self.parts(i, j) {
             let l = &self.runs[run];
+            let (s0, s1) = with_overshoots(l, s0, s1);
             let (p0, p1) = (l.points[l.segments[s0].1], l.points[l.segments[s1].2]);
             let lift = |p: [f64; 3]| [p[0], p[1], p[2] + self.up];
             Self::transit(&mut a, t, cur, lift(p0))?;
