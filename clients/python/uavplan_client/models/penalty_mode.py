@@ -1,0 +1,9 @@
+from enum import StrEnum
+
+
+class PenaltyMode(StrEnum):
+    GRADED = "graded"
+    INDICATOR = "indicator"
+
+    def __str__(self) -> str:
+        return str(self.value)
