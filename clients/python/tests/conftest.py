@@ -20,6 +20,15 @@ def base() -> str:
     return url
 
 
+@pytest.fixture(scope="session")
+def keys() -> tuple[str, str]:
+    """The server that requires an API key, and the key."""
+    url, key = os.environ.get("UAVPLAN_KEYS_BASE"), os.environ.get("UAVPLAN_TEST_KEY")
+    if not url or not key:
+        pytest.fail("UAVPLAN_KEYS_BASE / UAVPLAN_TEST_KEY are not set: run bash tests/clients/python_package.sh")
+    return url, key
+
+
 @pytest.fixture
 def client(base):
     with Client(base_url=base, timeout=30, raise_on_unexpected_status=True) as c:
