@@ -28,6 +28,11 @@ class Camera:
         orientation (None | Orientation | Unset):
         side_overlap (float | None | Unset): Overlap of neighbouring lines, in [0, 0.95]; default 0.7
             (QGroundControl's).
+        turnaround_m (float | None | Unset): How far each imaging line is flown on, straight, beyond the field's edge at
+            both ends (m),
+            in [0, 500]; default 0. QGroundControl's "turnaround distance": the first and last images of
+            a line are taken on a straight course, and the turns happen outside the field (clipped to
+            the terrain, shortened where they would enter a no-fly zone).
     """
 
     focal_length_mm: float
@@ -39,6 +44,7 @@ class Camera:
     gsd_cm: float | None | Unset = UNSET
     orientation: None | Orientation | Unset = UNSET
     side_overlap: float | None | Unset = UNSET
+    turnaround_m: float | None | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         focal_length_mm = self.focal_length_mm
@@ -77,6 +83,12 @@ class Camera:
         else:
             side_overlap = self.side_overlap
 
+        turnaround_m: float | None | Unset
+        if isinstance(self.turnaround_m, Unset):
+            turnaround_m = UNSET
+        else:
+            turnaround_m = self.turnaround_m
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update(
@@ -96,6 +108,8 @@ class Camera:
             field_dict["orientation"] = orientation
         if side_overlap is not UNSET:
             field_dict["side_overlap"] = side_overlap
+        if turnaround_m is not UNSET:
+            field_dict["turnaround_m"] = turnaround_m
 
         return field_dict
 
@@ -156,6 +170,15 @@ class Camera:
 
         side_overlap = _parse_side_overlap(d.pop("side_overlap", UNSET))
 
+        def _parse_turnaround_m(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        turnaround_m = _parse_turnaround_m(d.pop("turnaround_m", UNSET))
+
         camera = cls(
             focal_length_mm=focal_length_mm,
             image_height_px=image_height_px,
@@ -166,6 +189,7 @@ class Camera:
             gsd_cm=gsd_cm,
             orientation=orientation,
             side_overlap=side_overlap,
+            turnaround_m=turnaround_m,
         )
 
         return camera
