@@ -127,6 +127,7 @@ pub(super) fn placed(mut ring: Vec<P2>, rng: &mut Rng, base: &PlanSpec, name: St
         },
         band: cov.band,
         survey: None,
+        corridor: None,
         spraying: None,
     };
     PlanSpec {

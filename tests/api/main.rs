@@ -4,6 +4,7 @@ mod airspace;
 mod auth;
 mod bounds;
 mod cli;
+mod corridor;
 mod coverage;
 mod coverage_keepoff;
 mod durability;

@@ -174,3 +174,48 @@ async fn a_turnaround_flies_each_imaging_line_on_straight_beyond_both_ends_and_l
     );
     app.shutdown().await.unwrap();
 }
+
+#[tokio::test]
+async fn a_survey_over_a_twelve_percent_slope_holds_its_gsd_within_the_band() {
+    let app = spawn().await;
+    // a plane rising 12 % to the north-east: 61 × 61 nodes 10 m apart (bilinear is exact on it)
+    let heights: Vec<Vec<f64>> = (0..61)
+        .map(|r| {
+            (0..61)
+                .map(|c| 0.12 * 10.0 * (r + c) as f64 / 2f64.sqrt())
+                .collect()
+        })
+        .collect();
+    let mut b = survey();
+    b["terrain"] =
+        json!({"kind": "grid", "cell_size_m": 10.0, "max_altitude_m": 300.0, "heights": heights});
+    b["mission"]["start"] = json!([40, 40, 60]);
+    let (_, res) = app.plan_feasible(&b).await;
+    let (cam, c) = (
+        &b["mission"]["coverage"]["camera"],
+        &res["coverage"]["camera"],
+    );
+    let agl = f(&cam["image_width_px"]) * f(&cam["gsd_cm"]) * f(&cam["focal_length_mm"])
+        / (f(&cam["sensor_width_mm"]) * 100.0);
+    let tol = f(&b["mission"]["coverage"]["agl_tolerance_m"]);
+    // every imaging waypoint at its height above the plane, and the GSD range inside ± tol / AGL
+    let w = res["waypoints"].as_array().unwrap();
+    for s in res["segments"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|s| s["kind"] == "spray")
+    {
+        for p in &w[s["from"].as_u64().unwrap() as usize..=s["to"].as_u64().unwrap() as usize] {
+            let ground = 0.12 * (f(&p[0]) + f(&p[1])) / 2f64.sqrt();
+            assert!((f(&p[2]) - ground - agl).abs() <= tol + 1e-6, "{p}");
+        }
+    }
+    for g in [f(&c["gsd_cm_min"]), f(&c["gsd_cm_max"])] {
+        assert!(
+            (g / f(&cam["gsd_cm"]) - 1.0).abs() <= tol / agl + 1e-9,
+            "{g}"
+        );
+    }
+    app.shutdown().await.unwrap();
+}

@@ -20,7 +20,8 @@ the request as sent and the job's result JSON (`waypoints`, `segments`).
 
 Scenarios: coverage-ridge as bundled (a 40 m pond); the same with `exclusion_buffer_m` 3; an
 85-vertex field with two trees and a pond (64–112 m² holes), sent as a GeoJSON Polygon with holes in
-WGS 84 (PROJ converts it); the same with a no-fly cylinder in the field and `exclusion_buffer_m` 1.5.
+WGS 84 (PROJ converts it); the same with a no-fly cylinder in the field and `exclusion_buffer_m` 1.5;
+a corridor scan (`mission.coverage.corridor`, its strip shapely's buffer of the line) with a pond.
 
 `--measure` prints the numbers without asserting and without `exclusion_buffer_m` (to measure
 another build, e.g. one from before this rule, which does not know the field).
@@ -75,7 +76,12 @@ def farm_scenario():
 
 
 def local_rings(coverage):
-    """The field and exclusions as sent, in local metres (PROJ for a GeoJSON Polygon)."""
+    """The field and exclusions as sent, in local metres (PROJ for a GeoJSON Polygon); a corridor's
+    field is shapely's buffer of its line (flat ends, mitred joints)."""
+    if "corridor" in coverage:
+        c = coverage["corridor"]
+        strip = LineString(c["line"]).buffer(c["width_m"] / 2, cap_style="flat", join_style="mitre", mitre_limit=10)
+        return list(strip.exterior.coords)[:-1], coverage.get("exclusions", [])
     f = coverage["field"]
     if isinstance(f, dict):
         back = to_local(ORIGIN)
@@ -150,6 +156,17 @@ def check(m, deep):
     assert abs(got - m["field_area_m2"] * (1 - m["covered_fraction"])) < 1e-6 * m["field_area_m2"], (name, m)
 
 
+def corridor_scenario():
+    """coverage-ridge's swath as a corridor scan: a 40 m strip along a line that bends twice (by 39°
+    and 51°), with a pond on the line."""
+    s = with_origin("coverage-ridge")
+    cov = s["mission"]["coverage"]
+    del cov["field"], cov["angle_deg"]
+    cov["corridor"] = {"line": [[150, 450], [330, 470], [500, 330], [520, 200]], "width_m": 40}
+    cov["exclusions"] = [ellipse((420, 404), 7, 5, 12, 0.3)]
+    return s
+
+
 def scenarios(buffers):
     """The four scenarios; without `buffers`, those that set `exclusion_buffer_m` lose it (the
     cylinder stays) and the one that only adds a buffer is left out."""
@@ -162,7 +179,7 @@ def scenarios(buffers):
     z["mission"]["coverage"]["exclusion_buffer_m"] = 1.5
     if buffers:
         return [("coverage-ridge", ridge), ("farm-85-three-holes", farm), ("coverage-ridge-buffer-3", b3),
-                ("farm-85-cylinder-buffer-1.5", z)]
+                ("farm-85-cylinder-buffer-1.5", z), ("corridor-bends-pond", corridor_scenario())]
     del z["mission"]["coverage"]["exclusion_buffer_m"]
     return [("coverage-ridge", ridge), ("farm-85-three-holes", farm), ("farm-85-cylinder", z)]
 

@@ -7,6 +7,7 @@ from .algorithm_info_params_item import AlgorithmInfoParamsItem
 from .camera import Camera
 from .camera_report import CameraReport
 from .collision import Collision
+from .corridor_dto import CorridorDto
 from .cost_dto import CostDto
 from .cost_terms import CostTerms
 from .coverage_dto import CoverageDto
@@ -86,6 +87,7 @@ __all__ = (
     "Camera",
     "CameraReport",
     "Collision",
+    "CorridorDto",
     "CostDto",
     "CostTerms",
     "CoverageDto",

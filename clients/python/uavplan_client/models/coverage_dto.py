@@ -10,6 +10,7 @@ from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.camera import Camera
+    from ..models.corridor_dto import CorridorDto
     from ..models.coverage_dto_prescription_type_0 import CoverageDtoPrescriptionType0
     from ..models.geo_json_polygon import GeoJsonPolygon
     from ..models.lon_lat import LonLat
@@ -23,9 +24,6 @@ class CoverageDto:
     """The coverage part of a mission.
 
     Attributes:
-        field (GeoJsonPolygon | list[list[float]] | list[LonLat]): A polygon: `[[x, y], …]` in the local frame,
-            `[{"lon", "lat"}, …]`, or a GeoJSON Polygon (the
-            geographic forms need a geo-referenced terrain or `mission.origin`).
         agl_m (float | None | Unset): Spray (or imaging) height above the ground (m), > 0; required without a `camera`,
             and with
             one given instead of `camera.gsd_cm`.
@@ -34,6 +32,7 @@ class CoverageDto:
         angle_deg (float | None | Unset): Line direction (°, counter-clockwise from east); null or absent: chosen to
             minimise the cost.
         camera (Camera | None | Unset):
+        corridor (CorridorDto | None | Unset):
         default_rate_l_ha (float | None | Unset): The rate (L/ha) where the field lies outside every prescription
             feature, in [0, 1000];
             default 0 (not sprayed there). Only with `prescription`.
@@ -43,6 +42,7 @@ class CoverageDto:
             first); default 0, at most 100. The sprayer is off wherever a band would come closer.
         exclusions (list[GeoJsonPolygon | list[list[float]] | list[LonLat]] | Unset): Polygons inside the field not to
             spray.
+        field (GeoJsonPolygon | list[list[float]] | list[LonLat] | None | Unset):
         headland_m (float | None | Unset): Strip along the field's border where no line sprays (m); default 0.
         overlap (float | None | Unset): Fraction of the swath by which neighbouring swaths overlap, in `[0, 0.9]`;
             default 0 (with
@@ -63,14 +63,15 @@ class CoverageDto:
             derives it).
     """
 
-    field: GeoJsonPolygon | list[list[float]] | list[LonLat]
     agl_m: float | None | Unset = UNSET
     agl_tolerance_m: float | None | Unset = UNSET
     angle_deg: float | None | Unset = UNSET
     camera: Camera | None | Unset = UNSET
+    corridor: CorridorDto | None | Unset = UNSET
     default_rate_l_ha: float | None | Unset = UNSET
     exclusion_buffer_m: float | None | Unset = UNSET
     exclusions: list[GeoJsonPolygon | list[list[float]] | list[LonLat]] | Unset = UNSET
+    field: GeoJsonPolygon | list[list[float]] | list[LonLat] | None | Unset = UNSET
     headland_m: float | None | Unset = UNSET
     overlap: float | None | Unset = UNSET
     pattern: None | Pattern | Unset = UNSET
@@ -80,24 +81,9 @@ class CoverageDto:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.camera import Camera
+        from ..models.corridor_dto import CorridorDto
         from ..models.coverage_dto_prescription_type_0 import CoverageDtoPrescriptionType0
-
-        field: dict[str, Any] | list[dict[str, Any]] | list[list[float]]
-        if isinstance(self.field, list):
-            field = []
-            for componentsschemas_polygon_dto_type_0_item_data in self.field:
-                componentsschemas_polygon_dto_type_0_item = componentsschemas_polygon_dto_type_0_item_data
-
-                field.append(componentsschemas_polygon_dto_type_0_item)
-
-        elif isinstance(self.field, list):
-            field = []
-            for componentsschemas_polygon_dto_type_1_item_data in self.field:
-                componentsschemas_polygon_dto_type_1_item = componentsschemas_polygon_dto_type_1_item_data.to_dict()
-                field.append(componentsschemas_polygon_dto_type_1_item)
-
-        else:
-            field = self.field.to_dict()
+        from ..models.geo_json_polygon import GeoJsonPolygon
 
         agl_m: float | None | Unset
         if isinstance(self.agl_m, Unset):
@@ -124,6 +110,14 @@ class CoverageDto:
             camera = self.camera.to_dict()
         else:
             camera = self.camera
+
+        corridor: dict[str, Any] | None | Unset
+        if isinstance(self.corridor, Unset):
+            corridor = UNSET
+        elif isinstance(self.corridor, CorridorDto):
+            corridor = self.corridor.to_dict()
+        else:
+            corridor = self.corridor
 
         default_rate_l_ha: float | None | Unset
         if isinstance(self.default_rate_l_ha, Unset):
@@ -161,6 +155,27 @@ class CoverageDto:
                     exclusions_item = exclusions_item_data.to_dict()
 
                 exclusions.append(exclusions_item)
+
+        field: dict[str, Any] | list[dict[str, Any]] | list[list[float]] | None | Unset
+        if isinstance(self.field, Unset):
+            field = UNSET
+        elif isinstance(self.field, list):
+            field = []
+            for componentsschemas_polygon_dto_type_0_item_data in self.field:
+                componentsschemas_polygon_dto_type_0_item = componentsschemas_polygon_dto_type_0_item_data
+
+                field.append(componentsschemas_polygon_dto_type_0_item)
+
+        elif isinstance(self.field, list):
+            field = []
+            for componentsschemas_polygon_dto_type_1_item_data in self.field:
+                componentsschemas_polygon_dto_type_1_item = componentsschemas_polygon_dto_type_1_item_data.to_dict()
+                field.append(componentsschemas_polygon_dto_type_1_item)
+
+        elif isinstance(self.field, GeoJsonPolygon):
+            field = self.field.to_dict()
+        else:
+            field = self.field
 
         headland_m: float | None | Unset
         if isinstance(self.headland_m, Unset):
@@ -204,11 +219,7 @@ class CoverageDto:
 
         field_dict: dict[str, Any] = {}
 
-        field_dict.update(
-            {
-                "field": field,
-            }
-        )
+        field_dict.update({})
         if agl_m is not UNSET:
             field_dict["agl_m"] = agl_m
         if agl_tolerance_m is not UNSET:
@@ -217,12 +228,16 @@ class CoverageDto:
             field_dict["angle_deg"] = angle_deg
         if camera is not UNSET:
             field_dict["camera"] = camera
+        if corridor is not UNSET:
+            field_dict["corridor"] = corridor
         if default_rate_l_ha is not UNSET:
             field_dict["default_rate_l_ha"] = default_rate_l_ha
         if exclusion_buffer_m is not UNSET:
             field_dict["exclusion_buffer_m"] = exclusion_buffer_m
         if exclusions is not UNSET:
             field_dict["exclusions"] = exclusions
+        if field is not UNSET:
+            field_dict["field"] = field
         if headland_m is not UNSET:
             field_dict["headland_m"] = headland_m
         if overlap is not UNSET:
@@ -241,50 +256,12 @@ class CoverageDto:
     @classmethod
     def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
         from ..models.camera import Camera
+        from ..models.corridor_dto import CorridorDto
         from ..models.coverage_dto_prescription_type_0 import CoverageDtoPrescriptionType0
         from ..models.geo_json_polygon import GeoJsonPolygon
         from ..models.lon_lat import LonLat
 
         d = dict(src_dict)
-
-        def _parse_field(data: object) -> GeoJsonPolygon | list[list[float]] | list[LonLat]:
-            try:
-                if not isinstance(data, list):
-                    raise TypeError()
-                componentsschemas_polygon_dto_type_0 = []
-                _componentsschemas_polygon_dto_type_0 = data
-                for componentsschemas_polygon_dto_type_0_item_data in _componentsschemas_polygon_dto_type_0:
-                    componentsschemas_polygon_dto_type_0_item = cast(
-                        list[float], componentsschemas_polygon_dto_type_0_item_data
-                    )
-
-                    componentsschemas_polygon_dto_type_0.append(componentsschemas_polygon_dto_type_0_item)
-
-                return componentsschemas_polygon_dto_type_0
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            try:
-                if not isinstance(data, list):
-                    raise TypeError()
-                componentsschemas_polygon_dto_type_1 = []
-                _componentsschemas_polygon_dto_type_1 = data
-                for componentsschemas_polygon_dto_type_1_item_data in _componentsschemas_polygon_dto_type_1:
-                    componentsschemas_polygon_dto_type_1_item = LonLat.from_dict(
-                        componentsschemas_polygon_dto_type_1_item_data
-                    )
-
-                    componentsschemas_polygon_dto_type_1.append(componentsschemas_polygon_dto_type_1_item)
-
-                return componentsschemas_polygon_dto_type_1
-            except (TypeError, ValueError, AttributeError, KeyError):
-                pass
-            if not isinstance(data, dict):
-                raise TypeError()
-            componentsschemas_polygon_dto_type_2 = GeoJsonPolygon.from_dict(data)
-
-            return componentsschemas_polygon_dto_type_2
-
-        field = _parse_field(d.pop("field"))
 
         def _parse_agl_m(data: object) -> float | None | Unset:
             if data is None:
@@ -329,6 +306,23 @@ class CoverageDto:
             return cast(Camera | None | Unset, data)
 
         camera = _parse_camera(d.pop("camera", UNSET))
+
+        def _parse_corridor(data: object) -> CorridorDto | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                corridor_type_1 = CorridorDto.from_dict(data)
+
+                return corridor_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(CorridorDto | None | Unset, data)
+
+        corridor = _parse_corridor(d.pop("corridor", UNSET))
 
         def _parse_default_rate_l_ha(data: object) -> float | None | Unset:
             if data is None:
@@ -394,6 +388,53 @@ class CoverageDto:
                 exclusions_item = _parse_exclusions_item(exclusions_item_data)
 
                 exclusions.append(exclusions_item)
+
+        def _parse_field(data: object) -> GeoJsonPolygon | list[list[float]] | list[LonLat] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_polygon_dto_type_0 = []
+                _componentsschemas_polygon_dto_type_0 = data
+                for componentsschemas_polygon_dto_type_0_item_data in _componentsschemas_polygon_dto_type_0:
+                    componentsschemas_polygon_dto_type_0_item = cast(
+                        list[float], componentsschemas_polygon_dto_type_0_item_data
+                    )
+
+                    componentsschemas_polygon_dto_type_0.append(componentsschemas_polygon_dto_type_0_item)
+
+                return componentsschemas_polygon_dto_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                componentsschemas_polygon_dto_type_1 = []
+                _componentsschemas_polygon_dto_type_1 = data
+                for componentsschemas_polygon_dto_type_1_item_data in _componentsschemas_polygon_dto_type_1:
+                    componentsschemas_polygon_dto_type_1_item = LonLat.from_dict(
+                        componentsschemas_polygon_dto_type_1_item_data
+                    )
+
+                    componentsschemas_polygon_dto_type_1.append(componentsschemas_polygon_dto_type_1_item)
+
+                return componentsschemas_polygon_dto_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_polygon_dto_type_2 = GeoJsonPolygon.from_dict(data)
+
+                return componentsschemas_polygon_dto_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(GeoJsonPolygon | list[list[float]] | list[LonLat] | None | Unset, data)
+
+        field = _parse_field(d.pop("field", UNSET))
 
         def _parse_headland_m(data: object) -> float | None | Unset:
             if data is None:
@@ -466,14 +507,15 @@ class CoverageDto:
         swath_width_m = _parse_swath_width_m(d.pop("swath_width_m", UNSET))
 
         coverage_dto = cls(
-            field=field,
             agl_m=agl_m,
             agl_tolerance_m=agl_tolerance_m,
             angle_deg=angle_deg,
             camera=camera,
+            corridor=corridor,
             default_rate_l_ha=default_rate_l_ha,
             exclusion_buffer_m=exclusion_buffer_m,
             exclusions=exclusions,
+            field=field,
             headland_m=headland_m,
             overlap=overlap,
             pattern=pattern,

@@ -29,6 +29,7 @@
 //! spray band is low; a conservative reading of a zone with a floor).
 
 pub mod camera;
+pub mod corridor;
 pub mod follow;
 pub mod keepoff;
 pub mod metrics;
@@ -224,22 +225,29 @@ pub fn layout(region: &Region, p: &Params, start: P2, end: P2) -> Result<Layout,
     })
 }
 
+/// Layout parameters for tests: swath `w`, no headland, overlap, buffer or turnaround, the angle
+/// searched.
+#[cfg(test)]
+pub(crate) fn test_params(w: f64) -> Params {
+    Params {
+        swath_width_m: w,
+        headland_m: 0.0,
+        overlap: 0.0,
+        pattern: Pattern::Boustrophedon,
+        angle_deg: None,
+        turn_cost_m: DEFAULT_TURN_COST_M,
+        exclusion_buffer_m: 0.0,
+        turnaround_m: 0.0,
+        within: None,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn params(w: f64) -> Params {
-        Params {
-            swath_width_m: w,
-            headland_m: 0.0,
-            overlap: 0.0,
-            pattern: Pattern::Boustrophedon,
-            angle_deg: None,
-            turn_cost_m: DEFAULT_TURN_COST_M,
-            exclusion_buffer_m: 0.0,
-            turnaround_m: 0.0,
-            within: None,
-        }
+        test_params(w)
     }
 
     fn rect(w: f64, h: f64) -> Region {

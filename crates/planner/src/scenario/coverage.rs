@@ -7,6 +7,7 @@ use super::place::Place;
 use serde::{Deserialize, Serialize};
 use uavplan_core::airspace::reach::polygon_box_gap;
 use uavplan_core::coverage::camera::Survey;
+use uavplan_core::coverage::corridor::Corridor;
 use uavplan_core::coverage::follow::Band;
 use uavplan_core::coverage::{
     Params, Pattern, PolygonError, Region, Ring, DEFAULT_TURN_COST_M, P2,
@@ -63,8 +64,13 @@ pub enum PolygonDto {
 #[derive(Clone, Debug, Deserialize, Serialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct CoverageDto {
-    /// The field's boundary.
-    pub field: PolygonDto,
+    /// The field's boundary; or give `corridor` instead (one of the two).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub field: Option<PolygonDto>,
+    /// A corridor scan instead of a `field`: lines parallel to `line` over a strip `width_m` wide
+    /// (QGroundControl's Corridor Scan; docs/coverage.md).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub corridor: Option<super::corridor::CorridorDto>,
     /// Swath width (m), in [0.1, 1000]; required without a `camera` (which derives it).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub swath_width_m: Option<f64>,
@@ -132,6 +138,8 @@ pub struct CoverageSpec {
     pub band: Band,
     /// The mapping survey (`camera`), None without a camera.
     pub survey: Option<Survey>,
+    /// The corridor of a corridor scan (then `region` is its outline); None for a field.
+    pub corridor: Option<Corridor>,
     /// The spraying job (`rate_l_ha`), if any.
     pub spraying: Option<super::spraying::Spraying>,
 }
@@ -140,18 +148,18 @@ const PTR: &str = "#/mission/coverage";
 
 /// One ring as the client gave it: its pointer, name for messages, local vertices and, for a
 /// geographic ring, the lon/lat as sent.
-struct GivenRing {
-    ptr: String,
-    what: String,
-    local: Vec<P2>,
-    lonlat: Option<Vec<P2>>,
+pub(super) struct GivenRing {
+    pub ptr: String,
+    pub what: String,
+    pub local: Vec<P2>,
+    pub lonlat: Option<Vec<P2>>,
 }
 
 /// What the client gives instead of bare vertices that look like lon/lat.
 const LONLAT_FORM: &str = " vertices, or a GeoJSON Polygon";
 
 /// The rings of `p` (boundary first), or None with the problems recorded.
-fn rings(
+pub(super) fn rings(
     p: &PolygonDto,
     (ptr, what): (&str, &str),
     place: &Place,
@@ -213,7 +221,7 @@ fn geo_ring(
 
 /// Refuses a ring wholly outside the terrain (once, naming it), else each vertex outside it, in
 /// lon/lat for a geographic ring.
-fn check_on_terrain(r: &GivenRing, place: &Place, errs: &mut Errors) {
+pub(super) fn check_on_terrain(r: &GivenRing, place: &Place, errs: &mut Errors) {
     if r.local.is_empty() {
         return;
     }
@@ -281,12 +289,7 @@ impl CoverageDto {
         if let Some(a) = self.angle_deg {
             errs.finite_in(&format!("{PTR}/angle_deg"), a, -360.0, 360.0, "angle_deg");
         }
-        let mut all = rings(
-            &self.field,
-            (&format!("{PTR}/field"), "the field"),
-            place,
-            errs,
-        )?;
+        let (corridor, mut all) = self.outer(place, errs)?;
         for (k, x) in self.exclusions.iter().enumerate() {
             let at = (&format!("{PTR}/exclusions/{k}"), &format!("exclusion {k}"));
             all.extend(rings(x, (at.0, at.1), place, errs)?);
@@ -310,6 +313,10 @@ impl CoverageDto {
         let hole_ptrs: Vec<String> = all.iter().map(|r| r.0.clone()).collect();
         let region = match Region::new(outer, all.into_iter().map(|r| r.1).collect()) {
             Ok(r) => r,
+            Err(e) if corridor.is_some() && e.ring == Ring::Outer => {
+                errs.push(outer_ptr, format!("the corridor's outline (its line offset by ± width_m / 2) is not a simple polygon ({}): narrow width_m, or lengthen the segments around the bends", e.detail));
+                return None;
+            }
             Err(e) => {
                 polygon_error(e, &outer_ptr, &hole_ptrs, errs);
                 return None;
@@ -334,8 +341,42 @@ impl CoverageDto {
                 tolerance_m: tol,
             },
             survey,
+            corridor,
             spraying: None,
         })
+    }
+
+    /// The corridor (for a corridor scan) and the outer ring: the field's rings, or the corridor's
+    /// outline; None with the problems recorded (also when both or neither are given).
+    fn outer(
+        &self,
+        place: &Place,
+        errs: &mut Errors,
+    ) -> Option<(Option<Corridor>, Vec<GivenRing>)> {
+        match (&self.field, &self.corridor) {
+            (Some(f), None) => {
+                let all = rings(f, (&format!("{PTR}/field"), "the field"), place, errs)?;
+                Some((None, all))
+            }
+            (None, Some(c)) => {
+                let (c, ring) = super::corridor::parse(c, self, place, errs)?;
+                Some((Some(c), vec![ring]))
+            }
+            (Some(_), Some(_)) => {
+                errs.push(
+                    super::corridor::PTR,
+                    "give either field (a polygon) or corridor (a line and width_m), not both",
+                );
+                None
+            }
+            (None, None) => {
+                errs.push(
+                    format!("{PTR}/field"),
+                    "a coverage needs a field (a polygon) or a corridor (a line and width_m)",
+                );
+                None
+            }
+        }
     }
 
     /// `(swath_width_m, overlap, agl_m)`: the survey's (side footprint, side overlap, height) with a

@@ -9,6 +9,7 @@
 pub mod airspace;
 pub mod camera;
 mod checks;
+pub mod corridor;
 pub mod coverage;
 pub mod generate;
 pub mod limits;
@@ -253,9 +254,9 @@ pub const PAPER_SCENARIOS: [(&str, &str); 4] = [
 
 /// Further bundled examples (served by the viewer): a geo-referenced mission over a farmland grid,
 /// paper-s1 with no-fly zones, a field to spray over a ridge, the same field as a constant-rate
-/// spraying job with a 40 L multirotor, a field sprayed by a three-rate prescription map, and the
-/// ridge field as a mapping survey with a camera.
-pub const EXTRA_EXAMPLES: [(&str, &str); 6] = [
+/// spraying job with a 40 L multirotor, a field sprayed by a three-rate prescription map, the
+/// ridge field as a mapping survey with a camera, and a corridor scan along a bending hedge.
+pub const EXTRA_EXAMPLES: [(&str, &str); 7] = [
     (
         "farm-grid",
         include_str!("../../../../examples/scenarios/farm-grid.json"),
@@ -279,6 +280,10 @@ pub const EXTRA_EXAMPLES: [(&str, &str); 6] = [
     (
         "survey-ridge",
         include_str!("../../../../examples/scenarios/survey-ridge.json"),
+    ),
+    (
+        "corridor-hedge",
+        include_str!("../../../../examples/scenarios/corridor-hedge.json"),
     ),
 ];
 

@@ -215,12 +215,12 @@ mod coverage {
     fn a_self_crossing_field_and_an_exclusion_outside_it_are_named_by_pointer() {
         let mut r = ridge();
         let c = r.mission.coverage.as_mut().unwrap();
-        c.field = coverage::PolygonDto::Local(vec![
+        c.field = Some(coverage::PolygonDto::Local(vec![
             [200.0, 200.0],
             [500.0, 500.0],
             [500.0, 200.0],
             [200.0, 500.0],
-        ]);
+        ]));
         let p = pointers(&r);
         assert_eq!(p.len(), 1);
         assert!(p[0].starts_with("#/mission/coverage/field/"), "{p:?}");
@@ -241,7 +241,11 @@ mod coverage {
         c.swath_width_m = Some(0.0);
         c.agl_tolerance_m = Some(5.0);
         c.overlap = Some(1.0);
-        c.field = coverage::PolygonDto::Local(vec![[200.0, 200.0], [700.0, 230.0], [540.0, 520.0]]);
+        c.field = Some(coverage::PolygonDto::Local(vec![
+            [200.0, 200.0],
+            [700.0, 230.0],
+            [540.0, 520.0],
+        ]));
         let p = pointers(&r);
         for want in ["swath_width_m", "agl_tolerance_m", "overlap", "field/1"] {
             assert!(
@@ -254,13 +258,13 @@ mod coverage {
     #[test]
     fn a_geographic_field_needs_a_georeferenced_terrain_and_a_goal_is_needed_without_coverage() {
         let mut r = ridge();
-        r.mission.coverage.as_mut().unwrap().field = coverage::PolygonDto::Geo(vec![
+        r.mission.coverage.as_mut().unwrap().field = Some(coverage::PolygonDto::Geo(vec![
                 coverage::LonLat {
                     lon: 5.0,
                     lat: 52.0
                 };
                 3
-            ]);
+            ]));
         assert_eq!(pointers(&r), vec!["#/mission/coverage/field/0"]);
         let mut r = ridge();
         r.mission.coverage = None;

@@ -64,7 +64,7 @@ use sorties::Flown;
 use std::sync::atomic::AtomicBool;
 pub use survey::CameraReport;
 use uavplan_core::coverage::follow::{lift, Band, Lifted};
-use uavplan_core::coverage::{layout, Layout, Leg, LegKind};
+use uavplan_core::coverage::{corridor, layout, Layout, Leg, LegKind};
 use uavplan_core::geom::polyline_length;
 use uavplan_core::verify::verify_band;
 use uavplan_optim::Observer;
@@ -129,7 +129,12 @@ fn fly_mission(
         .region
         .clone()
         .with_keep_out(&spec.airspace.zones, ZONE_STANDOFF_M);
-    let lay = layout(&region, &cov.params, [s[0], s[1]], [g[0], g[1]]).map_err(|e| e.detail)?;
+    let ends = ([s[0], s[1]], [g[0], g[1]]);
+    let lay = match &cov.corridor {
+        Some(c) => corridor::layout(c, &region, &cov.params, ends.0, ends.1),
+        None => layout(&region, &cov.params, ends.0, ends.1),
+    }
+    .map_err(|e| e.detail)?;
     let lay = by_rate(cov, lay);
     let runs = lift_runs(spec, cov, &lay)?;
     let field = Field {
