@@ -410,6 +410,43 @@ def trigger_runs(items, spray):
     return out, runs
 
 
+def check_triggers(base, out_dir, name, jid, spray, d):
+    """The distance trigger `d` started where each imaging run (consecutive spray segments) starts
+    and stopped where it ends, in the .waypoints (pymavlink) and both .plan files (QGC rules); the
+    runs."""
+    path, _ = fetch(base, f"/v1/plans/{jid}/mission.waypoints?tolerance_m=0", out_dir, f"{name}.waypoints")
+    loader = mavwp.MAVWPLoader()
+    n = loader.load(path)
+    files = {"waypoints": [(x.command, x.param1, x.param3) for x in (loader.wp(i) for i in range(2, n))]}
+    for firmware in ("px4", "ardupilot"):
+        _, raw = fetch(base, f"/v1/plans/{jid}/mission.plan?firmware={firmware}&tolerance_m=0", out_dir,
+                       f"{name}-{firmware}.plan")
+        plan = json.loads(raw)
+        check_plan_loads_in_qgc(plan)
+        files[firmware] = [(it["command"], it["params"][0], it["params"][2]) for it in plan["mission"]["items"][1:]]
+    for name, items in files.items():
+        trig, runs = trigger_runs(items, spray)
+        want = [x for a, b in runs for x in ((a, d, 1), (b, 0, 0))]
+        assert len(trig) == len(want), (name, len(trig), len(want))
+        for (k, p1, p3), (wk, wd, wo) in zip(trig, want):
+            assert k == wk and abs(p1 - wd) < 1e-6 and p3 == wo, (name, k, p1, p3, wk, wd)
+    return runs
+
+
+def check_corridor(base, out_dir):
+    """corridor-hedge: the survey camera along a line that bends twice, with a 10 m turnaround: the
+    trigger starts where each imaging run starts (after its lead-in), in every file."""
+    scenario = with_origin("corridor-hedge")
+    job = plan_job(base, scenario)
+    res, jid = job["result"], job["id"]
+    assert res["feasible"], res.get("infeasible_reason")
+    spray = [(s["from"], s["to"]) for s in res["segments"] if s["kind"] == "spray"]
+    d = res["coverage"]["camera"]["trigger_distance_m"]
+    runs = check_triggers(base, out_dir, "corridor-hedge", jid, spray, d)
+    print(f"pymavlink + QGC rules: corridor-hedge: {len(runs)} imaging runs through its bends start and stop "
+          f"the trigger every {d:.3f} m in the .waypoints and both .plan files")
+
+
 def check_survey(base, out_dir):
     """survey-ridge: the camera report against QGC's formulas and the line spacing measured on the
     waypoints (the offsets of the lines across their direction), then the distance trigger
@@ -430,22 +467,7 @@ def check_survey(base, out_dir):
     offsets = sorted({round(w[f][0] * normal[0] + w[f][1] * normal[1], 6) for f, _ in spray})
     gaps = [q - p for p, q in zip(offsets, offsets[1:])]
     assert gaps and all(abs(g - spacing) < 1e-3 or abs(g) < 1e-3 for g in gaps), (gaps, spacing)
-    path, _ = fetch(base, f"/v1/plans/{jid}/mission.waypoints?tolerance_m=0", out_dir, "survey-ridge.waypoints")
-    loader = mavwp.MAVWPLoader()
-    n = loader.load(path)
-    files = {"waypoints": [(x.command, x.param1, x.param3) for x in (loader.wp(i) for i in range(2, n))]}
-    for firmware in ("px4", "ardupilot"):
-        _, raw = fetch(base, f"/v1/plans/{jid}/mission.plan?firmware={firmware}&tolerance_m=0", out_dir,
-                       f"survey-ridge-{firmware}.plan")
-        plan = json.loads(raw)
-        check_plan_loads_in_qgc(plan)
-        files[firmware] = [(it["command"], it["params"][0], it["params"][2]) for it in plan["mission"]["items"][1:]]
-    for name, items in files.items():
-        trig, runs = trigger_runs(items, spray)
-        want = [x for a, b in runs for x in ((a, d, 1), (b, 0, 0))]
-        assert len(trig) == len(want), (name, len(trig), len(want))
-        for (k, p1, p3), (wk, wd, wo) in zip(trig, want):
-            assert k == wk and abs(p1 - wd) < 1e-6 and p3 == wo, (name, k, p1, p3, wk, wd)
+    runs = check_triggers(base, out_dir, "survey-ridge", jid, spray, d)
     print(f"pymavlink + QGC rules: survey-ridge at {cam['gsd_cm']} cm/px (AGL {agl:.2f} m, spacing "
           f"{spacing:.3f} m, trigger {d:.3f} m as QGC computes): {len(runs)} imaging runs start and stop "
           f"the distance trigger in the .waypoints and both .plan files; {c['images']} images")
@@ -500,6 +522,7 @@ def main(base, scenario_path, out_dir):
     check_airspace(base, out_dir)
     check_coverage(base, out_dir)
     check_survey(base, out_dir)
+    check_corridor(base, out_dir)
 
 
 if __name__ == "__main__":
