@@ -1,5 +1,5 @@
 //! Files as bytes on request: `Accept: application/octet-stream` on a download whose own type is
-//! one a generic client may not know (KML, SVG, zip) answers the same bytes typed
+//! one a generic client may not know (KML, KMZ, SVG, zip) answers the same bytes typed
 //! `application/octet-stream`. The spec lists that type second for those responses
 //! ([`super::openapi`]), so a generator that only reads JSON, text and bytes (openapi-python-client)
 //! keeps them without any configuration.
@@ -10,8 +10,9 @@ use axum::middleware::Next;
 use axum::response::Response;
 
 /// The download types that also come as `application/octet-stream`.
-pub const FILE_TYPES: [&str; 3] = [
+pub const FILE_TYPES: [&str; 4] = [
     "application/vnd.google-earth.kml+xml",
+    "application/vnd.google-earth.kmz",
     "image/svg+xml",
     "application/zip",
 ];

@@ -292,6 +292,10 @@ pub fn app(state: AppState) -> Router {
             get(routes::exports::missions::waypoints),
         )
         .route(
+            "/v1/plans/{id}/mission.kmz",
+            get(routes::exports::missions::kmz),
+        )
+        .route(
             "/v1/plans/{id}/sorties.zip",
             get(routes::exports::missions::sorties_zip),
         )

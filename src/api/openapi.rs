@@ -95,7 +95,7 @@ impl Modify for Security {
     }
 }
 
-/// Every KML, SVG and zip response also as `application/octet-stream` (second, so that the file's
+/// Every KML, KMZ, SVG and zip response also as `application/octet-stream` (second, so that the file's
 /// own type stays first): what `Accept: application/octet-stream` gets ([`super::media`]).
 struct FileBytes;
 
@@ -135,6 +135,7 @@ impl Modify for Links {
             ("kml", "The path as KML"),
             ("qgc_plan", "The QGroundControl mission"),
             ("waypoints", "The Mission Planner waypoints"),
+            ("kmz", "The DJI WPML mission"),
             ("sorties_zip", "Every sortie's mission files in a zip"),
             ("plot", "An SVG plot"),
         ];
@@ -171,7 +172,7 @@ impl Modify for Links {
 #[derive(OpenApi)]
 #[openapi(
     info(title = "uavplan", description = "3D path planning for agricultural UAVs over terrain: submit a mission, watch the optimizer converge, fetch a verified waypoint polyline with its cost and energy.", license(name = "MIT OR Apache-2.0")),
-    paths(plans::submit, plans::list, plans::get, plans::cancel, plans::replan, plans::delete, events::events, exports::missions::qgc_plan, exports::missions::waypoints, exports::missions::sorties_zip, exports::views::geojson, exports::views::kml, exports::views::plot, terrains::upload, terrains::list, terrains::get, terrains::delete, terrains::plot, meta::viewer, meta::examples, meta::algorithms, meta::limits, meta::livez, meta::readyz, meta::metrics),
+    paths(plans::submit, plans::list, plans::get, plans::cancel, plans::replan, plans::delete, events::events, exports::missions::qgc_plan, exports::missions::waypoints, exports::missions::kmz, exports::missions::sorties_zip, exports::views::geojson, exports::views::kml, exports::views::plot, terrains::upload, terrains::list, terrains::get, terrains::delete, terrains::plot, meta::viewer, meta::examples, meta::algorithms, meta::limits, meta::livez, meta::readyz, meta::metrics),
     components(schemas(Origin, PlanRequest, TerrainDto, PeakDto, MissionDto, MissionPoint, GeoPoint, AirspaceDto, ZoneDto, ZoneKind, PlanePoint, LonLat, uavplan_planner::scenario::replan::ReplanRequest, uavplan_core::verify::ZoneViolation, PlannerDto, PipelineDto, CostDto, PenaltyMode, uavplan_core::cost::Collision, VehicleDto, VehicleKind, JobView, super::jobs::JobFields, super::jobs::list::JobListItem, super::jobs::list::JobPage, JobStatus, JobLinks, Progress, super::jobs::ProgressStage, PlanResult, StageReport, uavplan_planner::plan::StagePoint, CostTerms, Energy, Verification, Problem, FieldError, Limits, meta::AlgorithmInfo, meta::LimitsView, uavplan_planner::scenario::coverage::CoverageDto, uavplan_planner::scenario::spraying::WindDto, uavplan_planner::scenario::coverage::PolygonDto, uavplan_planner::scenario::coverage::LonLat, uavplan_planner::scenario::coverage::GeoJsonPolygon, uavplan_core::coverage::Pattern, uavplan_planner::plan::coverage::Segment, uavplan_planner::plan::coverage::SegmentKind, uavplan_planner::plan::coverage::CoverageReport, uavplan_planner::plan::coverage::Sortie, uavplan_planner::plan::coverage::SortieReport, super::routes::events::StreamEvent, uavplan_planner::plan::coverage::GeoPosition, exports::missions::Binary, uavplan_core::terrain::raster::Metadata, uavplan_core::dem::Format, terrains::TerrainList)),
     modifiers(&Security, &Links, &FileBytes),
     tags((name = "plans", description = "Planning jobs"), (name = "exports", description = "Ground-station missions, GeoJSON/KML and plots of a finished plan"), (name = "terrains", description = "Stored DEM files (GeoTIFF, Esri ASCII) to plan over"), (name = "meta", description = "Discovery and operations"))

@@ -67,6 +67,7 @@ async fn one_tenant_gets_404_for_another_tenants_job_on_every_route() {
         format!("/v1/plans/{id}/events"),
         format!("/v1/plans/{id}/mission.plan"),
         format!("/v1/plans/{id}/mission.waypoints"),
+        format!("/v1/plans/{id}/mission.kmz"),
         format!("/v1/plans/{id}/path.geojson"),
         format!("/v1/plans/{id}/path.kml"),
         format!("/v1/plans/{id}/plot.svg"),

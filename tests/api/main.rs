@@ -17,6 +17,7 @@ mod http_client;
 mod inputs;
 mod job_list;
 mod jobs;
+mod kmz;
 mod multirotor;
 mod planning;
 mod prescription;

@@ -1,10 +1,11 @@
-//! A flight's mission files: its QGroundControl `.plan` (with the no-fly zones as its fence) and its
-//! `QGC WPL 110` `.waypoints`, home on the ground under the flight's first waypoint; and all of a
-//! plan's flights in one zip.
+//! A flight's mission files: its QGroundControl `.plan` (with the no-fly zones as its fence), its
+//! `QGC WPL 110` `.waypoints` and its DJI WPML `.kmz`, home (the take-off point) on the ground under
+//! the flight's first waypoint; and all of a plan's flights in one zip.
 
 use super::flight::FlightPath;
 use super::mission::{qgc_plan, wpl, Firmware, MissionEnd, MissionPath};
 use super::sprayer::{Spray, Sprayer};
+use super::wpml::Wayline;
 use super::zones::geofence;
 use serde_json::Value;
 use std::io::Write as _;
@@ -67,6 +68,22 @@ pub fn plan_file(
 pub fn waypoints_file(spec: &PlanSpec, o: &dyn Georef, f: &FlightPath, end: MissionEnd) -> String {
     let (spray, speeds) = (spray(spec, f), f.speeds());
     wpl(&mission(spec, o, f, end, &spray, &speeds))
+}
+
+/// The flight's DJI WPML `.kmz` ([`super::wpml`]): a mapping survey's imaging runs shoot every
+/// trigger distance; nothing else is an action.
+pub fn kmz_file(
+    spec: &PlanSpec,
+    o: &dyn Georef,
+    f: &FlightPath,
+    end: MissionEnd,
+) -> Result<Vec<u8>, String> {
+    let (spray, speeds) = (spray(spec, f), f.speeds());
+    Wayline {
+        path: mission(spec, o, f, end, &spray, &speeds),
+        cruise_mps: spec.vehicle.cruise_speed_mps(),
+    }
+    .kmz()
 }
 
 /// A zip archive (deflated; timestamps 1980-01-01, so the same files give the same bytes) of

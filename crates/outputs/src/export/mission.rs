@@ -233,12 +233,13 @@ pub fn wpl(m: &MissionPath) -> String {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
     use crate::export::sprayer::{Spray, DO_SET_ACTUATOR, DO_SPRAYER};
     use uavplan_core::geo::Origin;
 
-    const O: Origin = Origin {
+    /// The test files' origin.
+    pub(crate) const O: Origin = Origin {
         lat: 48.1,
         lon: 11.5,
         alt_m: 520.0,

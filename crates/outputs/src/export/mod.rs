@@ -1,7 +1,9 @@
 //! Operator outputs of a planned path: simplification that keeps the path verified, and the mission
-//! formats ground stations load (QGroundControl `.plan`, `QGC WPL 110` `.waypoints`, GeoJSON, KML).
+//! formats ground stations load (QGroundControl `.plan`, `QGC WPL 110` `.waypoints`, DJI WPML `.kmz`,
+//! GeoJSON, KML).
 //!
-//! Altitudes: every format gets absolute altitudes, `origin.alt_m + z` (AMSL, the origin's datum):
+//! Altitudes: every format but the DJI `.kmz` (heights above the take-off point, [`wpml`]) gets
+//! absolute altitudes, `origin.alt_m + z` (AMSL, the origin's datum):
 //! QGC `frame 0` (MAV_FRAME_GLOBAL) with `AltitudeMode 2` (absolute); WPL frame 0 (the mission
 //! items, takeoff and end included, are built once, in [`mission`]); KML
 //! `altitudeMode absolute`; GeoJSON's third coordinate with `properties.altitude_reference` naming the
@@ -21,6 +23,7 @@ pub mod mission;
 mod offset;
 pub mod scene;
 pub mod sprayer;
+pub mod wpml;
 pub mod zones;
 
 /// Douglas–Peucker in 3D: the vertices whose removal moves the polyline by at most `tol` metres.

@@ -1,6 +1,6 @@
 //! Ground-station mission files: one flight each (a sortie of a mission split by
-//! `vehicle.battery_wh`, else the whole plan), `.plan` and `.waypoints`, and every sortie's both files
-//! in `sorties.zip`.
+//! `vehicle.battery_wh`, else the whole plan), `.plan`, `.waypoints` and DJI WPML `.kmz`, and every
+//! sortie's `.plan` and `.waypoints` in `sorties.zip`.
 
 use super::{
     blocking, checked, download, file, finished, flight, flyable, origin, pumped, verified,
@@ -15,7 +15,7 @@ use axum::http::{HeaderName, HeaderValue};
 use axum::response::{IntoResponse, Response};
 use serde::Deserialize;
 use uavplan_core::geo::Georef;
-use uavplan_outputs::export::files::{plan_file, waypoints_file, zip};
+use uavplan_outputs::export::files::{kmz_file, plan_file, waypoints_file, zip};
 use uavplan_outputs::export::flight::{flights, Flight, FlightPath, Thinning};
 use uavplan_outputs::export::mission::{Firmware, MissionEnd};
 use uavplan_planner::plan::PlanResult;
@@ -100,6 +100,16 @@ mission_query! {
 }
 
 mission_query! {
+    /// Options of `mission.kmz`: which sortie, and those of every mission file (`end` is WPML's
+    /// `finishAction`: `land` = `autoLand`, `rtl` = `goHome`, `none` = `noAction`).
+    KmzQuery {
+        /// The sortie, numbered from 1, as for `mission.waypoints`.
+        #[param(minimum = 1)]
+        sortie: Option<usize>,
+    }
+}
+
+mission_query! {
     /// Options of `sorties.zip`: the `.plan` files' autopilot, and those of every mission file
     /// (applied to each file).
     ZipQuery {
@@ -128,17 +138,17 @@ fn chosen(id: &str, r: &PlanResult, sortie: Option<usize>) -> Result<(Flight, St
 }
 
 /// The geo-reference, the flight's verified path and the file name of a single mission file, or
-/// why it is not served.
+/// why it is not served (`ardupilot`: an ArduPilot file, which needs one rate or `vehicle.pump`).
 fn one_flight<'a>(
     id: &str,
     job: &'a Job,
     r: &PlanResult,
     sortie: Option<usize>,
     c: Common,
-    firmware: Firmware,
+    ardupilot: bool,
 ) -> Result<(&'a dyn Georef, FlightPath, String), ApiError> {
     flyable(id, r, c.allow)?;
-    pumped(id, job, r, firmware == Firmware::Ardupilot)?;
+    pumped(id, job, r, ardupilot)?;
     let o = origin(job)?;
     let (f, name) = chosen(id, r, sortie)?;
     let what = label(r, sortie);
@@ -179,7 +189,7 @@ pub async fn qgc_plan(
     let ((job, r), c) = (finished(&st, &id, &caller).await?, q.common()?);
     blocking(move || {
         let fw = q.firmware.unwrap_or_default();
-        let (o, fp, name) = one_flight(&id, &job, &r, q.sortie, c, fw)?;
+        let (o, fp, name) = one_flight(&id, &job, &r, q.sortie, c, fw == Firmware::Ardupilot)?;
         let (plan, omitted) = plan_file(&job.spec, o, &fp, c.end, fw);
         let body =
             serde_json::to_string_pretty(&plan).map_err(|e| ApiError::Internal(e.to_string()))?;
@@ -220,15 +230,60 @@ pub async fn waypoints(
     ApiPath(id): ApiPath<String>,
     ApiQuery(q): ApiQuery<WaypointsQuery>,
 ) -> Result<Response, ApiError> {
-    let ((job, r), c) = (finished(&st, &id, &caller).await?, q.common()?);
+    let what = ("text/plain; charset=utf-8", "waypoints", true);
+    let write =
+        |job: &Job, o: &dyn Georef, fp: &FlightPath, end| Ok(waypoints_file(&job.spec, o, fp, end));
+    one_file(&st, &caller, id, (q.sortie, q.common()), what, write).await
+}
+
+/// DJI WPML of one flight (`?sortie=k` of a mission with several sorties), for DJI Pilot 2 and
+/// FlightHub 2: a `.kmz` holding `wpmz/template.kml` and `wpmz/waylines.wpml` (namespace
+/// `http://www.dji.com/wpmz/1.0.2`), one placemark per waypoint (WGS 84 lon/lat), heights
+/// `relativeToStartPoint` (above the ground under the first waypoint, the take-off point), each
+/// waypoint's speed, straight legs stopping at each waypoint; a mapping survey's imaging runs take a
+/// photo every `coverage.camera.trigger_distance_m` (`multipleDistance` action groups from the run's
+/// first to its last waypoint); no other action (a spray pump is not a WPML action). Aircraft:
+/// Mavic 3M. Simplified to `tolerance_m` = 0.5 m by default and verified again. Needs a
+/// geo-reference; served only for a verified plan (or with `allow_infeasible=true`).
+#[utoipa::path(get, path = "/v1/plans/{id}/mission.kmz", tag = "exports", params(("id" = String, Path, description = "Job id"), KmzQuery),
+    responses((status = 200, description = "A KMZ (zip) with `wpmz/template.kml` and `wpmz/waylines.wpml`", content_type = "application/vnd.google-earth.kmz", body = Binary),
+              (status = 404, body = Problem, content_type = "application/problem+json"),
+              (status = 409, description = "No result yet; no geo-reference; a mission of several sorties asked without `sortie`; or `infeasible_plan`: the plan (or its simplified file) is not verified", body = Problem, content_type = "application/problem+json"),
+              (status = 422, description = "Simplification refused", body = Problem, content_type = "application/problem+json")))]
+pub async fn kmz(
+    State(st): State<AppState>,
+    caller: Caller,
+    ApiPath(id): ApiPath<String>,
+    ApiQuery(q): ApiQuery<KmzQuery>,
+) -> Result<Response, ApiError> {
+    let what = ("application/vnd.google-earth.kmz", "kmz", false);
+    let write = |job: &Job, o: &dyn Georef, fp: &FlightPath, end| {
+        kmz_file(&job.spec, o, fp, end).map_err(ApiError::Internal)
+    };
+    one_file(&st, &caller, id, (q.sortie, q.common()), what, write).await
+}
+
+/// One flight's mission file: the sortie and the common options asked, (its content type, its
+/// extension, whether it is an ArduPilot file: [`one_flight`]), its body written by `write` from the
+/// flight.
+async fn one_file<B: IntoResponse + Send + 'static>(
+    st: &AppState,
+    caller: &Caller,
+    id: String,
+    (sortie, common): (Option<usize>, Result<Common, ApiError>),
+    (ctype, ext, ardupilot): (&'static str, &'static str, bool),
+    write: impl FnOnce(&Job, &dyn Georef, &FlightPath, MissionEnd) -> Result<B, ApiError>
+        + Send
+        + 'static,
+) -> Result<Response, ApiError> {
+    let ((job, r), c) = (finished(st, &id, caller).await?, common?);
     blocking(move || {
-        let (o, fp, name) = one_flight(&id, &job, &r, q.sortie, c, Firmware::Ardupilot)?;
-        let text = waypoints_file(&job.spec, o, &fp, c.end);
-        let ctype = "text/plain; charset=utf-8";
+        let (o, fp, name) = one_flight(&id, &job, &r, sortie, c, ardupilot)?;
+        let body = write(&job, o, &fp, c.end)?;
         Ok(file(
-            text,
+            body,
             ctype,
-            format!("{name}.waypoints"),
+            format!("{name}.{ext}"),
             &r,
             &fp.simplified,
         ))

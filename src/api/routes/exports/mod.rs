@@ -187,7 +187,7 @@ fn yes_no(b: bool) -> &'static str {
 /// One exported path: [`download`] plus how many waypoints it kept (`X-Uavplan-Waypoints`) at which
 /// tolerance (`X-Uavplan-Tolerance-M`). Verified when the result and the simplified path both are.
 fn file(
-    body: String,
+    body: impl IntoResponse,
     ctype: &'static str,
     name: String,
     r: &PlanResult,
