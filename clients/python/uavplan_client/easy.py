@@ -44,7 +44,7 @@ __all__ = [
 AnyClient = Client | AuthenticatedClient
 
 #: The export files of a job, `GET /v1/plans/{id}/<name>` (docs/api.md, "Exports").
-EXPORTS = frozenset({"mission.plan", "mission.waypoints", "sorties.zip", "path.geojson", "path.kml", "plot.svg"})
+EXPORTS = frozenset({"mission.plan", "mission.waypoints", "mission.kmz", "sorties.zip", "path.geojson", "path.kml", "plot.svg"})
 #: The events after which a job's stream has nothing more to send.
 TERMINAL_EVENTS = frozenset({"result", "error"})
 #: The header that carries a webhook's signature.

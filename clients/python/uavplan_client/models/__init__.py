@@ -27,6 +27,7 @@ from .job_list_item import JobListItem
 from .job_page import JobPage
 from .job_status import JobStatus
 from .job_view import JobView
+from .kmz_end import KmzEnd
 from .limits import Limits
 from .limits_view import LimitsView
 from .lon_lat import LonLat
@@ -107,6 +108,7 @@ __all__ = (
     "JobPage",
     "JobStatus",
     "JobView",
+    "KmzEnd",
     "Limits",
     "LimitsView",
     "LonLat",
