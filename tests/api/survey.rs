@@ -42,7 +42,7 @@ async fn a_survey_reports_its_gsd_range_footprint_and_images_and_its_files_trigg
     assert!((f(&c["trigger_distance_m"]) - d).abs() < 1e-9, "{c}");
     let w = res["waypoints"].as_array().unwrap();
     let xy = |k: usize| (f(&w[k][0]), f(&w[k][1]));
-    let mut images = 0;
+    let mut run_lengths: Vec<f64> = Vec::new();
     let mut runs = 0;
     let mut last_to = None;
     for s in res["segments"].as_array().unwrap() {
@@ -56,10 +56,17 @@ async fn a_survey_reports_its_gsd_range_footprint_and_images_and_its_files_trigg
         let len: f64 = (a..z)
             .map(|k| (xy(k + 1).0 - xy(k).0).hypot(xy(k + 1).1 - xy(k).1))
             .sum();
-        images += 1 + (len / d + 1e-9).floor() as u64;
+        if last_to == Some(a) {
+            *run_lengths.last_mut().unwrap() += len;
+        } else {
+            run_lengths.push(len);
+        }
         runs += usize::from(last_to != Some(a));
         last_to = Some(z);
     }
+    let images: u64 = (run_lengths.iter())
+        .map(|len| 1 + (len / d + 1e-9).floor() as u64)
+        .sum();
     assert_eq!(c["images"].as_u64(), Some(images));
     let text = app
         .export_text(&id, "mission.waypoints?tolerance_m=0")

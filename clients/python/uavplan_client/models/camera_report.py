@@ -20,7 +20,8 @@ class CameraReport:
         gsd_cm (float): GSD at the planned height `agl_m` (cm/px).
         gsd_cm_max (float): GSD at the highest verified height along them (cm/px).
         gsd_cm_min (float): GSD at the lowest verified height along the imaging segments (cm/px).
-        images (int): Images the trigger takes along the imaging segments: on each, one where it starts and one
+        images (int): Images the trigger takes along the imaging runs (imaging segments that meet at their ends
+            are one run: the files start the trigger once for it): on each, one where it starts and one
             per trigger distance of its horizontal length.
         line_spacing_m (float): Distance between neighbouring lines (m): side footprint × (1 − side overlap).
         trigger_distance_m (float): Distance between images along a line (m): front footprint × (1 − front overlap), the

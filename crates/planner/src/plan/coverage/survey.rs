@@ -25,7 +25,8 @@ pub struct CameraReport {
     /// Distance between images along a line (m): front footprint × (1 − front overlap), the
     /// `MAV_CMD_DO_SET_CAM_TRIGG_DIST` of the mission files.
     pub trigger_distance_m: f64,
-    /// Images the trigger takes along the imaging segments: on each, one where it starts and one
+    /// Images the trigger takes along the imaging runs (imaging segments that meet at their ends
+    /// are one run: the files start the trigger once for it): on each, one where it starts and one
     /// per trigger distance of its horizontal length.
     pub images: u64,
 }
@@ -37,8 +38,17 @@ pub(super) fn report(
     segs: &[Segment],
     pts: &[[f64; 3]],
 ) -> CameraReport {
-    let images = (segs.iter().filter(|g| g.kind == SegmentKind::Spray))
-        .map(|g| s.images_along(spray_length(std::slice::from_ref(g), pts, g.from, g.to)))
+    // a run of imaging segments meeting at their ends (a corridor's line through its bends) is
+    // one trigger run: the files start the trigger once where it starts
+    let mut runs: Vec<(usize, usize)> = Vec::new();
+    for g in segs.iter().filter(|g| g.kind == SegmentKind::Spray) {
+        match runs.last_mut() {
+            Some(r) if r.1 == g.from => r.1 = g.to,
+            _ => runs.push((g.from, g.to)),
+        }
+    }
+    let images = (runs.iter())
+        .map(|&(a, b)| s.images_along(spray_length(segs, pts, a, b)))
         .sum();
     CameraReport {
         gsd_cm: s.gsd_cm(),
