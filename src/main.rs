@@ -63,8 +63,9 @@ enum Command {
         /// best route of each paper scenario against its stored reference, and replan latency;
         /// `coverage`: coverage missions on 24 generated fields (issue #15); `spraying`: spraying
         /// jobs (constant rate and a 3-zone prescription) on those fields and a 50 ha one (issue #23);
-        /// `survey`: mapping surveys of those fields with a 20 MP camera at 2 cm/px (issue #26).
-        #[arg(long, value_parser = ["paper", "robust", "airspace", "coverage", "spraying", "survey"], default_value = "paper")]
+        /// `survey`: mapping surveys of those fields with a 20 MP camera at 2 cm/px (issue #26);
+        /// `zones`: the 352 ha L-field without and with six no-fly cylinders (issue #25).
+        #[arg(long, value_parser = ["paper", "robust", "airspace", "coverage", "spraying", "survey", "zones"], default_value = "paper")]
         suite: String,
         /// With `--suite robust` or `airspace`: compute the missing references (resumable) instead
         /// of measuring.
@@ -255,6 +256,7 @@ fn bench(
         ("coverage", _) => emit(&uavplan::bench::coverage::run())?,
         ("spraying", _) => emit(&uavplan::bench::spraying::run())?,
         ("survey", _) => emit(&uavplan::bench::survey::run())?,
+        ("zones", _) => emit(&uavplan::bench::zones::run())?,
         _ => emit(&uavplan::bench::run(seeds.unwrap_or(20), speed_only))?,
     }
     Ok(0)

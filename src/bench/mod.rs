@@ -10,6 +10,7 @@ pub mod robust;
 pub mod coverage;
 pub mod spraying;
 pub mod survey;
+pub mod zones;
 
 pub mod dem;
 

@@ -2,6 +2,7 @@
 //! back up; the same assembly serves the straight-line energy estimate of the sortie split and the
 //! real plan (transit legs flown straight where that verifies, else through the pipeline).
 
+use super::around::around;
 use super::reuse::Known;
 use super::straight::straight;
 use super::{Segment, SegmentKind};
@@ -100,7 +101,8 @@ impl Transits for Planned<'_> {
             ..spec.clone()
         };
         let r = self.known.again(&sub).unwrap_or_else(|| {
-            let r = straight(&sub).unwrap_or_else(|| plan(&sub, self.obs, self.cancel));
+            let r = (straight(&sub).or_else(|| around(&sub)))
+                .unwrap_or_else(|| plan(&sub, self.obs, self.cancel));
             self.known.add(&sub, &r);
             r
         });

@@ -8,7 +8,8 @@
 //!   the detours and sortie returns below) is a mission of its own planned by the ordinary pipeline
 //!   ([`super::plan`]: route seed → optimizer → polish → verified, zones included), at
 //!   `min_clearance_m`, unless its straight line verifies: then it is flown straight
-//!   ([`straight`], stage `transit_<k>/straight`);
+//!   ([`straight`], stage `transit_<k>/straight`), or, for a detour whose straight line crosses one
+//!   no-fly cylinder, round it when that verifies ([`around`], stage `transit_<k>/around`);
 //! - an *approach* is the vertical climb or descent between the transit's end height
 //!   (`max(min_clearance_m + 5 m, agl_m)` above ground) and the spray band; it is verified against the
 //!   band's floor.
@@ -35,6 +36,7 @@
 //! `route_seed` and `polish` points summed ([`super::via::stages_after`]), then `chosen` with the
 //! result's `cost.total`, `feasible` and `length_m` (there, the whole mission's length).
 
+mod around;
 mod fly;
 mod rates;
 mod report;

@@ -25,11 +25,23 @@ use uavplan_optim::StopReason;
 /// The leg of `spec` (a transit leg's own spec) flown straight, when its straight line verifies.
 pub(super) fn straight(spec: &PlanSpec) -> Option<PlanResult> {
     let t0 = Instant::now();
+    let (s, g) = (spec.mission.start(), spec.mission.goal());
+    let codec = PathCodec::new(spec.planner.control_points, s, g);
+    constructed(spec, &codec, "straight", resample(&[s, g], codec.n()), t0)
+}
+
+/// The leg of `spec` through the control points `cps` (between its ends), reported as one stage
+/// `stage` with no evaluations, when it verifies as every pipeline candidate does; None otherwise.
+pub(super) fn constructed(
+    spec: &PlanSpec,
+    codec: &PathCodec,
+    stage: &'static str,
+    cps: Vec<[f64; 3]>,
+    t0: Instant,
+) -> Option<PlanResult> {
     let cfg = &spec.planner;
     let (s, g) = (spec.mission.start(), spec.mission.goal());
-    let codec = PathCodec::new(cfg.control_points, s, g);
-    let x = codec.encode(&resample(&[s, g], codec.n()));
-    let c = candidate(spec, &codec, "straight", x);
+    let c = candidate(spec, codec, stage, codec.encode(&cps));
     if !c.verification.feasible {
         return None;
     }
@@ -70,9 +82,9 @@ pub(super) fn straight(spec: &PlanSpec) -> Option<PlanResult> {
         iterations: 0,
         evaluations: 0,
         stop_reason: StopReason::MaxIters,
-        chosen: "straight".into(),
+        chosen: stage.into(),
         stages: vec![StageReport {
-            stage: "straight".into(),
+            stage: stage.into(),
             length_m: Some(c.length),
             feasible: Some(true),
             evaluations: 0,
