@@ -103,7 +103,7 @@ pub(super) fn constructed(
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::super::fly::{Planned, Transits};
     use super::super::reuse::Known;
     use super::super::tests_more::ridge_with;
@@ -193,7 +193,11 @@ mod tests {
     }
 
     /// The transit leg's own spec, as [`Planned`] makes it.
-    fn spec_of(spec: &PlanSpec, a: [f64; 3], b: [f64; 3]) -> PlanSpec {
+    pub(in crate::plan::coverage) fn spec_of(
+        spec: &PlanSpec,
+        a: [f64; 3],
+        b: [f64; 3],
+    ) -> PlanSpec {
         let m = &spec.mission;
         let mission = uavplan_core::mission::Mission::new(
             &spec.terrain,

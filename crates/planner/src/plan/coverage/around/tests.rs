@@ -1,3 +1,4 @@
+use super::super::straight::tests::spec_of as leg;
 use super::super::tests_more::ridge_with;
 use super::*;
 use serde_json::json;
@@ -9,24 +10,6 @@ fn with_cylinder() -> PlanSpec {
         v["airspace"] = json!({"buffer_m": 3,
             "no_fly": [{"kind": "cylinder", "center": [300, 330], "radius_m": 20}]});
     })
-}
-
-/// The transit leg `a → b` as its own mission.
-fn leg(spec: &PlanSpec, a: [f64; 3], b: [f64; 3]) -> PlanSpec {
-    let m = &spec.mission;
-    let mission = uavplan_core::mission::Mission::new(
-        &spec.terrain,
-        a,
-        b,
-        m.min_clearance_m(),
-        m.max_agl_m(),
-    )
-    .unwrap();
-    PlanSpec {
-        mission,
-        coverage: None,
-        ..spec.clone()
-    }
 }
 
 fn at(spec: &PlanSpec, x: f64, y: f64, up: f64) -> [f64; 3] {
