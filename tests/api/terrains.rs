@@ -287,9 +287,13 @@ async fn bad_terrain_files_and_points_are_clear_4xx() {
     let (s, _, p) = upload(&app, "II*\0garbage", "").await;
     assert_eq!(s, 422, "{p}");
     assert!(p["detail"].as_str().unwrap().contains("GeoTIFF"), "{p}");
-    let (s, _, p) = upload(&app, &text, "?crs=EPSG:3035").await;
+    let (s, _, p) = upload(&app, &text, "?crs=EPSG:3857").await;
     assert_eq!(s, 400, "{p}");
-    assert!(p["detail"].as_str().unwrap().contains("EPSG:3035"), "{p}");
+    let detail = p["detail"].as_str().unwrap();
+    assert!(
+        detail.contains("EPSG:3857") && detail.contains("Web Mercator"),
+        "{p}"
+    );
     let (s, _, p) = upload(&app, &"1 ".repeat(60_000), "").await;
     assert_eq!(s, 413, "{p}");
     assert!(

@@ -173,9 +173,9 @@ fn gdal_nodata_cells_become_nan_and_are_counted() {
 #[test]
 fn unsupported_and_user_defined_crs_are_refused_by_name() {
     let mut t = TestTiff::utm32(3, 3, |_, _| 1.0);
-    t.keys[2] = (3072, 3035); // ETRS89-extended / LAEA Europe: not among the families
+    t.keys[2] = (3072, 3857); // Web Mercator: not ground metres
     let e = read(&t.bytes()).unwrap_err().to_string();
-    assert!(e.contains("EPSG:3035"), "{e}");
+    assert!(e.contains("EPSG:3857") && e.contains("Web Mercator"), "{e}");
     t.keys[2] = (3072, 27700);
     assert_eq!(
         read(&t.bytes()).unwrap().crs,

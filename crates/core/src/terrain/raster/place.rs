@@ -183,7 +183,7 @@ fn bounds_wgs84(crs: Crs, r: [f64; 4], p: &Projector) -> Option<[f64; 4]> {
     match crs {
         Crs::Local => None,
         Crs::Wgs84 => Some(r),
-        Crs::Utm { .. } | Crs::Projected { .. } => {
+        Crs::Utm { .. } | Crs::Projected { .. } | Crs::Geographic { .. } => {
             let mut b = [
                 f64::INFINITY,
                 f64::INFINITY,

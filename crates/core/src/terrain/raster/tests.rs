@@ -124,6 +124,37 @@ fn a_lat_lon_raster_is_bilinear_in_lon_lat_and_planned_in_a_transverse_mercator(
     }
 }
 
+#[test]
+fn an_etrs89_lat_lon_raster_plans_like_a_wgs84_one_after_the_null_datum_shift() {
+    // The same raster in ETRS89 (EPSG:4258) lon/lat: PROJ's shift to WGS 84 is null, so it gets the
+    // same transverse Mercator frame, bounds and heights as in 4326, within the GRS 80 → WGS 84
+    // ellipsoid round trip (well under a millimetre).
+    let (_, wgs) = geographic();
+    let mut t = TestTiff::utm32(60, 50, bumpy);
+    t.keys = vec![(1024, 2), (2048, 4258)];
+    (t.tie, t.scale) = ([7.0, 47.01], [0.0001, 0.0001]);
+    let r = raster(&t.bytes(), None);
+    let m = r.metadata();
+    assert_eq!(m.crs.as_deref(), Some("EPSG:4258"));
+    assert_eq!(m.frame.crs, Crs::Geographic { epsg: 4258 });
+    assert_eq!(m.frame.planar, wgs.metadata().frame.planar);
+    let (b, w) = (
+        m.bounds_wgs84.unwrap(),
+        wgs.metadata().bounds_wgs84.unwrap(),
+    );
+    for (got, want) in b.iter().zip(w) {
+        assert!((got - want).abs() < 1e-8, "{b:?} vs {w:?}");
+    }
+    for (got, want) in m.extent_m.iter().zip(wgs.metadata().extent_m) {
+        assert!((got - want).abs() < 1e-3, "{:?}", m.extent_m);
+    }
+    let (x, y) = (m.extent_m[0] / 3.0, m.extent_m[1] / 2.0);
+    assert!((r.height(x, y) - wgs.height(x, y)).abs() < 1e-4);
+    let [lon, lat] = r.projector().local_to_crs(x, y);
+    let (la, lo) = r.projector().local_to_wgs84(x, y).unwrap();
+    assert!((la - lat).abs() < 1e-8 && (lo - lon).abs() < 1e-8);
+}
+
 /// `slope_bound` never under-estimates `|∇h|` (finite differences at random points of random rectangles).
 fn check_slope_bound(r: &Raster, seed: u64) {
     let e = r.extent();
