@@ -97,6 +97,7 @@ grep -q "src=\"/v1/terrains/$terrain/plot.svg\"" "$page" || fail "the contour vi
 job=$(grep -o 'data-job="[0-9a-f-]*"' "$page" | sed 's/.*="//; s/"$//')
 grep -q "data-plan-terrain=\"stored:$terrain\"" "$page" || fail "the page did not plan over the stored terrain"
 grep -q 'data-plan-start="geo"' "$page" || fail "the page's request did not give a lat/lon start"
+grep -q 'href="/v1/plans/[0-9a-f-]*/mission.kmz"' "$page" || fail "no DJI WPML (.kmz) link for a verified geo-referenced plan"
 curl -s "http://127.0.0.1:$port/v1/plans/$job" > "$out/dem-job.json"
 python3 - "$out/dem-job.json" <<'EOF' || fail "the job over the DEM has no geo-referenced feasible result"
 import json, sys
