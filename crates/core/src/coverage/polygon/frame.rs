@@ -1,7 +1,7 @@
 //! The region in a rotated frame, where the swath lines are `v = const`, and its chords.
 
 use super::{subtract, Region, Span, P2};
-use crate::airspace::Zone;
+use crate::airspace::{Shape, Zone};
 
 impl Region {
     /// The region in the frame `(u, v) = (p·d, p·n)` with `d = (cos a, sin a)`, `n = (−sin a, cos a)`.
@@ -17,11 +17,35 @@ impl Region {
             cos: c,
             outer: f(&self.outer),
             holes: self.holes.iter().map(|h| f(h)).collect(),
+            // (sin, cos) = (−1, 0) turns v into x, (0, 1) leaves it y
+            zone_boxes: (self.zones.iter())
+                .map(|z| {
+                    let (x, y) = (v_reach(z, -1.0, 0.0), v_reach(z, 0.0, 1.0));
+                    [x.0, x.1, y.0, y.1]
+                })
+                .collect(),
             zones: self.zones.clone(),
+            keep_out_v: self.keep_out.iter().map(|z| v_reach(z, s, c)).collect(),
             keep_out: self.keep_out.clone(),
             keep_off: self.keep_off.clone(),
         }
     }
+}
+
+/// The `[v_min, v_max]` zone `z` reaches in the frame turned by `(sin, cos)`: a line `v = const`
+/// outside it cannot meet the zone.
+fn v_reach(z: &Zone, s: f64, c: f64) -> Span {
+    let v = |p: &P2| -p[0] * s + p[1] * c;
+    let (lo, hi) = match &z.shape {
+        Shape::Disc { center, radius } => (v(center) - radius, v(center) + radius),
+        Shape::Polygon { vertices } => vertices
+            .iter()
+            .map(v)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+                (lo.min(x), hi.max(x))
+            }),
+    };
+    (lo - z.buffer, hi + z.buffer)
 }
 
 /// A region in a rotated frame in which the swath lines are `v = const`.
@@ -35,8 +59,12 @@ pub struct Frame {
     pub holes: Vec<Vec<P2>>,
     /// No-fly zones (local frame), as given.
     zones: Vec<Zone>,
+    /// Each zone's box `[x0, x1, y0, y1]` (local frame, its buffer included).
+    zone_boxes: Vec<[f64; 4]>,
     /// The zones widened by the standoff (local frame).
     keep_out: Vec<Zone>,
+    /// The `[v_min, v_max]` each of `keep_out` reaches (its shape widened by its buffer).
+    keep_out_v: Vec<Span>,
     /// Every zone widened by the standoff, near the field or not (local frame).
     keep_off: Vec<Zone>,
 }
@@ -63,18 +91,30 @@ impl Frame {
         // to_local is affine in u: the zone's line parameter s is u itself
         let (a, b) = (self.to_local(0.0, v), self.to_local(1.0, v));
         let mut out = Vec::new();
-        for z in &self.keep_out {
-            z.line_pieces(a, b, &mut out);
+        for (z, r) in self.keep_out.iter().zip(&self.keep_out_v) {
+            if r.0 <= v && v <= r.1 {
+                z.line_pieces(a, b, &mut out);
+            }
         }
         out
     }
     /// True when the straight leg `a → b` (local frame) enters a zone (as given) horizontally.
+    /// A zone whose box the leg's box does not reach is skipped unsolved.
+    #[inline]
     pub fn blocked(&self, a: P2, b: P2) -> bool {
-        self.zones.iter().any(|z| {
-            let mut s = Vec::new();
-            z.line_pieces(a, b, &mut s);
-            s.iter().any(|&(s1, s2)| s1 < 1.0 && s2 > 0.0)
-        })
+        !self.zones.is_empty() && self.blocked_by_zones(a, b)
+    }
+    fn blocked_by_zones(&self, a: P2, b: P2) -> bool {
+        let (x0, x1) = (a[0].min(b[0]), a[0].max(b[0]));
+        let (y0, y1) = (a[1].min(b[1]), a[1].max(b[1]));
+        let mut s = Vec::new();
+        (self.zones.iter().zip(&self.zone_boxes))
+            .filter(|(_, r)| r[0] <= x1 && x0 <= r[1] && r[2] <= y1 && y0 <= r[3])
+            .any(|(z, _)| {
+                s.clear();
+                z.line_pieces(a, b, &mut s);
+                s.iter().any(|&(s1, s2)| s1 < 1.0 && s2 > 0.0)
+            })
     }
     /// `[v_min, v_max]` of the outer ring.
     pub fn v_range(&self) -> Span {
