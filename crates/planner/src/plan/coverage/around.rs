@@ -16,7 +16,7 @@ use crate::plan::PlanResult;
 use crate::scenario::PlanSpec;
 use std::f64::consts::PI;
 use std::time::Instant;
-use uavplan_core::airspace::Shape;
+use uavplan_core::airspace::{dist_to_segment, Shape};
 use uavplan_core::path::PathCodec;
 use uavplan_core::terrain::Terrain;
 
@@ -27,15 +27,22 @@ const STEP_RAD: f64 = PI / 12.0;
 
 /// The disc `(centre, radius of the way round)` of the one zone the straight leg `a → b` crosses
 /// or grazes (comes within [`AROUND_MARGIN_M`] of) horizontally; None when it meets none, more
-/// than one, or one that is not a disc.
+/// than one, or a polygon zone (a polygon's box that stays off the leg's box is not met).
 fn the_disc(spec: &PlanSpec, a: [f64; 2], b: [f64; 2]) -> Option<([f64; 2], f64)> {
+    let bbox = [
+        a[0].min(b[0]),
+        a[0].max(b[0]),
+        a[1].min(b[1]),
+        a[1].max(b[1]),
+    ];
     let mut hit = None;
     for z in &spec.airspace.zones {
         let (c, r) = match &z.shape {
             Shape::Disc { center, radius } => (*center, radius + z.buffer),
+            Shape::Polygon { .. } if z.gap_to_box(bbox) > AROUND_MARGIN_M => continue,
             Shape::Polygon { .. } => return None,
         };
-        if distance_to_segment(c, a, b) < r + AROUND_MARGIN_M {
+        if dist_to_segment(c, a, b) < r + AROUND_MARGIN_M {
             if hit.is_some() {
                 return None;
             }
@@ -43,17 +50,6 @@ fn the_disc(spec: &PlanSpec, a: [f64; 2], b: [f64; 2]) -> Option<([f64; 2], f64)
         }
     }
     hit
-}
-
-fn distance_to_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
-    let d = [b[0] - a[0], b[1] - a[1]];
-    let l2 = d[0] * d[0] + d[1] * d[1];
-    let t = if l2 > 0.0 {
-        (((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1]) / l2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (p[0] - a[0] - t * d[0]).hypot(p[1] - a[1] - t * d[1])
 }
 
 /// How far round the circle `(c, r)` from its bearing `th` a point `d` from the centre leaves or

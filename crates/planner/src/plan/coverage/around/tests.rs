@@ -32,7 +32,7 @@ fn a_detour_across_a_cylinder_goes_round_it_on_the_shorter_side_and_verifies() {
     assert_eq!((r.waypoints[0], *r.waypoints.last().unwrap()), (a, b));
     // an independent look: every waypoint pair kept off the widened zone
     for w in r.waypoints.windows(2) {
-        let d = distance_to_segment([300.0, 330.0], [w[0][0], w[0][1]], [w[1][0], w[1][1]]);
+        let d = dist_to_segment([300.0, 330.0], [w[0][0], w[0][1]], [w[1][0], w[1][1]]);
         assert!(d >= 23.0, "{w:?} comes {d} m near the centre");
     }
     // the shorter side is the south one (the ends are 5 m south of the centre)
@@ -70,4 +70,25 @@ fn a_leg_that_meets_no_cylinder_or_two_is_left_to_the_pipeline() {
         at(&two, 350.0, 330.0, 25.0),
     );
     assert!(around(&sub).is_none());
+}
+
+#[test]
+fn a_polygon_zone_far_from_the_leg_does_not_stop_the_way_round_and_one_on_it_does() {
+    let with = |x: f64, y: f64| {
+        ridge_with(|v| {
+            v["airspace"] = json!({"buffer_m": 3, "no_fly": [
+                {"kind": "cylinder", "center": [300, 330], "radius_m": 20},
+                {"kind": "polygon",
+                 "vertices": [[x, y], [x + 20.0, y], [x + 20.0, y + 20.0], [x, y + 20.0]]}]});
+        })
+    };
+    for ((x, y), round) in [((450.0, 500.0), true), ((310.0, 300.0), false)] {
+        let spec = with(x, y);
+        let sub = leg(
+            &spec,
+            at(&spec, 272.0, 325.0, 25.0),
+            at(&spec, 328.0, 325.0, 25.0),
+        );
+        assert_eq!(around(&sub).is_some(), round, "polygon at ({x}, {y})");
+    }
 }
