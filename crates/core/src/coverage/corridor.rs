@@ -23,8 +23,8 @@
 
 use super::keepoff::KeepOff;
 use super::polygon::{subtract, Frame, Region, P2};
-use super::swath::{join, offsets, order, overshoot, Leg, LegKind};
-use super::{count_turns, metrics, Layout, NoLayout, Params, DETOUR_COST_M};
+use super::swath::{join_in_order, offsets, order, overshoot, Leg};
+use super::{assembled, cost_of, metrics, Layout, NoLayout, Params};
 
 /// Largest change of direction at a vertex of the corridor's line (°).
 pub const MAX_BEND_DEG: f64 = 120.0;
@@ -156,23 +156,6 @@ fn pieces(c: &Corridor, cells: &[(Frame, KeepOff)], o: f64, hw: f64) -> Vec<(P2,
     out
 }
 
-/// The legs of the lines flown in `order`, the first one forwards when `forward`.
-fn legs_of(frame: &Frame, lines: &[Vec<(P2, P2)>], order: &[usize], forward: bool) -> Vec<Leg> {
-    let flown = order.iter().enumerate().map(|(k, &i)| {
-        let mut ends = lines[i].clone();
-        if forward != (k % 2 == 0) {
-            ends.reverse();
-            ends.iter_mut().for_each(|e| *e = (e.1, e.0));
-        }
-        ends
-    });
-    join(frame, flown)
-}
-
-fn d(a: P2, b: P2) -> f64 {
-    (b[0] - a[0]).hypot(b[1] - a[1])
-}
-
 /// Lays out the corridor `c` over `region` (its [`outline`] with exclusions and keep-out zones),
 /// entered from `start` and left towards `end`. `p.angle_deg` and `p.headland_m` are not used.
 pub fn layout(
@@ -209,57 +192,29 @@ pub fn layout(
     let mut best: Option<(f64, Vec<Leg>)> = None;
     for o in [&base, &rev] {
         for fwd in [true, false] {
-            let legs = legs_of(&frame, &lines, o, fwd);
+            let legs = join_in_order(&frame, o, fwd, |i| lines[i].clone());
             let legs = overshoot(&frame, legs, p.turnaround_m, p.within);
-            let detours = legs
-                .iter()
-                .filter(|l| matches!(l.kind, LegKind::Detour { .. }))
-                .count();
-            let flown: f64 =
-                legs.iter().map(Leg::length).sum::<f64>() + detours as f64 * DETOUR_COST_M;
-            let (f, l) = (legs[0], legs[legs.len() - 1]);
-            let cost =
-                flown + count_turns(&legs) as f64 * p.turn_cost_m + d(start, f.from) + d(l.to, end);
+            let cost = cost_of(&legs, p, start, end);
             if best.as_ref().is_none_or(|b| cost < b.0 - 1e-9) {
                 best = Some((cost, legs));
             }
         }
     }
     let (cost_m, legs) = best.expect("four candidates");
-    Ok(finish(c, region, w, cost_m, legs))
-}
-
-/// The layout of `legs` with its measured coverage.
-fn finish(c: &Corridor, region: &Region, w: f64, cost_m: f64, legs: Vec<Leg>) -> Layout {
     let cover = metrics::measure_bands(region, &legs, w);
-    let len = |spray: bool| -> f64 {
-        (legs.iter().filter(|l| !spray || l.kind == LegKind::Spray))
-            .map(Leg::length)
-            .sum()
-    };
     let s = &c.line;
-    let field_area_m2 = if region.zones().is_empty() {
-        region.area()
-    } else {
-        cover.area_m2
-    };
-    Layout {
-        angle_deg: (s[1][1] - s[0][1])
-            .atan2(s[1][0] - s[0][0])
-            .to_degrees()
-            .rem_euclid(180.0),
-        lines: Vec::new(),
-        turns: count_turns(&legs),
-        spray_length_m: len(true),
-        pattern_length_m: len(false),
-        cost_m,
-        field_area_m2,
-        covered_fraction: cover.covered,
-        overlap_fraction: cover.overlap,
-        unsprayed_m2: field_area_m2 * (1.0 - cover.covered),
-        angles_evaluated: 1,
+    let angle = (s[1][1] - s[0][1])
+        .atan2(s[1][0] - s[0][0])
+        .to_degrees()
+        .rem_euclid(180.0);
+    Ok(assembled(
+        region,
+        (angle, 1),
+        Vec::new(),
         legs,
-    }
+        cost_m,
+        cover,
+    ))
 }
 
 #[cfg(test)]

@@ -153,19 +153,7 @@ fn trial(region: &Region, p: &Params, angle: f64, start: P2, end: P2) -> Trial {
     let lines = swath::lines(&frame, p.swath_width_m, spacing, p.headland_m, &keep);
     let legs = swath::route(&frame, &lines, p.pattern, start, end);
     let legs = swath::overshoot(&frame, legs, p.turnaround_m, p.within);
-    let turns = count_turns(&legs);
-    let detours = legs
-        .iter()
-        .filter(|l| matches!(l.kind, LegKind::Detour { .. }))
-        .count();
-    let flown: f64 = legs.iter().map(Leg::length).sum::<f64>() + detours as f64 * DETOUR_COST_M;
-    let d = |a: P2, b: P2| (b[0] - a[0]).hypot(b[1] - a[1]);
-    let cost = match (legs.first(), legs.last()) {
-        (Some(f), Some(l)) => {
-            flown + turns as f64 * p.turn_cost_m + d(start, f.from) + d(l.to, end)
-        }
-        _ => f64::INFINITY,
-    };
+    let cost = cost_of(&legs, p, start, end);
     Trial {
         angle,
         cost,
@@ -197,32 +185,75 @@ pub fn layout(region: &Region, p: &Params, start: P2, end: P2) -> Result<Layout,
         })?;
     let frame = region.rotated(best.angle.to_radians());
     let cover = metrics::measure(&frame, &best.lines, p.swath_width_m);
+    let Trial {
+        angle,
+        cost,
+        lines,
+        legs,
+    } = best;
+    Ok(assembled(
+        region,
+        (angle, angles.len()),
+        lines,
+        legs,
+        cost,
+        cover,
+    ))
+}
+
+/// The search's cost of flying `legs` from `start` to `end`: their length, [`DETOUR_COST_M`] per
+/// detour, `turn_cost_m` per turn, and the entry and exit (∞ without legs).
+pub(crate) fn cost_of(legs: &[Leg], p: &Params, start: P2, end: P2) -> f64 {
+    let turns = count_turns(legs);
+    let detours = legs
+        .iter()
+        .filter(|l| matches!(l.kind, LegKind::Detour { .. }))
+        .count();
+    let flown: f64 = legs.iter().map(Leg::length).sum::<f64>() + detours as f64 * DETOUR_COST_M;
+    let d = |a: P2, b: P2| (b[0] - a[0]).hypot(b[1] - a[1]);
+    match (legs.first(), legs.last()) {
+        (Some(f), Some(l)) => {
+            flown + turns as f64 * p.turn_cost_m + d(start, f.from) + d(l.to, end)
+        }
+        _ => f64::INFINITY,
+    }
+}
+
+/// The layout of `legs` over `region` with its measured `cover`; `(angle_deg, angles_evaluated)`
+/// as the search left them.
+pub(crate) fn assembled(
+    region: &Region,
+    (angle_deg, angles_evaluated): (f64, usize),
+    lines: Vec<Line>,
+    legs: Vec<Leg>,
+    cost_m: f64,
+    cover: metrics::Cover,
+) -> Layout {
     let field_area_m2 = if region.zones().is_empty() {
         region.area()
     } else {
         cover.area_m2
     };
     let len = |k: Option<LegKind>| -> f64 {
-        best.legs
-            .iter()
+        legs.iter()
             .filter(|l| k.is_none_or(|k| l.kind == k))
             .map(Leg::length)
             .sum()
     };
-    Ok(Layout {
-        angle_deg: best.angle,
-        turns: count_turns(&best.legs),
+    Layout {
+        angle_deg,
+        turns: count_turns(&legs),
         spray_length_m: len(Some(LegKind::Spray)),
         pattern_length_m: len(None),
-        cost_m: best.cost,
+        cost_m,
         field_area_m2,
         covered_fraction: cover.covered,
         unsprayed_m2: field_area_m2 * (1.0 - cover.covered),
         overlap_fraction: cover.overlap,
-        angles_evaluated: angles.len(),
-        lines: best.lines,
-        legs: best.legs,
-    })
+        angles_evaluated,
+        lines,
+        legs,
+    }
 }
 
 /// Layout parameters for tests: swath `w`, no headland, overlap, buffer or turnaround, the angle

@@ -173,18 +173,30 @@ pub fn order(n: usize, pattern: Pattern) -> Vec<usize> {
 
 /// The 2D legs of the lines flown in `order`, the first one forwards when `forward`.
 fn legs_of(frame: &Frame, lines: &[Line], order: &[usize], forward: bool) -> Vec<Leg> {
-    let flown = order.iter().enumerate().map(|(k, &i)| {
+    let ends = |i: usize| {
         let l = &lines[i];
-        let mut ends: Vec<(P2, P2)> = l
-            .pieces
-            .iter()
+        (l.pieces.iter())
             .map(|&(a, b)| (frame.to_local(a, l.v), frame.to_local(b, l.v)))
-            .collect();
+            .collect()
+    };
+    join_in_order(frame, order, forward, ends)
+}
+
+/// The legs of lines `order` flown alternately, the first one forwards when `forward`; `ends(i)`
+/// is line `i`'s spray pieces forwards ([`join`]).
+pub fn join_in_order(
+    frame: &Frame,
+    order: &[usize],
+    forward: bool,
+    ends: impl Fn(usize) -> Vec<(P2, P2)>,
+) -> Vec<Leg> {
+    let flown = order.iter().enumerate().map(|(k, &i)| {
+        let mut e = ends(i);
         if forward != (k % 2 == 0) {
-            ends.reverse();
-            ends.iter_mut().for_each(|e| *e = (e.1, e.0));
+            e.reverse();
+            e.iter_mut().for_each(|p| *p = (p.1, p.0));
         }
-        ends
+        e
     });
     join(frame, flown)
 }

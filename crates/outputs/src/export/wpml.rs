@@ -34,6 +34,7 @@ use super::files::zip;
 use super::geodetic;
 use super::mission::{MissionEnd, MissionPath};
 use std::fmt::{Display, Write as _};
+use uavplan_planner::plan::coverage::runs;
 
 /// The KML 2.2 namespace.
 pub const KML_NS: &str = "http://www.opengis.net/kml/2.2";
@@ -62,19 +63,6 @@ pub struct Wayline<'a> {
     pub path: MissionPath<'a>,
     /// The speed where `path.speeds` says none (m/s).
     pub cruise_mps: f64,
-}
-
-/// The imaging runs of `segments` (`(from, to)` in order): segments that meet at a waypoint are one
-/// run.
-pub fn runs(segments: &[(usize, usize)]) -> Vec<(usize, usize)> {
-    let mut out: Vec<(usize, usize)> = Vec::new();
-    for &(a, b) in segments {
-        match out.last_mut() {
-            Some(r) if r.1 == a => r.1 = b,
-            _ => out.push((a, b)),
-        }
-    }
-    out
 }
 
 /// Indented XML text, escaped.
@@ -162,7 +150,8 @@ impl Wayline<'_> {
     fn shooting(&self) -> Option<(f64, Vec<(usize, usize)>)> {
         let s = self.path.sprayer;
         let segments: Vec<(usize, usize)> = s.spray.iter().map(|g| (g.from, g.to)).collect();
-        s.camera_trigger_m.map(|d| (d, runs(&segments)))
+        s.camera_trigger_m
+            .map(|d| (d, runs(segments.iter().copied())))
     }
 
     /// The waypoints' `(lat, lon)`.
@@ -419,11 +408,11 @@ mod tests {
     #[test]
     fn each_imaging_run_shoots_every_trigger_distance_from_its_first_to_its_last_waypoint() {
         assert_eq!(
-            runs(&[(1, 2), (2, 3)]),
+            runs([(1, 2), (2, 3)]),
             [(1, 3)],
             "segments that meet are one run"
         );
-        assert_eq!(runs(&[(0, 1), (2, 3)]), [(0, 1), (2, 3)]);
+        assert_eq!(runs([(0, 1), (2, 3)]), [(0, 1), (2, 3)]);
         for s in [
             wayline(Some(7.25)).waylines_wpml(),
             wayline(Some(7.25)).template_kml(),

@@ -1,5 +1,5 @@
 use super::*;
-use crate::coverage::Pattern;
+use crate::coverage::{LegKind, Pattern};
 
 fn params(w: f64) -> Params {
     crate::coverage::test_params(w)

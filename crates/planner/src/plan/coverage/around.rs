@@ -52,8 +52,8 @@ fn the_disc(spec: &PlanSpec, a: [f64; 2], b: [f64; 2]) -> Option<([f64; 2], f64)
     hit
 }
 
-/// How far round the circle `(c, r)` from its bearing `th` a point `d` from the centre leaves or
-/// meets it along a tangent (0 from inside the circle).
+/// The angle (from its own bearing) at which a point `d` from the centre of a circle of radius `r`
+/// touches it along a tangent (0 from inside the circle).
 fn tangent(d: f64, r: f64) -> f64 {
     if d > r {
         (r / d).acos()

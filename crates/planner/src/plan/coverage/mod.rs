@@ -60,7 +60,7 @@ use crate::scenario::PlanSpec;
 use fly::Field;
 use report::{report, sortie_report};
 pub use report::{
-    CoverageReport, GeoPosition, RateReport, Segment, SegmentKind, Sortie, SortieReport,
+    runs, CoverageReport, GeoPosition, RateReport, Segment, SegmentKind, Sortie, SortieReport,
 };
 use sorties::Flown;
 use std::sync::atomic::AtomicBool;

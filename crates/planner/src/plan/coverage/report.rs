@@ -261,6 +261,19 @@ pub(super) fn sortie_report(spec: &PlanSpec, flown: &Flown, battery_wh: f64) -> 
     }
 }
 
+/// The runs of consecutive ranges `(from, to)` (in order): ranges that meet at a waypoint are one
+/// run (a survey's imaging runs: the mission files start the trigger once for each).
+pub fn runs(ranges: impl IntoIterator<Item = (usize, usize)>) -> Vec<(usize, usize)> {
+    let mut out: Vec<(usize, usize)> = Vec::new();
+    for (a, b) in ranges {
+        match out.last_mut() {
+            Some(r) if r.1 == a => r.1 = b,
+            _ => out.push((a, b)),
+        }
+    }
+    out
+}
+
 /// Horizontal length of the spray segments inside waypoints `from..=to` (m).
 pub(super) fn spray_length(segs: &[Segment], pts: &[[f64; 3]], from: usize, to: usize) -> f64 {
     segs.iter()

@@ -2,7 +2,7 @@
 //! verified height range of the imaging (`spray`) segments, the footprint, line spacing and
 //! trigger distance, and the images the distance trigger takes.
 
-use super::report::{spray_length, CoverageReport, Segment, SegmentKind};
+use super::report::{runs, spray_length, CoverageReport, Segment, SegmentKind};
 use serde::{Deserialize, Serialize};
 use uavplan_core::coverage::camera::Survey;
 use utoipa::ToSchema;
@@ -40,13 +40,8 @@ pub(super) fn report(
 ) -> CameraReport {
     // a run of imaging segments meeting at their ends (a corridor's line through its bends) is
     // one trigger run: the files start the trigger once where it starts
-    let mut runs: Vec<(usize, usize)> = Vec::new();
-    for g in segs.iter().filter(|g| g.kind == SegmentKind::Spray) {
-        match runs.last_mut() {
-            Some(r) if r.1 == g.from => r.1 = g.to,
-            _ => runs.push((g.from, g.to)),
-        }
-    }
+    let spray = segs.iter().filter(|g| g.kind == SegmentKind::Spray);
+    let runs = runs(spray.map(|g| (g.from, g.to)));
     let images = (runs.iter())
         .map(|&(a, b)| s.images_along(spray_length(segs, pts, a, b)))
         .sum();
